@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.22)
+project(bench_mpi VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(BENCH_MPI_WERROR "Treat compiler warnings as errors (CI)" OFF)
+option(BENCH_MPI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(BUILD_TESTING "Build the tests" ON)
+
+# Every dependency comes from Debian 12's packages (see cluster/install-debian-deps.sh).
+find_package(ompl REQUIRED)
+find_package(fcl REQUIRED)
+find_package(assimp REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(SQLite3 REQUIRED)
+find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
+find_package(Threads REQUIRED)
+
+# omplConfig.cmake only sets variables; wrap them in a target. SYSTEM keeps OMPL's own
+# warnings out of -Werror builds.
+add_library(bench_mpi_ompl INTERFACE)
+target_include_directories(bench_mpi_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(bench_mpi_ompl INTERFACE ${OMPL_LIBRARIES} Eigen3::Eigen Threads::Threads)
+
+set(BENCH_MPI_OMPL_VERSION "${OMPL_VERSION}")
+
+add_library(bench_mpi_warnings INTERFACE)
+target_compile_options(bench_mpi_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(BENCH_MPI_WERROR)
+    target_compile_options(bench_mpi_warnings INTERFACE -Werror)
+endif()
+if(BENCH_MPI_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(src)
+add_subdirectory(jobs)
+
+if(BUILD_TESTING)
+    enable_testing()
+    add_subdirectory(tests)
+endif()

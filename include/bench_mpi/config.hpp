@@ -1,0 +1,130 @@
+#pragma once
+// Jobs: an OMPL.app benchmark .cfg (one experiment) or a bench_mpi job holding several
+// experiments, parsed strictly. Every value keeps the file and line it came from, so that
+// later checks (meshes, planners, planner parameters) can report "file:line: what is wrong".
+// This module knows nothing of OMPL: keys it cannot judge alone (planner parameters,
+// SpaceInformation parameters) are kept as Settings and checked by the modules that can.
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace bench_mpi {
+
+struct SourceLocation {
+    std::string file;
+    int line = 0;  // 1-based; 0 when the error concerns the whole file
+
+    std::string str() const;  // "file:line" (or "file" when line is 0)
+};
+
+// An error the user caused and can fix, reported as "file:line: message".
+class JobError : public std::runtime_error {
+public:
+    JobError(SourceLocation where, const std::string& message);
+    const SourceLocation& where() const { return where_; }
+    const std::string& message() const { return message_; }
+
+private:
+    SourceLocation where_;
+    std::string message_;
+};
+
+// One `key = value` line as written (key without its section prefix).
+struct Setting {
+    std::string key;
+    std::string value;
+    SourceLocation where;
+};
+
+enum class ProblemKind { SE2, SE3 };
+enum class StateSpaceKind { SE2, Dubins, DubinsSymmetric, ReedsShepp };  // SE2 problems only
+enum class ObjectiveKind { None, PathLength, MaxMinClearance, MechanicalWork };
+enum class SavePaths { None, All, Best };
+
+// A start or goal pose as the cfg writes it. For SE2, theta is the yaw; for SE3 it is the angle
+// of the rotation about (axisX, axisY, axisZ) (OMPL's setAxisAngle).
+struct Pose {
+    double x = 0, y = 0, z = 0;
+    double theta = 0;
+    double axisX = 0, axisY = 0, axisZ = 0;
+    SourceLocation where;  // the first line of the pose's keys
+};
+
+struct MeshFile {
+    std::filesystem::path path;  // resolved: as written if absolute, else against the cfg folder
+    std::string asWritten;
+    SourceLocation where;
+};
+
+// Position bounds, 2 axes for SE2 problems and 3 for SE3.
+struct Box {
+    std::vector<double> low, high;
+    SourceLocation where;
+};
+
+struct ProblemSpec {
+    std::string name;  // the experiment name ("NO_NAME" when the cfg has none, as OMPL writes)
+    ProblemKind kind = ProblemKind::SE2;
+    MeshFile robot;
+    std::optional<MeshFile> world;  // absent: no obstacles
+    Pose start, goal;
+    double threshold = 1e-6;
+    std::optional<Box> volume;  // absent: inferred from the world as OMPL.app does
+    ObjectiveKind objective = ObjectiveKind::None;
+    std::optional<double> objectiveThreshold;
+    SourceLocation objectiveAt;
+    StateSpaceKind stateSpace = StateSpaceKind::SE2;
+    double turningRadius = 1.0;
+    // Keys of [problem] that OMPL.app passes on as "context": `sampler` and its parameters,
+    // and SpaceInformation parameters such as longest_valid_segment_fraction. Checked by the
+    // problem module against what the space declares.
+    std::vector<Setting> context;
+};
+
+struct PlannerSpec {
+    std::string shortName;  // registry name, lower case ("rrtconnect")
+    SourceLocation where;   // the line that created this instance
+    std::optional<Setting> name;  // `p.name = X`: the log shows geometric_X
+    std::vector<Setting> params;  // `p.param = v`, key = param, in file order
+    // The global context with this instance's `problem.K = V` lines on top (instance wins).
+    std::vector<Setting> context;
+};
+
+struct BenchmarkSpec {
+    double timeLimit = 0;  // seconds per run
+    double memLimit = 0;   // MB per run
+    unsigned runCount = 0;
+    SavePaths savePaths = SavePaths::None;
+    bool simplify = true;
+    double progressInterval = 0.05;  // seconds between progress samples (OMPL's default)
+};
+
+struct ExperimentSpec {
+    ProblemSpec problem;
+    BenchmarkSpec benchmark;
+    std::vector<PlannerSpec> planners;  // in OMPL.app's order: by short name, then file order
+    SourceLocation where;
+};
+
+struct Job {
+    std::filesystem::path file;
+    std::string text;                  // the job file as read (its hash identifies the job)
+    // Job-wide keys of [benchmark]; in a job with several experiments they belong in the
+    // shared part, before the first [experiment].
+    std::optional<std::uint64_t> seed;  // `seed`; absent: the caller chooses one and records it
+    std::filesystem::path outputDir;     // `output` against the cfg folder; default: the cfg folder
+    std::vector<ExperimentSpec> experiments;
+};
+
+// Reads and parses a job file. Throws JobError for every mistake in it.
+Job parseJobFile(const std::filesystem::path& file);
+
+// Parses job text as if read from `file` (relative mesh paths resolve against its folder).
+Job parseJob(std::string_view text, const std::filesystem::path& file);
+
+}  // namespace bench_mpi

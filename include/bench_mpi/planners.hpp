@@ -1,0 +1,47 @@
+#pragma once
+// The planners a job can name: OMPL.app's short names for every planner OMPL 1.5.2 ships,
+// plus names for those OMPL.app cannot reach. Parameters go through OMPL's own ParamSet, so
+// every parameter a planner declares is settable and nothing else is.
+
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <ompl/base/Planner.h>
+#include <ompl/base/SpaceInformation.h>
+
+#include "bench_mpi/config.hpp"
+
+namespace bench_mpi {
+
+struct PlannerEntry {
+    std::string shortName;  // as written in [planner], lower case
+    std::string className;  // "ompl::geometric::RRTConnect", for listings
+    std::function<ompl::base::PlannerPtr(const ompl::base::SpaceInformationPtr&)> allocate;
+};
+
+class PlannerRegistry {
+public:
+    // Every geometric planner of OMPL 1.5.2 that can be built from a SpaceInformation alone.
+    static PlannerRegistry builtin();
+
+    // Throws std::invalid_argument if the name is taken.
+    void add(PlannerEntry entry);
+    // nullptr if unknown.
+    const PlannerEntry* find(std::string_view shortName) const;
+    // Sorted.
+    std::vector<std::string> names() const;
+
+private:
+    std::vector<PlannerEntry> entries_;
+};
+
+// Allocates the planner instance `spec` describes on `si`, with its name and parameters set.
+// Throws JobError at the spec's line for an unknown planner, and at the parameter's line for a
+// parameter the planner does not declare (the message lists those it does) or a value it
+// rejects.
+ompl::base::PlannerPtr makePlanner(const PlannerRegistry& registry, const PlannerSpec& spec,
+                                   const ompl::base::SpaceInformationPtr& si);
+
+}  // namespace bench_mpi

@@ -1,0 +1,81 @@
+#pragma once
+// The plain data that crosses process boundaries: what a run produced, what a planner
+// configuration and an experiment's setup look like. No OMPL and no MPI here, so that the
+// run code can produce these, the sandbox and the MPI farm can carry them, and the result
+// store can write them, without any of them knowing the others.
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace bench_mpi {
+
+// Property names carry their type as the last word, exactly as OMPL writes them:
+// "time REAL", "status ENUM", "graph states INTEGER".
+using PropertyMap = std::map<std::string, std::string>;
+
+// One finished run, as OMPL's Benchmark records it plus bench_mpi's additions.
+struct RunRecord {
+    std::uint64_t taskId = 0;
+    PropertyMap properties;                     // values formatted as OMPL formats them
+    std::vector<std::string> progressNames;     // sorted, "time REAL" included; empty if none
+    std::vector<std::vector<std::string>> progress;  // one row per sample, in progressNames order
+    // Only when the job saves paths and the run has a solution: the path as OMPL.app's .path
+    // file holds it, and its cost under the problem's objective (path length without one).
+    std::string pathText;
+    double pathCost = 0;
+
+    template <class Archive>
+    void serialize(Archive& ar, unsigned /*version*/) {
+        ar & taskId & properties & progressNames & progress & pathText & pathCost;
+    }
+};
+
+// A planner configuration as the OMPL log names it: "geometric_RRTConnect" plus its common
+// properties (planner parameters and SpaceInformation parameters).
+struct PlannerRecord {
+    std::string name;
+    PropertyMap commonProperties;  // "range" -> "0.879845"
+
+    // The plannerConfigs.settings text of ompl_benchmark_statistics: each "key = value\n"
+    // followed by ';'.
+    std::string settings() const;
+
+    template <class Archive>
+    void serialize(Archive& ar, unsigned /*version*/) {
+        ar & name & commonProperties;
+    }
+};
+
+// What a worker learns when it builds an experiment's problem: the setup text of the log and
+// one PlannerRecord per planner instance, in the job's planner order.
+struct ExperimentSetupRecord {
+    std::uint32_t experiment = 0;
+    std::string setupText;  // ends with '\n'
+    std::vector<PlannerRecord> planners;
+
+    template <class Archive>
+    void serialize(Archive& ar, unsigned /*version*/) {
+        ar & experiment & setupText & planners;
+    }
+};
+
+// The machine a run executed on.
+struct NodeRecord {
+    std::string hostname;
+    std::string cpuInfo;  // lscpu's output, as OMPL records it
+
+    template <class Archive>
+    void serialize(Archive& ar, unsigned /*version*/) {
+        ar & hostname & cpuInfo;
+    }
+};
+
+// OMPL 1.5.2's status enum line, 0-based in this order (PlannerStatus::asString).
+const std::vector<std::string>& plannerStatusNames();
+
+// Formats a double as OMPL's ompl::toString does: classic locale, 6 significant digits.
+std::string formatReal(double value);
+
+}  // namespace bench_mpi

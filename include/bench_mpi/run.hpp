@@ -1,0 +1,57 @@
+#pragma once
+// One run: one planner instance, one problem, one seed. Solves under the time and memory
+// limits and records the properties OMPL 1.5.2's Benchmark records, with the same names,
+// types and meaning (spec section 3), sampling progress properties while the planner runs.
+
+#include <cstdint>
+#include <map>
+#include <memory>
+
+#include "bench_mpi/config.hpp"
+#include "bench_mpi/matrix.hpp"
+#include "bench_mpi/planners.hpp"
+#include "bench_mpi/problem.hpp"
+#include "bench_mpi/records.hpp"
+
+namespace bench_mpi {
+
+struct RunRequest {
+    double timeLimit = 5.0;        // seconds
+    double memoryLimit = 4096.0;   // MB that the run may add to the process's resident memory
+    bool simplify = true;
+    double progressInterval = 0.05;  // seconds between progress samples
+    SavePaths savePaths = SavePaths::None;
+    std::uint64_t taskId = 0;
+    std::uint32_t seed = 1;        // OMPL's RNG seed for the run
+};
+
+// Runs `planner` on `problem`. OMPL's RNG is seeded with request.seed before the planner or any
+// sampler exists, so a run is reproduced by its seed. A planner that throws ends as status
+// Crash, as OMPL's status enum allows; the properties say what could still be measured.
+RunRecord runPlanner(Problem& problem, const PlannerRegistry& registry, const PlannerSpec& planner,
+                     const RunRequest& request);
+
+// The setup text of the log and one PlannerRecord per planner instance. This configures and
+// sets up every instance once, so it is also the check that each planner fits the problem.
+// Throws JobError.
+ExperimentSetupRecord describeExperiment(Problem& problem, const PlannerRegistry& registry,
+                                         std::uint32_t experimentIndex);
+
+// The worker's side of a job: builds each experiment's problem on first use, keeps it for
+// every later task of that experiment, and runs tasks.
+class TaskRunner {
+public:
+    TaskRunner(const Job& job, const PlannerRegistry& registry);
+    ~TaskRunner();
+
+    Problem& problem(std::uint32_t experiment);
+    ExperimentSetupRecord describe(std::uint32_t experiment);
+    RunRecord run(const Task& task);
+
+private:
+    const Job& job_;
+    const PlannerRegistry& registry_;
+    std::map<std::uint32_t, std::unique_ptr<Problem>> problems_;
+};
+
+}  // namespace bench_mpi

@@ -1,0 +1,1 @@
+# The jobs are data; nothing to build here yet.

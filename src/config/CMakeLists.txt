@@ -1,0 +1,1 @@
+bench_mpi_module(config SOURCES parse_job.cpp)

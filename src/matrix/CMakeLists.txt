@@ -1,0 +1,1 @@
+bench_mpi_module(matrix SOURCES task_matrix.cpp DEPENDS bench_mpi_config)

@@ -1,0 +1,2 @@
+bench_mpi_module(problem SOURCES problem.cpp check.cpp
+    DEPENDS bench_mpi_config bench_mpi_geometry bench_mpi_ompl)

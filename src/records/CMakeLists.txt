@@ -1,0 +1,1 @@
+bench_mpi_module(records SOURCES records.cpp)

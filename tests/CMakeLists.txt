@@ -1,0 +1,43 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# OMPL.app's benchmark problems, from the workplace's shared folder. Tests that need them skip
+# (GTEST_SKIP) when the folder is absent.
+set(BENCH_MPI_OMPLAPP_PROBLEMS "${PROJECT_SOURCE_DIR}/../shared/problems/omplapp-1.5.2"
+    CACHE PATH "OMPL.app 1.5.2 resources (2D/ and 3D/); tests skip when absent")
+
+set(BENCH_MPI_TEST_ENV
+    "BENCH_MPI_OMPLAPP_PROBLEMS=${BENCH_MPI_OMPLAPP_PROBLEMS}"
+    "BENCH_MPI_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    "BENCH_MPI_BINARY=$<TARGET_FILE:bench_mpi>")
+
+add_library(bench_mpi_test_support STATIC support/test_support.cpp)
+target_include_directories(bench_mpi_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(bench_mpi_test_support PUBLIC GTest::gtest bench_mpi_warnings)
+
+# One test program per module: tests/unit/<module>/*.cpp, labelled "unit" (the sanitizer
+# build runs exactly these).
+function(bench_mpi_unit_test module)
+    file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${module}/*.cpp)
+    if(NOT sources)
+        return()
+    endif()
+    add_executable(${module}_test ${sources})
+    target_link_libraries(${module}_test PRIVATE bench_mpi_${module} bench_mpi_test_support
+        GTest::gtest_main bench_mpi_warnings ${ARGN})
+    gtest_discover_tests(${module}_test
+        PROPERTIES LABELS unit ENVIRONMENT "${BENCH_MPI_TEST_ENV}"
+        DISCOVERY_TIMEOUT 60)
+endfunction()
+
+bench_mpi_unit_test(records)
+bench_mpi_unit_test(config)
+bench_mpi_unit_test(matrix)
+bench_mpi_unit_test(geometry)
+bench_mpi_unit_test(problem)
+bench_mpi_unit_test(planners)
+bench_mpi_unit_test(run)
+bench_mpi_unit_test(results SQLite::SQLite3)
+
+add_subdirectory(integration)
+add_subdirectory(perf)

@@ -1,0 +1,1 @@
+# Tests that run the bench_mpi program (and OMPL's own tools) end to end.

@@ -1,0 +1,1 @@
+# Benchmark programs that print numbers; not run by ctest.
