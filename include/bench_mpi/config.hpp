@@ -119,6 +119,8 @@ struct Job {
     std::optional<std::uint64_t> seed;  // `seed`; absent: the caller chooses one and records it
     std::filesystem::path outputDir;     // `output` against the cfg folder; default: the cfg folder
     std::vector<ExperimentSpec> experiments;
+    // Accepted but noteworthy things (a key OMPL.app ignores too), as "file:line: text".
+    std::vector<std::string> warnings;
 };
 
 // Reads and parses a job file. Throws JobError for every mistake in it.

@@ -1,1 +1,9 @@
-bench_mpi_module(config SOURCES parse_job.cpp)
+bench_mpi_module(config SOURCES
+    job_error.cpp
+    cfg_text.cpp
+    setting_list.cpp
+    setting_values.cpp
+    problem_section.cpp
+    benchmark_section.cpp
+    planner_section.cpp
+    parse_job.cpp)

@@ -1,0 +1,108 @@
+#include "benchmark_section.hpp"
+
+#include <limits>
+
+#include "setting_list.hpp"
+#include "setting_values.hpp"
+
+namespace bench_mpi {
+namespace {
+
+const KeyList kRequiredKeys = {"time_limit", "mem_limit", "run_count"};
+const KeyList kJobLevelKeys = {"seed", "output"};
+const KeyList kBenchmarkKeys = {"time_limit", "mem_limit", "run_count", "output",
+                                "save_paths", "simplify",  "seed",      "progress_interval"};
+
+unsigned readRunCount(const Setting& setting) {
+    const auto count = decimalDigits(setting);
+    if (count == 0u) {
+        throw JobError(setting.where, quoted(setting) +
+                                          ": OMPL's \"as many runs as fit in time_limit\" mode is "
+                                          "not supported; give the number of runs (1 or more)");
+    }
+    if (!count || *count > std::numeric_limits<unsigned>::max()) {
+        throw JobError(setting.where, quoted(setting) + " must be a number of runs from 1 to " +
+                                          std::to_string(std::numeric_limits<unsigned>::max()) +
+                                          ", in decimal digits");
+    }
+    return static_cast<unsigned>(*count);
+}
+
+SavePaths readSavePaths(const Setting& setting) {
+    if (valueStartsWith(setting, "all")) return SavePaths::All;
+    if (valueStartsWith(setting, "shortest") || valueStartsWith(setting, "best"))
+        return SavePaths::Best;
+    throw JobError(setting.where, quoted(setting) +
+                                      " must start with all (save every solution path), or "
+                                      "shortest or best (save each planner's best path)");
+}
+
+// What boost::lexical_cast<bool> accepts, as OMPL.app reads it: 0 or 1, after any zeros.
+bool readSimplify(const Setting& setting) {
+    const std::string& text = setting.value;
+    const bool valid = !text.empty() && text.find_first_not_of('0') >= text.size() - 1 &&
+                       (text.back() == '0' || text.back() == '1');
+    if (!valid) {
+        throw JobError(setting.where, quoted(setting) +
+                                          " must be 0 (keep the path as found) or 1 (simplify "
+                                          "it)");
+    }
+    return text.back() == '1';
+}
+
+std::uint64_t readSeed(const Setting& setting) {
+    constexpr auto kMaxSeed = static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max());
+    const auto seed = decimalDigits(setting);
+    if (!seed || *seed == 0 || *seed > kMaxSeed) {
+        throw JobError(setting.where, quoted(setting) + " must be a whole number from 1 to " +
+                                          std::to_string(kMaxSeed) + ", in decimal digits");
+    }
+    return *seed;
+}
+
+}  // namespace
+
+void checkBenchmarkKey(const Setting& setting, bool inExperiment) {
+    if (!contains(kBenchmarkKeys, setting.key)) {
+        rejectMiscasedKey(setting, kBenchmarkKeys);
+        throw JobError(setting.where,
+                       "unknown key '" + setting.key +
+                           "' in [benchmark]; known keys: " + joinedList(kBenchmarkKeys));
+    }
+    if (inExperiment && contains(kJobLevelKeys, setting.key)) {
+        throw JobError(setting.where, setting.key +
+                                          " applies to the whole job: give it in the [benchmark] "
+                                          "before the first [experiment]");
+    }
+}
+
+BenchmarkSpec readBenchmark(const std::vector<Setting>& settings, const SourceLocation& missingAt) {
+    KeyList missing;
+    for (const auto key : kRequiredKeys) {
+        if (!findSetting(settings, key)) missing.push_back(key);
+    }
+    if (!missing.empty()) {
+        throw JobError(missingAt, "missing " + joinedList(missing) +
+                                      " in [benchmark] (time_limit, mem_limit and run_count are "
+                                      "required)");
+    }
+    BenchmarkSpec benchmark;
+    benchmark.timeLimit = positiveNumber(*findSetting(settings, "time_limit"));
+    benchmark.memLimit = positiveNumber(*findSetting(settings, "mem_limit"));
+    benchmark.runCount = readRunCount(*findSetting(settings, "run_count"));
+    if (const Setting* s = findSetting(settings, "save_paths"))
+        benchmark.savePaths = readSavePaths(*s);
+    if (const Setting* s = findSetting(settings, "simplify")) benchmark.simplify = readSimplify(*s);
+    if (const Setting* s = findSetting(settings, "progress_interval"))
+        benchmark.progressInterval = positiveNumber(*s);
+    return benchmark;
+}
+
+void readJobLevelKeys(const std::vector<Setting>& settings, const std::filesystem::path& jobFolder,
+                      Job& job) {
+    if (const Setting* seed = findSetting(settings, "seed")) job.seed = readSeed(*seed);
+    const Setting* output = findSetting(settings, "output");
+    job.outputDir = output ? pathValue(*output, jobFolder) : jobFolder;
+}
+
+}  // namespace bench_mpi

@@ -1,0 +1,24 @@
+#pragma once
+// [benchmark] (spec 4.3): limits and counts per experiment, plus the job-level keys `seed` and
+// `output`.
+
+#include <filesystem>
+#include <vector>
+
+#include "bench_mpi/config.hpp"
+
+namespace bench_mpi {
+
+// Checks a [benchmark] key where it is written: it must be declared, and the job-level ones
+// may not be given inside an [experiment].
+void checkBenchmarkKey(const Setting& setting, bool inExperiment);
+
+// One experiment's [benchmark] settings (each key once, shared ones merged); job-level keys
+// are skipped. A missing required key is reported at `missingAt`.
+BenchmarkSpec readBenchmark(const std::vector<Setting>& settings, const SourceLocation& missingAt);
+
+// Job::seed and Job::outputDir from the job-level [benchmark] settings.
+void readJobLevelKeys(const std::vector<Setting>& settings, const std::filesystem::path& jobFolder,
+                      Job& job);
+
+}  // namespace bench_mpi

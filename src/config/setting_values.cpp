@@ -1,0 +1,51 @@
+#include "setting_values.hpp"
+
+#include <charconv>
+#include <cmath>
+
+namespace bench_mpi {
+
+std::string quoted(const Setting& setting) { return setting.key + " = '" + setting.value + "'"; }
+
+bool valueStartsWith(const Setting& setting, std::string_view prefix) {
+    return std::string_view(setting.value).substr(0, prefix.size()) == prefix;
+}
+
+double numberValue(const Setting& setting) {
+    // from_chars ignores the locale; it rejects a leading '+', which stod accepts.
+    std::string_view text = setting.value;
+    if (text.size() > 1 && text.front() == '+' && text[1] != '-') text.remove_prefix(1);
+    double value = 0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (text.empty() || error != std::errc() || end != text.data() + text.size() ||
+        !std::isfinite(value)) {
+        throw JobError(setting.where, quoted(setting) + " is not a number");
+    }
+    return value;
+}
+
+double positiveNumber(const Setting& setting) {
+    const double value = numberValue(setting);
+    if (!(value > 0)) throw JobError(setting.where, quoted(setting) + " must be greater than 0");
+    return value;
+}
+
+std::optional<std::uint64_t> decimalDigits(const Setting& setting) {
+    const std::string& text = setting.value;
+    if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return {};
+    std::uint64_t value = 0;
+    if (std::from_chars(text.data(), text.data() + text.size(), value).ec != std::errc()) return {};
+    return value;
+}
+
+std::filesystem::path pathValue(const Setting& setting, const std::filesystem::path& folder) {
+    if (setting.value.empty()) {
+        throw JobError(setting.where, setting.key +
+                                          " is empty; give a path (a relative one is taken from "
+                                          "the job file's folder)");
+    }
+    const std::filesystem::path path(setting.value);
+    return path.is_absolute() ? path : (folder / path).lexically_normal();
+}
+
+}  // namespace bench_mpi

@@ -1,0 +1,33 @@
+#pragma once
+// Reading a setting's value as a number. Errors quote the line: "start.x = 'abc' is not a number".
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "bench_mpi/config.hpp"
+
+namespace bench_mpi {
+
+// The whole value as a finite double in the classic locale ("1e-6", "+2.5"; not "nan", "1x").
+double numberValue(const Setting& setting);
+
+// numberValue, which must be greater than 0.
+double positiveNumber(const Setting& setting);
+
+// The value as plain decimal digits ("0042"), or nothing when it is not or does not fit.
+std::optional<std::uint64_t> decimalDigits(const Setting& setting);
+
+// The value as a path: as written if absolute, else against `folder` (lexically normalised).
+// An empty value is an error.
+std::filesystem::path pathValue(const Setting& setting, const std::filesystem::path& folder);
+
+// OMPL.app's prefix match of values (objective, save_paths): "length_x" matches "length".
+bool valueStartsWith(const Setting& setting, std::string_view prefix);
+
+// "key = 'value'": how messages quote a setting.
+std::string quoted(const Setting& setting);
+
+}  // namespace bench_mpi

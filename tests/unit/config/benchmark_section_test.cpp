@@ -1,0 +1,151 @@
+// [benchmark]: limits, run count, paths, simplification, and the job-level seed and output.
+
+#include <gtest/gtest.h>
+
+#include "job_text.hpp"
+
+namespace bench_mpi::test {
+namespace {
+
+const std::string kAt = "/jobs/study/job.cfg:";
+
+TEST(Benchmark, ReadsLimitsAndRunCount) {
+    const BenchmarkSpec benchmark =
+        parseBenchmark("time_limit = 8.5\nmem_limit = 4096.0\nrun_count = 50\n");
+    EXPECT_EQ(benchmark.timeLimit, 8.5);
+    EXPECT_EQ(benchmark.memLimit, 4096);
+    EXPECT_EQ(benchmark.runCount, 50u);
+}
+
+TEST(Benchmark, HasOmplDefaults) {
+    const BenchmarkSpec benchmark = parseBenchmark("");
+    EXPECT_EQ(benchmark.savePaths, SavePaths::None);
+    EXPECT_TRUE(benchmark.simplify);
+    EXPECT_EQ(benchmark.progressInterval, 0.05);
+}
+
+TEST(Benchmark, NamesTheMissingRequiredKeysAtTheSectionLine) {
+    EXPECT_EQ(parseError(benchmarkJob("", {"time_limit", "run_count"})),
+              kAt +
+                  "9: missing time_limit, run_count in [benchmark] (time_limit, mem_limit and "
+                  "run_count are required)");
+}
+
+TEST(Benchmark, NamesTheMissingKeysForTheWholeFileWithoutTheSection) {
+    EXPECT_EQ(parseError(kProblem + kPlanner),
+              "/jobs/study/job.cfg: missing time_limit, mem_limit, run_count in [benchmark] "
+              "(time_limit, mem_limit and run_count are required)");
+}
+
+TEST(Benchmark, NeedsPositiveLimits) {
+    EXPECT_EQ(parseError(benchmarkJob("time_limit = 0\n")),
+              kAt + "10: time_limit = '0' must be greater than 0");
+    EXPECT_EQ(parseError(benchmarkJob("time_limit = 1s\n")),
+              kAt + "10: time_limit = '1s' is not a number");
+    EXPECT_EQ(parseError(benchmarkJob("mem_limit = -1\n")),
+              kAt + "10: mem_limit = '-1' must be greater than 0");
+}
+
+TEST(RunCount, IsAPlainDecimalCount) {
+    EXPECT_EQ(parseBenchmark("run_count = 007\n").runCount, 7u);
+    EXPECT_EQ(parseBenchmark("run_count = 4294967295\n").runCount, 4294967295u);
+    for (const std::string value : {"2.5", "-1", "+3", "1e3", "ten", "", "4294967296"}) {
+        EXPECT_EQ(parseError(benchmarkJob("run_count = " + value + "\n")),
+                  kAt + "10: run_count = '" + value +
+                      "' must be a number of runs from 1 to 4294967295, in decimal digits")
+            << value;
+    }
+}
+
+TEST(RunCount, RejectsOmplsRunsThatFitInTheTimeLimitMode) {
+    EXPECT_EQ(parseError(benchmarkJob("run_count = 0\n")),
+              kAt +
+                  "10: run_count = '0': OMPL's \"as many runs as fit in time_limit\" mode is "
+                  "not supported; give the number of runs (1 or more)");
+}
+
+TEST(SavePaths, MatchesByPrefix) {
+    EXPECT_EQ(parseBenchmark("save_paths = all\n").savePaths, SavePaths::All);
+    EXPECT_EQ(parseBenchmark("save_paths = all_paths\n").savePaths, SavePaths::All);
+    EXPECT_EQ(parseBenchmark("save_paths = shortest\n").savePaths, SavePaths::Best);
+    EXPECT_EQ(parseBenchmark("save_paths = best\n").savePaths, SavePaths::Best);
+    EXPECT_EQ(parseBenchmark("save_paths = bestpath\n").savePaths, SavePaths::Best);
+}
+
+TEST(SavePaths, RejectsOtherValues) {
+    for (const std::string value : {"none", "ALL", "short", ""}) {
+        EXPECT_EQ(parseError(benchmarkJob("save_paths = " + value + "\n")),
+                  kAt + "10: save_paths = '" + value +
+                      "' must start with all (save every solution path), or shortest or best "
+                      "(save each planner's best path)");
+    }
+}
+
+TEST(Simplify, AcceptsZeroOrOneAsBoostLexicalCastDoes) {
+    EXPECT_FALSE(parseBenchmark("simplify = 0\n").simplify);
+    EXPECT_TRUE(parseBenchmark("simplify = 1\n").simplify);
+    EXPECT_TRUE(parseBenchmark("simplify = 001\n").simplify);
+    EXPECT_FALSE(parseBenchmark("simplify = 00\n").simplify);
+}
+
+TEST(Simplify, RejectsWordsAndOtherNumbers) {
+    for (const std::string value : {"true", "false", "2", "10", "-1", "1.0", ""}) {
+        EXPECT_EQ(parseError(benchmarkJob("simplify = " + value + "\n")),
+                  kAt + "10: simplify = '" + value +
+                      "' must be 0 (keep the path as found) or 1 (simplify it)")
+            << value;
+    }
+}
+
+TEST(ProgressInterval, IsPositiveSeconds) {
+    EXPECT_EQ(parseBenchmark("progress_interval = 0.5\n").progressInterval, 0.5);
+    EXPECT_EQ(parseError(benchmarkJob("progress_interval = 0\n")),
+              kAt + "10: progress_interval = '0' must be greater than 0");
+}
+
+TEST(Seed, IsAJobLevelPositive63BitInteger) {
+    EXPECT_FALSE(parse(kValidJob).seed);
+    EXPECT_EQ(parse(benchmarkJob("seed = 42\n")).seed, 42u);
+    EXPECT_EQ(parse(benchmarkJob("seed = 9223372036854775807\n")).seed, 9223372036854775807u);
+    for (const std::string value : {"0", "9223372036854775808", "-1", "1.0", "x", ""}) {
+        EXPECT_EQ(parseError(benchmarkJob("seed = " + value + "\n")),
+                  kAt + "10: seed = '" + value +
+                      "' must be a whole number from 1 to 9223372036854775807, in decimal digits")
+            << value;
+    }
+}
+
+TEST(Output, DefaultsToTheJobFolder) {
+    EXPECT_EQ(parse(kValidJob).outputDir, std::filesystem::path("/jobs/study"));
+    EXPECT_EQ(parseJob(kValidJob, "job.cfg").outputDir, std::filesystem::path("."));
+}
+
+TEST(Output, ResolvesRelativeFoldersAgainstTheJobFolder) {
+    EXPECT_EQ(parse(benchmarkJob("output = ../results/\n")).outputDir,
+              std::filesystem::path("/jobs/results/"));
+    EXPECT_EQ(parse(benchmarkJob("output = /scratch/out\n")).outputDir,
+              std::filesystem::path("/scratch/out"));
+    EXPECT_EQ(parseError(benchmarkJob("output =\n")),
+              kAt +
+                  "10: output is empty; give a path (a relative one is taken from the job "
+                  "file's folder)");
+}
+
+TEST(BenchmarkKeys, RejectsUnknownKeysListingTheKnownOnes) {
+    EXPECT_EQ(parseError(benchmarkJob("runs = 5\n")),
+              kAt +
+                  "10: unknown key 'runs' in [benchmark]; known keys: time_limit, mem_limit, "
+                  "run_count, output, save_paths, simplify, seed, progress_interval");
+    EXPECT_EQ(parseError(benchmarkJob("Time_Limit = 5\n")),
+              kAt + "10: Time_Limit: keys are case-sensitive: did you mean 'time_limit'?");
+}
+
+TEST(BenchmarkKeys, MayAppearOnlyOnce) {
+    EXPECT_EQ(parseError(benchmarkJob("run_count = 5\nrun_count = 6\n")),
+              kAt +
+                  "11: run_count is already set at line 10 in [benchmark]; each key may be "
+                  "given only once");
+}
+
+}  // namespace
+}  // namespace bench_mpi::test
