@@ -16,16 +16,19 @@ namespace bench_mpi {
 
 // A mesh file that is missing, unreadable, or holds no triangles.
 class MeshError : public std::runtime_error {
-public:
+  public:
     MeshError(const std::filesystem::path& file, const std::string& problem);
     const std::filesystem::path& file() const { return file_; }
+    // What is wrong, without the file name ("file not found", assimp's error text, ...).
+    const std::string& problem() const { return problem_; }
 
-private:
+  private:
     std::filesystem::path file_;
+    std::string problem_;
 };
 
 class Mesh {
-public:
+  public:
     // Reads every mesh of the file's scene, merged into one. Throws MeshError.
     static Mesh load(const std::filesystem::path& file);
 
@@ -43,7 +46,7 @@ public:
 
     const std::filesystem::path& file() const { return file_; }
 
-private:
+  private:
     std::filesystem::path file_;
     std::vector<Eigen::Vector3f> vertices_;
     std::vector<Eigen::Vector3f> corners_;
@@ -52,7 +55,7 @@ private:
 // One rigid robot against a static world (the world sits at the identity). Queries are
 // const and safe to call from several threads at once (CForest and APS do).
 class CollisionScene {
-public:
+  public:
     // The robot's points are (vertex - robotShift); world may be null (no obstacles).
     CollisionScene(const Mesh& robot, const Eigen::Vector3f& robotShift, const Mesh* world);
     ~CollisionScene();
@@ -66,7 +69,7 @@ public:
     double clearance(const Eigen::Isometry3d& robotPose) const;
     bool hasWorld() const;
 
-private:
+  private:
     struct Models;
     std::unique_ptr<Models> models_;
 };
