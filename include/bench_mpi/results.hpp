@@ -21,7 +21,7 @@ namespace bench_mpi {
 
 // A database that cannot be created, opened or written.
 class StoreError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
@@ -41,7 +41,7 @@ struct ExperimentRow {
 };
 
 class ResultStore {
-public:
+  public:
     // Creates a new database with OMPL's schema. Throws StoreError if `file` already exists
     // (a database is never silently overwritten) or cannot be created.
     static ResultStore create(const std::filesystem::path& file);
@@ -74,10 +74,12 @@ public:
 
     const std::filesystem::path& file() const { return file_; }
 
-private:
+  private:
     ResultStore(std::filesystem::path file, sqlite3* db);
     std::filesystem::path file_;
     sqlite3* db_ = nullptr;
+    struct Cache;  // known columns and prepared statements (result_store.cpp)
+    std::unique_ptr<Cache> cache_;
 };
 
 }  // namespace bench_mpi

@@ -1,3 +1,9 @@
-bench_mpi_module(results SOURCES result_store.cpp
+bench_mpi_module(results SOURCES
+    result_store.cpp
+    log_writer.cpp
+    log_text.cpp
+    property_column.cpp
+    schema.cpp
+    sqlite_statement.cpp
     DEPENDS bench_mpi_records)
 target_link_libraries(bench_mpi_results PRIVATE SQLite::SQLite3)

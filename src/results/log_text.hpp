@@ -1,0 +1,42 @@
+#pragma once
+// The text rules of the OMPL 1.5.2 log, as ompl_benchmark_statistics reads it (spec 1.2, 1.7).
+// The store applies them when it stores a value, so that the database already holds exactly
+// what a log written from it will read back as: the log never has to alter a value.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace bench_mpi::detail {
+
+// The characters Python's str.split() (no argument) splits on, ASCII part; the reader splits
+// header lines and property names with it.
+bool isLogWhitespace(char c);
+std::vector<std::string> logWords(const std::string& text);
+
+// A run value as stored: std::nullopt for what the reader turns into NULL ("", "nan", "inf").
+// Run values are separated by "; ", so a ';' before a space becomes ','; line breaks become
+// spaces.
+std::optional<std::string> storedRunValue(const std::string& value);
+
+// A progress value as stored: NULL as for runs; ',' and ';' separate progress values and
+// samples, so they become spaces, as do line breaks.
+std::optional<std::string> storedProgressValue(const std::string& value);
+
+// A field the reader takes as the last word of its line (experiment name, hostname) or the first
+// (seed): each run of whitespace becomes one '_', and an empty field becomes `placeholder`.
+std::string oneWordField(const std::string& text, const std::string& placeholder);
+
+// A field the reader takes as a whole line (planner name, common property keys and values):
+// line breaks become spaces.
+std::string oneLineField(const std::string& text);
+
+// The date of "Starting at <date>": the reader joins its words with single spaces.
+std::string dateField(const std::string& text);
+
+// The text of a <<<| ... |>>> block (setup, cpuinfo): CR and CRLF become LF (Python reads the
+// log in text mode), a line starting with "|>>>" gets a leading space (it would end the block),
+// and non-empty text ends with a newline (else "|>>>" would not start a line).
+std::string blockField(const std::string& text);
+
+}  // namespace bench_mpi::detail

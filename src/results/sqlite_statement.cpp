@@ -1,0 +1,112 @@
+#include "sqlite_statement.hpp"
+
+#include "bench_mpi/results.hpp"
+
+namespace bench_mpi::detail {
+
+void throwStoreError(sqlite3* db, const std::string& what) {
+    const char* file = sqlite3_db_filename(db, "main");
+    throw StoreError(std::string(file && *file ? file : "(database)") + ": " + what + ": " +
+                     sqlite3_errmsg(db));
+}
+
+std::string quoted(const std::string& identifier) {
+    std::string text = "\"";
+    for (char c : identifier) {
+        if (c == '"') text += '"';
+        text += c;
+    }
+    return text + "\"";
+}
+
+void execute(sqlite3* db, const std::string& sql) {
+    if (sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr) != SQLITE_OK)
+        throwStoreError(db, "cannot execute " + sql);
+}
+
+Statement::Statement(sqlite3* db, const std::string& sql) : db_(db) {
+    sqlite3_stmt* statement = nullptr;
+    if (sqlite3_prepare_v2(db, sql.c_str(), static_cast<int>(sql.size()), &statement, nullptr) !=
+        SQLITE_OK)
+        throwStoreError(db, "cannot prepare " + sql);
+    statement_.reset(statement);
+}
+
+Statement& Statement::reset() {
+    sqlite3_reset(statement_.get());
+    sqlite3_clear_bindings(statement_.get());
+    return *this;
+}
+
+Statement& Statement::bind(int index, const std::string& text) {
+    if (sqlite3_bind_text(statement_.get(), index, text.data(), static_cast<int>(text.size()),
+                          SQLITE_TRANSIENT) != SQLITE_OK)
+        throwStoreError(db_, "cannot bind a value");
+    return *this;
+}
+
+Statement& Statement::bind(int index, const std::optional<std::string>& text) {
+    if (text) return bind(index, *text);
+    if (sqlite3_bind_null(statement_.get(), index) != SQLITE_OK)
+        throwStoreError(db_, "cannot bind NULL");
+    return *this;
+}
+
+Statement& Statement::bind(int index, std::int64_t value) {
+    if (sqlite3_bind_int64(statement_.get(), index, value) != SQLITE_OK)
+        throwStoreError(db_, "cannot bind an integer");
+    return *this;
+}
+
+Statement& Statement::bind(int index, double value) {
+    if (sqlite3_bind_double(statement_.get(), index, value) != SQLITE_OK)
+        throwStoreError(db_, "cannot bind a real");
+    return *this;
+}
+
+bool Statement::step() {
+    const int rc = sqlite3_step(statement_.get());
+    if (rc == SQLITE_ROW) return true;
+    if (rc == SQLITE_DONE) {
+        sqlite3_reset(statement_.get());
+        return false;
+    }
+    // sqlite3_reset returns the error of the failed step, which keeps errmsg meaningful.
+    sqlite3_reset(statement_.get());
+    throwStoreError(db_, std::string("cannot run ") + sqlite3_sql(statement_.get()));
+}
+
+void Statement::run() {
+    while (step()) {
+    }
+}
+
+int Statement::columnType(int index) const { return sqlite3_column_type(statement_.get(), index); }
+
+std::int64_t Statement::columnInt(int index) const {
+    return sqlite3_column_int64(statement_.get(), index);
+}
+
+double Statement::columnDouble(int index) const {
+    return sqlite3_column_double(statement_.get(), index);
+}
+
+std::string Statement::columnText(int index) const {
+    const auto* text = sqlite3_column_text(statement_.get(), index);
+    if (!text) return {};
+    return std::string(reinterpret_cast<const char*>(text),
+                       static_cast<std::size_t>(sqlite3_column_bytes(statement_.get(), index)));
+}
+
+Transaction::Transaction(sqlite3* db) : db_(db) { execute(db, "BEGIN IMMEDIATE"); }
+
+Transaction::~Transaction() {
+    if (open_) sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+}
+
+void Transaction::commit() {
+    execute(db_, "COMMIT");
+    open_ = false;
+}
+
+}  // namespace bench_mpi::detail

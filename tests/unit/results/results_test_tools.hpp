@@ -1,0 +1,50 @@
+#pragma once
+// What the results tests share: a second connection to read a store's database, and the two
+// outside programs they check logs with (OMPL's ompl_benchmark_statistics and our
+// ompl_roundtrip_check).
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "bench_mpi/records.hpp"
+#include "test_support.hpp"
+
+namespace bench_mpi::test {
+
+inline const std::filesystem::path statisticsScript = "/usr/bin/ompl_benchmark_statistics";
+
+// The rows of `sql` on a new connection to `database`, each value as SQLite's text ("NULL" for
+// NULL).
+std::vector<std::vector<std::string>> queryRows(const std::filesystem::path& database,
+                                                const std::string& sql);
+// The first value of the first row.
+std::string queryValue(const std::filesystem::path& database, const std::string& sql);
+
+struct CommandResult {
+    int exitStatus;
+    std::string output;  // stdout and stderr
+};
+// Runs a shell command line with its output collected in `scratch`.
+CommandResult runCommand(const std::string& commandLine, const ScratchDir& scratch);
+
+// ompl_statistics -d database log...
+CommandResult runStatisticsScript(const std::filesystem::path& database,
+                                  const std::vector<std::filesystem::path>& logs,
+                                  const ScratchDir& scratch);
+// ompl_roundtrip_check database log...
+CommandResult runRoundTripCheck(const std::filesystem::path& database,
+                                const std::vector<std::filesystem::path>& logs,
+                                const ScratchDir& scratch);
+
+// A run with these properties and progress samples.
+RunRecord makeRun(PropertyMap properties, std::vector<std::string> progressNames = {},
+                  std::vector<std::vector<std::string>> progress = {});
+
+}  // namespace bench_mpi::test
+
+#define BENCH_MPI_REQUIRE_STATISTICS_SCRIPT()                          \
+    if (!std::filesystem::exists(::bench_mpi::test::statisticsScript)) \
+    GTEST_SKIP() << ::bench_mpi::test::statisticsScript << " is not installed"

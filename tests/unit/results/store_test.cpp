@@ -1,0 +1,282 @@
+// ResultStore as the master uses it: creating the database, storing runs, reading them back
+// from another connection.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "bench_mpi/results.hpp"
+#include "results_test_tools.hpp"
+
+namespace bench_mpi {
+namespace {
+
+using test::makeRun;
+using test::queryRows;
+using test::queryValue;
+using test::ScratchDir;
+
+ExperimentRow experimentRow(const std::string& name) {
+    ExperimentRow row;
+    row.name = name;
+    row.totalTime = 2.5;
+    row.timeLimit = 1;
+    row.memoryLimit = 1000;
+    row.runCount = 1;
+    row.version = "OMPL 1.5.2";
+    row.hostname = "node1";
+    row.cpuInfo = "cpu\n";
+    row.date = "2024-01-31 14:05:09";
+    row.seed = "42";
+    row.setup = "setup\n";
+    return row;
+}
+
+const PlannerRecord rrtConnect{"geometric_RRTConnect", {{"range", "0.5"}}};
+
+TEST(ResultStoreCreate, RefusesAnExistingFileAndLeavesItAlone) {
+    ScratchDir scratch;
+    const auto file = scratch.write("results.db", "precious");
+    try {
+        ResultStore::create(file);
+        FAIL() << "create() accepted an existing file";
+    } catch (const StoreError& error) {
+        EXPECT_EQ(
+            std::string(error.what()),
+            "database " + file.string() + " already exists; bench_mpi never overwrites a database");
+    }
+    std::ifstream in(file);
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "precious");
+}
+
+TEST(ResultStoreCreate, ReportsAnUncreatableFileWithSqlitesMessage) {
+    ScratchDir scratch;
+    const auto file = scratch.path() / "no such folder" / "results.db";
+    try {
+        ResultStore::create(file);
+        FAIL() << "create() succeeded in a missing folder";
+    } catch (const StoreError& error) {
+        const std::string message = error.what();
+        EXPECT_NE(message.find(file.string()), std::string::npos) << message;
+        EXPECT_NE(message.find("unable to open database file"), std::string::npos) << message;
+    }
+}
+
+TEST(ResultStoreCreate, UsesWriteAheadLogging) {
+    ScratchDir scratch;
+    const auto file = scratch.path() / "results.db";
+    auto store = ResultStore::create(file);
+    EXPECT_EQ(queryValue(file, "PRAGMA journal_mode"), "wal");
+    EXPECT_EQ(store.file(), file);
+}
+
+TEST(ResultStoreRuns, ARunIsVisibleToAnotherConnectionOnceAddRunReturns) {
+    ScratchDir scratch;
+    const auto file = scratch.path() / "results.db";
+    auto store = ResultStore::create(file);
+    const auto experiment = store.addExperiment(experimentRow("maze"));
+    const auto planner = store.plannerConfigId(rrtConnect);
+    const auto runId = store.addRun(experiment, planner,
+                                    makeRun({{"time REAL", "0.25"}, {"solved BOOLEAN", "1"}}));
+    EXPECT_EQ(queryRows(file, "SELECT id, time, typeof(time), solved, typeof(solved) FROM runs"),
+              (std::vector<std::vector<std::string>>{
+                  {std::to_string(runId), "0.25", "real", "1", "integer"}}));
+}
+
+TEST(ResultStoreRuns, AKilledMasterLeavesEveryStoredRunInTheDatabase) {
+    ScratchDir scratch;
+    const auto file = scratch.path() / "results.db";
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        auto store = ResultStore::create(file);
+        const auto experiment = store.addExperiment(experimentRow("maze"));
+        const auto planner = store.plannerConfigId(rrtConnect);
+        for (int i = 0; i < 3; ++i)
+            store.addRun(experiment, planner, makeRun({{"time REAL", std::to_string(i)}}));
+        kill(getpid(), SIGKILL);  // no destructor, no checkpoint: the WAL holds the runs
+    }
+    int status = 0;
+    waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status));
+    EXPECT_EQ(queryValue(file, "SELECT group_concat(time, ' ') FROM runs ORDER BY id"),
+              "0.0 1.0 2.0");
+}
+
+TEST(ResultStoreRuns, ValuesAreConvertedByColumnAffinityAndNullFollowsTheScriptsRule) {
+    ScratchDir scratch;
+    const auto file = scratch.path() / "results.db";
+    auto store = ResultStore::create(file);
+    const auto experiment = store.addExperiment(experimentRow("maze"));
+    const auto planner = store.plannerConfigId(rrtConnect);
+    store.addRun(experiment, planner,
+                 makeRun({{"time REAL", "8.7646e-05"},
+                          {"graph states INTEGER", "23"},
+                          {"approx goal distance REAL", "inf"},
+                          {"best cost REAL", "nan"},
+                          {"solution length REAL", ""},
+                          {"solution clearance REAL", "-inf"},
+                          {"reason STRING", "killed; out of memory\nat 3 GB"}}));
+    EXPECT_EQ(
+        queryRows(file,
+                  "SELECT typeof(time), time, typeof(graph_states), approx_goal_distance, "
+                  "best_cost, solution_length, typeof(solution_clearance), reason FROM runs"),
+        (std::vector<std::vector<std::string>>{{"real", "8.7646e-05", "integer", "NULL", "NULL",
+                                                "NULL", "text", "killed, out of memory at 3 GB"}}));
+}
+
+TEST(ResultStoreRuns, QuotesPropertyNamesThatAreSqlKeywords) {
+    ScratchDir scratch;
+    const auto file = scratch.path() / "results.db";
+    auto store = ResultStore::create(file);
+    const auto experiment = store.addExperiment(experimentRow("maze"));
+    const auto planner = store.plannerConfigId(rrtConnect);
+    store.addRun(experiment, planner,
+                 makeRun({{"order INTEGER", "3"}, {"select REAL", "1.5"}, {"say \"hi\" REAL", "2"}},
+                         {"group INTEGER", "time REAL"}, {{"7", "0.1"}}));
+    EXPECT_EQ(queryRows(file, "SELECT \"order\", \"select\", \"say_\"\"hi\"\"\" FROM runs"),
+              (std::vector<std::vector<std::string>>{{"3", "1.5", "2.0"}}));
+    EXPECT_EQ(queryValue(file, "SELECT \"group\" FROM progress"), "7");
+    std::ostringstream log;
+    store.writeLog(experiment, log);
+    EXPECT_NE(log.str().find("\norder INTEGER\n"), std::string::npos) << log.str();
+    EXPECT_NE(log.str().find("\nselect REAL\n"), std::string::npos) << log.str();
+}
+
+TEST(ResultStoreRuns, ColumnsAreMatchedWithoutRegardToCase) {
+    ScratchDir scratch;
+    const auto file = scratch.path() / "results.db";
+    auto store = ResultStore::create(file);
+    const auto experiment = store.addExperiment(experimentRow("maze"));
+    const auto planner = store.plannerConfigId(rrtConnect);
+    store.addRun(experiment, planner, makeRun({{"Path Length REAL", "1"}}));
+    store.addRun(experiment, planner, makeRun({{"path length REAL", "2"}}));
+    EXPECT_EQ(queryValue(file, "SELECT group_concat(Path_Length, ' ') FROM runs"), "1.0 2.0");
+    std::ostringstream log;
+    store.writeLog(experiment, log);
+    // One header line, spelled as the column is: the reader compares names case-sensitively.
+    EXPECT_NE(log.str().find("\n1 properties for each run\nPath Length REAL\n2 runs\n"),
+              std::string::npos)
+        << log.str();
+}
+
+TEST(ResultStoreRuns, RejectsPropertyNamesTheLogCannotCarryAndStoresNothing) {
+    ScratchDir scratch;
+    const auto file = scratch.path() / "results.db";
+    auto store = ResultStore::create(file);
+    const auto experiment = store.addExperiment(experimentRow("maze"));
+    const auto planner = store.plannerConfigId(rrtConnect);
+    for (const auto& properties : std::vector<PropertyMap>{
+             {{"time", "1"}},                                      // no type word
+             {{"time REAL--", "1"}},                               // type is not a plain word
+             {{"time NULL", "1"}},                                 // type is a keyword
+             {{"id INTEGER", "1"}},                                // would overwrite runs.id
+             {{"best cost REAL", "1"}, {"best_cost REAL", "2"}}})  // one column twice
+        EXPECT_THROW(store.addRun(experiment, planner, makeRun(properties)), StoreError);
+    EXPECT_THROW(store.addRun(experiment, planner,
+                              makeRun({{"time REAL", "1"}}, {"runid INTEGER", "time REAL"}, {})),
+                 StoreError);
+    EXPECT_THROW(store.addRun(experiment, planner,
+                              makeRun({{"time REAL", "1"}}, {"time REAL"}, {{"0.1", "2"}})),
+                 StoreError);
+    EXPECT_EQ(queryValue(file, "SELECT COUNT(*) FROM runs"), "0");
+    EXPECT_EQ(queryValue(file, "SELECT COUNT(*) FROM pragma_table_info('runs')"), "3");
+}
+
+TEST(ResultStoreRuns, AFailedRunLeavesNoColumnBehindAndTheNextRunAddsIt) {
+    ScratchDir scratch;
+    const auto file = scratch.path() / "results.db";
+    auto store = ResultStore::create(file);
+    const auto experiment = store.addExperiment(experimentRow("maze"));
+    const auto planner = store.plannerConfigId(rrtConnect);
+    const std::int64_t missingPlanner = planner + 100;
+    try {
+        store.addRun(experiment, missingPlanner, makeRun({{"fresh value REAL", "1"}}));
+        FAIL() << "a run of a missing planner config was stored";
+    } catch (const StoreError& error) {
+        EXPECT_NE(std::string(error.what()).find("FOREIGN KEY constraint failed"),
+                  std::string::npos)
+            << error.what();
+    }
+    EXPECT_EQ(
+        queryValue(file,
+                   "SELECT COUNT(*) FROM pragma_table_info('runs') WHERE name = 'fresh_value'"),
+        "0");
+    store.addRun(experiment, planner, makeRun({{"fresh value REAL", "2"}}));
+    EXPECT_EQ(queryValue(file, "SELECT fresh_value FROM runs"), "2.0");
+}
+
+TEST(ResultStoreRuns, ADuplicateProgressTimeIsSkippedAsTheScriptSkipsIt) {
+    ScratchDir scratch;
+    const auto file = scratch.path() / "results.db";
+    auto store = ResultStore::create(file);
+    const auto experiment = store.addExperiment(experimentRow("maze"));
+    const auto planner = store.plannerConfigId(rrtConnect);
+    const auto runId =
+        store.addRun(experiment, planner,
+                     makeRun({{"time REAL", "1"}}, {"best cost REAL", "time REAL"},
+                             {{"inf", "0.1"}, {"3", "0.2"}, {"2.5", "0.2"}, {"1,5", "0.3"}}));
+    EXPECT_EQ(queryRows(file, "SELECT runid, time, best_cost FROM progress ORDER BY rowid"),
+              (std::vector<std::vector<std::string>>{{std::to_string(runId), "0.1", "NULL"},
+                                                     {std::to_string(runId), "0.2", "3.0"},
+                                                     {std::to_string(runId), "0.3", "1 5"}}));
+}
+
+TEST(ResultStorePlanners, AConfigurationIsStoredOnceAcrossInstancesAndExperiments) {
+    ScratchDir scratch;
+    const auto file = scratch.path() / "results.db";
+    auto store = ResultStore::create(file);
+    const auto first = store.plannerConfigId(rrtConnect);
+    EXPECT_EQ(store.plannerConfigId(rrtConnect), first);
+    const PlannerRecord otherRange{"geometric_RRTConnect", {{"range", "0.7"}}};
+    EXPECT_NE(store.plannerConfigId(otherRange), first);
+    EXPECT_EQ(queryRows(file, "SELECT name, settings FROM plannerConfigs ORDER BY id"),
+              (std::vector<std::vector<std::string>>{{"geometric_RRTConnect", "range = 0.5\n;"},
+                                                     {"geometric_RRTConnect", "range = 0.7\n;"}}));
+}
+
+TEST(ResultStoreExperiments, StoresFieldsAsTheLogWillReadThemBack) {
+    ScratchDir scratch;
+    const auto file = scratch.path() / "results.db";
+    auto store = ResultStore::create(file);
+    auto row = experimentRow("my maze");
+    row.hostname = "";
+    row.setup = "first\n|>>> looks like an end\nlast";
+    row.cpuInfo = "";
+    const auto id = store.addExperiment(row);
+    EXPECT_EQ(queryRows(file, "SELECT name, hostname, setup, cpuinfo FROM experiments"),
+              (std::vector<std::vector<std::string>>{
+                  {"my_maze", "UNKNOWN", "first\n |>>> looks like an end\nlast\n", ""}}));
+
+    row.totalTime = 7.25;
+    store.updateExperiment(id, row);
+    EXPECT_EQ(queryValue(file, "SELECT totaltime FROM experiments"), "7.25");
+    EXPECT_THROW(store.updateExperiment(id + 1, row), StoreError);
+}
+
+TEST(ResultStoreJob, KeepsOneValuePerKey) {
+    ScratchDir scratch;
+    auto store = ResultStore::create(scratch.path() / "results.db");
+    EXPECT_EQ(store.jobValue("seed"), std::nullopt);
+    store.setJobValue("seed", "1");
+    store.setJobValue("seed", "2");
+    store.setJobValue("job file", "maze.cfg");
+    EXPECT_EQ(store.jobValue("seed"), "2");
+    EXPECT_EQ(store.jobValue("job file"), "maze.cfg");
+}
+
+TEST(ResultStoreLog, WritesAValidLogForAnExperimentWithoutRuns) {
+    ScratchDir scratch;
+    auto store = ResultStore::create(scratch.path() / "results.db");
+    const auto id = store.addExperiment(experimentRow("empty"));
+    std::ostringstream log;
+    store.writeLog(id, log);
+    EXPECT_NE(log.str().find("\n0 planners\n"), std::string::npos) << log.str();
+    EXPECT_THROW(store.writeLog(id + 1, log), StoreError);
+}
+
+}  // namespace
+}  // namespace bench_mpi
