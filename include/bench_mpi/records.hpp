@@ -18,17 +18,18 @@ using PropertyMap = std::map<std::string, std::string>;
 // One finished run, as OMPL's Benchmark records it plus bench_mpi's additions.
 struct RunRecord {
     std::uint64_t taskId = 0;
-    PropertyMap properties;                     // values formatted as OMPL formats them
-    std::vector<std::string> progressNames;     // sorted, "time REAL" included; empty if none
+    PropertyMap properties;                          // values formatted as OMPL formats them
+    std::vector<std::string> progressNames;          // sorted, "time REAL" included; empty if none
     std::vector<std::vector<std::string>> progress;  // one row per sample, in progressNames order
     // Only when the job saves paths and the run has a solution: the path as OMPL.app's .path
-    // file holds it, and its cost under the problem's objective (path length without one).
+    // file holds it, and its cost under the problem's objective (path length without one),
+    // signed so that lower is better whatever the objective.
     std::string pathText;
     double pathCost = 0;
 
     template <class Archive>
     void serialize(Archive& ar, unsigned /*version*/) {
-        ar & taskId & properties & progressNames & progress & pathText & pathCost;
+        ar& taskId& properties& progressNames& progress& pathText& pathCost;
     }
 };
 
@@ -44,7 +45,7 @@ struct PlannerRecord {
 
     template <class Archive>
     void serialize(Archive& ar, unsigned /*version*/) {
-        ar & name & commonProperties;
+        ar& name& commonProperties;
     }
 };
 
@@ -57,20 +58,31 @@ struct ExperimentSetupRecord {
 
     template <class Archive>
     void serialize(Archive& ar, unsigned /*version*/) {
-        ar & experiment & setupText & planners;
+        ar& experiment& setupText& planners;
     }
 };
 
-// The machine a run executed on.
+// The machine a worker runs on, as it announces itself.
 struct NodeRecord {
     std::string hostname;
     std::string cpuInfo;  // lscpu's output, as OMPL records it
+    unsigned cores = 0;   // online CPUs
+    std::uint64_t memoryBytes = 0;
+    std::string os;  // uname: system, release, machine
+    std::string omplVersion;
+    std::string benchMpiVersion;
+    std::string schedulerJobId;  // SLURM_JOB_ID, PBS_JOBID or LSB_JOBID; empty outside a batch job
 
     template <class Archive>
     void serialize(Archive& ar, unsigned /*version*/) {
-        ar & hostname & cpuInfo;
+        ar& hostname& cpuInfo& cores& memoryBytes& os& omplVersion& benchMpiVersion& schedulerJobId;
     }
 };
+
+// This machine. Hostname and cpuinfo as OMPL's machine::getHostname and getCPUInfo give them
+// (lscpu's output; empty if lscpu is missing). It runs lscpu through popen, so call it before
+// MPI_Init: Open MPI warns about fork() after it.
+NodeRecord describeLocalNode();
 
 // OMPL 1.5.2's status enum line, 0-based in this order (PlannerStatus::asString).
 const std::vector<std::string>& plannerStatusNames();

@@ -1,1 +1,175 @@
-// placeholder: being written
+#include "bench_mpi/planners.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <ompl/geometric/planners/AnytimePathShortening.h>
+#include <ompl/geometric/planners/cforest/CForest.h>
+#include <ompl/geometric/planners/est/BiEST.h>
+#include <ompl/geometric/planners/est/EST.h>
+#include <ompl/geometric/planners/est/ProjEST.h>
+#include <ompl/geometric/planners/fmt/BFMT.h>
+#include <ompl/geometric/planners/fmt/FMT.h>
+#include <ompl/geometric/planners/informedtrees/ABITstar.h>
+#include <ompl/geometric/planners/informedtrees/AITstar.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/kpiece/BKPIECE1.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
+#include <ompl/geometric/planners/pdst/PDST.h>
+#include <ompl/geometric/planners/prm/LazyPRM.h>
+#include <ompl/geometric/planners/prm/LazyPRMstar.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
+#include <ompl/geometric/planners/prm/SPARS.h>
+#include <ompl/geometric/planners/prm/SPARStwo.h>
+#include <ompl/geometric/planners/quotientspace/QRRT.h>
+#include <ompl/geometric/planners/rlrt/BiRLRT.h>
+#include <ompl/geometric/planners/rlrt/RLRT.h>
+#include <ompl/geometric/planners/rrt/BiTRRT.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/geometric/planners/rrt/LBTRRT.h>
+#include <ompl/geometric/planners/rrt/LazyLBTRRT.h>
+#include <ompl/geometric/planners/rrt/LazyRRT.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTXstatic.h>
+#include <ompl/geometric/planners/rrt/RRTsharp.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/geometric/planners/rrt/SORRTstar.h>
+#include <ompl/geometric/planners/rrt/TRRT.h>
+#include <ompl/geometric/planners/rrt/pRRT.h>
+#include <ompl/geometric/planners/sbl/SBL.h>
+#include <ompl/geometric/planners/sbl/pSBL.h>
+#include <ompl/geometric/planners/sst/SST.h>
+#include <ompl/geometric/planners/stride/STRIDE.h>
+
+namespace bench_mpi {
+namespace {
+
+namespace og = ompl::geometric;
+
+template <class P>
+PlannerEntry geometric(std::string shortName, std::string className) {
+    return {std::move(shortName), "ompl::geometric::" + className,
+            [](const ompl::base::SpaceInformationPtr& si) -> ompl::base::PlannerPtr {
+                return std::make_shared<P>(si);
+            }};
+}
+
+std::string joined(const std::vector<std::string>& words) {
+    std::string text;
+    for (const auto& word : words) text += (text.empty() ? "" : ", ") + word;
+    return text;
+}
+
+}  // namespace
+
+PlannerRegistry PlannerRegistry::builtin() {
+    PlannerRegistry registry;
+    // OMPL.app 1.5.2's short names (its KNOWN_PLANNERS list), same classes.
+    registry.add(geometric<og::RRTConnect>("rrtconnect", "RRTConnect"));
+    registry.add(geometric<og::LazyRRT>("lazyrrt", "LazyRRT"));
+    registry.add(geometric<og::LazyPRM>("lazyprm", "LazyPRM"));
+    registry.add(geometric<og::KPIECE1>("kpiece", "KPIECE1"));
+    registry.add(geometric<og::BKPIECE1>("bkpiece", "BKPIECE1"));
+    registry.add(geometric<og::LBKPIECE1>("lbkpiece", "LBKPIECE1"));
+    registry.add(geometric<og::EST>("est", "EST"));
+    registry.add(geometric<og::BiEST>("biest", "BiEST"));
+    registry.add(geometric<og::ProjEST>("projest", "ProjEST"));
+    registry.add(geometric<og::SBL>("sbl", "SBL"));
+    registry.add(geometric<og::PRM>("prm", "PRM"));
+    registry.add(geometric<og::RRT>("rrt", "RRT"));
+    registry.add(geometric<og::BITstar>("bitstar", "BITstar"));
+    registry.add(geometric<og::RRTXstatic>("rrtxstatic", "RRTXstatic"));
+    registry.add(geometric<og::STRIDE>("stride", "STRIDE"));
+    registry.add(geometric<og::PDST>("pdst", "PDST"));
+    registry.add(geometric<og::RRTstar>("rrtstar", "RRTstar"));
+    registry.add(geometric<og::PRMstar>("prmstar", "PRMstar"));
+    registry.add(geometric<og::LazyPRMstar>("lazyprmstar", "LazyPRMstar"));
+    registry.add(geometric<og::SPARS>("spars", "SPARS"));
+    registry.add(geometric<og::SPARStwo>("spars2", "SPARStwo"));
+    registry.add(geometric<og::SST>("sst", "SST"));
+    registry.add(geometric<og::LBTRRT>("lbtrrt", "LBTRRT"));
+    registry.add(geometric<og::LazyLBTRRT>("lazylbtrrt", "LazyLBTRRT"));
+    registry.add(geometric<og::TRRT>("trrt", "TRRT"));
+    registry.add(geometric<og::FMT>("fmt", "FMT"));
+    registry.add(geometric<og::BFMT>("bfmt", "BFMT"));
+    registry.add(
+        geometric<og::AnytimePathShortening>("anytimepathshortening", "AnytimePathShortening"));
+    registry.add(geometric<og::CForest>("cforest", "CForest"));
+
+    // Planners OMPL.app cannot reach: in its allocator but not in KNOWN_PLANNERS (abitstar,
+    // aitstar), or not in its allocator at all.
+    registry.add(geometric<og::ABITstar>("abitstar", "ABITstar"));
+    registry.add(geometric<og::AITstar>("aitstar", "AITstar"));
+    registry.add(geometric<og::InformedRRTstar>("informedrrtstar", "InformedRRTstar"));
+    registry.add(geometric<og::SORRTstar>("sorrtstar", "SORRTstar"));
+    registry.add(geometric<og::RRTsharp>("rrtsharp", "RRTsharp"));
+    registry.add(geometric<og::BiTRRT>("bitrrt", "BiTRRT"));
+    registry.add(geometric<og::pRRT>("prrt", "pRRT"));
+    registry.add(geometric<og::pSBL>("psbl", "pSBL"));
+    registry.add(geometric<og::RLRT>("rlrt", "RLRT"));
+    registry.add(geometric<og::BiRLRT>("birlrt", "BiRLRT"));
+    // QRRT plans over a hierarchy of spaces; with the problem's space alone it is one level.
+    registry.add({"qrrt", "ompl::geometric::QRRT",
+                  [](const ompl::base::SpaceInformationPtr& si) -> ompl::base::PlannerPtr {
+                      std::vector<ompl::base::SpaceInformationPtr> levels{si};
+                      return std::make_shared<og::QRRT>(levels);
+                  }});
+    // OMPL's docs and OMPL.app's cubicles_opt.cfg say `aps`, which OMPL.app silently ignores.
+    registry.add(geometric<og::AnytimePathShortening>("aps", "AnytimePathShortening"));
+    return registry;
+}
+
+void PlannerRegistry::add(PlannerEntry entry) {
+    if (find(entry.shortName))
+        throw std::invalid_argument("planner name '" + entry.shortName + "' is already registered");
+    entries_.push_back(std::move(entry));
+}
+
+const PlannerEntry* PlannerRegistry::find(std::string_view shortName) const {
+    const auto it = std::find_if(entries_.begin(), entries_.end(),
+                                 [&](const PlannerEntry& e) { return e.shortName == shortName; });
+    return it == entries_.end() ? nullptr : &*it;
+}
+
+std::vector<std::string> PlannerRegistry::names() const {
+    std::vector<std::string> names;
+    for (const auto& entry : entries_) names.push_back(entry.shortName);
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+ompl::base::PlannerPtr makePlanner(const PlannerRegistry& registry, const PlannerSpec& spec,
+                                   const ompl::base::SpaceInformationPtr& si) {
+    const PlannerEntry* entry = registry.find(spec.shortName);
+    if (!entry) {
+        throw JobError(spec.where, "unknown planner '" + spec.shortName +
+                                       "'; known planners: " + joined(registry.names()));
+    }
+    ompl::base::PlannerPtr planner = entry->allocate(si);
+    if (spec.name) planner->setName(spec.name->value);
+    for (const Setting& param : spec.params) {
+        if (!planner->params().hasParam(param.key)) {
+            std::vector<std::string> declared;
+            planner->params().getParamNames(declared);
+            throw JobError(param.where, "planner '" + spec.shortName + "' has no parameter '" +
+                                            param.key + "'; it declares: " + joined(declared));
+        }
+        bool accepted = false;
+        std::string reason;
+        try {
+            accepted = planner->params().setParam(param.key, param.value);
+        } catch (const std::exception& e) {  // OMPL's number parser throws
+            reason = std::string(": ") + e.what();
+        }
+        if (!accepted) {
+            throw JobError(param.where, "planner '" + spec.shortName + "' rejects " + param.key +
+                                            " = '" + param.value + "'" + reason);
+        }
+    }
+    return planner;
+}
+
+}  // namespace bench_mpi

@@ -3,18 +3,17 @@
 #include <cstdlib>
 #include <fstream>
 #include <random>
-#include <stdexcept>
 
 namespace bench_mpi::test {
 
 std::filesystem::path sourceDir() {
     const char* dir = std::getenv("BENCH_MPI_SOURCE_DIR");
-    if (!dir) throw std::runtime_error("BENCH_MPI_SOURCE_DIR is not set (run the tests via ctest)");
-    return dir;
+    return dir ? dir : BENCH_MPI_SOURCE_DIR_DEFAULT;
 }
 
 std::optional<std::filesystem::path> omplappProblems() {
     const char* dir = std::getenv("BENCH_MPI_OMPLAPP_PROBLEMS");
+    if (!dir) dir = BENCH_MPI_OMPLAPP_PROBLEMS_DEFAULT;
     if (!dir || !std::filesystem::is_directory(std::filesystem::path(dir) / "3D")) return {};
     return std::filesystem::path(dir);
 }

@@ -7,15 +7,16 @@
 
 namespace bench_mpi::test {
 
-// The project's source folder (BENCH_MPI_SOURCE_DIR, set by CTest).
+// The project's source folder (or BENCH_MPI_SOURCE_DIR).
 std::filesystem::path sourceDir();
 
-// OMPL.app's resources folder, if present (BENCH_MPI_OMPLAPP_PROBLEMS).
+// OMPL.app's resources folder, if present (the CMake cache variable, or the environment
+// variable BENCH_MPI_OMPLAPP_PROBLEMS).
 std::optional<std::filesystem::path> omplappProblems();
 
 // A fresh empty folder under the system temp folder, removed when the object dies.
 class ScratchDir {
-public:
+  public:
     ScratchDir();
     ~ScratchDir();
     ScratchDir(const ScratchDir&) = delete;
@@ -24,14 +25,14 @@ public:
     // Writes `text` to path()/name and returns the file's path.
     std::filesystem::path write(const std::string& name, const std::string& text) const;
 
-private:
+  private:
     std::filesystem::path path_;
 };
 
 }  // namespace bench_mpi::test
 
 // Skips the current test when OMPL.app's problems are not available.
-#define BENCH_MPI_REQUIRE_OMPLAPP(var)                                         \
-    auto var##_opt = ::bench_mpi::test::omplappProblems();                     \
+#define BENCH_MPI_REQUIRE_OMPLAPP(var)                                        \
+    auto var##_opt = ::bench_mpi::test::omplappProblems();                    \
     if (!var##_opt) GTEST_SKIP() << "OMPL.app problems folder not available"; \
     const std::filesystem::path var = *var##_opt

@@ -1,0 +1,19 @@
+#pragma once
+// Small problems built in a scratch folder, for tests that need a real Problem.
+
+#include "bench_mpi/config.hpp"
+#include "test_support.hpp"
+
+namespace bench_mpi::test {
+
+// SE2: a 1 x 1 x 1 robot in a 20 x 20 box with one pillar, start (-5, 0), goal (5, 0), a
+// goal tolerance of 1, a
+// path-length objective whose threshold any path meets (so optimizing planners stop at
+// their first solution), and one planner instance of `planner`.
+ExperimentSpec easySE2Experiment(const ScratchDir& dir, const std::string& planner = "rrtconnect");
+
+// As easySE2Experiment, but the goal is sealed inside a closed box: no planner can reach it.
+ExperimentSpec unsolvableSE2Experiment(const ScratchDir& dir,
+                                       const std::string& planner = "rrtconnect");
+
+}  // namespace bench_mpi::test
