@@ -6,14 +6,23 @@ include(GoogleTest)
 set(BENCH_MPI_OMPLAPP_PROBLEMS "${PROJECT_SOURCE_DIR}/../shared/problems/omplapp-1.5.2"
     CACHE PATH "OMPL.app 1.5.2 resources (2D/ and 3D/); tests skip when absent")
 
+# For the integration scripts; the GoogleTest programs get the folders compiled in (the
+# environment variables of the same names override them).
 set(BENCH_MPI_TEST_ENV
     "BENCH_MPI_OMPLAPP_PROBLEMS=${BENCH_MPI_OMPLAPP_PROBLEMS}"
     "BENCH_MPI_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
-    "BENCH_MPI_BINARY=$<TARGET_FILE:bench_mpi>")
+    "BENCH_MPI_BINARY=$<TARGET_FILE:bench_mpi>"
+    "OMPL_ROUNDTRIP_CHECK=$<TARGET_FILE:ompl_roundtrip_check>")
 
 add_library(bench_mpi_test_support STATIC support/test_support.cpp)
 target_include_directories(bench_mpi_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(bench_mpi_test_support PUBLIC GTest::gtest bench_mpi_warnings)
+target_compile_definitions(bench_mpi_test_support PRIVATE
+    BENCH_MPI_SOURCE_DIR_DEFAULT="${PROJECT_SOURCE_DIR}"
+    BENCH_MPI_OMPLAPP_PROBLEMS_DEFAULT="${BENCH_MPI_OMPLAPP_PROBLEMS}")
+
+add_library(bench_mpi_test_problems STATIC support/easy_problems.cpp)
+target_link_libraries(bench_mpi_test_problems PUBLIC bench_mpi_test_support bench_mpi_config)
 
 # One test program per module: tests/unit/<module>/*.cpp, labelled "unit" (the sanitizer
 # build runs exactly these).
@@ -25,8 +34,8 @@ function(bench_mpi_unit_test module)
     add_executable(${module}_test ${sources})
     target_link_libraries(${module}_test PRIVATE bench_mpi_${module} bench_mpi_test_support
         GTest::gtest_main bench_mpi_warnings ${ARGN})
-    gtest_discover_tests(${module}_test
-        PROPERTIES LABELS unit ENVIRONMENT "${BENCH_MPI_TEST_ENV}"
+    gtest_discover_tests(${module}_test TEST_PREFIX "${module}."
+        PROPERTIES LABELS unit
         DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -35,9 +44,10 @@ bench_mpi_unit_test(config)
 bench_mpi_unit_test(matrix)
 bench_mpi_unit_test(geometry)
 bench_mpi_unit_test(problem)
-bench_mpi_unit_test(planners)
-bench_mpi_unit_test(run)
+bench_mpi_unit_test(planners bench_mpi_problem bench_mpi_run bench_mpi_test_problems)
+bench_mpi_unit_test(run bench_mpi_test_problems)
 bench_mpi_unit_test(results SQLite::SQLite3)
+bench_mpi_unit_test(recorder SQLite::SQLite3)
 
 add_subdirectory(integration)
 add_subdirectory(perf)

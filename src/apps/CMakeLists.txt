@@ -1,3 +1,3 @@
 add_executable(bench_mpi bench_mpi.cpp)
-target_link_libraries(bench_mpi PRIVATE bench_mpi_run bench_mpi_results bench_mpi_warnings)
+target_link_libraries(bench_mpi PRIVATE bench_mpi_cli bench_mpi_warnings)
 set_target_properties(bench_mpi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,1 +1,3 @@
-int main() { return 0; }
+#include "bench_mpi/cli.hpp"
+
+int main(int argc, char** argv) { return bench_mpi::benchMpiMain(argc, argv); }

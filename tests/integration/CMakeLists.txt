@@ -1,1 +1,34 @@
 # Tests that run the bench_mpi program (and OMPL's own tools) end to end.
+
+# Compares a bench_mpi database with what ompl_benchmark_statistics makes of its logs.
+add_executable(ompl_roundtrip_check ompl_roundtrip_check.cpp)
+target_link_libraries(ompl_roundtrip_check PRIVATE SQLite::SQLite3 bench_mpi_warnings)
+
+# The results unit tests run the checker on the logs they write, and read fixtures from
+# tests/data.
+if(TARGET results_test)
+    target_compile_definitions(results_test PRIVATE
+        BENCH_MPI_ROUNDTRIP_CHECK="$<TARGET_FILE:ompl_roundtrip_check>"
+        BENCH_MPI_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+    add_dependencies(results_test ompl_roundtrip_check)
+endif()
+
+# bench_mpi_script_test(<name> <script> [args...]): a bash script under tests/integration,
+# labelled "integration"; exit 77 means skipped.
+function(bench_mpi_script_test name script)
+    add_test(NAME integration.${name}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${ARGN})
+    set_tests_properties(integration.${name} PROPERTIES
+        LABELS integration SKIP_RETURN_CODE 77 ENVIRONMENT "${BENCH_MPI_TEST_ENV}")
+endfunction()
+
+bench_mpi_script_test(cli_errors cli_errors.sh)
+bench_mpi_script_test(dry_run dry_run.sh)
+bench_mpi_script_test(quick2d_roundtrip job_roundtrip.sh quick2d.cfg 30)
+bench_mpi_script_test(window3d_roundtrip job_roundtrip.sh window3d.cfg 15)
+bench_mpi_script_test(multi_experiment_roundtrip job_roundtrip.sh multi.cfg 30)
+bench_mpi_script_test(optimizing_roundtrip job_roundtrip.sh optimizing2d.cfg 12)
+bench_mpi_script_test(ompl_order_roundtrip job_roundtrip.sh quick2d.cfg 30 --order=ompl)
+bench_mpi_script_test(progress_rows progress_rows.sh)
+bench_mpi_script_test(check_omplapp_paths check_omplapp_paths.sh)
+bench_mpi_script_test(omplapp_rrtconnect omplapp_rrtconnect.sh)

@@ -1,1 +1,10 @@
 # Benchmark programs that print numbers; not run by ctest.
+
+add_executable(perf_validity_checks validity_checks.cpp)
+target_link_libraries(perf_validity_checks PRIVATE bench_mpi_problem bench_mpi_warnings)
+target_compile_definitions(perf_validity_checks PRIVATE
+    BENCH_MPI_OMPLAPP_PROBLEMS_DEFAULT="${BENCH_MPI_OMPLAPP_PROBLEMS}")
+
+add_executable(perf_time_limit_overshoot time_limit_overshoot.cpp)
+target_link_libraries(perf_time_limit_overshoot PRIVATE bench_mpi_run bench_mpi_test_problems
+    bench_mpi_warnings)

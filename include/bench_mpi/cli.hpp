@@ -1,0 +1,42 @@
+#pragma once
+// The bench_mpi command line: `bench_mpi [options] job.cfg`, `bench_mpi --dry-run job.cfg`,
+// `bench_mpi check job.cfg [--path FILE]`. Exit status: 0 success, 1 a check found invalid
+// states or the run failed at run time, 2 a usage or job error (nothing was written).
+
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "bench_mpi/matrix.hpp"
+
+namespace bench_mpi {
+
+enum class Command { Run, DryRun, Check, ListPlanners, Help, Version };
+
+struct CommandLine {
+    Command command = Command::Run;
+    std::filesystem::path jobFile;
+    std::optional<std::filesystem::path> outPrefix;  // --out PREFIX
+    std::optional<std::filesystem::path> pathFile;   // check --path FILE
+    TaskOrder order = TaskOrder::RoundRobin;         // --order=roundrobin|ompl
+    bool verbose = false;                            // --verbose: OMPL's own messages too
+};
+
+// A bad flag or argument; the message names it.
+class UsageError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+CommandLine parseCommandLine(const std::vector<std::string>& arguments);
+std::string usageText();
+
+// Runs the command; returns the process exit status. Prints errors itself.
+int runCommand(const CommandLine& commandLine);
+
+// parseCommandLine + runCommand, with usage errors reported: the whole of main().
+int benchMpiMain(int argc, char** argv);
+
+}  // namespace bench_mpi

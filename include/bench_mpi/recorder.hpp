@@ -1,0 +1,68 @@
+#pragma once
+// The master's side of a job: where its outputs go, and turning arriving setup records and
+// run records into database rows, path files and, at the end, OMPL logs. No OMPL here.
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bench_mpi/config.hpp"
+#include "bench_mpi/matrix.hpp"
+#include "bench_mpi/records.hpp"
+#include "bench_mpi/results.hpp"
+
+namespace bench_mpi {
+
+struct OutputFiles {
+    std::filesystem::path database;
+    std::vector<std::filesystem::path> logs;  // one per experiment (an OMPL log holds one)
+    std::filesystem::path pathsDir;           // where save_paths writes .path files
+};
+
+// Where OMPL.app puts a job's results: <output dir>/<cfg name>.log, and the database beside
+// it as .db; with --out PREFIX, PREFIX.log and PREFIX.db. A job with several experiments
+// writes one log per experiment: <name>.<experiment>.log.
+OutputFiles outputFilesFor(const Job& job, const std::optional<std::filesystem::path>& prefix);
+
+class JobRecorder {
+  public:
+    // Creates the experiments rows (their setup text arrives later, from a worker).
+    JobRecorder(const Job& job, std::uint64_t jobSeed, OutputFiles files, ResultStore store);
+
+    // The node the runs execute on; fills the experiments' hostname and cpuinfo.
+    void recordNode(const NodeRecord& node);
+    void recordSetup(const ExperimentSetupRecord& setup);
+    bool hasSetup(std::uint32_t experiment) const;
+    // Marks the moment a task is handed out: an experiment's total time runs from its first
+    // task handed out to its last result stored.
+    void taskStarted(const Task& task);
+    // Stores the run (committed before this returns) and writes its path file if asked for.
+    void recordRun(const Task& task, const RunRecord& run);
+    // Stores the experiments' total times and the views, and writes every log.
+    void finish();
+
+    const OutputFiles& files() const { return files_; }
+
+  private:
+    struct ExperimentState {
+        std::int64_t id = 0;
+        ExperimentRow row;
+        std::vector<std::int64_t> plannerIds;  // by planner index; empty until the setup arrives
+        std::vector<std::string> plannerNames;
+        std::optional<std::chrono::steady_clock::time_point> firstStart, lastEnd;
+        std::map<std::uint32_t, std::pair<double, std::filesystem::path>> bestPaths;
+    };
+
+    void writePath(const Task& task, const RunRecord& run, ExperimentState& experiment);
+
+    const Job& job_;
+    OutputFiles files_;
+    ResultStore store_;
+    std::vector<ExperimentState> experiments_;
+};
+
+}  // namespace bench_mpi

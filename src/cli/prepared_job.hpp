@@ -1,0 +1,26 @@
+#pragma once
+// A job that passed every check that can be made before a run: parsed, problems built,
+// start and goal valid, every planner instance allocated with its parameters and set up.
+
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include "bench_mpi/config.hpp"
+#include "bench_mpi/planners.hpp"
+#include "bench_mpi/records.hpp"
+#include "bench_mpi/run.hpp"
+
+namespace bench_mpi {
+
+struct PreparedJob {
+    Job job;
+    PlannerRegistry registry;
+    std::unique_ptr<TaskRunner> runner;  // holds each experiment's built problem
+    std::vector<ExperimentSetupRecord> setups;
+};
+
+// Throws JobError for the first problem found. Prints the job's warnings to stderr.
+std::unique_ptr<PreparedJob> prepareJob(const std::filesystem::path& jobFile);
+
+}  // namespace bench_mpi

@@ -1,0 +1,46 @@
+#include <iostream>
+
+#include <ompl/util/Console.h>
+
+#include "bench_mpi/planners.hpp"
+#include "bench_mpi/results.hpp"
+#include "bench_mpi/version.hpp"
+#include "commands.hpp"
+
+namespace bench_mpi {
+
+int runCommand(const CommandLine& commandLine) {
+    ompl::msg::setLogLevel(commandLine.verbose ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
+    try {
+        switch (commandLine.command) {
+            case Command::Help:
+                std::cout << usageText();
+                return 0;
+            case Command::Version:
+                std::cout << "bench_mpi " << BENCH_MPI_VERSION << " (OMPL "
+                          << BENCH_MPI_OMPL_VERSION << ")\n";
+                return 0;
+            case Command::ListPlanners: {
+                const PlannerRegistry registry = PlannerRegistry::builtin();
+                for (const std::string& name : registry.names())
+                    std::cout << name << "  " << registry.find(name)->className << "\n";
+                return 0;
+            }
+            case Command::DryRun:
+                return printDryRun(commandLine);
+            case Command::Check:
+                return checkJob(commandLine);
+            case Command::Run:
+                return runJob(commandLine);
+        }
+    } catch (const JobError& e) {
+        std::cerr << "bench_mpi: " << e.what() << "\n";
+        return 2;
+    } catch (const StoreError& e) {
+        std::cerr << "bench_mpi: " << e.what() << "\n";
+        return 1;
+    }
+    return 2;
+}
+
+}  // namespace bench_mpi

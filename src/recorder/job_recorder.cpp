@@ -1,0 +1,145 @@
+#include <ctime>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+#include "bench_mpi/recorder.hpp"
+#include "bench_mpi/version.hpp"
+
+namespace bench_mpi {
+namespace {
+
+// OMPL's time::as_string: local time, "%F %T".
+std::string localTimeNow() {
+    const std::time_t now = std::time(nullptr);
+    std::tm local{};
+    localtime_r(&now, &local);
+    std::ostringstream text;
+    text << std::put_time(&local, "%F %T");
+    return text.str();
+}
+
+// Writes through a temporary file and a rename, so a log is either complete or absent.
+void writeFileAtomically(const std::filesystem::path& file,
+                         const std::function<void(std::ostream&)>& write) {
+    const auto temporary = file.string() + ".partial";
+    {
+        std::ofstream out(temporary);
+        if (!out) throw StoreError("cannot write " + temporary);
+        write(out);
+        out.flush();
+        if (!out) throw StoreError("cannot write " + temporary);
+    }
+    std::filesystem::rename(temporary, file);
+}
+
+}  // namespace
+
+OutputFiles outputFilesFor(const Job& job, const std::optional<std::filesystem::path>& prefix) {
+    const std::filesystem::path base =
+        prefix ? *prefix : job.outputDir / job.file.filename().replace_extension();
+    OutputFiles files;
+    files.database = base.string() + ".db";
+    files.pathsDir = base.parent_path().empty() ? "." : base.parent_path();
+    for (const ExperimentSpec& experiment : job.experiments) {
+        files.logs.push_back(job.experiments.size() == 1
+                                 ? base.string() + ".log"
+                                 : base.string() + "." + experiment.problem.name + ".log");
+    }
+    return files;
+}
+
+JobRecorder::JobRecorder(const Job& job, std::uint64_t jobSeed, OutputFiles files,
+                         ResultStore store)
+    : job_(job), files_(std::move(files)), store_(std::move(store)) {
+    const std::string date = localTimeNow();
+    for (const ExperimentSpec& spec : job.experiments) {
+        ExperimentState state;
+        state.row.name = spec.problem.name;
+        state.row.timeLimit = spec.benchmark.timeLimit;
+        state.row.memoryLimit = spec.benchmark.memLimit;
+        state.row.runCount = static_cast<int>(spec.benchmark.runCount);
+        state.row.version = std::string("OMPL ") + BENCH_MPI_OMPL_VERSION;
+        state.row.date = date;
+        state.row.seed = std::to_string(jobSeed);
+        state.id = store_.addExperiment(state.row);
+        experiments_.push_back(std::move(state));
+    }
+    store_.setJobValue("bench_mpi version", BENCH_MPI_VERSION);
+    store_.setJobValue("job file", job.file.string());
+    store_.setJobValue("job text", job.text);
+    store_.setJobValue("seed", std::to_string(jobSeed));
+}
+
+void JobRecorder::recordNode(const NodeRecord& node) {
+    for (ExperimentState& experiment : experiments_) {
+        experiment.row.hostname = node.hostname;
+        experiment.row.cpuInfo = node.cpuInfo;
+        store_.updateExperiment(experiment.id, experiment.row);
+    }
+}
+
+void JobRecorder::recordSetup(const ExperimentSetupRecord& setup) {
+    ExperimentState& experiment = experiments_.at(setup.experiment);
+    if (!experiment.plannerIds.empty()) return;  // every worker describes; the first one counts
+    experiment.row.setup = setup.setupText;
+    store_.updateExperiment(experiment.id, experiment.row);
+    for (const PlannerRecord& planner : setup.planners) {
+        experiment.plannerIds.push_back(store_.plannerConfigId(planner));
+        experiment.plannerNames.push_back(planner.name);
+    }
+}
+
+bool JobRecorder::hasSetup(std::uint32_t experiment) const {
+    return !experiments_.at(experiment).plannerIds.empty();
+}
+
+void JobRecorder::taskStarted(const Task& task) {
+    ExperimentState& experiment = experiments_.at(task.experiment);
+    if (!experiment.firstStart) experiment.firstStart = std::chrono::steady_clock::now();
+}
+
+void JobRecorder::recordRun(const Task& task, const RunRecord& run) {
+    ExperimentState& experiment = experiments_.at(task.experiment);
+    if (experiment.plannerIds.empty())
+        throw std::logic_error("a run arrived before its experiment's setup");
+    store_.addRun(experiment.id, experiment.plannerIds.at(task.planner), run);
+    experiment.lastEnd = std::chrono::steady_clock::now();
+    if (!run.pathText.empty()) writePath(task, run, experiment);
+}
+
+void JobRecorder::writePath(const Task& task, const RunRecord& run, ExperimentState& experiment) {
+    // OMPL.app's names: <experiment>_<planner log name>_<run>.path
+    const auto pathFile =
+        files_.pathsDir / (experiment.row.name + "_" + experiment.plannerNames.at(task.planner) +
+                           "_" + std::to_string(task.run) + ".path");
+    if (job_.experiments.at(task.experiment).benchmark.savePaths == SavePaths::Best) {
+        auto best = experiment.bestPaths.find(task.planner);
+        if (best != experiment.bestPaths.end()) {
+            if (!(run.pathCost < best->second.first)) return;
+            std::filesystem::remove(best->second.second);
+        }
+        experiment.bestPaths[task.planner] = {run.pathCost, pathFile};
+    }
+    writeFileAtomically(pathFile, [&](std::ostream& out) { out << run.pathText; });
+}
+
+void JobRecorder::finish() {
+    for (std::size_t e = 0; e < experiments_.size(); ++e) {
+        ExperimentState& experiment = experiments_[e];
+        if (experiment.firstStart && experiment.lastEnd) {
+            experiment.row.totalTime =
+                std::chrono::duration<double>(*experiment.lastEnd - *experiment.firstStart).count();
+        }
+        store_.updateExperiment(experiment.id, experiment.row);
+    }
+    store_.rebuildViews();
+    for (std::size_t e = 0; e < experiments_.size(); ++e) {
+        writeFileAtomically(files_.logs.at(e),
+                            [&](std::ostream& out) { store_.writeLog(experiments_[e].id, out); });
+    }
+}
+
+}  // namespace bench_mpi

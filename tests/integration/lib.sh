@@ -1,0 +1,47 @@
+# Helpers for the integration tests (bash). CTest sets BENCH_MPI_BINARY, BENCH_MPI_SOURCE_DIR,
+# BENCH_MPI_OMPLAPP_PROBLEMS and (for the round trip) OMPL_ROUNDTRIP_CHECK.
+set -euo pipefail
+
+BENCH_MPI=${BENCH_MPI_BINARY:?run through ctest}
+SOURCE_DIR=${BENCH_MPI_SOURCE_DIR:?run through ctest}
+SCRATCH=$(mktemp -d "${TMPDIR:-/tmp}/bench_mpi_it.XXXXXX")
+trap 'rm -rf "$SCRATCH"' EXIT
+
+fail() {
+    echo "FAIL: $*" >&2
+    exit 1
+}
+
+# expect_exit STATUS COMMAND...: runs COMMAND, keeps its stdout+stderr in $SCRATCH/out, and
+# fails unless it exits with STATUS.
+expect_exit() {
+    local expected=$1
+    shift
+    local status=0
+    "$@" >"$SCRATCH/out" 2>&1 || status=$?
+    if [ "$status" -ne "$expected" ]; then
+        cat "$SCRATCH/out" >&2
+        fail "expected exit $expected, got $status from: $*"
+    fi
+}
+
+# expect_output TEXT: the last command's output contains TEXT (fixed string).
+expect_output() {
+    grep -qF -- "$1" "$SCRATCH/out" || { cat "$SCRATCH/out" >&2; fail "output lacks: $1"; }
+}
+
+sql() {
+    sqlite3 -batch -noheader "$1" "$2"
+}
+
+# skip MESSAGE: CTest treats exit 77 as skipped (SKIP_RETURN_CODE).
+skip() {
+    echo "SKIPPED: $*"
+    exit 77
+}
+
+omplapp_dir() {
+    local dir=${BENCH_MPI_OMPLAPP_PROBLEMS:-}
+    [ -n "$dir" ] && [ -d "$dir/3D" ] || skip "OMPL.app problems folder not available"
+    echo "$dir"
+}

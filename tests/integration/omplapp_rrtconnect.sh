@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Every geometric OMPL.app cfg parses, checks, and is solved by rrtconnect within its time
+# limit. The cfg is rewritten (in the scratch folder) to one rrtconnect run, meshes by
+# absolute path; the control cfgs must fail with "not supported yet".
+source "$(dirname "$0")/lib.sh"
+dir=$(omplapp_dir)
+for cfg in "$dir"/2D/*.cfg "$dir"/3D/*.cfg; do
+    name=$(basename "$cfg" .cfg)
+    if grep -q '^control' "$cfg"; then
+        expect_exit 2 "$BENCH_MPI" --dry-run "$cfg"
+        expect_output "not supported yet"
+        echo "$name: control problem, refused as expected"
+        continue
+    fi
+    expect_exit 0 "$BENCH_MPI" check "$cfg"
+    one="$SCRATCH/$name.cfg"
+    awk -v folder="$(dirname "$cfg")" '
+        /^\[planner\]/ { print; print "rrtconnect ="; skip = 1; next }
+        /^\[/ { skip = 0 }
+        skip { next }
+        /^(robot|world) *=/ { split($0, kv, "="); gsub(/ /, "", kv[2]); print kv[1] "= " folder "/" kv[2]; next }
+        /^run_count/ { print "run_count = 1"; next }
+        /^save_paths/ { next }
+        { print }' "$cfg" >"$one"
+    expect_exit 0 "$BENCH_MPI" --out "$SCRATCH/$name" "$one"
+    solved=$(sql "$SCRATCH/$name.db" "SELECT solved || ' ' || time FROM runs")
+    read -r ok seconds <<<"$solved"
+    [ "$ok" = 1 ] || fail "$name: rrtconnect did not solve it ($seconds s)"
+    echo "$name: solved by rrtconnect in $seconds s"
+done
