@@ -17,6 +17,9 @@ set(BENCH_MPI_TEST_ENV
 add_library(bench_mpi_test_support STATIC support/test_support.cpp)
 target_include_directories(bench_mpi_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(bench_mpi_test_support PUBLIC GTest::gtest bench_mpi_warnings)
+if(BENCH_MPI_SANITIZE)
+    target_sources(bench_mpi_test_support PRIVATE sanitizer/sanitizer_defaults.cpp)
+endif()
 target_compile_definitions(bench_mpi_test_support PRIVATE
     BENCH_MPI_SOURCE_DIR_DEFAULT="${PROJECT_SOURCE_DIR}"
     BENCH_MPI_OMPLAPP_PROBLEMS_DEFAULT="${BENCH_MPI_OMPLAPP_PROBLEMS}")
@@ -48,6 +51,15 @@ bench_mpi_unit_test(planners bench_mpi_problem bench_mpi_run bench_mpi_test_prob
 bench_mpi_unit_test(run bench_mpi_test_problems)
 bench_mpi_unit_test(results SQLite::SQLite3)
 bench_mpi_unit_test(recorder SQLite::SQLite3)
+bench_mpi_unit_test(mpi)
 
 add_subdirectory(integration)
 add_subdirectory(perf)
+
+# The checked-in .clang-format holds for every source file.
+file(GLOB_RECURSE BENCH_MPI_FORMATTED_SOURCES CONFIGURE_DEPENDS
+    ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/src/*.hpp
+    ${PROJECT_SOURCE_DIR}/include/*.hpp
+    ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.hpp)
+add_test(NAME format COMMAND clang-format --dry-run --Werror ${BENCH_MPI_FORMATTED_SOURCES})
+set_tests_properties(format PROPERTIES LABELS format)

@@ -24,12 +24,12 @@ struct SourceLocation {
 
 // An error the user caused and can fix, reported as "file:line: message".
 class JobError : public std::runtime_error {
-public:
+  public:
     JobError(SourceLocation where, const std::string& message);
     const SourceLocation& where() const { return where_; }
     const std::string& message() const { return message_; }
 
-private:
+  private:
     SourceLocation where_;
     std::string message_;
 };
@@ -87,8 +87,8 @@ struct ProblemSpec {
 };
 
 struct PlannerSpec {
-    std::string shortName;  // registry name, lower case ("rrtconnect")
-    SourceLocation where;   // the line that created this instance
+    std::string shortName;        // registry name, lower case ("rrtconnect")
+    SourceLocation where;         // the line that created this instance
     std::optional<Setting> name;  // `p.name = X`: the log shows geometric_X
     std::vector<Setting> params;  // `p.param = v`, key = param, in file order
     // The global context with this instance's `problem.K = V` lines on top (instance wins).
@@ -113,11 +113,11 @@ struct ExperimentSpec {
 
 struct Job {
     std::filesystem::path file;
-    std::string text;                  // the job file as read (its hash identifies the job)
+    std::string text;  // the job file as read (its hash identifies the job)
     // Job-wide keys of [benchmark]; in a job with several experiments they belong in the
     // shared part, before the first [experiment].
     std::optional<std::uint64_t> seed;  // `seed`; absent: the caller chooses one and records it
-    std::filesystem::path outputDir;     // `output` against the cfg folder; default: the cfg folder
+    std::filesystem::path outputDir;    // `output` against the cfg folder; default: the cfg folder
     std::vector<ExperimentSpec> experiments;
     // Accepted but noteworthy things (a key OMPL.app ignores too), as "file:line: text".
     std::vector<std::string> warnings;

@@ -18,7 +18,7 @@ struct Task {
 
     template <class Archive>
     void serialize(Archive& ar, unsigned /*version*/) {
-        ar & id & experiment & planner & run & seed;
+        ar& id& experiment& planner& run& seed;
     }
 };
 
@@ -37,7 +37,7 @@ enum class TaskOrder {
 };
 
 class TaskMatrix {
-public:
+  public:
     TaskMatrix(const Job& job, std::uint64_t jobSeed, TaskOrder order);
 
     // Every task once, in hand-out order.
@@ -46,7 +46,7 @@ public:
     const Task& byId(std::uint64_t id) const { return tasks_[positionOfId_[id]]; }
     std::size_t size() const { return tasks_.size(); }
 
-private:
+  private:
     std::vector<Task> tasks_;
     std::vector<std::uint64_t> positionOfId_;
 };

@@ -22,7 +22,7 @@ struct PlannerEntry {
 };
 
 class PlannerRegistry {
-public:
+  public:
     // Every geometric planner of OMPL 1.5.2 that can be built from a SpaceInformation alone.
     static PlannerRegistry builtin();
 
@@ -33,7 +33,7 @@ public:
     // Sorted.
     std::vector<std::string> names() const;
 
-private:
+  private:
     std::vector<PlannerEntry> entries_;
 };
 

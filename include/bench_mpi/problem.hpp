@@ -19,7 +19,7 @@
 namespace bench_mpi {
 
 class Problem {
-public:
+  public:
     // Loads the meshes and builds the space. Throws JobError naming the cfg line of the
     // offending key (a mesh that cannot be loaded, bounds that cannot hold start and goal).
     explicit Problem(const ExperimentSpec& experiment);
@@ -48,7 +48,7 @@ public:
     // The "setup" text of the OMPL log: what SimpleSetup::print shows for this problem.
     std::string describe(const ompl::base::ProblemDefinitionPtr& pdef) const;
 
-private:
+  private:
     struct Defaults;
     ExperimentSpec spec_;
     std::unique_ptr<CollisionScene> scene_;

@@ -16,13 +16,13 @@
 namespace bench_mpi {
 
 struct RunRequest {
-    double timeLimit = 5.0;        // seconds
-    double memoryLimit = 4096.0;   // MB that the run may add to the process's resident memory
+    double timeLimit = 5.0;       // seconds
+    double memoryLimit = 4096.0;  // MB that the run may add to the process's resident memory
     bool simplify = true;
     double progressInterval = 0.05;  // seconds between progress samples
     SavePaths savePaths = SavePaths::None;
     std::uint64_t taskId = 0;
-    std::uint32_t seed = 1;        // OMPL's RNG seed for the run
+    std::uint32_t seed = 1;  // OMPL's RNG seed for the run
 };
 
 // Runs `planner` on `problem`. OMPL's RNG is seeded with request.seed before the planner or any
@@ -40,7 +40,7 @@ ExperimentSetupRecord describeExperiment(Problem& problem, const PlannerRegistry
 // The worker's side of a job: builds each experiment's problem on first use, keeps it for
 // every later task of that experiment, and runs tasks.
 class TaskRunner {
-public:
+  public:
     TaskRunner(const Job& job, const PlannerRegistry& registry);
     ~TaskRunner();
 
@@ -48,7 +48,7 @@ public:
     ExperimentSetupRecord describe(std::uint32_t experiment);
     RunRecord run(const Task& task);
 
-private:
+  private:
     const Job& job_;
     const PlannerRegistry& registry_;
     std::map<std::uint32_t, std::unique_ptr<Problem>> problems_;

@@ -58,7 +58,7 @@ TEST_P(EachPlanner, BuildsAcceptsItsParametersAndSolvesAnEasyProblem) {
     EXPECT_NO_THROW(makePlanner(registry, withParams, problem.spaceInformation()));
 
     RunRequest request;
-    request.timeLimit = 10;
+    request.timeLimit = 3;  // LBTRRT and LazyLBTRRT always run to the limit
     request.seed = 5;
     const RunRecord run = runPlanner(problem, registry, withParams, request);
     EXPECT_EQ(run.properties.at("solved BOOLEAN"), "1") << GetParam();
