@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -33,15 +34,17 @@ class JobRecorder {
     // Creates the experiments rows (their setup text arrives later, from a worker).
     JobRecorder(const Job& job, std::uint64_t jobSeed, OutputFiles files, ResultStore store);
 
-    // The node the runs execute on; fills the experiments' hostname and cpuinfo.
-    void recordNode(const NodeRecord& node);
+    // A worker announced itself: its node gets a bench_nodes row (one per machine).
+    void recordWorker(int rank, long pid, const NodeRecord& node);
     void recordSetup(const ExperimentSetupRecord& setup);
     bool hasSetup(std::uint32_t experiment) const;
     // Marks the moment a task is handed out: an experiment's total time runs from its first
     // task handed out to its last result stored.
     void taskStarted(const Task& task);
-    // Stores the run (committed before this returns) and writes its path file if asked for.
-    void recordRun(const Task& task, const RunRecord& run);
+    // Stores the run (committed before this returns), naming the worker rank and node that ran
+    // it, and writes its path file if asked for. The experiment's "Running on" host and cpuinfo
+    // cover every node that ran one of its runs.
+    void recordRun(const Task& task, RunRecord run, int rank);
     // Stores the experiments' total times and the views, and writes every log.
     void finish();
 
@@ -55,7 +58,14 @@ class JobRecorder {
         std::vector<std::string> plannerNames;
         std::optional<std::chrono::steady_clock::time_point> firstStart, lastEnd;
         std::map<std::uint32_t, std::pair<double, std::filesystem::path>> bestPaths;
+        std::set<std::int64_t> nodeIds;  // that ran its runs
     };
+    struct Node {
+        std::int64_t id = 0;
+        NodeRecord record;
+    };
+
+    void describeNodes(ExperimentState& experiment);
 
     void writePath(const Task& task, const RunRecord& run, ExperimentState& experiment);
 
@@ -63,6 +73,7 @@ class JobRecorder {
     OutputFiles files_;
     ResultStore store_;
     std::vector<ExperimentState> experiments_;
+    std::map<int, Node> nodesByRank_;
 };
 
 }  // namespace bench_mpi

@@ -61,6 +61,12 @@ class ResultStore {
     // Returns the runs.id.
     std::int64_t addRun(std::int64_t experimentId, std::int64_t plannerId, const RunRecord& run);
 
+    // The bench_nodes id of this machine: a row with the same hostname, cpuinfo and
+    // scheduler job id is reused.
+    std::int64_t nodeId(const NodeRecord& node);
+    // A worker rank and its process, on a node (bench_workers).
+    void addWorker(int rank, std::int64_t nodeId, long pid);
+
     // Rebuilds the two views of ompl_benchmark_statistics.
     void rebuildViews();
 

@@ -1,10 +1,13 @@
 #include <unistd.h>
 
+#include <cstdio>
 #include <iostream>
 #include <random>
+#include <thread>
 
 #include <ompl/util/Console.h>
 
+#include "bench_mpi/mpi.hpp"
 #include "bench_mpi/recorder.hpp"
 #include "commands.hpp"
 #include "prepared_job.hpp"
@@ -40,36 +43,134 @@ bool exactlySolved(const RunRecord& run) {
     return solved != run.properties.end() && solved->second == "1";
 }
 
-}  // namespace
+// Runs tasks on problems this process has built.
+class InProcessExecutor : public TaskExecutor {
+  public:
+    explicit InProcessExecutor(TaskRunner& runner) : runner_(runner) {}
+    RunRecord run(const Task& task) override { return runner_.run(task); }
 
-int runJob(const CommandLine& commandLine) {
-    const auto prepared = prepareJob(commandLine.jobFile);
+  private:
+    TaskRunner& runner_;
+};
+
+// An MPI worker's copy of the job, parsed from the text the master sent; each experiment's
+// problem is built at its first task.
+class WorkerJob : public TaskExecutor {
+  public:
+    explicit WorkerJob(const StartJob& start)
+        : job_(parseJob(start.jobText, start.jobFile)),
+          registry_(PlannerRegistry::builtin()),
+          runner_(job_, registry_) {}
+    RunRecord run(const Task& task) override { return runner_.run(task); }
+
+  private:
+    Job job_;
+    PlannerRegistry registry_;
+    TaskRunner runner_;
+};
+
+void printSummary(const MasterReport& report, bool masterHasItsOwnProcess,
+                  const OutputFiles& files) {
+    const double cpu = masterHasItsOwnProcess ? report.processCpuSeconds : report.threadCpuSeconds;
+    std::fprintf(stderr, "master: %.2f s CPU in %.1f s (%.2f%% of a core)%s\n", cpu,
+                 report.wallSeconds, report.wallSeconds > 0 ? 100 * cpu / report.wallSeconds : 0.0,
+                 report.rejectedResults ? ", some results rejected (see warnings)" : "");
+    std::cerr << "database: " << files.database.string() << "\n";
+    for (const auto& log : files.logs) std::cerr << "log: " << log.string() << "\n";
+}
+
+// The master's side: checks the job, creates the outputs, then farms the tasks out through
+// `transport`. `startLocalWorker` (when there is no mpirun) starts the one worker thread once
+// the job has been checked.
+int runMasterSide(Transport& transport, const CommandLine& commandLine, bool ownProcess,
+                  const std::function<void(PreparedJob&)>& startLocalWorker) {
+    std::unique_ptr<PreparedJob> prepared;
+    std::uint64_t seed = 0;
+    OutputFiles files;
+    std::optional<JobRecorder> recorder;
+    try {
+        prepared = prepareJob(commandLine.jobFile);
+        const Job& job = prepared->job;
+        seed = job.seed ? *job.seed : chooseSeed();
+        files = outputFilesFor(job, commandLine.outPrefix);
+        recorder.emplace(job, seed, files, createStore(files));
+    } catch (const JobError& e) {
+        std::cerr << "bench_mpi: " << e.what() << "\n";
+        if (!startLocalWorker) sendWorkersHome(transport);  // a local worker is not started yet
+        return 2;
+    }
     const Job& job = prepared->job;
-    const std::uint64_t seed = job.seed ? *job.seed : chooseSeed();
     if (!job.seed)
         std::cerr << "seed " << seed << " (add `seed = " << seed
                   << "` to [benchmark] to repeat these runs)\n";
-
-    const OutputFiles files = outputFilesFor(job, commandLine.outPrefix);
-    JobRecorder recorder(job, seed, files, createStore(files));
-    recorder.recordNode(describeLocalNode());
-    for (const ExperimentSetupRecord& setup : prepared->setups) recorder.recordSetup(setup);
+    for (const ExperimentSetupRecord& setup : prepared->setups) recorder->recordSetup(setup);
 
     const TaskMatrix matrix(job, seed, commandLine.order);
+    std::cerr << matrix.size() << " runs on " << transport.workerCount() << " worker"
+              << (transport.workerCount() == 1 ? "" : "s") << "\n";
     ProgressLine progress(std::cerr, isatty(STDERR_FILENO), matrix.size());
+    MasterOptions options;
+    options.start = StartJob{job.file.string(), job.text};
+    options.onRunStored = [&](const Task&, const RunRecord& run) {
+        progress.runFinished(!exactlySolved(run));
+    };
+    if (startLocalWorker) startLocalWorker(*prepared);
+    const MasterReport report = runMaster(transport, matrix, *recorder, options);
+    progress.finish();
+    recorder->finish();
+    printSummary(report, ownProcess, files);
+    return 0;
+}
+
+}  // namespace
+
+int runJob(const CommandLine& commandLine) {
+    // Before MPI_Init: it runs lscpu through popen, and Open MPI warns about fork after init.
+    const NodeRecord node = describeLocalNode();
     // Planners' own messages would drown the progress line.
     if (!commandLine.verbose) ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-    for (const Task& task : matrix.tasks()) {
-        recorder.taskStarted(task);
-        const RunRecord run = prepared->runner->run(task);
-        recorder.recordRun(task, run);
-        progress.runFinished(!exactlySolved(run));
+
+    if (launchedByMpi()) {
+        MpiTransport transport(nullptr, nullptr);
+        if (transport.rank() != 0) {
+            runWorker(transport, node,
+                      [](const StartJob& start) { return std::make_unique<WorkerJob>(start); });
+            return 0;
+        }
+        if (transport.workerCount() > 0) {
+            try {
+                return runMasterSide(transport, commandLine, true, {});
+            } catch (const std::exception& e) {
+                // Every run stored so far is committed; the workers cannot go on alone.
+                std::cerr << "bench_mpi: " << e.what() << "\n";
+                transport.abortAll(1);
+            }
+        }
+        // `mpirun -n 1`: the master and one local worker, as without mpirun.
     }
-    progress.finish();
-    recorder.finish();
-    std::cerr << "database: " << files.database.string() << "\n";
-    for (const auto& log : files.logs) std::cerr << "log: " << log.string() << "\n";
-    return 0;
+
+    LocalLink link;
+    std::thread worker;
+    auto stopWorker = [&] {
+        if (!worker.joinable()) return;
+        link.master().send(1, MessageKind::Stop, {});
+        worker.join();
+    };
+    try {
+        const int status =
+            runMasterSide(link.master(), commandLine, false, [&](PreparedJob& prepared) {
+                worker = std::thread([&link, &node, runner = prepared.runner.get()] {
+                    runWorker(link.worker(), node, [runner](const StartJob&) {
+                        return std::make_unique<InProcessExecutor>(*runner);
+                    });
+                });
+            });
+        stopWorker();
+        return status;
+    } catch (...) {
+        stopWorker();
+        throw;
+    }
 }
 
 }  // namespace bench_mpi

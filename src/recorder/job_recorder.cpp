@@ -73,12 +73,26 @@ JobRecorder::JobRecorder(const Job& job, std::uint64_t jobSeed, OutputFiles file
     store_.setJobValue("seed", std::to_string(jobSeed));
 }
 
-void JobRecorder::recordNode(const NodeRecord& node) {
-    for (ExperimentState& experiment : experiments_) {
-        experiment.row.hostname = node.hostname;
-        experiment.row.cpuInfo = node.cpuInfo;
-        store_.updateExperiment(experiment.id, experiment.row);
+void JobRecorder::recordWorker(int rank, long pid, const NodeRecord& node) {
+    const std::int64_t nodeId = store_.nodeId(node);
+    store_.addWorker(rank, nodeId, pid);
+    nodesByRank_[rank] = Node{nodeId, node};
+}
+
+void JobRecorder::describeNodes(ExperimentState& experiment) {
+    // ompl_benchmark_statistics keeps one word of "Running on": the hosts joined by commas.
+    std::string hosts, cpuInfo;
+    std::set<std::int64_t> described;
+    for (const auto& [rank, node] : nodesByRank_) {
+        if (!experiment.nodeIds.count(node.id) || !described.insert(node.id).second) continue;
+        hosts += (hosts.empty() ? "" : ",") + node.record.hostname;
+        // With several nodes, each one's lscpu text under a header, as `head` labels files.
+        if (experiment.nodeIds.size() > 1) cpuInfo += "==> " + node.record.hostname + " <==\n";
+        cpuInfo += node.record.cpuInfo;
     }
+    experiment.row.hostname = hosts;
+    experiment.row.cpuInfo = cpuInfo;
+    store_.updateExperiment(experiment.id, experiment.row);
 }
 
 void JobRecorder::recordSetup(const ExperimentSetupRecord& setup) {
@@ -101,11 +115,15 @@ void JobRecorder::taskStarted(const Task& task) {
     if (!experiment.firstStart) experiment.firstStart = std::chrono::steady_clock::now();
 }
 
-void JobRecorder::recordRun(const Task& task, const RunRecord& run) {
+void JobRecorder::recordRun(const Task& task, RunRecord run, int rank) {
     ExperimentState& experiment = experiments_.at(task.experiment);
     if (experiment.plannerIds.empty())
         throw std::logic_error("a run arrived before its experiment's setup");
+    const Node& node = nodesByRank_.at(rank);
+    run.properties["worker rank INTEGER"] = std::to_string(rank);
+    run.properties["node id INTEGER"] = std::to_string(node.id);
     store_.addRun(experiment.id, experiment.plannerIds.at(task.planner), run);
+    if (experiment.nodeIds.insert(node.id).second) describeNodes(experiment);
     experiment.lastEnd = std::chrono::steady_clock::now();
     if (!run.pathText.empty()) writePath(task, run, experiment);
 }

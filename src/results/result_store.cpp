@@ -325,6 +325,48 @@ std::int64_t ResultStore::addRun(std::int64_t experimentId, std::int64_t planner
     }
 }
 
+std::int64_t ResultStore::nodeId(const NodeRecord& node) {
+    Transaction transaction(db_);
+    auto& find = cache_->statement(db_,
+                                   "SELECT id FROM bench_nodes WHERE hostname = ? AND cpuinfo = ? "
+                                   "AND scheduler_job_id = ?");
+    find.bind(1, node.hostname).bind(2, node.cpuInfo).bind(3, node.schedulerJobId);
+    std::int64_t id = 0;
+    if (find.step()) {
+        id = find.columnInt(0);
+        find.reset();
+    } else {
+        cache_
+            ->statement(db_,
+                        "INSERT INTO bench_nodes (hostname, cpuinfo, cores, memory_bytes, os, "
+                        "ompl_version, bench_mpi_version, scheduler_job_id) "
+                        "VALUES (?, ?, ?, ?, ?, ?, ?, ?)")
+            .bind(1, node.hostname)
+            .bind(2, node.cpuInfo)
+            .bind(3, static_cast<std::int64_t>(node.cores))
+            .bind(4, static_cast<std::int64_t>(node.memoryBytes))
+            .bind(5, node.os)
+            .bind(6, node.omplVersion)
+            .bind(7, node.benchMpiVersion)
+            .bind(8, node.schedulerJobId)
+            .run();
+        id = sqlite3_last_insert_rowid(db_);
+    }
+    transaction.commit();
+    return id;
+}
+
+void ResultStore::addWorker(int rank, std::int64_t nodeId, long pid) {
+    cache_
+        ->statement(db_,
+                    "INSERT INTO bench_workers (rank, nodeid, pid, joined) "
+                    "VALUES (?, ?, ?, datetime('now', 'localtime'))")
+        .bind(1, static_cast<std::int64_t>(rank))
+        .bind(2, nodeId)
+        .bind(3, static_cast<std::int64_t>(pid))
+        .run();
+}
+
 void ResultStore::rebuildViews() {
     Transaction transaction(db_);
     detail::rebuildOmplViews(db_);

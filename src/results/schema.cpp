@@ -31,8 +31,16 @@ const char* const omplTables = R"(CREATE TABLE IF NOT EXISTS experiments
 
 // bench_job: job-level facts. bench_planner_properties: the run and progress property names
 // each planner configuration used in each experiment, which the log headers list even when
-// every value of a property is NULL.
+// every value of a property is NULL. bench_nodes: one row per machine that ran tasks (runs
+// name it in their node_id column); bench_workers: the ranks that ran on each.
 const char* const benchTables = R"(CREATE TABLE bench_job (key TEXT PRIMARY KEY, value TEXT);
+CREATE TABLE bench_nodes
+        (id INTEGER PRIMARY KEY AUTOINCREMENT, hostname TEXT, cpuinfo TEXT, cores INTEGER,
+        memory_bytes INTEGER, os TEXT, ompl_version TEXT, bench_mpi_version TEXT,
+        scheduler_job_id TEXT);
+CREATE TABLE bench_workers
+        (rank INTEGER, nodeid INTEGER, pid INTEGER, joined DATETIME,
+        FOREIGN KEY (nodeid) REFERENCES bench_nodes(id) ON DELETE CASCADE);
 CREATE TABLE bench_planner_properties
         (experimentid INTEGER, plannerid INTEGER, kind TEXT, name TEXT,
         PRIMARY KEY (experimentid, plannerid, kind, name),

@@ -32,3 +32,5 @@ bench_mpi_script_test(ompl_order_roundtrip job_roundtrip.sh quick2d.cfg 30 --ord
 bench_mpi_script_test(progress_rows progress_rows.sh)
 bench_mpi_script_test(check_omplapp_paths check_omplapp_paths.sh)
 bench_mpi_script_test(omplapp_rrtconnect omplapp_rrtconnect.sh)
+bench_mpi_script_test(mpi_farm mpi_farm.sh)
+set_tests_properties(integration.mpi_farm PROPERTIES RUN_SERIAL TRUE)

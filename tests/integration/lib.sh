@@ -45,3 +45,13 @@ omplapp_dir() {
     [ -n "$dir" ] && [ -d "$dir/3D" ] || skip "OMPL.app problems folder not available"
     echo "$dir"
 }
+
+# run_mpi RANKS ARGS...: mpirun with what tests need everywhere: more ranks than cores, and
+# root (CI runs as root).
+run_mpi() {
+    local ranks=$1
+    shift
+    local flags=(--oversubscribe --bind-to none)
+    [ "$(id -u)" -ne 0 ] || flags+=(--allow-run-as-root)
+    mpirun -n "$ranks" "${flags[@]}" "$@"
+}

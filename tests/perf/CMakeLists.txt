@@ -8,3 +8,6 @@ target_compile_definitions(perf_validity_checks PRIVATE
 add_executable(perf_time_limit_overshoot time_limit_overshoot.cpp)
 target_link_libraries(perf_time_limit_overshoot PRIVATE bench_mpi_run bench_mpi_test_problems
     bench_mpi_warnings)
+
+add_executable(perf_farm_overhead farm_overhead.cpp)
+target_link_libraries(perf_farm_overhead PRIVATE bench_mpi_mpi bench_mpi_warnings)

@@ -61,7 +61,9 @@ TEST(ResultStoreSchema, BenchTablesOnlyAdd) {
     ResultStore::create(ours);
     EXPECT_EQ(queryRows(ours, "SELECT name FROM sqlite_master WHERE type = 'table' ORDER BY name"),
               (Rows{{"bench_job"},
+                    {"bench_nodes"},
                     {"bench_planner_properties"},
+                    {"bench_workers"},
                     {"enums"},
                     {"experiments"},
                     {"plannerConfigs"},

@@ -1,0 +1,177 @@
+#pragma once
+// The task farm: a master that hands out tasks dynamically and stores results as they
+// arrive, and workers that run them. Master and workers talk through a Transport: MPI across
+// ranks (`mpirun -n N bench_mpi job.cfg`: rank 0 the master, ranks 1..N-1 workers), or an
+// in-process link to one local worker thread when there is no mpirun. Either way the same
+// master and worker code runs. Messages are Boost.Serialization archives of plain structs.
+// Nothing here knows OMPL: a worker runs tasks through a TaskExecutor.
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bench_mpi/matrix.hpp"
+#include "bench_mpi/recorder.hpp"
+#include "bench_mpi/records.hpp"
+
+namespace bench_mpi {
+
+// Bumped whenever a message's layout changes; a worker of another version is refused.
+constexpr std::uint32_t kProtocolVersion = 1;
+
+enum class MessageKind : int {
+    Hello = 1,  // worker -> master: WorkerHello
+    Start,      // master -> worker: StartJob
+    Tasks,      // master -> worker: TaskBatch
+    Setup,      // worker -> master: ExperimentSetupRecord (before its first result of it)
+    Result,     // worker -> master: RunRecord
+    Stop,       // master -> worker: no more tasks; finish and exit
+    Failure,    // worker -> master: WorkerFailure (the worker cannot go on)
+};
+
+struct WorkerHello {
+    std::uint32_t protocol = kProtocolVersion;
+    NodeRecord node;
+    int rank = 0;
+    long pid = 0;
+
+    template <class Archive>
+    void serialize(Archive& ar, unsigned /*version*/) {
+        ar& protocol& node& rank& pid;
+    }
+};
+
+struct StartJob {
+    std::string jobFile;  // as given to the master: relative meshes resolve against its folder
+    std::string jobText;  // what the master parsed, so every rank runs the same job
+    std::uint64_t seed = 0;
+
+    template <class Archive>
+    void serialize(Archive& ar, unsigned /*version*/) {
+        ar& jobFile& jobText& seed;
+    }
+};
+
+struct TaskBatch {
+    std::vector<Task> tasks;
+
+    template <class Archive>
+    void serialize(Archive& ar, unsigned /*version*/) {
+        ar& tasks;
+    }
+};
+
+struct WorkerFailure {
+    std::string message;
+
+    template <class Archive>
+    void serialize(Archive& ar, unsigned /*version*/) {
+        ar& message;
+    }
+};
+
+// Serializes a message body; decode throws std::runtime_error on a malformed payload.
+template <class T>
+std::string encode(const T& body);
+template <class T>
+T decode(const std::string& payload);
+
+struct Envelope {
+    int peer = 0;  // the sender
+    MessageKind kind = MessageKind::Hello;
+    std::string payload;
+};
+
+// Rank 0 is the master; workers are 1..workerCount().
+class Transport {
+  public:
+    virtual ~Transport() = default;
+    virtual int rank() const = 0;
+    virtual int workerCount() const = 0;
+    // Never blocks on the receiver (a worker busy with a run must not stall the master).
+    virtual void send(int peer, MessageKind kind, std::string payload) = 0;
+    // The next message, or nothing after `timeout`. Waiting sleeps instead of spinning, so an
+    // idle master costs next to no CPU even where MPI's own receives would busy-poll.
+    virtual std::optional<Envelope> receive(std::chrono::milliseconds timeout) = 0;
+};
+
+// True when this process was started by mpirun or srun (so MPI_Init must be called).
+bool launchedByMpi();
+
+// Answers every worker's hello with Stop, for a master that found the job invalid: the
+// workers then exit cleanly instead of being aborted.
+void sendWorkersHome(Transport& transport);
+
+// MPI_COMM_WORLD. Construct once per process: it initialises MPI, and finalises it when
+// destroyed (waiting for messages still being sent).
+class MpiTransport : public Transport {
+  public:
+    MpiTransport(int* argc, char*** argv);
+    ~MpiTransport() override;
+    int rank() const override;
+    int workerCount() const override;
+    void send(int peer, MessageKind kind, std::string payload) override;
+    std::optional<Envelope> receive(std::chrono::milliseconds timeout) override;
+    // Ends every rank at once (MPI_Abort), for a master that cannot go on.
+    [[noreturn]] void abortAll(int status);
+
+  private:
+    struct State;
+    std::unique_ptr<State> state_;
+};
+
+// An in-process master<->worker link: master() is rank 0, worker() rank 1.
+class LocalLink {
+  public:
+    LocalLink();
+    ~LocalLink();
+    Transport& master();
+    Transport& worker();
+
+  private:
+    struct Queues;
+    class Endpoint;
+    std::unique_ptr<Queues> queues_;
+    std::unique_ptr<Endpoint> master_, worker_;
+};
+
+// The worker's OMPL side, provided by the caller.
+class TaskExecutor {
+  public:
+    virtual ~TaskExecutor() = default;
+    virtual RunRecord run(const Task& task) = 0;
+};
+
+struct MasterReport {
+    std::uint64_t runsStored = 0;
+    std::uint64_t rejectedResults = 0;  // unknown or already finished tasks
+    int failedWorkers = 0;
+    double wallSeconds = 0;
+    double threadCpuSeconds = 0;   // the master loop's own thread, user + system
+    double processCpuSeconds = 0;  // its whole process (with MPI: all of rank 0)
+};
+
+struct MasterOptions {
+    StartJob start;
+    // Called after each run is stored, from the master's loop.
+    std::function<void(const Task&, const RunRecord&)> onRunStored;
+};
+
+// Hands out every task of `matrix` and stores every result through `recorder` (each committed
+// before its task counts as done), then stops the workers. The recorder must already hold
+// every experiment's setup. Throws std::runtime_error if every worker failed before the job
+// was done.
+MasterReport runMaster(Transport& transport, const TaskMatrix& matrix, JobRecorder& recorder,
+                       const MasterOptions& options);
+
+// Announces `node`, receives the job, builds an executor for it and runs the tasks it is given
+// until told to stop. A failure to build the executor or to run a task is reported to the
+// master, and ends this worker.
+void runWorker(Transport& transport, const NodeRecord& node,
+               const std::function<std::unique_ptr<TaskExecutor>(const StartJob&)>& makeExecutor);
+
+}  // namespace bench_mpi

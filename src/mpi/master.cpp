@@ -1,0 +1,216 @@
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <deque>
+#include <iostream>
+#include <stdexcept>
+
+#include "bench_mpi/mpi.hpp"
+
+namespace bench_mpi {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Tasks a worker holds at once: one for runs longer than the latency budget (pure dynamic
+// scheduling), more for runs shorter than a round trip, so workers never wait on messages.
+constexpr double kLatencyBudgetSeconds = 0.002;
+constexpr std::size_t kMaxTasksInFlight = 64;
+
+struct WorkerState {
+    bool started = false;
+    bool gone = false;  // failed, or refused
+    std::deque<std::uint64_t> inFlight;
+    Clock::time_point lastActivity;
+    double meanRunSeconds = -1;  // exponential average; negative until measured
+
+    std::size_t depth() const {
+        if (meanRunSeconds < 0) return 1;
+        const double extra = kLatencyBudgetSeconds / std::max(meanRunSeconds, 1e-6);
+        return std::min(kMaxTasksInFlight, 1 + static_cast<std::size_t>(extra));
+    }
+};
+
+double cpuSeconds(int who) {
+    rusage usage{};
+    getrusage(who, &usage);
+    auto seconds = [](const timeval& t) { return t.tv_sec + t.tv_usec / 1e6; };
+    return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
+class Master {
+  public:
+    Master(Transport& transport, const TaskMatrix& matrix, JobRecorder& recorder,
+           const MasterOptions& options)
+        : transport_(transport),
+          matrix_(matrix),
+          recorder_(recorder),
+          options_(options),
+          workers_(static_cast<std::size_t>(transport.workerCount()) + 1),
+          done_(matrix.size(), false) {}
+
+    MasterReport run() {
+        const auto start = Clock::now();
+        const double threadCpuAtStart = cpuSeconds(RUSAGE_THREAD);
+        const double processCpuAtStart = cpuSeconds(RUSAGE_SELF);
+        while (report_.runsStored < matrix_.size()) {
+            if (liveWorkers() == 0 && !waitingForHellos())
+                throw std::runtime_error("every worker failed; " +
+                                         std::to_string(matrix_.size() - report_.runsStored) +
+                                         " runs were not done");
+            if (auto envelope = transport_.receive(std::chrono::milliseconds(200)))
+                handle(*envelope);
+        }
+        for (int rank = 1; rank < static_cast<int>(workers_.size()); ++rank)
+            if (!workers_[rank].gone) transport_.send(rank, MessageKind::Stop, {});
+        report_.wallSeconds = std::chrono::duration<double>(Clock::now() - start).count();
+        report_.threadCpuSeconds = cpuSeconds(RUSAGE_THREAD) - threadCpuAtStart;
+        report_.processCpuSeconds = cpuSeconds(RUSAGE_SELF) - processCpuAtStart;
+        return report_;
+    }
+
+  private:
+    int liveWorkers() const {
+        return static_cast<int>(std::count_if(workers_.begin() + 1, workers_.end(),
+                                              [](const WorkerState& w) { return !w.gone; }));
+    }
+    bool waitingForHellos() const {
+        return std::any_of(workers_.begin() + 1, workers_.end(),
+                           [](const WorkerState& w) { return !w.started && !w.gone; });
+    }
+
+    void handle(const Envelope& envelope) {
+        if (envelope.peer <= 0 || envelope.peer >= static_cast<int>(workers_.size())) return;
+        try {
+            switch (envelope.kind) {
+                case MessageKind::Hello:
+                    return welcome(envelope.peer, decode<WorkerHello>(envelope.payload));
+                case MessageKind::Result:
+                    return store(envelope.peer, decode<RunRecord>(envelope.payload));
+                case MessageKind::Failure:
+                    return lose(envelope.peer, decode<WorkerFailure>(envelope.payload).message);
+                default:
+                    break;
+            }
+            std::cerr << "bench_mpi: warning: rank " << envelope.peer
+                      << " sent an unexpected message (kind " << static_cast<int>(envelope.kind)
+                      << "); ignored\n";
+        } catch (const std::runtime_error& e) {
+            if (envelope.kind != MessageKind::Result) throw;
+            ++report_.rejectedResults;
+            std::cerr << "bench_mpi: warning: rank " << envelope.peer
+                      << " sent a result that cannot be read (" << e.what() << "); rejected\n";
+        }
+    }
+
+    void welcome(int rank, const WorkerHello& hello) {
+        WorkerState& worker = workers_[rank];
+        if (hello.protocol != kProtocolVersion) {
+            std::cerr << "bench_mpi: warning: rank " << rank << " speaks protocol "
+                      << hello.protocol << ", not " << kProtocolVersion << " (bench_mpi "
+                      << hello.node.benchMpiVersion << "); not used\n";
+            worker.gone = true;
+            transport_.send(rank, MessageKind::Stop, {});
+            return;
+        }
+        recorder_.recordWorker(rank, hello.pid, hello.node);
+        worker.started = true;
+        transport_.send(rank, MessageKind::Start, encode(options_.start));
+        refill(rank);
+    }
+
+    void store(int rank, const RunRecord& run) {
+        const std::uint64_t id = run.taskId;
+        WorkerState& worker = workers_[rank];
+        const auto held = std::find(worker.inFlight.begin(), worker.inFlight.end(), id);
+        if (id >= matrix_.size() || done_[id] || held == worker.inFlight.end()) {
+            ++report_.rejectedResults;
+            std::cerr << "bench_mpi: warning: rank " << rank << " sent a result for task " << id
+                      << (id >= matrix_.size() ? ", which does not exist"
+                          : done_[id]          ? ", which is already stored"
+                                               : ", which it was not given")
+                      << "; rejected\n";
+            return;
+        }
+        const Task& task = matrix_.byId(id);
+        recorder_.recordRun(task, run, rank);
+        done_[id] = true;
+        ++report_.runsStored;
+        worker.inFlight.erase(held);
+        const auto now = Clock::now();
+        const double seconds = std::chrono::duration<double>(now - worker.lastActivity).count();
+        worker.meanRunSeconds =
+            worker.meanRunSeconds < 0 ? seconds : 0.8 * worker.meanRunSeconds + 0.2 * seconds;
+        worker.lastActivity = now;
+        if (options_.onRunStored) options_.onRunStored(task, run);
+        refill(rank);
+    }
+
+    void lose(int rank, const std::string& message) {
+        WorkerState& worker = workers_[rank];
+        std::cerr << "bench_mpi: rank " << rank << " failed: " << message << "\n";
+        worker.gone = true;
+        ++report_.failedWorkers;
+        // Its tasks go to the others.
+        for (std::uint64_t id : worker.inFlight) retry_.push_back(id);
+        worker.inFlight.clear();
+        for (int other = 1; other < static_cast<int>(workers_.size()); ++other)
+            if (workers_[other].started && !workers_[other].gone) refill(other);
+    }
+
+    std::optional<std::uint64_t> nextTask() {
+        if (!retry_.empty()) {
+            const std::uint64_t id = retry_.front();
+            retry_.pop_front();
+            return id;
+        }
+        if (next_ < matrix_.size()) return matrix_.tasks()[next_++].id;
+        return {};
+    }
+
+    void refill(int rank) {
+        WorkerState& worker = workers_[rank];
+        TaskBatch batch;
+        while (worker.inFlight.size() < worker.depth()) {
+            const auto id = nextTask();
+            if (!id) break;
+            const Task& task = matrix_.byId(*id);
+            worker.inFlight.push_back(*id);
+            recorder_.taskStarted(task);
+            batch.tasks.push_back(task);
+        }
+        if (batch.tasks.empty()) return;
+        if (worker.inFlight.size() == batch.tasks.size()) worker.lastActivity = Clock::now();
+        transport_.send(rank, MessageKind::Tasks, encode(batch));
+    }
+
+    Transport& transport_;
+    const TaskMatrix& matrix_;
+    JobRecorder& recorder_;
+    const MasterOptions& options_;
+    std::vector<WorkerState> workers_;  // by rank; [0] unused
+    std::vector<bool> done_;            // by task id
+    std::deque<std::uint64_t> retry_;
+    std::size_t next_ = 0;  // position in matrix_.tasks()
+    MasterReport report_;
+};
+
+}  // namespace
+
+void sendWorkersHome(Transport& transport) {
+    int waiting = transport.workerCount();
+    while (waiting > 0) {
+        const auto envelope = transport.receive(std::chrono::seconds(60));
+        if (!envelope) return;  // a worker that never says hello is mpirun's to end
+        if (envelope->kind != MessageKind::Hello) continue;
+        transport.send(envelope->peer, MessageKind::Stop, {});
+        --waiting;
+    }
+}
+
+MasterReport runMaster(Transport& transport, const TaskMatrix& matrix, JobRecorder& recorder,
+                       const MasterOptions& options) {
+    return Master(transport, matrix, recorder, options).run();
+}
+
+}  // namespace bench_mpi

@@ -1,0 +1,157 @@
+#include <gtest/gtest.h>
+
+#include <set>
+#include <thread>
+
+#include "bench_mpi/mpi.hpp"
+#include "test_support.hpp"
+
+namespace bench_mpi {
+namespace {
+
+using std::chrono::milliseconds;
+
+Job smallJob(const std::filesystem::path& folder, unsigned planners, unsigned runs) {
+    Job job;
+    job.file = folder / "small.cfg";
+    job.outputDir = folder;
+    job.text = "the job text";
+    ExperimentSpec experiment;
+    experiment.problem.name = "small";
+    experiment.benchmark.timeLimit = 1;
+    experiment.benchmark.memLimit = 100;
+    experiment.benchmark.runCount = runs;
+    experiment.planners.resize(planners);
+    job.experiments.push_back(experiment);
+    return job;
+}
+
+// A recorder for smallJob, with the setup already recorded (as the master's caller does).
+struct Recording {
+    Recording(const test::ScratchDir& dir, const Job& job)
+        : files(outputFilesFor(job, std::nullopt)),
+          recorder(job, 3, files, ResultStore::create(files.database)) {
+        ExperimentSetupRecord setup;
+        for (std::size_t p = 0; p < job.experiments[0].planners.size(); ++p)
+            setup.planners.push_back({"geometric_P" + std::to_string(p), {}});
+        recorder.recordSetup(setup);
+        (void)dir;
+    }
+    OutputFiles files;
+    JobRecorder recorder;
+};
+
+RunRecord resultFor(const Task& task) {
+    RunRecord run;
+    run.taskId = task.id;
+    run.properties = {{"time REAL", "0.001"}, {"task id INTEGER", std::to_string(task.id)}};
+    return run;
+}
+
+class EchoExecutor : public TaskExecutor {
+  public:
+    RunRecord run(const Task& task) override { return resultFor(task); }
+};
+
+TEST(Messages, RoundTripThroughTheirEncoding) {
+    RunRecord run = resultFor(Task{7, 0, 1, 2, 99});
+    run.progressNames = {"best cost REAL", "time REAL"};
+    run.progress = {{"inf", "0.05"}, {"3.5", "0.1"}};
+    run.pathText = "1 2 3 \n";
+    const RunRecord back = decode<RunRecord>(encode(run));
+    EXPECT_EQ(back.taskId, 7u);
+    EXPECT_EQ(back.properties, run.properties);
+    EXPECT_EQ(back.progress, run.progress);
+    EXPECT_EQ(back.pathText, run.pathText);
+    TaskBatch batch{{Task{1, 2, 3, 4, 5}}};
+    const TaskBatch tasks = decode<TaskBatch>(encode(batch));
+    ASSERT_EQ(tasks.tasks.size(), 1u);
+    EXPECT_EQ(tasks.tasks[0].seed, 5u);
+    EXPECT_THROW(decode<RunRecord>("garbage"), std::runtime_error);
+}
+
+TEST(Farm, MasterAndLocalWorkerRunEveryTaskOnce) {
+    const test::ScratchDir dir;
+    const Job job = smallJob(dir.path(), 3, 20);
+    Recording recording(dir, job);
+    const TaskMatrix matrix(job, 3, TaskOrder::RoundRobin);
+    LocalLink link;
+    std::thread worker([&] {
+        runWorker(link.worker(), NodeRecord{}, [](const StartJob& start) {
+            EXPECT_EQ(start.jobText, "the job text");
+            return std::make_unique<EchoExecutor>();
+        });
+    });
+    std::set<std::uint64_t> stored;
+    MasterOptions options;
+    options.start = StartJob{job.file.string(), job.text};
+    options.onRunStored = [&](const Task& task, const RunRecord&) {
+        EXPECT_TRUE(stored.insert(task.id).second) << "task " << task.id << " stored twice";
+    };
+    const MasterReport report = runMaster(link.master(), matrix, recording.recorder, options);
+    worker.join();
+    EXPECT_EQ(report.runsStored, 60u);
+    EXPECT_EQ(stored.size(), 60u);
+    EXPECT_EQ(report.rejectedResults, 0u);
+}
+
+// The test plays the worker: the master must reject a result for a task it never gave out,
+// one for a task that does not exist, and a second result for a finished task.
+TEST(Farm, MasterRejectsUnknownDuplicateAndUnassignedResults) {
+    const test::ScratchDir dir;
+    const Job job = smallJob(dir.path(), 1, 3);
+    Recording recording(dir, job);
+    const TaskMatrix matrix(job, 3, TaskOrder::Ompl);
+    LocalLink link;
+    MasterReport report;
+    std::thread master(
+        [&] { report = runMaster(link.master(), matrix, recording.recorder, MasterOptions{}); });
+    Transport& worker = link.worker();
+    worker.send(0, MessageKind::Hello, encode(WorkerHello{}));
+    std::vector<Task> given;
+    bool stopped = false;
+    bool sentBad = false;
+    while (!stopped) {
+        const auto envelope = worker.receive(milliseconds(5000));
+        ASSERT_TRUE(envelope) << "the master went silent";
+        if (envelope->kind == MessageKind::Stop) stopped = true;
+        if (envelope->kind != MessageKind::Tasks) continue;
+        for (const Task& task : decode<TaskBatch>(envelope->payload).tasks) {
+            if (!sentBad) {
+                worker.send(0, MessageKind::Result, encode(resultFor(Task{99, 0, 0, 0, 1})));
+                worker.send(0, MessageKind::Result, "not a result");
+                const Task other = matrix.byId(task.id == 0 ? 1 : 0);
+                worker.send(0, MessageKind::Result, encode(resultFor(other)));  // not given
+                sentBad = true;
+            }
+            given.push_back(task);
+            // A second result for every task but the last (after which the master stops).
+            if (given.size() < matrix.size())
+                worker.send(0, MessageKind::Result, encode(resultFor(task)));
+            worker.send(0, MessageKind::Result, encode(resultFor(task)));
+        }
+    }
+    master.join();
+    EXPECT_EQ(report.runsStored, 3u);
+    EXPECT_EQ(report.rejectedResults, 3u + 2u);
+}
+
+TEST(Farm, AWorkerThatCannotStartIsAFailureOfTheJob) {
+    const test::ScratchDir dir;
+    const Job job = smallJob(dir.path(), 1, 2);
+    Recording recording(dir, job);
+    const TaskMatrix matrix(job, 3, TaskOrder::Ompl);
+    LocalLink link;
+    std::thread worker([&] {
+        runWorker(link.worker(), NodeRecord{},
+                  [](const StartJob&) -> std::unique_ptr<TaskExecutor> {
+                      throw std::runtime_error("mesh missing on this node");
+                  });
+    });
+    EXPECT_THROW(runMaster(link.master(), matrix, recording.recorder, MasterOptions{}),
+                 std::runtime_error);
+    worker.join();
+}
+
+}  // namespace
+}  // namespace bench_mpi
