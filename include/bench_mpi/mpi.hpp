@@ -17,6 +17,8 @@
 #include "bench_mpi/matrix.hpp"
 #include "bench_mpi/recorder.hpp"
 #include "bench_mpi/records.hpp"
+#include "bench_mpi/sandbox.hpp"
+#include "bench_mpi/wire.hpp"
 
 namespace bench_mpi {
 
@@ -25,7 +27,7 @@ constexpr std::uint32_t kProtocolVersion = 1;
 
 enum class MessageKind : int {
     Hello = 1,  // worker -> master: WorkerHello
-    Start,      // master -> worker: StartJob
+    Start,      // master -> worker: JobSource
     Tasks,      // master -> worker: TaskBatch
     Setup,      // worker -> master: ExperimentSetupRecord (before its first result of it)
     Result,     // worker -> master: RunRecord
@@ -42,17 +44,6 @@ struct WorkerHello {
     template <class Archive>
     void serialize(Archive& ar, unsigned /*version*/) {
         ar& protocol& node& rank& pid;
-    }
-};
-
-struct StartJob {
-    std::string jobFile;  // as given to the master: relative meshes resolve against its folder
-    std::string jobText;  // what the master parsed, so every rank runs the same job
-    std::uint64_t seed = 0;
-
-    template <class Archive>
-    void serialize(Archive& ar, unsigned /*version*/) {
-        ar& jobFile& jobText& seed;
     }
 };
 
@@ -73,12 +64,6 @@ struct WorkerFailure {
         ar& message;
     }
 };
-
-// Serializes a message body; decode throws std::runtime_error on a malformed payload.
-template <class T>
-std::string encode(const T& body);
-template <class T>
-T decode(const std::string& payload);
 
 struct Envelope {
     int peer = 0;  // the sender
@@ -156,7 +141,7 @@ struct MasterReport {
 };
 
 struct MasterOptions {
-    StartJob start;
+    JobSource start;
     // Called after each run is stored, from the master's loop.
     std::function<void(const Task&, const RunRecord&)> onRunStored;
 };
@@ -172,6 +157,6 @@ MasterReport runMaster(Transport& transport, const TaskMatrix& matrix, JobRecord
 // until told to stop. A failure to build the executor or to run a task is reported to the
 // master, and ends this worker.
 void runWorker(Transport& transport, const NodeRecord& node,
-               const std::function<std::unique_ptr<TaskExecutor>(const StartJob&)>& makeExecutor);
+               const std::function<std::unique_ptr<TaskExecutor>(const JobSource&)>& makeExecutor);
 
 }  // namespace bench_mpi

@@ -7,7 +7,7 @@
 namespace bench_mpi {
 
 void runWorker(Transport& transport, const NodeRecord& node,
-               const std::function<std::unique_ptr<TaskExecutor>(const StartJob&)>& makeExecutor) {
+               const std::function<std::unique_ptr<TaskExecutor>(const JobSource&)>& makeExecutor) {
     WorkerHello hello;
     hello.node = node;
     hello.rank = transport.rank();
@@ -28,7 +28,7 @@ void runWorker(Transport& transport, const NodeRecord& node,
             switch (envelope->kind) {
                 case MessageKind::Start:
                     try {
-                        executor = makeExecutor(decode<StartJob>(envelope->payload));
+                        executor = makeExecutor(decode<JobSource>(envelope->payload));
                     } catch (const std::exception& e) {
                         return fail(e.what());
                     }

@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
 
     if (transport.rank() != 0) {
         SpinExecutor* executor = nullptr;
-        bench_mpi::runWorker(transport, node, [&](const bench_mpi::StartJob&) {
+        bench_mpi::runWorker(transport, node, [&](const bench_mpi::JobSource&) {
             auto made = std::make_unique<SpinExecutor>(runSeconds);
             executor = made.get();
             return made;

@@ -77,14 +77,14 @@ TEST(Farm, MasterAndLocalWorkerRunEveryTaskOnce) {
     const TaskMatrix matrix(job, 3, TaskOrder::RoundRobin);
     LocalLink link;
     std::thread worker([&] {
-        runWorker(link.worker(), NodeRecord{}, [](const StartJob& start) {
-            EXPECT_EQ(start.jobText, "the job text");
+        runWorker(link.worker(), NodeRecord{}, [](const JobSource& start) {
+            EXPECT_EQ(start.text, "the job text");
             return std::make_unique<EchoExecutor>();
         });
     });
     std::set<std::uint64_t> stored;
     MasterOptions options;
-    options.start = StartJob{job.file.string(), job.text};
+    options.start = JobSource{job.file.string(), job.text, {}};
     options.onRunStored = [&](const Task& task, const RunRecord&) {
         EXPECT_TRUE(stored.insert(task.id).second) << "task " << task.id << " stored twice";
     };
@@ -144,7 +144,7 @@ TEST(Farm, AWorkerThatCannotStartIsAFailureOfTheJob) {
     LocalLink link;
     std::thread worker([&] {
         runWorker(link.worker(), NodeRecord{},
-                  [](const StartJob&) -> std::unique_ptr<TaskExecutor> {
+                  [](const JobSource&) -> std::unique_ptr<TaskExecutor> {
                       throw std::runtime_error("mesh missing on this node");
                   });
     });

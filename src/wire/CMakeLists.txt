@@ -1,0 +1,1 @@
+bench_mpi_module(wire SOURCES frames.cpp DEPENDS Boost::serialization)
