@@ -1,1 +1,2 @@
-# The jobs are data; nothing to build here yet.
+# The jobs are data; jobs/plugin holds an example planner plugin to build.
+add_subdirectory(plugin)

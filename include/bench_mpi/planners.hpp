@@ -1,8 +1,10 @@
 #pragma once
 // The planners a job can name: OMPL.app's short names for every planner OMPL 1.5.2 ships,
 // plus names for those OMPL.app cannot reach. Parameters go through OMPL's own ParamSet, so
-// every parameter a planner declares is settable and nothing else is.
+// every parameter a planner declares is settable and nothing else is. Plugins (shared libraries
+// written against bench_mpi/plugin.hpp) add planners of their own.
 
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <string_view>
@@ -36,6 +38,19 @@ class PlannerRegistry {
   private:
     std::vector<PlannerEntry> entries_;
 };
+
+// Adds the planners of a plugin library (see bench_mpi/plugin.hpp) to `registry`: all of them,
+// or none when one is bad. The library stays loaded for the life of the process. Throws
+// std::runtime_error, "cannot load plugin <library>: <why>", when the library cannot be opened,
+// has no entry point, was built for another plugin API version, or names a planner with an
+// empty name, a '.', upper-case letters, or a name that is already registered.
+void loadPlugin(PlannerRegistry& registry, const std::filesystem::path& library);
+
+// The registry a job's runs use: the built-in planners, then those of the job's `plugin` lines in
+// file order, then those of `extraPlugins` (--plugin). Throws JobError for a plugin that cannot
+// be loaded: at its line, or at "--plugin" for an extra one.
+PlannerRegistry plannerRegistryFor(const Job& job,
+                                   const std::vector<std::filesystem::path>& extraPlugins);
 
 // Allocates the planner instance `spec` describes on `si`, with its name and parameters set.
 // Throws JobError at the spec's line for an unknown planner, and at the parameter's line for a

@@ -146,7 +146,9 @@ ompl::base::PlannerPtr makePlanner(const PlannerRegistry& registry, const Planne
     const PlannerEntry* entry = registry.find(spec.shortName);
     if (!entry) {
         throw JobError(spec.where, "unknown planner '" + spec.shortName +
-                                       "'; known planners: " + joined(registry.names()));
+                                       "' (a plugin's planners need `plugin = LIB.so` in "
+                                       "[benchmark] or --plugin LIB.so); known planners: " +
+                                       joined(registry.names()));
     }
     ompl::base::PlannerPtr planner = entry->allocate(si);
     if (spec.name) planner->setName(spec.name->value);
