@@ -12,14 +12,12 @@ set(BENCH_MPI_TEST_ENV
     "BENCH_MPI_OMPLAPP_PROBLEMS=${BENCH_MPI_OMPLAPP_PROBLEMS}"
     "BENCH_MPI_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
     "BENCH_MPI_BINARY=$<TARGET_FILE:bench_mpi>"
-    "OMPL_ROUNDTRIP_CHECK=$<TARGET_FILE:ompl_roundtrip_check>")
+    "OMPL_ROUNDTRIP_CHECK=$<TARGET_FILE:ompl_roundtrip_check>"
+    "FAULT_PLUGIN=$<TARGET_FILE:bench_mpi_fault_planners>")
 
 add_library(bench_mpi_test_support STATIC support/test_support.cpp)
 target_include_directories(bench_mpi_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(bench_mpi_test_support PUBLIC GTest::gtest bench_mpi_warnings)
-if(BENCH_MPI_SANITIZE)
-    target_sources(bench_mpi_test_support PRIVATE sanitizer/sanitizer_defaults.cpp)
-endif()
 target_compile_definitions(bench_mpi_test_support PRIVATE
     BENCH_MPI_SOURCE_DIR_DEFAULT="${PROJECT_SOURCE_DIR}"
     BENCH_MPI_OMPLAPP_PROBLEMS_DEFAULT="${BENCH_MPI_OMPLAPP_PROBLEMS}")
@@ -28,17 +26,22 @@ add_library(bench_mpi_test_problems STATIC support/easy_problems.cpp)
 target_link_libraries(bench_mpi_test_problems PUBLIC bench_mpi_test_support bench_mpi_config)
 
 # One test program per module: tests/unit/<module>/*.cpp, labelled "unit" (the sanitizer
-# build runs exactly these).
+# build runs exactly these). SERIAL: its tests time things and run alone.
 function(bench_mpi_unit_test module)
+    cmake_parse_arguments(T "SERIAL" "" "" ${ARGN})
     file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${module}/*.cpp)
     if(NOT sources)
         return()
     endif()
+    if(BENCH_MPI_SANITIZE)
+        # In each program itself: the sanitizer runtimes look these functions up by name.
+        list(APPEND sources ${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/sanitizer_defaults.cpp)
+    endif()
     add_executable(${module}_test ${sources})
     target_link_libraries(${module}_test PRIVATE bench_mpi_${module} bench_mpi_test_support
-        GTest::gtest_main bench_mpi_warnings ${ARGN})
+        GTest::gtest_main bench_mpi_warnings ${T_UNPARSED_ARGUMENTS})
     gtest_discover_tests(${module}_test TEST_PREFIX "${module}."
-        PROPERTIES LABELS unit
+        PROPERTIES LABELS unit RUN_SERIAL ${T_SERIAL}
         DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -48,11 +51,19 @@ bench_mpi_unit_test(matrix)
 bench_mpi_unit_test(geometry)
 bench_mpi_unit_test(problem)
 bench_mpi_unit_test(planners bench_mpi_problem bench_mpi_run bench_mpi_test_problems)
-bench_mpi_unit_test(run bench_mpi_test_problems)
+bench_mpi_unit_test(run SERIAL bench_mpi_test_problems)
 bench_mpi_unit_test(results SQLite::SQLite3)
 bench_mpi_unit_test(recorder SQLite::SQLite3)
 bench_mpi_unit_test(mpi)
+bench_mpi_unit_test(sandbox SERIAL bench_mpi_run bench_mpi_test_problems)
+if(TARGET sandbox_test)
+    target_include_directories(sandbox_test PRIVATE ${PROJECT_SOURCE_DIR}/src/sandbox)
+    target_compile_definitions(sandbox_test PRIVATE
+        BENCH_MPI_FAULT_PLUGIN="$<TARGET_FILE:bench_mpi_fault_planners>")
+    add_dependencies(sandbox_test bench_mpi_fault_planners)
+endif()
 
+add_subdirectory(fault_injection)
 add_subdirectory(integration)
 add_subdirectory(perf)
 

@@ -22,6 +22,10 @@ struct CommandLine {
     std::optional<std::filesystem::path> pathFile;   // check --path FILE
     TaskOrder order = TaskOrder::RoundRobin;         // --order=roundrobin|ompl
     bool verbose = false;                            // --verbose: OMPL's own messages too
+    bool inProcess = false;  // --in-process: runs in the worker process, no hard limits
+    // --plugin PATH, repeatable: planner plugins on top of the job's own, in the order given.
+    // Made absolute when parsed, so that they mean the same on every rank.
+    std::vector<std::filesystem::path> plugins;
 };
 
 // A bad flag or argument; the message names it.

@@ -61,6 +61,13 @@ struct MeshFile {
     SourceLocation where;
 };
 
+// A planner plugin library named by `plugin = path` in [benchmark] (see bench_mpi/plugin.hpp).
+struct PluginFile {
+    std::filesystem::path path;  // resolved as MeshFile::path
+    std::string asWritten;
+    SourceLocation where;
+};
+
 // Position bounds, 2 axes for SE2 problems and 3 for SE3.
 struct Box {
     std::vector<double> low, high;
@@ -102,6 +109,9 @@ struct BenchmarkSpec {
     SavePaths savePaths = SavePaths::None;
     bool simplify = true;
     double progressInterval = 0.05;  // seconds between progress samples (OMPL's default)
+    // Seconds a run may take beyond time_limit (simplification and measuring included) before
+    // its process is killed.
+    double grace = 1.0;
 };
 
 struct ExperimentSpec {
@@ -118,6 +128,7 @@ struct Job {
     // shared part, before the first [experiment].
     std::optional<std::uint64_t> seed;  // `seed`; absent: the caller chooses one and records it
     std::filesystem::path outputDir;    // `output` against the cfg folder; default: the cfg folder
+    std::vector<PluginFile> plugins;    // `plugin`, the one key that may be repeated: file order
     std::vector<ExperimentSpec> experiments;
     // Accepted but noteworthy things (a key OMPL.app ignores too), as "file:line: text".
     std::vector<std::string> warnings;

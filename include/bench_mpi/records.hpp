@@ -26,10 +26,13 @@ struct RunRecord {
     // signed so that lower is better whatever the objective.
     std::string pathText;
     double pathCost = 0;
+    // The end of what the run printed (stdout and stderr), kept for runs that did not end
+    // normally.
+    std::string consoleTail;
 
     template <class Archive>
     void serialize(Archive& ar, unsigned /*version*/) {
-        ar& taskId& properties& progressNames& progress& pathText& pathCost;
+        ar& taskId& properties& progressNames& progress& pathText& pathCost& consoleTail;
     }
 };
 
@@ -83,6 +86,20 @@ struct NodeRecord {
 // (lscpu's output; empty if lscpu is missing). It runs lscpu through popen, so call it before
 // MPI_Init: Open MPI warns about fork() after it.
 NodeRecord describeLocalNode();
+
+// How a run ended, recorded as the run property "termination ENUM" (with its own enum line
+// in the log); "termination signal INTEGER" holds the signal number when there was one. The
+// status property stays within OMPL's own enum (Timeout for a hard timeout, Crash for the
+// rest), so Planner Arena reads it.
+enum class Termination : int {
+    Completed = 0,          // the planner returned and every property was measured
+    HardTimeout = 1,        // killed at time_limit + grace
+    MemoryLimit = 2,        // killed (or refused memory) for exceeding mem_limit
+    Signal = 3,             // died of a signal (segfault, abort, ...)
+    Exception = 4,          // the planner threw
+    ExitWithoutResult = 5,  // the run's process exited before reporting a result
+};
+const std::vector<std::string>& terminationNames();  // by value: "completed", "hard timeout", ...
 
 // OMPL 1.5.2's status enum line, 0-based in this order (PlannerStatus::asString).
 const std::vector<std::string>& plannerStatusNames();

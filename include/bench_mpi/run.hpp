@@ -4,6 +4,7 @@
 // types and meaning (spec section 3), sampling progress properties while the planner runs.
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 
@@ -23,11 +24,20 @@ struct RunRequest {
     SavePaths savePaths = SavePaths::None;
     std::uint64_t taskId = 0;
     std::uint32_t seed = 1;  // OMPL's RNG seed for the run
+
+    // Called from the progress thread with every sample as it is taken, and once solve() has
+    // returned with the properties known by then (time, status, solved, ...). A sandboxed run
+    // streams both out of its process, so that a run killed later still keeps them.
+    std::function<void(const std::vector<std::string>& names,
+                       const std::vector<std::string>& sample)>
+        onProgressSample;
+    std::function<void(const PropertyMap& properties)> onSolved;
 };
 
 // Runs `planner` on `problem`. OMPL's RNG is seeded with request.seed before the planner or any
 // sampler exists, so a run is reproduced by its seed. A planner that throws ends as status
-// Crash, as OMPL's status enum allows; the properties say what could still be measured.
+// Crash with termination "exception" ("memory limit" for std::bad_alloc); the properties say
+// what could still be measured.
 RunRecord runPlanner(Problem& problem, const PlannerRegistry& registry, const PlannerSpec& planner,
                      const RunRequest& request);
 
@@ -46,6 +56,12 @@ class TaskRunner {
 
     Problem& problem(std::uint32_t experiment);
     ExperimentSetupRecord describe(std::uint32_t experiment);
+    // The request and the planner instance of a task, from its experiment.
+    RunRequest request(const Task& task) const;
+    const PlannerSpec& planner(const Task& task) const;
+    const PlannerRegistry& registry() const { return registry_; }
+    const Job& job() const { return job_; }
+    // Runs the task in this process.
     RunRecord run(const Task& task);
 
   private:

@@ -1,7 +1,10 @@
+#include <csignal>
+#include <filesystem>
 #include <iostream>
 
 #include "bench_mpi/cli.hpp"
 #include "bench_mpi/config.hpp"
+#include "bench_mpi/sandbox.hpp"
 #include "bench_mpi/version.hpp"
 
 namespace bench_mpi {
@@ -16,7 +19,10 @@ std::string usageText() {
            "  --out PREFIX        write PREFIX.db and PREFIX.log instead of next to the job\n"
            "  --order=roundrobin  hand out run 0 of every planner, then run 1, ... (default)\n"
            "  --order=ompl        OMPL's order: planner by planner\n"
+           "  --plugin LIB.so     load the planners of a plugin library (repeatable)\n"
            "  --verbose           show OMPL's own messages\n"
+           "  --in-process        run planners in the worker process, without the per-run\n"
+           "                      sandbox and its hard limits (for debugging a planner)\n"
            "  --help, --version\n";
 }
 
@@ -39,8 +45,14 @@ CommandLine parseCommandLine(const std::vector<std::string>& arguments) {
             commandLine.command = Command::ListPlanners;
         } else if (argument == "--verbose") {
             commandLine.verbose = true;
+        } else if (argument == "--in-process") {
+            commandLine.inProcess = true;
         } else if (argument == "--out") {
             commandLine.outPrefix = value(argument);
+        } else if (argument == "--plugin") {
+            const std::string library = value(argument);
+            if (library.empty()) throw UsageError("--plugin needs the path of a library");
+            commandLine.plugins.push_back(std::filesystem::absolute(library));
         } else if (argument == "--path") {
             commandLine.pathFile = value(argument);
         } else if (argument.rfind("--order=", 0) == 0) {
@@ -79,6 +91,9 @@ CommandLine parseCommandLine(const std::vector<std::string>& arguments) {
 }
 
 int benchMpiMain(int argc, char** argv) {
+    // A broken pipe (a run or helper that died) is an error to handle, not a reason to die.
+    std::signal(SIGPIPE, SIG_IGN);
+    if (argc == 2 && std::string(argv[1]) == kSandboxHelperArgument) return runSandboxHelper();
     try {
         return runCommand(parseCommandLine(std::vector<std::string>(argv + 1, argv + argc)));
     } catch (const UsageError& e) {

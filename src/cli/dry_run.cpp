@@ -24,7 +24,7 @@ const char* kindName(const ProblemSpec& problem) {
 }  // namespace
 
 int printDryRun(const CommandLine& commandLine) {
-    const auto prepared = prepareJob(commandLine.jobFile);
+    const auto prepared = prepareJob(commandLine.jobFile, commandLine.plugins);
     const Job& job = prepared->job;
     std::cout << "job " << job.file.string() << ", seed "
               << (job.seed ? std::to_string(*job.seed) : "chosen at start") << "\n";

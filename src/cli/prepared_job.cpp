@@ -17,12 +17,13 @@ void requireValid(const StateCheck& check, const Pose& pose) {
 
 }  // namespace
 
-std::unique_ptr<PreparedJob> prepareJob(const std::filesystem::path& jobFile) {
+std::unique_ptr<PreparedJob> prepareJob(const std::filesystem::path& jobFile,
+                                        const std::vector<std::filesystem::path>& extraPlugins) {
     auto prepared = std::make_unique<PreparedJob>();
     prepared->job = parseJobFile(jobFile);
     for (const std::string& warning : prepared->job.warnings)
         std::cerr << "warning: " << warning << "\n";
-    prepared->registry = PlannerRegistry::builtin();
+    prepared->registry = plannerRegistryFor(prepared->job, extraPlugins);
     prepared->runner = std::make_unique<TaskRunner>(prepared->job, prepared->registry);
     for (std::uint32_t e = 0; e < prepared->job.experiments.size(); ++e) {
         const ProblemSpec& problem = prepared->job.experiments[e].problem;

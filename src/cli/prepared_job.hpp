@@ -21,6 +21,8 @@ struct PreparedJob {
 };
 
 // Throws JobError for the first problem found. Prints the job's warnings to stderr.
-std::unique_ptr<PreparedJob> prepareJob(const std::filesystem::path& jobFile);
+// `extraPlugins` (--plugin) as for plannerRegistryFor.
+std::unique_ptr<PreparedJob> prepareJob(const std::filesystem::path& jobFile,
+                                        const std::vector<std::filesystem::path>& extraPlugins);
 
 }  // namespace bench_mpi

@@ -21,7 +21,8 @@ int runCommand(const CommandLine& commandLine) {
                           << BENCH_MPI_OMPL_VERSION << ")\n";
                 return 0;
             case Command::ListPlanners: {
-                const PlannerRegistry registry = PlannerRegistry::builtin();
+                // No job here: the built-in planners and the --plugin ones.
+                const PlannerRegistry registry = plannerRegistryFor(Job{}, commandLine.plugins);
                 for (const std::string& name : registry.names())
                     std::cout << name << "  " << registry.find(name)->className << "\n";
                 return 0;

@@ -9,6 +9,7 @@
 
 #include "bench_mpi/mpi.hpp"
 #include "bench_mpi/recorder.hpp"
+#include "bench_mpi/sandbox.hpp"
 #include "commands.hpp"
 #include "prepared_job.hpp"
 #include "progress_line.hpp"
@@ -43,7 +44,7 @@ bool exactlySolved(const RunRecord& run) {
     return solved != run.properties.end() && solved->second == "1";
 }
 
-// Runs tasks on problems this process has built.
+// Runs tasks in this process (--in-process), on problems it has built.
 class InProcessExecutor : public TaskExecutor {
   public:
     explicit InProcessExecutor(TaskRunner& runner) : runner_(runner) {}
@@ -53,13 +54,13 @@ class InProcessExecutor : public TaskExecutor {
     TaskRunner& runner_;
 };
 
-// An MPI worker's copy of the job, parsed from the text the master sent; each experiment's
-// problem is built at its first task.
+// An MPI worker's own copy of the job (--in-process), parsed from what the master sent; each
+// experiment's problem is built at its first task.
 class WorkerJob : public TaskExecutor {
   public:
-    explicit WorkerJob(const StartJob& start)
-        : job_(parseJob(start.jobText, start.jobFile)),
-          registry_(PlannerRegistry::builtin()),
+    explicit WorkerJob(const JobSource& source)
+        : job_(parseJob(source.text, source.file)),
+          registry_(plannerRegistryFor(job_, {source.plugins.begin(), source.plugins.end()})),
           runner_(job_, registry_) {}
     RunRecord run(const Task& task) override { return runner_.run(task); }
 
@@ -68,6 +69,21 @@ class WorkerJob : public TaskExecutor {
     PlannerRegistry registry_;
     TaskRunner runner_;
 };
+
+// Every run in a process of its own (the default).
+class SandboxExecutor : public TaskExecutor {
+  public:
+    explicit SandboxExecutor(const JobSource& source) : sandbox_(currentExecutable(), source) {}
+    RunRecord run(const Task& task) override { return sandbox_.run(task); }
+
+  private:
+    Sandbox sandbox_;
+};
+
+JobSource sourceOf(const Job& job, const CommandLine& commandLine) {
+    return JobSource{
+        job.file.string(), job.text, {commandLine.plugins.begin(), commandLine.plugins.end()}};
+}
 
 void printSummary(const MasterReport& report, bool masterHasItsOwnProcess,
                   const OutputFiles& files) {
@@ -89,7 +105,7 @@ int runMasterSide(Transport& transport, const CommandLine& commandLine, bool own
     OutputFiles files;
     std::optional<JobRecorder> recorder;
     try {
-        prepared = prepareJob(commandLine.jobFile);
+        prepared = prepareJob(commandLine.jobFile, commandLine.plugins);
         const Job& job = prepared->job;
         seed = job.seed ? *job.seed : chooseSeed();
         files = outputFilesFor(job, commandLine.outPrefix);
@@ -110,7 +126,7 @@ int runMasterSide(Transport& transport, const CommandLine& commandLine, bool own
               << (transport.workerCount() == 1 ? "" : "s") << "\n";
     ProgressLine progress(std::cerr, isatty(STDERR_FILENO), matrix.size());
     MasterOptions options;
-    options.start = StartJob{job.file.string(), job.text};
+    options.start = sourceOf(job, commandLine);
     options.onRunStored = [&](const Task&, const RunRecord& run) {
         progress.runFinished(!exactlySolved(run));
     };
@@ -134,7 +150,10 @@ int runJob(const CommandLine& commandLine) {
         MpiTransport transport(nullptr, nullptr);
         if (transport.rank() != 0) {
             runWorker(transport, node,
-                      [](const StartJob& start) { return std::make_unique<WorkerJob>(start); });
+                      [&](const JobSource& source) -> std::unique_ptr<TaskExecutor> {
+                          if (commandLine.inProcess) return std::make_unique<WorkerJob>(source);
+                          return std::make_unique<SandboxExecutor>(source);
+                      });
             return 0;
         }
         if (transport.workerCount() > 0) {
@@ -159,10 +178,14 @@ int runJob(const CommandLine& commandLine) {
     try {
         const int status =
             runMasterSide(link.master(), commandLine, false, [&](PreparedJob& prepared) {
-                worker = std::thread([&link, &node, runner = prepared.runner.get()] {
-                    runWorker(link.worker(), node, [runner](const StartJob&) {
-                        return std::make_unique<InProcessExecutor>(*runner);
-                    });
+                TaskRunner* runner = prepared.runner.get();
+                worker = std::thread([&link, &node, &commandLine, runner] {
+                    runWorker(link.worker(), node,
+                              [&](const JobSource& source) -> std::unique_ptr<TaskExecutor> {
+                                  if (commandLine.inProcess)
+                                      return std::make_unique<InProcessExecutor>(*runner);
+                                  return std::make_unique<SandboxExecutor>(source);
+                              });
                 });
             });
         stopWorker();

@@ -9,9 +9,10 @@ namespace bench_mpi {
 namespace {
 
 const KeyList kRequiredKeys = {"time_limit", "mem_limit", "run_count"};
-const KeyList kJobLevelKeys = {"seed", "output"};
+const KeyList kJobLevelKeys = {"seed", "output", "plugin"};
 const KeyList kBenchmarkKeys = {"time_limit", "mem_limit", "run_count", "output",
-                                "save_paths", "simplify",  "seed",      "progress_interval"};
+                                "save_paths", "simplify",  "seed",      "progress_interval",
+                                "grace",      "plugin"};
 
 unsigned readRunCount(const Setting& setting) {
     const auto count = decimalDigits(setting);
@@ -76,6 +77,8 @@ void checkBenchmarkKey(const Setting& setting, bool inExperiment) {
     }
 }
 
+bool isRepeatableBenchmarkKey(const Setting& setting) { return setting.key == "plugin"; }
+
 BenchmarkSpec readBenchmark(const std::vector<Setting>& settings, const SourceLocation& missingAt) {
     KeyList missing;
     for (const auto key : kRequiredKeys) {
@@ -95,6 +98,7 @@ BenchmarkSpec readBenchmark(const std::vector<Setting>& settings, const SourceLo
     if (const Setting* s = findSetting(settings, "simplify")) benchmark.simplify = readSimplify(*s);
     if (const Setting* s = findSetting(settings, "progress_interval"))
         benchmark.progressInterval = positiveNumber(*s);
+    if (const Setting* s = findSetting(settings, "grace")) benchmark.grace = nonNegativeNumber(*s);
     return benchmark;
 }
 
@@ -103,6 +107,10 @@ void readJobLevelKeys(const std::vector<Setting>& settings, const std::filesyste
     if (const Setting* seed = findSetting(settings, "seed")) job.seed = readSeed(*seed);
     const Setting* output = findSetting(settings, "output");
     job.outputDir = output ? pathValue(*output, jobFolder) : jobFolder;
+    for (const Setting& setting : settings) {
+        if (setting.key == "plugin")
+            job.plugins.push_back({pathValue(setting, jobFolder), setting.value, setting.where});
+    }
 }
 
 }  // namespace bench_mpi

@@ -1,6 +1,6 @@
 #pragma once
-// [benchmark] (spec 4.3): limits and counts per experiment, plus the job-level keys `seed` and
-// `output`.
+// [benchmark] (spec 4.3): limits and counts per experiment, plus the job-level keys `seed`,
+// `output` and `plugin`.
 
 #include <filesystem>
 #include <vector>
@@ -13,11 +13,14 @@ namespace bench_mpi {
 // may not be given inside an [experiment].
 void checkBenchmarkKey(const Setting& setting, bool inExperiment);
 
+// Whether a key may be given more than once in a scope: `plugin`, one line per library.
+bool isRepeatableBenchmarkKey(const Setting& setting);
+
 // One experiment's [benchmark] settings (each key once, shared ones merged); job-level keys
 // are skipped. A missing required key is reported at `missingAt`.
 BenchmarkSpec readBenchmark(const std::vector<Setting>& settings, const SourceLocation& missingAt);
 
-// Job::seed and Job::outputDir from the job-level [benchmark] settings.
+// Job::seed, Job::outputDir and Job::plugins from the job-level [benchmark] settings.
 void readJobLevelKeys(const std::vector<Setting>& settings, const std::filesystem::path& jobFolder,
                       Job& job);
 

@@ -30,7 +30,10 @@ void collect(const CfgSection& section, bool inExperiment, Scope& scope) {
             addOnce(scope.problem, std::move(setting), inSection);
         } else if (section.name == "benchmark") {
             checkBenchmarkKey(setting, inExperiment);
-            addOnce(scope.benchmark, std::move(setting), inSection);
+            if (isRepeatableBenchmarkKey(setting))
+                scope.benchmark.push_back(std::move(setting));
+            else
+                addOnce(scope.benchmark, std::move(setting), inSection);
         } else {
             // OMPL.app lower-cases every [planner] key (none is declared).
             setting.key = lowerCase(setting.key);

@@ -225,11 +225,8 @@ ProblemSpec readProblem(const std::vector<Setting>& settings, const SourceLocati
     problem.start = readPose(settings, "start", problem.kind);
     problem.goal = readPose(settings, "goal", problem.kind);
 
-    if (const Setting* threshold = findSetting(settings, "threshold")) {
-        problem.threshold = numberValue(*threshold);
-        if (problem.threshold < 0)
-            throw JobError(threshold->where, quoted(*threshold) + " must be 0 or more");
-    }
+    if (const Setting* threshold = findSetting(settings, "threshold"))
+        problem.threshold = nonNegativeNumber(*threshold);
     problem.volume = readVolume(settings, problem.kind);
 
     if (const Setting* objective = findSetting(settings, "objective")) {

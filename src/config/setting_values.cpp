@@ -30,6 +30,12 @@ double positiveNumber(const Setting& setting) {
     return value;
 }
 
+double nonNegativeNumber(const Setting& setting) {
+    const double value = numberValue(setting);
+    if (value < 0) throw JobError(setting.where, quoted(setting) + " must be 0 or more");
+    return value;
+}
+
 std::optional<std::uint64_t> decimalDigits(const Setting& setting) {
     const std::string& text = setting.value;
     if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return {};

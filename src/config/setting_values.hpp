@@ -16,6 +16,8 @@ double numberValue(const Setting& setting);
 
 // numberValue, which must be greater than 0.
 double positiveNumber(const Setting& setting);
+// numberValue, which must be 0 or more.
+double nonNegativeNumber(const Setting& setting);
 
 // The value as plain decimal digits ("0042"), or nothing when it is not or does not fit.
 std::optional<std::uint64_t> decimalDigits(const Setting& setting);

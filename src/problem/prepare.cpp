@@ -165,14 +165,18 @@ ob::ProblemDefinitionPtr Problem::prepare(const std::vector<Setting>& context) {
     const auto restore = [this] {
         restoreDefaults(*si_, defaults_->longestValidSegmentFraction,
                         defaults_->validSegmentCountFactor);
+        defaults_->changed = false;
     };
-    restore();
+    if (defaults_->changed) restore();
     std::optional<double> objectiveThreshold;
-    try {
-        objectiveThreshold = applyContext(*si_, spec_.problem, context);
-    } catch (const JobError&) {
-        restore();  // leave no half-applied context behind
-        throw;
+    if (!context.empty()) {
+        defaults_->changed = true;
+        try {
+            objectiveThreshold = applyContext(*si_, spec_.problem, context);
+        } catch (const JobError&) {
+            restore();  // leave no half-applied context behind
+            throw;
+        }
     }
     if (!objectiveThreshold) objectiveThreshold = spec_.problem.objectiveThreshold;
 

@@ -56,6 +56,12 @@ const std::vector<std::string>& plannerStatusNames() {
     return names;
 }
 
+const std::vector<std::string>& terminationNames() {
+    static const std::vector<std::string> names = {
+        "completed", "hard timeout", "memory limit", "signal", "exception", "exit without result"};
+    return names;
+}
+
 std::string formatReal(double value) {
     // ompl_benchmark_statistics maps "inf" and "nan" to NULL but stores "-inf" as text in a
     // REAL column, so negative infinity is written as "nan" (NULL, as for any non-number).

@@ -316,6 +316,11 @@ std::int64_t ResultStore::addRun(std::int64_t experimentId, std::int64_t planner
         };
         for (const auto* name : runNames) record("run", *name);
         for (const auto* name : progressNames) record("progress", *name);
+        if (!run.consoleTail.empty())
+            cache_->statement(db_, "INSERT INTO bench_console (runid, output) VALUES (?, ?)")
+                .bind(1, runId)
+                .bind(2, run.consoleTail)
+                .run();
 
         transaction.commit();
         return runId;

@@ -32,12 +32,16 @@ const char* const omplTables = R"(CREATE TABLE IF NOT EXISTS experiments
 // bench_job: job-level facts. bench_planner_properties: the run and progress property names
 // each planner configuration used in each experiment, which the log headers list even when
 // every value of a property is NULL. bench_nodes: one row per machine that ran tasks (runs
-// name it in their node_id column); bench_workers: the ranks that ran on each.
+// name it in their node_id column); bench_workers: the ranks that ran on each;
+// bench_console: the end of what a run printed, for runs that did not end normally.
 const char* const benchTables = R"(CREATE TABLE bench_job (key TEXT PRIMARY KEY, value TEXT);
 CREATE TABLE bench_nodes
         (id INTEGER PRIMARY KEY AUTOINCREMENT, hostname TEXT, cpuinfo TEXT, cores INTEGER,
         memory_bytes INTEGER, os TEXT, ompl_version TEXT, bench_mpi_version TEXT,
         scheduler_job_id TEXT);
+CREATE TABLE bench_console
+        (runid INTEGER PRIMARY KEY, output TEXT,
+        FOREIGN KEY (runid) REFERENCES runs(id) ON DELETE CASCADE);
 CREATE TABLE bench_workers
         (rank INTEGER, nodeid INTEGER, pid INTEGER, joined DATETIME,
         FOREIGN KEY (nodeid) REFERENCES bench_nodes(id) ON DELETE CASCADE);
@@ -85,13 +89,16 @@ void createSchema(sqlite3* db) {
     execute(db, omplTables);
     execute(db, benchTables);
     Statement insertEnum(db, "INSERT INTO enums VALUES (?, ?, ?)");
-    const auto& names = plannerStatusNames();
-    for (std::size_t value = 0; value < names.size(); ++value)
-        insertEnum.reset()
-            .bind(1, std::string("status"))
-            .bind(2, static_cast<std::int64_t>(value))
-            .bind(3, names[value])
-            .run();
+    // OMPL's status, and bench_mpi's termination reason (records.hpp).
+    for (const auto& [name, values] : {std::make_pair("status", &plannerStatusNames()),
+                                       std::make_pair("termination", &terminationNames())}) {
+        for (std::size_t value = 0; value < values->size(); ++value)
+            insertEnum.reset()
+                .bind(1, std::string(name))
+                .bind(2, static_cast<std::int64_t>(value))
+                .bind(3, (*values)[value])
+                .run();
+    }
 }
 
 void rebuildOmplViews(sqlite3* db) {

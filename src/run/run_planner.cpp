@@ -51,8 +51,11 @@ std::string toText(bool value) { return std::to_string(static_cast<int>(value));
 class ProgressCollector {
   public:
     ProgressCollector(const ompl::base::Planner::PlannerProgressProperties& properties,
-                      double interval, RunRecord& record)
-        : properties_(properties), interval_(interval), record_(record) {
+                      const RunRequest& request, RunRecord& record)
+        : properties_(properties),
+          interval_(request.progressInterval),
+          onSample_(request.onProgressSample),
+          record_(record) {
         if (properties_.empty()) return;
         record_.progressNames.push_back("time REAL");
         for (const auto& [name, value] : properties_) record_.progressNames.push_back(name);
@@ -81,12 +84,15 @@ class ProgressCollector {
             for (const auto& [name, value] : properties_) sample[name] = value();
             std::vector<std::string> row;
             for (const auto& name : record_.progressNames) row.push_back(sample[name]);
+            if (onSample_) onSample_(record_.progressNames, row);
             record_.progress.push_back(std::move(row));
         }
     }
 
     const ompl::base::Planner::PlannerProgressProperties& properties_;
     const double interval_;
+    const std::function<void(const std::vector<std::string>&, const std::vector<std::string>&)>&
+        onSample_;
     RunRecord& record_;
     std::mutex mutex_;
     std::condition_variable wake_;
@@ -179,17 +185,24 @@ RunRecord runPlanner(Problem& problem, const PlannerRegistry& registry, const Pl
     si->getMotionValidator()->resetMotionCounter();
 
     auto status = ompl::base::PlannerStatus::UNKNOWN;
+    auto termination = Termination::Completed;
     auto start = Clock::now();
     try {
         planner->setup();
-        ProgressCollector progress(planner->getPlannerProgressProperties(),
-                                   request.progressInterval, record);
+        start = Clock::now();  // OMPL times solve() only
+        ProgressCollector progress(planner->getPlannerProgressProperties(), request, record);
         status = planner->solve(limits(request.timeLimit, request.memoryLimit));
         progress.stop();
+    } catch (const std::bad_alloc&) {
+        status = ompl::base::PlannerStatus::CRASH;
+        termination = Termination::MemoryLimit;
+        OMPL_ERROR("planner %s ran out of memory", planner->getName().c_str());
     } catch (const std::exception& e) {
         status = ompl::base::PlannerStatus::CRASH;
+        termination = Termination::Exception;
         OMPL_ERROR("planner %s threw: %s", planner->getName().c_str(), e.what());
     }
+    properties["termination ENUM"] = std::to_string(static_cast<int>(termination));
     properties["time REAL"] = formatReal(secondsSince(start));
     properties["memory REAL"] = formatReal(residentMemoryBytes() / (1024.0 * 1024.0));
     properties["status ENUM"] =
@@ -197,6 +210,7 @@ RunRecord runPlanner(Problem& problem, const PlannerRegistry& registry, const Pl
     properties["solved BOOLEAN"] = toText(pdef->hasExactSolution());
     properties["valid segment fraction REAL"] =
         formatReal(si->getMotionValidator()->getValidMotionFraction());
+    if (request.onSolved) request.onSolved(properties);
 
     if (pdef->hasSolution()) recordSolution(si, pdef, request.simplify, properties);
 

@@ -17,18 +17,25 @@ ExperimentSetupRecord TaskRunner::describe(std::uint32_t experiment) {
     return describeExperiment(problem(experiment), registry_, experiment);
 }
 
-RunRecord TaskRunner::run(const Task& task) {
-    const ExperimentSpec& experiment = job_.experiments.at(task.experiment);
+RunRequest TaskRunner::request(const Task& task) const {
+    const BenchmarkSpec& benchmark = job_.experiments.at(task.experiment).benchmark;
     RunRequest request;
-    request.timeLimit = experiment.benchmark.timeLimit;
-    request.memoryLimit = experiment.benchmark.memLimit;
-    request.simplify = experiment.benchmark.simplify;
-    request.progressInterval = experiment.benchmark.progressInterval;
-    request.savePaths = experiment.benchmark.savePaths;
+    request.timeLimit = benchmark.timeLimit;
+    request.memoryLimit = benchmark.memLimit;
+    request.simplify = benchmark.simplify;
+    request.progressInterval = benchmark.progressInterval;
+    request.savePaths = benchmark.savePaths;
     request.taskId = task.id;
     request.seed = task.seed;
-    return runPlanner(problem(task.experiment), registry_, experiment.planners.at(task.planner),
-                      request);
+    return request;
+}
+
+const PlannerSpec& TaskRunner::planner(const Task& task) const {
+    return job_.experiments.at(task.experiment).planners.at(task.planner);
+}
+
+RunRecord TaskRunner::run(const Task& task) {
+    return runPlanner(problem(task.experiment), registry_, planner(task), request(task));
 }
 
 }  // namespace bench_mpi

@@ -34,3 +34,6 @@ bench_mpi_script_test(check_omplapp_paths check_omplapp_paths.sh)
 bench_mpi_script_test(omplapp_rrtconnect omplapp_rrtconnect.sh)
 bench_mpi_script_test(mpi_farm mpi_farm.sh)
 set_tests_properties(integration.mpi_farm PROPERTIES RUN_SERIAL TRUE)
+bench_mpi_script_test(fault_injection fault_injection.sh)
+# It checks that no sandbox process of any bench_mpi is left, so nothing else may run.
+set_tests_properties(integration.fault_injection PROPERTIES RUN_SERIAL TRUE)

@@ -11,3 +11,7 @@ target_link_libraries(perf_time_limit_overshoot PRIVATE bench_mpi_run bench_mpi_
 
 add_executable(perf_farm_overhead farm_overhead.cpp)
 target_link_libraries(perf_farm_overhead PRIVATE bench_mpi_mpi bench_mpi_warnings)
+
+add_executable(perf_isolation_overhead isolation_overhead.cpp)
+target_link_libraries(perf_isolation_overhead PRIVATE bench_mpi_run bench_mpi_sandbox
+    bench_mpi_test_support bench_mpi_warnings)

@@ -3,8 +3,11 @@
 extern "C" {
 
 // Full stacks for allocations, so that the suppressions below can match OMPL's frames
-// (Debian's libompl is built without frame pointers).
-const char* __asan_default_options() { return "fast_unwind_on_malloc=0"; }
+// (Debian's libompl is built without frame pointers). Segfaults and aborts stay signals: the
+// sandbox tests check that a crashing run dies of its signal.
+const char* __asan_default_options() {
+    return "fast_unwind_on_malloc=0:handle_segv=0:handle_abort=0";
+}
 
 // Leaks inside OMPL 1.5.2 itself, each seen in the planner tests. They are OMPL's, not
 // bench_mpi's; with one process per run they end with the run.

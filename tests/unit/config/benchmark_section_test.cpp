@@ -1,4 +1,5 @@
-// [benchmark]: limits, run count, paths, simplification, and the job-level seed and output.
+// [benchmark]: limits, run count, paths, simplification, and the job-level seed, output and
+// plugins.
 
 #include <gtest/gtest.h>
 
@@ -103,6 +104,13 @@ TEST(ProgressInterval, IsPositiveSeconds) {
               kAt + "10: progress_interval = '0' must be greater than 0");
 }
 
+TEST(Grace, IsSecondsOfZeroOrMoreDefaultingToOne) {
+    EXPECT_EQ(parse(kValidJob).experiments[0].benchmark.grace, 1.0);
+    EXPECT_EQ(parseBenchmark("grace = 0\n").grace, 0.0);
+    EXPECT_EQ(parseBenchmark("grace = 2.5\n").grace, 2.5);
+    EXPECT_EQ(parseError(benchmarkJob("grace = -1\n")), kAt + "10: grace = '-1' must be 0 or more");
+}
+
 TEST(Seed, IsAJobLevelPositive63BitInteger) {
     EXPECT_FALSE(parse(kValidJob).seed);
     EXPECT_EQ(parse(benchmarkJob("seed = 42\n")).seed, 42u);
@@ -131,11 +139,41 @@ TEST(Output, ResolvesRelativeFoldersAgainstTheJobFolder) {
                   "file's folder)");
 }
 
-TEST(BenchmarkKeys, RejectsUnknownKeysListingTheKnownOnes) {
-    EXPECT_EQ(parseError(benchmarkJob("runs = 5\n")),
+TEST(Plugin, IsNoneByDefault) { EXPECT_TRUE(parse(kValidJob).plugins.empty()); }
+
+TEST(Plugin, MayBeRepeatedAndKeepsFileOrder) {
+    const Job job =
+        parse(benchmarkJob("plugin = lib/libmine.so\nplugin = /opt/p/libtheirs.so\n"
+                           "plugin = ../shared/./libold.so\n"));
+    ASSERT_EQ(job.plugins.size(), 3u);
+    EXPECT_EQ(job.plugins[0].path, std::filesystem::path("/jobs/study/lib/libmine.so"));
+    EXPECT_EQ(job.plugins[0].asWritten, "lib/libmine.so");
+    EXPECT_EQ(job.plugins[0].where.str(), kAt + "10");
+    EXPECT_EQ(job.plugins[1].path, std::filesystem::path("/opt/p/libtheirs.so"));
+    EXPECT_EQ(job.plugins[1].where.line, 11);
+    EXPECT_EQ(job.plugins[2].path, std::filesystem::path("/jobs/shared/libold.so"));
+    EXPECT_EQ(job.plugins[2].where.line, 12);
+}
+
+TEST(Plugin, ResolvesAgainstARelativeJobFolder) {
+    const Job job = parseJob(benchmarkJob("plugin = build/libmine.so\n"), "jobs/job.cfg");
+    ASSERT_EQ(job.plugins.size(), 1u);
+    EXPECT_EQ(job.plugins[0].path, std::filesystem::path("jobs/build/libmine.so"));
+}
+
+TEST(Plugin, NeedsAPath) {
+    EXPECT_EQ(parseError(benchmarkJob("plugin = a.so\nplugin =\n")),
               kAt +
-                  "10: unknown key 'runs' in [benchmark]; known keys: time_limit, mem_limit, "
-                  "run_count, output, save_paths, simplify, seed, progress_interval");
+                  "11: plugin is empty; give a path (a relative one is taken from the job "
+                  "file's folder)");
+}
+
+TEST(BenchmarkKeys, RejectsUnknownKeysListingTheKnownOnes) {
+    EXPECT_EQ(
+        parseError(benchmarkJob("runs = 5\n")),
+        kAt +
+            "10: unknown key 'runs' in [benchmark]; known keys: time_limit, mem_limit, "
+            "run_count, output, save_paths, simplify, seed, progress_interval, grace, plugin");
     EXPECT_EQ(parseError(benchmarkJob("Time_Limit = 5\n")),
               kAt + "10: Time_Limit: keys are case-sensitive: did you mean 'time_limit'?");
 }

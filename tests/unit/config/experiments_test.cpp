@@ -171,6 +171,21 @@ TEST(JobLevelKeys, BelongInTheSharedPart) {
               kAt +
                   "17: output applies to the whole job: give it in the [benchmark] before the "
                   "first [experiment]");
+    EXPECT_EQ(parseError(kValidJob + "[experiment]\n[benchmark]\nplugin = libmine.so\n"),
+              kAt +
+                  "17: plugin applies to the whole job: give it in the [benchmark] before the "
+                  "first [experiment]");
+}
+
+TEST(JobLevelKeys, PluginsOfTheSharedPartServeEveryExperiment) {
+    const Job job = parse(kValidJob +
+                          "[benchmark]\nplugin = a.so\n[experiment]\n[problem]\n"
+                          "name = one\n[experiment]\n[problem]\nname = two\n"
+                          "[benchmark]\nrun_count = 4\n");
+    ASSERT_EQ(job.plugins.size(), 1u);
+    EXPECT_EQ(job.plugins[0].path, std::filesystem::path("/jobs/study/a.so"));
+    ASSERT_EQ(job.experiments.size(), 2u);
+    EXPECT_EQ(job.experiments[1].benchmark.runCount, 4u);
 }
 
 TEST(ExperimentSection, HoldsNoKeys) {

@@ -64,8 +64,9 @@ Architecture: x86_64
 1000 MB per run
 2 runs per planner
 1.5 seconds spent to collect the data
-1 enum type
+2 enum type
 status|Unknown status|Invalid start|Invalid goal|Unrecognized goal type|Timeout|Approximate solution|Exact solution|Crash|Unknown status
+termination|completed|hard timeout|memory limit|signal|exception|exit without result
 2 planners
 geometric_RRTConnect
 1 common properties

@@ -51,8 +51,18 @@ TEST(ResultStoreSchema, FixedTablesHaveTheScriptsColumnsKeysAndForeignKeys) {
     for (const std::string table : {"plannerConfigs", "enums"})
         EXPECT_EQ(queryValue(ours, "SELECT sql FROM sqlite_master WHERE name = '" + table + "'"),
                   queryValue(theirs, "SELECT sql FROM sqlite_master WHERE name = '" + table + "'"));
-    EXPECT_EQ(queryRows(ours, "SELECT * FROM enums ORDER BY name, value"),
+    // OMPL's status enum as the script stores it; bench_mpi's termination enum beside it.
+    EXPECT_EQ(queryRows(ours, "SELECT * FROM enums WHERE name = 'status' ORDER BY value"),
               queryRows(theirs, "SELECT * FROM enums ORDER BY name, value"));
+    EXPECT_EQ(queryRows(ours,
+                        "SELECT value, description FROM enums WHERE name = 'termination' "
+                        "ORDER BY value"),
+              (Rows{{"0", "completed"},
+                    {"1", "hard timeout"},
+                    {"2", "memory limit"},
+                    {"3", "signal"},
+                    {"4", "exception"},
+                    {"5", "exit without result"}}));
 }
 
 TEST(ResultStoreSchema, BenchTablesOnlyAdd) {
@@ -60,7 +70,8 @@ TEST(ResultStoreSchema, BenchTablesOnlyAdd) {
     const auto ours = scratch.path() / "results.db";
     ResultStore::create(ours);
     EXPECT_EQ(queryRows(ours, "SELECT name FROM sqlite_master WHERE type = 'table' ORDER BY name"),
-              (Rows{{"bench_job"},
+              (Rows{{"bench_console"},
+                    {"bench_job"},
                     {"bench_nodes"},
                     {"bench_planner_properties"},
                     {"bench_workers"},

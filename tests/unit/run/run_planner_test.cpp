@@ -53,6 +53,7 @@ TEST(RunPlanner, SolvedRunHasOmplsPropertiesWithTheirTypes) {
                                             "solved BOOLEAN",
                                             "status ENUM",
                                             "task id INTEGER",
+                                            "termination ENUM",
                                             "time REAL",
                                             "valid segment fraction REAL"};
     EXPECT_EQ(keysOf(run.properties), expected);

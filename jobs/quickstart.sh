@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# From a fresh Debian 12 machine: installs what bench_mpi needs, builds it, and runs the
+# default job (jobs/quick2d.cfg) under mpirun: a master and two workers.
+#   bash jobs/quickstart.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash cluster/install-debian-deps.sh
+
+cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release
+cmake --build build/release -j"$(nproc)"
+
+# The master is one rank more than there are cores (it sleeps while it waits), and root
+# needs Open MPI's explicit consent.
+flags=(--oversubscribe)
+[ "$(id -u)" -ne 0 ] || flags+=(--allow-run-as-root)
+out="build/quickstart/quick2d-$(date +%Y%m%d-%H%M%S)"
+mkdir -p build/quickstart
+mpirun -n 3 "${flags[@]}" build/release/bench_mpi --out "$out" jobs/quick2d.cfg
+echo
+echo "Results: $out.db (SQLite, ompl_benchmark_statistics' schema) and $out.log (OMPL log)."
+sqlite3 -column -header "$out.db" \
+    "SELECT plannerConfigs.name AS planner, COUNT(*) AS runs, SUM(solved) AS solved,
+            ROUND(AVG(time), 4) AS mean_time_s
+     FROM runs JOIN plannerConfigs ON plannerConfigs.id = runs.plannerid GROUP BY plannerid"

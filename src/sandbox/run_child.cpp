@@ -1,0 +1,314 @@
+#include "run_child.hpp"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "bench_mpi/wire.hpp"
+#include "process_tree.hpp"
+
+namespace bench_mpi::sandbox {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr std::size_t kConsoleTailBytes = 16 * 1024;
+// How often the helper looks at a running child's memory and the clock: a bomb taking
+// 1 GB/s gets about 5 MB past its cap.
+constexpr auto kWatchInterval = std::chrono::milliseconds(5);
+// How long pipes may stay open after the child is gone (descendants that escaped its
+// process group may hold them) before the helper stops listening.
+constexpr auto kDrainAfterExit = std::chrono::milliseconds(200);
+
+struct Pipe {
+    int read = -1, write = -1;
+};
+
+double cpuSeconds(const rusage& usage) {
+    const auto seconds = [](const timeval& t) { return t.tv_sec + t.tv_usec / 1e6; };
+    return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
+Pipe makePipe() {
+    int fds[2];
+    if (pipe2(fds, O_CLOEXEC) != 0)
+        throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+    return {fds[0], fds[1]};
+}
+
+// The child: never returns.
+[[noreturn]] void runChild(TaskRunner& runner, const Task& task, std::uint64_t dataAtFork,
+                           int resultFd, int outputFd) {
+    setpgid(0, 0);
+    prctl(PR_SET_PDEATHSIG, SIGKILL);  // a run never outlives its helper
+    dup2(outputFd, STDOUT_FILENO);
+    dup2(outputFd, STDERR_FILENO);
+    int status = 0;
+    try {
+        // A backstop under the watchdog: allocations past the cap (with slack for thread
+        // stacks, which count as data but are mostly never touched) fail at once.
+        const double memoryLimit = runner.job().experiments.at(task.experiment).benchmark.memLimit;
+        const rlim_t backstop =
+            dataAtFork + static_cast<rlim_t>(memoryLimit * 1.25 * 1024 * 1024) + (512u << 20);
+        const rlimit data{backstop, backstop};
+        setrlimit(RLIMIT_DATA, &data);
+
+        RunRequest request = runner.request(task);
+        request.onProgressSample = [resultFd](const std::vector<std::string>& names,
+                                              const std::vector<std::string>& values) {
+            writeFrame(resultFd, static_cast<int>(ChildMessage::ProgressSample),
+                       encode(ProgressSample{names, values}));
+        };
+        request.onSolved = [resultFd](const PropertyMap& properties) {
+            writeFrame(resultFd, static_cast<int>(ChildMessage::Solved), encode(properties));
+        };
+        RunRecord record = runPlanner(runner.problem(task.experiment), runner.registry(),
+                                      runner.planner(task), request);
+        record.progress.clear();  // already streamed
+        rusage usage{};
+        getrusage(RUSAGE_SELF, &usage);
+        record.properties["memory REAL"] = formatReal(usage.ru_maxrss / 1024.0);
+        record.properties["cpu time REAL"] = formatReal(cpuSeconds(usage));
+        writeFrame(resultFd, static_cast<int>(ChildMessage::Final), encode(record));
+    } catch (const std::exception& e) {
+        try {
+            writeFrame(resultFd, static_cast<int>(ChildMessage::Failed),
+                       encode(std::string(e.what())));
+        } catch (...) {
+        }
+        status = 1;
+    }
+    std::cout.flush();
+    std::cerr.flush();
+    std::fflush(nullptr);
+    _exit(status);  // no destructors or atexit handlers of the helper's state
+}
+
+// The last bytes a child printed.
+class ConsoleTail {
+  public:
+    void append(const char* bytes, std::size_t size) {
+        text_.append(bytes, size);
+        if (text_.size() > 2 * kConsoleTailBytes) text_.erase(0, text_.size() - kConsoleTailBytes);
+    }
+    std::string text() const {
+        return text_.size() > kConsoleTailBytes ? text_.substr(text_.size() - kConsoleTailBytes)
+                                                : text_;
+    }
+
+  private:
+    std::string text_;
+};
+
+// Everything the helper learns about one child.
+struct Observation {
+    std::optional<PropertyMap> solved;
+    std::optional<RunRecord> final;
+    std::optional<std::string> failure;
+    std::vector<std::string> progressNames;
+    std::vector<std::vector<std::string>> progress;
+    ConsoleTail console;
+    std::optional<Termination> killedFor;
+    bool reaped = false;  // wait4 has the child's status and rusage
+    int waitStatus = 0;
+    rusage usage{};
+    double seconds = 0;  // fork to exit, as the helper saw it
+
+    void take(const Frame& frame) {
+        switch (static_cast<ChildMessage>(frame.kind)) {
+            case ChildMessage::ProgressSample: {
+                auto sample = decode<ProgressSample>(frame.payload);
+                progressNames = std::move(sample.names);
+                progress.push_back(std::move(sample.values));
+                break;
+            }
+            case ChildMessage::Solved:
+                solved = decode<PropertyMap>(frame.payload);
+                break;
+            case ChildMessage::Final:
+                final = decode<RunRecord>(frame.payload);
+                break;
+            case ChildMessage::Failed:
+                failure = decode<std::string>(frame.payload);
+                break;
+        }
+    }
+};
+
+// Reads what is there without blocking; false at end of file.
+bool drain(int fd, const std::function<void(const char*, std::size_t)>& sink) {
+    char buffer[65536];
+    while (true) {
+        const ssize_t got = ::read(fd, buffer, sizeof buffer);
+        if (got > 0) {
+            sink(buffer, static_cast<std::size_t>(got));
+            continue;
+        }
+        if (got == 0) return false;
+        if (errno == EINTR) continue;
+        return errno == EAGAIN || errno == EWOULDBLOCK;
+    }
+}
+
+// Watches the child until it has reported its whole record (it is then ended without waiting
+// for its exit: tearing down an address space takes milliseconds) or is gone.
+void watch(pid_t child, const ChildLimits& limits, int resultFd, int outputFd,
+           std::size_t baselineRss, Observation& seen) {
+    const auto start = Clock::now();
+    const auto deadline =
+        start + std::chrono::duration_cast<Clock::duration>(
+                    std::chrono::duration<double>(limits.timeLimit + limits.grace));
+    const std::uint64_t cap = static_cast<std::uint64_t>(limits.memoryLimit * 1024 * 1024);
+    FrameReader frames;
+    bool resultOpen = true, outputOpen = true;
+    std::optional<Clock::time_point> exitedAt;
+    auto stop = [&](Termination reason) {
+        if (!seen.killedFor) seen.killedFor = reason;
+        killProcessGroup(child);
+    };
+    auto lastLook = start;
+    while (!seen.final) {
+        if (!exitedAt && wait4(child, &seen.waitStatus, WNOHANG, &seen.usage) == child) {
+            seen.reaped = true;
+            exitedAt = Clock::now();
+            seen.seconds = std::chrono::duration<double>(*exitedAt - start).count();
+            killProcessGroup(child);  // what it started in its group goes with it
+        }
+        // Gone: take what is still in the pipes (descendants that left its process group may
+        // hold them open for a while).
+        if (exitedAt &&
+            ((!resultOpen && !outputOpen) || Clock::now() - *exitedAt > kDrainAfterExit))
+            break;
+        pollfd fds[2];
+        nfds_t count = 0;
+        if (resultOpen) fds[count++] = {resultFd, POLLIN, 0};
+        if (outputOpen) fds[count++] = {outputFd, POLLIN, 0};
+        if (count > 0)
+            poll(fds, count, static_cast<int>(kWatchInterval.count()));
+        else
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        if (resultOpen)
+            resultOpen = drain(
+                resultFd, [&](const char* bytes, std::size_t size) { frames.append(bytes, size); });
+        while (auto frame = frames.next()) seen.take(*frame);
+        if (outputOpen)
+            outputOpen = drain(outputFd, [&](const char* bytes, std::size_t size) {
+                seen.console.append(bytes, size);
+            });
+        const auto now = Clock::now();
+        if (exitedAt || now - lastLook < kWatchInterval) continue;
+        lastLook = now;
+        if (now >= deadline) stop(Termination::HardTimeout);
+        if (treeResidentBytes(child, baselineRss) > cap) stop(Termination::MemoryLimit);
+    }
+    if (seen.final) killProcessGroup(child);  // it is done; its exit is reaped later
+}
+
+// One record from what was seen, with a truthful status and termination reason.
+RunRecord recordOf(const Task& task, Observation& seen) {
+    RunRecord record;
+    if (seen.final)
+        record = std::move(*seen.final);
+    else if (seen.solved)
+        record.properties = *seen.solved;
+    PropertyMap& properties = record.properties;
+    record.taskId = task.id;
+    properties["task id INTEGER"] = std::to_string(task.id);
+    properties["run seed INTEGER"] = std::to_string(task.seed);
+    record.progressNames = seen.progressNames;
+    record.progress = std::move(seen.progress);
+
+    Termination termination = Termination::Completed;
+    if (seen.killedFor) {
+        termination = *seen.killedFor;
+    } else if (seen.final) {
+        termination = static_cast<Termination>(std::stoi(properties.at("termination ENUM")));
+    } else if (WIFSIGNALED(seen.waitStatus)) {
+        termination = Termination::Signal;
+        properties["termination signal INTEGER"] = std::to_string(WTERMSIG(seen.waitStatus));
+    } else if (seen.failure) {
+        termination = Termination::Exception;
+    } else {
+        termination = Termination::ExitWithoutResult;
+    }
+    properties["termination ENUM"] = std::to_string(static_cast<int>(termination));
+    if (termination != Termination::Completed && !seen.final) {
+        // The planner's own status if solve() returned before things went wrong; else OMPL's
+        // nearest: Timeout for a hard timeout, Crash for everything else.
+        if (!seen.solved)
+            properties["status ENUM"] = termination == Termination::HardTimeout ? "4" : "7";
+        properties.emplace("solved BOOLEAN", "0");
+        properties.emplace("time REAL", formatReal(seen.seconds));
+    }
+    // The run process's peak resident set and its CPU time: what it measured of itself at
+    // its end, or what wait4 reports of it when it did not get there.
+    if (!seen.final) {
+        properties["memory REAL"] = formatReal(seen.usage.ru_maxrss / 1024.0);
+        properties["cpu time REAL"] = formatReal(cpuSeconds(seen.usage));
+    }
+    if (termination != Termination::Completed) {
+        record.consoleTail = seen.console.text();
+        if (seen.failure) record.consoleTail += "\nbench_mpi: " + *seen.failure + "\n";
+    }
+    return record;
+}
+
+}  // namespace
+
+IsolatedRuns::~IsolatedRuns() { finish(); }
+
+void IsolatedRuns::finish() {
+    if (unreaped_ > 0) waitpid(unreaped_, nullptr, 0);  // it was sent SIGKILL
+    unreaped_ = -1;
+    killAndReapOrphans();
+}
+
+RunRecord IsolatedRuns::run(TaskRunner& runner, const Task& task) {
+    finish();
+    const BenchmarkSpec& benchmark = runner.job().experiments.at(task.experiment).benchmark;
+    const ChildLimits limits{benchmark.timeLimit, benchmark.grace, benchmark.memLimit};
+    runner.problem(task.experiment);  // built here, shared by every child
+    const Pipe result = makePipe();
+    const Pipe output = makePipe();
+    const std::uint64_t residentAtFork = residentBytes(getpid());
+    const std::uint64_t dataAtFork = dataSegmentBytes(getpid());
+    std::cout.flush();
+    std::fflush(nullptr);  // nothing of the helper's buffers may be printed twice
+    const pid_t child = fork();
+    if (child < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+    if (child == 0) {
+        close(result.read);
+        close(output.read);
+        runChild(runner, task, dataAtFork, result.write, output.write);
+    }
+    setpgid(child, child);  // also here, so that a kill never races the child's own call
+    close(result.write);
+    close(output.write);
+    fcntl(result.read, F_SETFL, O_NONBLOCK);
+    fcntl(output.read, F_SETFL, O_NONBLOCK);
+    Observation seen;
+    watch(child, limits, result.read, output.read, residentAtFork, seen);
+    close(result.read);
+    close(output.read);
+    if (seen.reaped)
+        killAndReapOrphans();
+    else
+        unreaped_ = child;
+    return recordOf(task, seen);
+}
+
+}  // namespace bench_mpi::sandbox

@@ -1,0 +1,57 @@
+#pragma once
+// The sandbox helper's one operation: run a task in a fresh child process and watch it.
+
+#include <sys/types.h>
+
+#include "bench_mpi/matrix.hpp"
+#include "bench_mpi/records.hpp"
+#include "bench_mpi/run.hpp"
+
+namespace bench_mpi::sandbox {
+
+// Frames from a run's process to the helper.
+enum class ChildMessage : int {
+    ProgressSample = 1,  // ProgressSample
+    Solved = 2,          // PropertyMap: what solve() left, before post-processing
+    Final = 3,           // RunRecord (its progress was streamed before)
+    Failed = 4,          // std::string: an error outside the planner's solve()
+};
+
+struct ProgressSample {
+    std::vector<std::string> names;
+    std::vector<std::string> values;
+
+    template <class Archive>
+    void serialize(Archive& ar, unsigned /*version*/) {
+        ar& names& values;
+    }
+};
+
+struct ChildLimits {
+    double timeLimit = 0;    // the run's own limit, which the planner is asked to keep
+    double grace = 1;        // seconds beyond it before the child is killed
+    double memoryLimit = 0;  // MB the run may add to its resident memory
+};
+
+// Runs tasks, each in a fresh child process forked from this one (so the problems already
+// built here are shared copy-on-write), and watches each until it has reported or is gone.
+class IsolatedRuns {
+  public:
+    IsolatedRuns() = default;
+    ~IsolatedRuns();
+    IsolatedRuns(const IsolatedRuns&) = delete;
+    IsolatedRuns& operator=(const IsolatedRuns&) = delete;
+
+    // Always returns one record, whatever the planner did. The task's problem is built here,
+    // before the fork, so no run pays for loading meshes.
+    RunRecord run(TaskRunner& runner, const Task& task);
+
+    // Waits for the last run's process (sent SIGKILL once it had reported) and ends whatever
+    // it left behind. Each run() starts with this; the destructor ends with it.
+    void finish();
+
+  private:
+    pid_t unreaped_ = -1;
+};
+
+}  // namespace bench_mpi::sandbox

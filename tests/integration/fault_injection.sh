@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# Misbehaving planners (tests/fault_injection) mixed with normal ones, without and with
+# mpirun: exactly one row per task with the right status and termination reason, hard limits
+# that hold, normal planners' results unchanged whoever runs them, and no process left.
+source "$(dirname "$0")/lib.sh"
+job="$SOURCE_DIR/tests/data/faults.cfg"
+plugin=${FAULT_PLUGIN:?}
+planners=15
+runs=$((planners * 2))
+
+helpers_alive() { pgrep -f -- "--sandbox-helper" || true; }
+[ -z "$(helpers_alive)" ] || fail "sandbox helpers alive before the test (run it alone)"
+
+# planner -> "status termination" expected for both of its runs
+declare -A expected=(
+    [geometric_RRTConnect]="6 completed" [geometric_KPIECE1]="6 completed"
+    [geometric_Segfault]="7 signal" [geometric_Abort]="7 signal" [geometric_Throws]="7 exception"
+    [geometric_Terminate]="7 signal" [geometric_Exit0]="7 exit without result"
+    [geometric_Exit3]="7 exit without result" [geometric_Spin]="4 hard timeout"
+    [geometric_SpinBlockSigterm]="4 hard timeout" [geometric_MemBomb]="7 memory limit"
+    [geometric_Threads]="4 completed" [geometric_Children]="4 completed"
+    [geometric_Flood]="4 completed" [geometric_Sleepy]="4 completed"
+)
+
+check_database() {
+    local db=$1 label=$2
+    [ "$(sql "$db" "SELECT COUNT(*) FROM runs")" -eq $runs ] || fail "$label: not one row per task"
+    [ "$(sql "$db" "SELECT COUNT(DISTINCT task_id) FROM runs")" -eq $runs ] || fail "$label: a task twice"
+    while IFS='|' read -r name status termination; do
+        want=${expected[$name]:-}
+        [ -n "$want" ] || fail "$label: unexpected planner $name"
+        [ "$status $termination" = "$want" ] || fail "$label: $name ended '$status $termination', expected '$want'"
+    done < <(sql "$db" "SELECT p.name, r.status, e.description FROM runs r
+                        JOIN plannerConfigs p ON p.id = r.plannerid
+                        JOIN enums e ON e.name = 'termination' AND e.value = r.termination")
+    signals=$(sql "$db" "SELECT p.name || '=' || r.termination_signal FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid WHERE r.termination_signal IS NOT NULL GROUP BY p.name ORDER BY p.name" | tr '\n' ' ')
+    [ "$signals" = "geometric_Abort=6 geometric_Segfault=11 geometric_Terminate=6 " ] || fail "$label: signals $signals"
+    # Hard timeout: time_limit 0.5 + grace 0.3, within 0.1 s.
+    late=$(sql "$db" "SELECT COUNT(*) FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid WHERE p.name LIKE 'geometric_Spin%' AND (time < 0.8 OR time > 0.9)")
+    [ "$late" -eq 0 ] || fail "$label: $late hard timeouts outside [0.8, 0.9] s"
+    # The memory bomb's peak stays near its 100 MB cap (the run also holds what it inherited).
+    bomb=$(sql "$db" "SELECT MAX(memory) FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid WHERE p.name = 'geometric_MemBomb'")
+    awk -v m="$bomb" 'BEGIN { exit !(m > 100 && m < 100 * 1.05 + 150) }' || fail "$label: memory bomb peaked at $bomb MB"
+    tails=$(sql "$db" "SELECT COUNT(*) FROM bench_console c JOIN runs r ON r.id = c.runid WHERE r.termination <> 0")
+    [ "$tails" -gt 0 ] || fail "$label: no console output kept for failed runs"
+    "${OMPL_ROUNDTRIP_CHECK:?}" "$db" "${db%.db}.log" >/dev/null || fail "$label: round trip differs"
+    sql "$db" "SELECT r.task_id, r.graph_states, r.solution_length FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid WHERE p.name IN ('geometric_RRTConnect', 'geometric_KPIECE1') ORDER BY r.task_id" >"${db%.db}.normal"
+    [ -z "$(helpers_alive)" ] || fail "$label: sandbox processes left behind: $(helpers_alive)"
+    zombies=$(ps -eo stat=,comm= | awk '$1 ~ /^Z/ && $2 ~ /bench_mpi/' | wc -l)
+    [ "$zombies" -eq 0 ] || fail "$label: $zombies zombie processes"
+    echo "$label: $runs rows, statuses and terminations as expected, nothing left running"
+}
+
+expect_exit 0 "$BENCH_MPI" --plugin "$plugin" --out "$SCRATCH/alone" "$job"
+check_database "$SCRATCH/alone.db" "without mpirun"
+expect_exit 0 run_mpi 3 "$BENCH_MPI" --plugin "$plugin" --order=ompl --out "$SCRATCH/farm" "$job"
+check_database "$SCRATCH/farm.db" "mpirun -n 3"
+diff "$SCRATCH/alone.normal" "$SCRATCH/farm.normal" || fail "normal planners' results changed"

@@ -1,0 +1,140 @@
+// What running each task in its own process costs: the same runs in this process and through
+// the sandbox (a helper that holds the loaded problem and forks a child per run), side by
+// side, on OMPL.app's bugtrap problem (a 5212-triangle world) with a 1 ms rrtconnect run, so
+// that the planner's share is small and the same in both columns.
+//
+//   perf_isolation_overhead BENCH_MPI_BINARY [runs, default 200]
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include <ompl/util/Console.h>
+
+#include "bench_mpi/planners.hpp"
+#include "bench_mpi/run.hpp"
+#include "bench_mpi/sandbox.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Timing {
+    double median = 0, mean = 0;
+};
+
+template <class Run>
+Timing time(const bench_mpi::TaskMatrix& matrix, Run&& run) {
+    std::vector<double> seconds;
+    for (const bench_mpi::Task& task : matrix.tasks()) {
+        const auto start = Clock::now();
+        run(task);
+        seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+    }
+    Timing timing;
+    for (double s : seconds) timing.mean += s / seconds.size();
+    std::nth_element(seconds.begin(), seconds.begin() + seconds.size() / 2, seconds.end());
+    timing.median = seconds[seconds.size() / 2];
+    return timing;
+}
+
+// bugtrap.cfg with one 1 ms rrtconnect instance, `runs` runs, no simplification.
+std::string bugtrapJob(const std::filesystem::path& cfg, int runs) {
+    std::ifstream in(cfg);
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string job = text.str();
+    job = job.substr(0, job.find("[planner]"));
+    job = std::regex_replace(job, std::regex("time_limit=.*"), "time_limit=0.001");
+    job = std::regex_replace(job, std::regex("run_count=.*"),
+                             "run_count=" + std::to_string(runs) + "\nsimplify=0\nseed=1");
+    return job + "[planner]\nrrtconnect=\n";
+}
+
+long childPageFaults() {
+    rusage usage{};
+    getrusage(RUSAGE_CHILDREN, &usage);
+    return usage.ru_minflt;
+}
+
+// The cost of one copy-on-write page fault here: a forked child writes to pages it shares.
+double copyOnWriteFaultMicroseconds() {
+    constexpr std::size_t pages = 4096, pageSize = 4096;
+    std::vector<char> shared(pages * pageSize, 1);
+    int channel[2];
+    if (pipe(channel) != 0) return 0;
+    const pid_t child = fork();
+    if (child == 0) {
+        const auto start = Clock::now();
+        for (std::size_t page = 0; page < pages; ++page) shared[page * pageSize] = 2;
+        const double perFault =
+            std::chrono::duration<double, std::micro>(Clock::now() - start).count() / pages;
+        if (write(channel[1], &perFault, sizeof perFault) != sizeof perFault) _exit(1);
+        _exit(0);
+    }
+    double perFault = 0;
+    if (read(channel[0], &perFault, sizeof perFault) != sizeof perFault) perFault = 0;
+    waitpid(child, nullptr, 0);
+    close(channel[0]);
+    close(channel[1]);
+    return perFault;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc < 2) {
+        std::fprintf(stderr, "usage: %s BENCH_MPI_BINARY [runs]\n", argv[0]);
+        return 2;
+    }
+    const int runs = argc > 2 ? std::atoi(argv[2]) : 200;
+    const auto problems = bench_mpi::test::omplappProblems();
+    if (!problems) {
+        std::fprintf(stderr, "OMPL.app's problems folder is needed (BENCH_MPI_OMPLAPP_PROBLEMS)\n");
+        return 2;
+    }
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    const auto cfg = *problems / "3D" / "bugtrap.cfg";
+    const bench_mpi::JobSource source{cfg.string(), bugtrapJob(cfg, runs), {}};
+    const bench_mpi::Job job = bench_mpi::parseJob(source.text, source.file);
+    const bench_mpi::TaskMatrix matrix(job, 1, bench_mpi::TaskOrder::Ompl);
+
+    const auto registry = bench_mpi::PlannerRegistry::builtin();
+    bench_mpi::TaskRunner runner(job, registry);
+    runner.problem(0);  // both columns start with the problem loaded
+    const Timing inProcess = time(matrix, [&](const bench_mpi::Task& task) { runner.run(task); });
+
+    Timing isolated;
+    const long faultsBefore = childPageFaults();
+    {
+        bench_mpi::Sandbox sandbox(argv[1], source);
+        sandbox.run(matrix.tasks().front());  // the helper loads the problem once
+        isolated = time(matrix, [&](const bench_mpi::Task& task) { sandbox.run(task); });
+    }
+    // The helper has been reaped, and with it the counts of the runs it reaped.
+    const double faultsPerRun = double(childPageFaults() - faultsBefore) / (runs + 1);
+    const double faultMicroseconds = copyOnWriteFaultMicroseconds();
+
+    std::printf("bugtrap (%s), %d runs of rrtconnect with a 1 ms limit\n\n", cfg.c_str(), runs);
+    std::printf("%-28s %12s %12s\n", "", "median ms", "mean ms");
+    std::printf("%-28s %12.3f %12.3f\n", "in this process", inProcess.median * 1e3,
+                inProcess.mean * 1e3);
+    std::printf("%-28s %12.3f %12.3f\n", "sandboxed (fork per run)", isolated.median * 1e3,
+                isolated.mean * 1e3);
+    std::printf("%-28s %12.3f %12.3f\n", "isolation overhead",
+                (isolated.median - inProcess.median) * 1e3, (isolated.mean - inProcess.mean) * 1e3);
+    std::printf(
+        "\nA run's process takes %.0f page faults (helper's included); on this machine a\n"
+        "copy-on-write fault costs %.1f us, so they account for %.2f ms of each run.\n",
+        faultsPerRun, faultMicroseconds, faultsPerRun * faultMicroseconds / 1e3);
+    return 0;
+}

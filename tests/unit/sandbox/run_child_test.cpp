@@ -1,0 +1,197 @@
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include <ompl/base/Planner.h>
+
+#include "bench_mpi/planners.hpp"
+#include "easy_problems.hpp"
+#include "process_tree.hpp"
+#include "run_child.hpp"
+
+namespace bench_mpi {
+namespace {
+
+// Counts iterations as a progress property and never looks at its termination condition.
+class ProgressThenHang : public ompl::base::Planner {
+  public:
+    explicit ProgressThenHang(const ompl::base::SpaceInformationPtr& si)
+        : Planner(si, "ProgressThenHang") {
+        addPlannerProgressProperty("iterations INTEGER",
+                                   [this] { return std::to_string(iterations_.load()); });
+    }
+    ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition&) override {
+        while (true) ++iterations_;
+    }
+
+  private:
+    std::atomic<long> iterations_{0};
+};
+
+PlannerRegistry faultRegistry() {
+    PlannerRegistry registry = PlannerRegistry::builtin();
+    loadPlugin(registry, BENCH_MPI_FAULT_PLUGIN);
+    registry.add({"progressthenhang", "test::ProgressThenHang",
+                  [](const ompl::base::SpaceInformationPtr& si) {
+                      return std::make_shared<ProgressThenHang>(si);
+                  }});
+    return registry;
+}
+
+// One run of `planner` on the easy problem, in a child, with short limits.
+class RunInChild : public ::testing::Test {
+  protected:
+    RunRecord run(const std::string& planner, double timeLimit = 0.3, double grace = 0.2,
+                  double memLimit = 300) {
+        job_.experiments = {test::easySE2Experiment(dir_, planner)};
+        BenchmarkSpec& benchmark = job_.experiments[0].benchmark;
+        benchmark.timeLimit = timeLimit;
+        benchmark.grace = grace;
+        benchmark.memLimit = memLimit;
+        TaskRunner runner(job_, registry_);
+        const auto start = std::chrono::steady_clock::now();
+        RunRecord record = runs_.run(runner, Task{5, 0, 0, 0, 77});
+        wallSeconds_ =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return record;
+    }
+
+    static std::string termination(const RunRecord& run) {
+        return terminationNames().at(std::stoi(run.properties.at("termination ENUM")));
+    }
+
+    // Once the next run has started (or the runs have ended), nothing of a run is left.
+    void expectNoChildLeft() {
+        runs_.finish();
+        const auto tasks = "/proc/" + std::to_string(getpid()) + "/task";
+        for (const auto& task : std::filesystem::directory_iterator(tasks)) {
+            std::ifstream children(task.path() / "children");
+            std::string line;
+            std::getline(children, line);
+            EXPECT_EQ(line, "") << "a process of the run is still alive";
+        }
+    }
+
+    test::ScratchDir dir_;
+    Job job_;
+    PlannerRegistry registry_ = faultRegistry();
+    sandbox::IsolatedRuns runs_;
+    double wallSeconds_ = 0;
+};
+
+TEST_F(RunInChild, ANormalPlannerCompletesWithTheSameResultAsInProcess) {
+    const RunRecord child = run("rrtconnect", 5);
+    EXPECT_EQ(termination(child), "completed");
+    EXPECT_EQ(child.properties.at("status ENUM"), "6");
+    EXPECT_EQ(child.properties.at("task id INTEGER"), "5");
+    EXPECT_EQ(child.properties.at("run seed INTEGER"), "77");
+    EXPECT_GT(std::stod(child.properties.at("memory REAL")), 1.0);
+    EXPECT_EQ(child.properties.count("cpu time REAL"), 1u);
+    EXPECT_TRUE(child.consoleTail.empty());
+    TaskRunner runner(job_, registry_);
+    const RunRecord here = runner.run(Task{5, 0, 0, 0, 77});
+    for (const char* property :
+         {"graph states INTEGER", "solution length REAL", "simplified solution length REAL"})
+        EXPECT_EQ(child.properties.at(property), here.properties.at(property)) << property;
+    expectNoChildLeft();
+}
+
+TEST_F(RunInChild, ASegfaultIsACrashBySignal11) {
+    const RunRecord record = run("segfault");
+    EXPECT_EQ(record.properties.at("status ENUM"), "7");
+    EXPECT_EQ(termination(record), "signal");
+    EXPECT_EQ(record.properties.at("termination signal INTEGER"), "11");
+    EXPECT_EQ(record.properties.at("solved BOOLEAN"), "0");
+    expectNoChildLeft();
+}
+
+TEST_F(RunInChild, AbortAndTerminateAreCrashesBySignal6) {
+    for (const char* planner : {"abort", "terminate"}) {
+        const RunRecord record = run(planner);
+        EXPECT_EQ(record.properties.at("status ENUM"), "7") << planner;
+        EXPECT_EQ(termination(record), "signal") << planner;
+        EXPECT_EQ(record.properties.at("termination signal INTEGER"), "6") << planner;
+    }
+    // What the run printed is kept: the C++ runtime's last words.
+    EXPECT_NE(run("terminate").consoleTail.find("terminate called"), std::string::npos);
+    expectNoChildLeft();
+}
+
+TEST_F(RunInChild, AnExceptionIsACrashWithItsReason) {
+    const RunRecord record = run("throws");
+    EXPECT_EQ(record.properties.at("status ENUM"), "7");
+    EXPECT_EQ(termination(record), "exception");
+    // The run measured the rest: OMPL's properties are all there.
+    EXPECT_EQ(record.properties.count("graph states INTEGER"), 1u);
+}
+
+TEST_F(RunInChild, ExitingBeforeAResultIsAnExitWithoutResult) {
+    for (const char* planner : {"exit0", "exit3"}) {
+        const RunRecord record = run(planner);
+        EXPECT_EQ(record.properties.at("status ENUM"), "7") << planner;
+        EXPECT_EQ(termination(record), "exit without result") << planner;
+    }
+}
+
+TEST_F(RunInChild, APlannerThatNeverStopsIsKilledAtTheLimitPlusGrace) {
+    for (const char* planner : {"spin", "spinblocksigterm"}) {
+        const RunRecord record = run(planner, 0.3, 0.2);
+        EXPECT_EQ(record.properties.at("status ENUM"), "4") << planner;
+        EXPECT_EQ(termination(record), "hard timeout") << planner;
+        EXPECT_GE(wallSeconds_, 0.5) << planner;
+        EXPECT_LT(wallSeconds_, 0.5 + 0.1) << planner;
+        EXPECT_GT(std::stod(record.properties.at("cpu time REAL")), 0.3) << planner;
+    }
+    expectNoChildLeft();
+}
+
+TEST_F(RunInChild, AMemoryBombIsStoppedNearItsCap) {
+    const double capMb = 400;
+    // What a run holds without adding anything: the problem it shares with the helper.
+    const double idle = std::stod(run("sleepy", 0.05).properties.at("memory REAL"));
+    const RunRecord record = run("membomb", 30, 1, capMb);
+    EXPECT_EQ(record.properties.at("status ENUM"), "7");
+    EXPECT_EQ(termination(record), "memory limit");
+    // It added at most 5% more than its cap (the bomb adds 10 MB at a time).
+    EXPECT_LT(std::stod(record.properties.at("memory REAL")) - idle, capMb * 1.05);
+    EXPECT_GT(std::stod(record.properties.at("memory REAL")) - idle, capMb);
+    EXPECT_LT(wallSeconds_, 5.0);
+    expectNoChildLeft();
+}
+
+TEST_F(RunInChild, ThreadsAndChildProcessesEndWithTheRun) {
+    for (const char* planner : {"threads", "children"}) {
+        const RunRecord record = run(planner);
+        EXPECT_EQ(termination(record), "completed") << planner;
+        EXPECT_EQ(record.properties.at("status ENUM"), "4") << planner;
+        expectNoChildLeft();
+    }
+}
+
+TEST_F(RunInChild, FloodingOutputNeitherBlocksNorCorruptsTheResult) {
+    const RunRecord record = run("flood");
+    EXPECT_EQ(termination(record), "completed");
+    EXPECT_EQ(record.properties.at("status ENUM"), "4");
+    EXPECT_EQ(record.properties.at("task id INTEGER"), "5");
+    EXPECT_LT(wallSeconds_, 1.0);
+}
+
+TEST_F(RunInChild, ProgressSamplesTakenBeforeAKillAreKept) {
+    job_.experiments = {test::easySE2Experiment(dir_, "progressthenhang")};
+    job_.experiments[0].benchmark.progressInterval = 0.05;
+    job_.experiments[0].benchmark.timeLimit = 0.3;
+    job_.experiments[0].benchmark.grace = 0.2;
+    TaskRunner runner(job_, registry_);
+    const RunRecord record = runs_.run(runner, Task{1, 0, 0, 0, 3});
+    EXPECT_EQ(termination(record), "hard timeout");
+    EXPECT_EQ(record.progressNames, (std::vector<std::string>{"iterations INTEGER", "time REAL"}));
+    // Samples every 0.05 s for 0.5 s.
+    EXPECT_GE(record.progress.size(), 8u);
+    EXPECT_LE(record.progress.size(), 10u);
+}
+
+}  // namespace
+}  // namespace bench_mpi
