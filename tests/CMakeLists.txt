@@ -38,6 +38,9 @@ function(bench_mpi_unit_test module)
         list(APPEND sources ${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/sanitizer_defaults.cpp)
     endif()
     add_executable(${module}_test ${sources})
+    if(BENCH_MPI_SANITIZE)
+        target_compile_definitions(${module}_test PRIVATE BENCH_MPI_SANITIZED_BUILD)
+    endif()
     target_link_libraries(${module}_test PRIVATE bench_mpi_${module} bench_mpi_test_support
         GTest::gtest_main bench_mpi_warnings ${T_UNPARSED_ARGUMENTS})
     gtest_discover_tests(${module}_test TEST_PREFIX "${module}."

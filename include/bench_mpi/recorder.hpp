@@ -29,6 +29,13 @@ struct OutputFiles {
 // writes one log per experiment: <name>.<experiment>.log.
 OutputFiles outputFilesFor(const Job& job, const std::optional<std::filesystem::path>& prefix);
 
+struct ExperimentSummary {
+    std::string name;
+    std::uint64_t runs = 0;
+    double wallSeconds = 0;     // first task handed out to last result stored
+    double computeSeconds = 0;  // the runs' own times, summed
+};
+
 class JobRecorder {
   public:
     // Creates the experiments rows (their setup text arrives later, from a worker).
@@ -46,7 +53,7 @@ class JobRecorder {
     // cover every node that ran one of its runs.
     void recordRun(const Task& task, RunRecord run, int rank);
     // Stores the experiments' total times and the views, and writes every log.
-    void finish();
+    std::vector<ExperimentSummary> finish();
 
     const OutputFiles& files() const { return files_; }
 
@@ -59,6 +66,8 @@ class JobRecorder {
         std::optional<std::chrono::steady_clock::time_point> firstStart, lastEnd;
         std::map<std::uint32_t, std::pair<double, std::filesystem::path>> bestPaths;
         std::set<std::int64_t> nodeIds;  // that ran its runs
+        std::uint64_t runs = 0;
+        double computeSeconds = 0;
     };
     struct Node {
         std::int64_t id = 0;

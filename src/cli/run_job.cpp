@@ -85,8 +85,12 @@ JobSource sourceOf(const Job& job, const CommandLine& commandLine) {
         job.file.string(), job.text, {commandLine.plugins.begin(), commandLine.plugins.end()}};
 }
 
-void printSummary(const MasterReport& report, bool masterHasItsOwnProcess,
-                  const OutputFiles& files) {
+void printSummary(const std::vector<ExperimentSummary>& experiments, const MasterReport& report,
+                  bool masterHasItsOwnProcess, const OutputFiles& files) {
+    for (const ExperimentSummary& experiment : experiments)
+        std::fprintf(stderr, "experiment %s: %llu runs in %.1f s, %.1f s of planning summed\n",
+                     experiment.name.c_str(), static_cast<unsigned long long>(experiment.runs),
+                     experiment.wallSeconds, experiment.computeSeconds);
     const double cpu = masterHasItsOwnProcess ? report.processCpuSeconds : report.threadCpuSeconds;
     std::fprintf(stderr, "master: %.2f s CPU in %.1f s (%.2f%% of a core)%s\n", cpu,
                  report.wallSeconds, report.wallSeconds > 0 ? 100 * cpu / report.wallSeconds : 0.0,
@@ -133,8 +137,7 @@ int runMasterSide(Transport& transport, const CommandLine& commandLine, bool own
     if (startLocalWorker) startLocalWorker(*prepared);
     const MasterReport report = runMaster(transport, matrix, *recorder, options);
     progress.finish();
-    recorder->finish();
-    printSummary(report, ownProcess, files);
+    printSummary(recorder->finish(), report, ownProcess, files);
     return 0;
 }
 

@@ -1,3 +1,4 @@
+#include <cstdlib>
 #include <ctime>
 #include <fstream>
 #include <functional>
@@ -125,6 +126,10 @@ void JobRecorder::recordRun(const Task& task, RunRecord run, int rank) {
     store_.addRun(experiment.id, experiment.plannerIds.at(task.planner), run);
     if (experiment.nodeIds.insert(node.id).second) describeNodes(experiment);
     experiment.lastEnd = std::chrono::steady_clock::now();
+    ++experiment.runs;
+    const auto time = run.properties.find("time REAL");
+    if (time != run.properties.end())
+        experiment.computeSeconds += std::strtod(time->second.c_str(), nullptr);
     if (!run.pathText.empty()) writePath(task, run, experiment);
 }
 
@@ -144,20 +149,23 @@ void JobRecorder::writePath(const Task& task, const RunRecord& run, ExperimentSt
     writeFileAtomically(pathFile, [&](std::ostream& out) { out << run.pathText; });
 }
 
-void JobRecorder::finish() {
-    for (std::size_t e = 0; e < experiments_.size(); ++e) {
-        ExperimentState& experiment = experiments_[e];
+std::vector<ExperimentSummary> JobRecorder::finish() {
+    std::vector<ExperimentSummary> summaries;
+    for (ExperimentState& experiment : experiments_) {
         if (experiment.firstStart && experiment.lastEnd) {
             experiment.row.totalTime =
                 std::chrono::duration<double>(*experiment.lastEnd - *experiment.firstStart).count();
         }
         store_.updateExperiment(experiment.id, experiment.row);
+        summaries.push_back({experiment.row.name, experiment.runs, experiment.row.totalTime,
+                             experiment.computeSeconds});
     }
     store_.rebuildViews();
     for (std::size_t e = 0; e < experiments_.size(); ++e) {
         writeFileAtomically(files_.logs.at(e),
                             [&](std::ostream& out) { store_.writeLog(experiments_[e].id, out); });
     }
+    return summaries;
 }
 
 }  // namespace bench_mpi

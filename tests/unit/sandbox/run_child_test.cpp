@@ -15,6 +15,12 @@
 namespace bench_mpi {
 namespace {
 
+#ifdef BENCH_MPI_SANITIZED_BUILD
+constexpr bool kSanitizedBuild = true;
+#else
+constexpr bool kSanitizedBuild = false;
+#endif
+
 // Counts iterations as a progress property and never looks at its termination condition.
 class ProgressThenHang : public ompl::base::Planner {
   public:
@@ -137,6 +143,7 @@ TEST_F(RunInChild, ExitingBeforeAResultIsAnExitWithoutResult) {
 }
 
 TEST_F(RunInChild, APlannerThatNeverStopsIsKilledAtTheLimitPlusGrace) {
+    if (kSanitizedBuild) GTEST_SKIP() << "timings under the sanitizers are not a normal build's";
     for (const char* planner : {"spin", "spinblocksigterm"}) {
         const RunRecord record = run(planner, 0.3, 0.2);
         EXPECT_EQ(record.properties.at("status ENUM"), "4") << planner;
@@ -149,6 +156,7 @@ TEST_F(RunInChild, APlannerThatNeverStopsIsKilledAtTheLimitPlusGrace) {
 }
 
 TEST_F(RunInChild, AMemoryBombIsStoppedNearItsCap) {
+    if (kSanitizedBuild) GTEST_SKIP() << "AddressSanitizer's shadow memory counts as the run's";
     const double capMb = 400;
     // What a run holds without adding anything: the problem it shares with the helper.
     const double idle = std::stod(run("sleepy", 0.05).properties.at("memory REAL"));
