@@ -7,6 +7,10 @@ function(bench_mpi_test_plugin name source)
 endfunction()
 
 bench_mpi_test_plugin(bench_mpi_fault_planners fault_planners.cpp)
+# Its planners must misbehave for real: UBSan would stop the null write before it segfaults.
+if(BENCH_MPI_SANITIZE)
+    target_compile_options(bench_mpi_fault_planners PRIVATE -fno-sanitize=all)
+endif()
 bench_mpi_test_plugin(bench_mpi_not_a_plugin not_a_plugin.cpp)
 bench_mpi_test_plugin(bench_mpi_misnamed_plugin misnamed_plugin.cpp)
 bench_mpi_test_plugin(bench_mpi_future_plugin future_plugin.cpp)
