@@ -43,6 +43,9 @@ struct Setting {
 
 enum class ProblemKind { SE2, SE3 };
 enum class StateSpaceKind { SE2, Dubins, DubinsSymmetric, ReedsShepp };  // SE2 problems only
+// `control =`: OMPL.app's kinodynamic systems, planned with control planners. The cars move in
+// SE2 problems, the blimp and the quadrotor in SE3 ones.
+enum class ControlSystem { None, KinematicCar, DynamicCar, Blimp, Quadrotor };
 enum class ObjectiveKind { None, PathLength, MaxMinClearance, MechanicalWork };
 enum class SavePaths { None, All, Best };
 
@@ -87,9 +90,11 @@ struct ProblemSpec {
     SourceLocation objectiveAt;
     StateSpaceKind stateSpace = StateSpaceKind::SE2;
     double turningRadius = 1.0;
+    ControlSystem control = ControlSystem::None;  // None: a geometric problem
     // Keys of [problem] that OMPL.app passes on as "context": `sampler` and its parameters,
-    // and SpaceInformation parameters such as longest_valid_segment_fraction. Checked by the
-    // problem module against what the space declares.
+    // and SpaceInformation parameters such as longest_valid_segment_fraction (and, for control
+    // problems, min_control_duration, max_control_duration, propagation_step_size). Checked by
+    // the problem module against what the space declares.
     std::vector<Setting> context;
 };
 

@@ -1,8 +1,10 @@
 #pragma once
 // The planners a job can name: OMPL.app's short names for every planner OMPL 1.5.2 ships,
-// plus names for those OMPL.app cannot reach. Parameters go through OMPL's own ParamSet, so
-// every parameter a planner declares is settable and nothing else is. Plugins (shared libraries
-// written against bench_mpi/plugin.hpp) add planners of their own.
+// plus names for those OMPL.app cannot reach. Geometric planners plan geometric problems and
+// control planners kinodynamic (`control =`) ones; rrt, est, kpiece, pdst and sst name one of
+// each, so a name is looked up with the problem's kind. Parameters go through OMPL's own
+// ParamSet, so every parameter a planner declares is settable and nothing else is. Plugins
+// (shared libraries written against bench_mpi/plugin.hpp) add geometric planners of their own.
 
 #include <filesystem>
 #include <functional>
@@ -17,23 +19,34 @@
 
 namespace bench_mpi {
 
+enum class PlannerKind { Geometric, Control };
+
+// "geometric" or "control".
+const char* kindName(PlannerKind kind);
+
 struct PlannerEntry {
     std::string shortName;  // as written in [planner], lower case
     std::string className;  // "ompl::geometric::RRTConnect", for listings
+    // Called with a control::SpaceInformation for a control planner.
     std::function<ompl::base::PlannerPtr(const ompl::base::SpaceInformationPtr&)> allocate;
+    PlannerKind kind = PlannerKind::Geometric;
 };
 
 class PlannerRegistry {
   public:
-    // Every geometric planner of OMPL 1.5.2 that can be built from a SpaceInformation alone.
+    // Every planner of OMPL 1.5.2 that can be built from a SpaceInformation alone: all the
+    // geometric ones, and every control planner but LTLPlanner (which needs an LTL
+    // specification and a product graph).
     static PlannerRegistry builtin();
 
-    // Throws std::invalid_argument if the name is taken.
+    // Throws std::invalid_argument if the name is taken for the entry's kind.
     void add(PlannerEntry entry);
     // nullptr if unknown.
-    const PlannerEntry* find(std::string_view shortName) const;
-    // Sorted.
-    std::vector<std::string> names() const;
+    const PlannerEntry* find(std::string_view shortName, PlannerKind kind) const;
+    // The names of one kind, sorted.
+    std::vector<std::string> names(PlannerKind kind) const;
+    // Every entry, sorted by name, then geometric before control: what --list-planners shows.
+    std::vector<const PlannerEntry*> entries() const;
 
   private:
     std::vector<PlannerEntry> entries_;
@@ -52,10 +65,11 @@ void loadPlugin(PlannerRegistry& registry, const std::filesystem::path& library)
 PlannerRegistry plannerRegistryFor(const Job& job,
                                    const std::vector<std::filesystem::path>& extraPlugins);
 
-// Allocates the planner instance `spec` describes on `si`, with its name and parameters set.
-// Throws JobError at the spec's line for an unknown planner, and at the parameter's line for a
-// parameter the planner does not declare (the message lists those it does) or a value it
-// rejects.
+// Allocates the planner instance `spec` describes on `si`, with its name and parameters set:
+// a control planner when `si` is a control::SpaceInformation, else a geometric one. Throws
+// JobError at the spec's line for an unknown planner or one of the other kind, and at the
+// parameter's line for a parameter the planner does not declare (the message lists those it
+// does) or a value it rejects.
 ompl::base::PlannerPtr makePlanner(const PlannerRegistry& registry, const PlannerSpec& spec,
                                    const ompl::base::SpaceInformationPtr& si);
 

@@ -1,8 +1,10 @@
 #pragma once
 // An experiment's planning problem in OMPL terms, built from its ProblemSpec exactly as
-// OMPL.app 1.5.2 builds it (spec sections 4 and 8): state space and bounds (given, or
+// OMPL.app 1.5.2 builds it (spec sections 4, 8 and 9): state space and bounds (given, or
 // inferred from the world and enlarged to hold start and goal), the mesh validity checker,
-// start, goal, threshold and objective. Built once per experiment and reused for every run.
+// start, goal, threshold and objective. A `control =` problem gets a control::SpaceInformation:
+// the system's state and control spaces, its dynamics integrated by OMPL's ODE solver, and its
+// propagation step and control durations. Built once per experiment and reused for every run.
 
 #include <filesystem>
 #include <memory>
@@ -28,21 +30,26 @@ class Problem {
     Problem& operator=(const Problem&) = delete;
 
     const ExperimentSpec& spec() const { return spec_; }
+    // A control::SpaceInformation when isControl().
     const ompl::base::SpaceInformationPtr& spaceInformation() const { return si_; }
+    bool isControl() const { return spec_.problem.control != ControlSystem::None; }
     const CollisionScene& scene() const { return *scene_; }
 
     // Configures the SpaceInformation for one planner instance and returns a fresh problem
     // definition for it. The problem's own defaults are restored first, then `context` (the
     // instance's merged context, or the global one) is applied: SpaceInformation parameters,
-    // the valid-state sampler and its parameters, objective.threshold. So no instance ever
-    // inherits another's settings. Throws JobError for an unknown key or a bad value.
+    // the valid-state sampler and its parameters, objective.threshold (and for control
+    // problems min_control_duration, max_control_duration, propagation_step_size). So no
+    // instance ever inherits another's settings. Throws JobError for an unknown key or a bad
+    // value.
     ompl::base::ProblemDefinitionPtr prepare(const std::vector<Setting>& context);
 
-    // Start and goal as states of the space.
+    // Start and goal as states of the space (full states, at rest, for control problems).
     ompl::base::ScopedState<> startState() const;
     ompl::base::ScopedState<> goalState() const;
 
-    // The robot's pose for a state (the geometric component: SE2 or SE3).
+    // The robot's pose for a state (the geometric component: SE2 or SE3, the state's first
+    // component in a control problem with velocities).
     Eigen::Isometry3d robotPose(const ompl::base::State* state) const;
 
     // The "setup" text of the OMPL log: what SimpleSetup::print shows for this problem.
@@ -50,6 +57,7 @@ class Problem {
 
   private:
     struct Defaults;
+    ompl::base::ScopedState<> stateAt(const Pose& pose) const;
     ExperimentSpec spec_;
     std::unique_ptr<CollisionScene> scene_;
     ompl::base::SpaceInformationPtr si_;
@@ -68,6 +76,7 @@ struct StateCheck {
 struct MotionCheck {
     int fromLine = 0, toLine = 0;  // path file lines of the two states
     bool valid = false;
+    std::string why;  // what is wrong with an invalid control motion; empty otherwise
 };
 
 struct ProblemCheck {
@@ -90,8 +99,17 @@ ProblemCheck checkProblem(Problem& problem);
 // Reads an OMPL.app .path file (one state a line: "x y theta" or "x y z qx qy qz qw", the GUI
 // and printAsMatrix styles both) and checks every state and every motion between consecutive
 // states with the problem's validity checker and motion validator. Yaw is wrapped into
-// [-pi, pi) and quaternions are renormalised, as readers of these files must. Throws JobError
-// (naming the path file and line) for a malformed file.
+// [-pi, pi) and quaternions are renormalised, as readers of these files must.
+// A control problem reads the control path format (spec 10.1: the full state, the control and
+// its duration on each line; the first line is the start with zero controls and duration). A
+// motion is valid when its control is within the control bounds and propagating it from the
+// previous line's state, step by step as planners do, keeps every step valid and ends within
+// kControlPathTolerance × the space's maximum extent of the line's state. The files hold 6
+// significant digits, so a re-propagation cannot match to the last bit: on save_paths output of
+// all four systems (OMPL.app's Maze_kcar, BugTrap_dcar, cubicles with the blimp and the
+// quadrotor) the worst miss measured 1e-6 × the extent, a hundredth of the tolerance.
+// Throws JobError (naming the path file and line) for a malformed file.
 PathCheck checkPath(Problem& problem, const std::filesystem::path& pathFile);
+constexpr double kControlPathTolerance = 1e-4;
 
 }  // namespace bench_mpi

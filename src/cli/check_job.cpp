@@ -41,7 +41,8 @@ int checkJob(const CommandLine& commandLine) {
         for (const MotionCheck& motion : path.motions)
             if (!motion.valid)
                 std::cout << "  motion from line " << motion.fromLine << " to line "
-                          << motion.toLine << ": INVALID\n";
+                          << motion.toLine << ": INVALID"
+                          << (motion.why.empty() ? "" : " (" + motion.why + ")") << "\n";
         std::cout << "  " << path.invalidStates() << " invalid states, " << path.invalidMotions()
                   << " invalid motions; minimum clearance " << path.minClearance
                   << "; the last state is " << path.goalDistance << " from the goal\n";

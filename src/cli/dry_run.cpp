@@ -6,7 +6,19 @@
 namespace bench_mpi {
 namespace {
 
-const char* kindName(const ProblemSpec& problem) {
+const char* problemKindText(const ProblemSpec& problem) {
+    switch (problem.control) {
+        case ControlSystem::KinematicCar:
+            return "SE2, kinematic car (control)";
+        case ControlSystem::DynamicCar:
+            return "SE2, dynamic car (control)";
+        case ControlSystem::Blimp:
+            return "SE3, blimp (control)";
+        case ControlSystem::Quadrotor:
+            return "SE3, quadrotor (control)";
+        case ControlSystem::None:
+            break;
+    }
     if (problem.kind == ProblemKind::SE3) return "SE3";
     switch (problem.stateSpace) {
         case StateSpaceKind::Dubins:
@@ -35,7 +47,7 @@ int printDryRun(const CommandLine& commandLine) {
         const BenchmarkSpec& limits = experiment.benchmark;
         const std::uint64_t runs = std::uint64_t{limits.runCount} * experiment.planners.size();
         std::cout << "\nexperiment " << e + 1 << "/" << job.experiments.size() << " '"
-                  << experiment.problem.name << "': " << kindName(experiment.problem) << ", "
+                  << experiment.problem.name << "': " << problemKindText(experiment.problem) << ", "
                   << experiment.planners.size() << " planner instances x " << limits.runCount
                   << " runs = " << runs << " runs, at most " << limits.timeLimit << " s and "
                   << limits.memLimit << " MB per run\n";

@@ -185,6 +185,39 @@ StateSpaceKind stateSpaceKind(const Setting& setting, ProblemKind kind) {
                                       "reedsshepp (or leave it out for plain SE2)");
 }
 
+struct ControlSystemName {
+    std::string_view name;  // the value of `control`
+    ControlSystem system;
+    ProblemKind kind;  // the problems it moves in
+};
+
+constexpr ControlSystemName kControlSystems[] = {
+    {"kinematic_car", ControlSystem::KinematicCar, ProblemKind::SE2},
+    {"dynamic_car", ControlSystem::DynamicCar, ProblemKind::SE2},
+    {"blimp", ControlSystem::Blimp, ProblemKind::SE3},
+    {"quadrotor", ControlSystem::Quadrotor, ProblemKind::SE3},
+};
+
+// OMPL.app plans geometrically when the value is unknown or does not fit the problem's kind;
+// here both are errors.
+ControlSystem controlSystem(const Setting& setting, ProblemKind kind) {
+    std::vector<std::string_view> fitting;
+    for (const ControlSystemName& entry : kControlSystems)
+        if (entry.kind == kind) fitting.push_back(entry.name);
+    const std::string kindName = kind == ProblemKind::SE2 ? "SE2" : "SE3";
+    for (const ControlSystemName& entry : kControlSystems) {
+        if (setting.value != entry.name) continue;
+        if (entry.kind == kind) return entry.system;
+        throw JobError(setting.where, quoted(setting) + " moves in " +
+                                          (entry.kind == ProblemKind::SE2 ? "SE2" : "SE3") +
+                                          " problems, but this is an " + kindName +
+                                          " problem; use " + joinedList(fitting));
+    }
+    throw JobError(setting.where, quoted(setting) + " is not a system for an " + kindName +
+                                      " problem; use " + joinedList(fitting) +
+                                      " (or leave it out for geometric planning)");
+}
+
 }  // namespace
 
 bool isDeclaredProblemKey(std::string_view key) { return contains(kProblemKeys, key); }
@@ -207,11 +240,6 @@ ObjectiveKind objectiveKind(const Setting& setting) {
 ProblemSpec readProblem(const std::vector<Setting>& settings, const SourceLocation& missingAt,
                         const std::filesystem::path& jobFolder,
                         std::vector<std::string>& warnings) {
-    if (const Setting* control = findSetting(settings, "control")) {
-        throw JobError(control->where, "control = " + control->value +
-                                           ": kinodynamic problems (control=) are not supported "
-                                           "yet");
-    }
     ProblemSpec problem;
     problem.name = readName(settings);
 
@@ -236,7 +264,15 @@ ProblemSpec readProblem(const std::vector<Setting>& settings, const SourceLocati
     if (const Setting* threshold = findSetting(settings, "objective.threshold"))
         problem.objectiveThreshold = numberValue(*threshold);
 
+    const Setting* control = findSetting(settings, "control");
+    if (control) problem.control = controlSystem(*control, problem.kind);
     const Setting* stateSpace = findSetting(settings, "statespace");
+    if (stateSpace && control) {
+        throw JobError(stateSpace->where,
+                       quoted(*stateSpace) + " does not apply to a control problem (" +
+                           quoted(*control) + ", line " + std::to_string(control->where.line) +
+                           "): the system defines its own state space");
+    }
     if (stateSpace) problem.stateSpace = stateSpaceKind(*stateSpace, problem.kind);
     if (const Setting* radius = findSetting(settings, "turningradius")) {
         if (!stateSpace) {

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <tuple>
 
+#include <ompl/control/SpaceInformation.h>
 #include <ompl/geometric/planners/AnytimePathShortening.h>
 #include <ompl/geometric/planners/cforest/CForest.h>
 #include <ompl/geometric/planners/est/BiEST.h>
@@ -44,6 +46,8 @@
 #include <ompl/geometric/planners/sst/SST.h>
 #include <ompl/geometric/planners/stride/STRIDE.h>
 
+#include "control_planners.hpp"
+
 namespace bench_mpi {
 namespace {
 
@@ -54,7 +58,8 @@ PlannerEntry geometric(std::string shortName, std::string className) {
     return {std::move(shortName), "ompl::geometric::" + className,
             [](const ompl::base::SpaceInformationPtr& si) -> ompl::base::PlannerPtr {
                 return std::make_shared<P>(si);
-            }};
+            },
+            PlannerKind::Geometric};
 }
 
 std::string joined(const std::vector<std::string>& words) {
@@ -119,37 +124,77 @@ PlannerRegistry PlannerRegistry::builtin() {
                   }});
     // OMPL's docs and OMPL.app's cubicles_opt.cfg say `aps`, which OMPL.app silently ignores.
     registry.add(geometric<og::AnytimePathShortening>("aps", "AnytimePathShortening"));
+
+    addControlPlanners(registry);
     return registry;
 }
 
+const char* kindName(PlannerKind kind) {
+    return kind == PlannerKind::Control ? "control" : "geometric";
+}
+
 void PlannerRegistry::add(PlannerEntry entry) {
-    if (find(entry.shortName))
-        throw std::invalid_argument("planner name '" + entry.shortName + "' is already registered");
+    if (find(entry.shortName, entry.kind))
+        throw std::invalid_argument(std::string(kindName(entry.kind)) + " planner name '" +
+                                    entry.shortName + "' is already registered");
     entries_.push_back(std::move(entry));
 }
 
-const PlannerEntry* PlannerRegistry::find(std::string_view shortName) const {
-    const auto it = std::find_if(entries_.begin(), entries_.end(),
-                                 [&](const PlannerEntry& e) { return e.shortName == shortName; });
+const PlannerEntry* PlannerRegistry::find(std::string_view shortName, PlannerKind kind) const {
+    const auto it = std::find_if(entries_.begin(), entries_.end(), [&](const PlannerEntry& e) {
+        return e.shortName == shortName && e.kind == kind;
+    });
     return it == entries_.end() ? nullptr : &*it;
 }
 
-std::vector<std::string> PlannerRegistry::names() const {
+std::vector<std::string> PlannerRegistry::names(PlannerKind kind) const {
     std::vector<std::string> names;
-    for (const auto& entry : entries_) names.push_back(entry.shortName);
+    for (const auto& entry : entries_)
+        if (entry.kind == kind) names.push_back(entry.shortName);
     std::sort(names.begin(), names.end());
     return names;
 }
 
+std::vector<const PlannerEntry*> PlannerRegistry::entries() const {
+    std::vector<const PlannerEntry*> sorted;
+    for (const auto& entry : entries_) sorted.push_back(&entry);
+    std::sort(sorted.begin(), sorted.end(), [](const PlannerEntry* a, const PlannerEntry* b) {
+        return std::tie(a->shortName, a->kind) < std::tie(b->shortName, b->kind);
+    });
+    return sorted;
+}
+
+namespace {
+
+// An unknown name, or one of the other kind: OMPL.app prints "Unknown planner" and crashes.
+[[noreturn]] void throwNoSuchPlanner(const PlannerRegistry& registry, const PlannerSpec& spec,
+                                     PlannerKind kind) {
+    const PlannerKind other =
+        kind == PlannerKind::Control ? PlannerKind::Geometric : PlannerKind::Control;
+    const std::string known =
+        std::string("known ") + kindName(kind) + " planners: " + joined(registry.names(kind));
+    if (registry.find(spec.shortName, other)) {
+        throw JobError(spec.where, "planner '" + spec.shortName + "' is a " + kindName(other) +
+                                       " planner, but this is a " +
+                                       (kind == PlannerKind::Control ? "kinodynamic (control =)"
+                                                                     : "geometric (no control =)") +
+                                       " problem; " + known);
+    }
+    throw JobError(spec.where, "unknown planner '" + spec.shortName +
+                                   "' (a plugin's planners need `plugin = LIB.so` in "
+                                   "[benchmark] or --plugin LIB.so); " +
+                                   known);
+}
+
+}  // namespace
+
 ompl::base::PlannerPtr makePlanner(const PlannerRegistry& registry, const PlannerSpec& spec,
                                    const ompl::base::SpaceInformationPtr& si) {
-    const PlannerEntry* entry = registry.find(spec.shortName);
-    if (!entry) {
-        throw JobError(spec.where, "unknown planner '" + spec.shortName +
-                                       "' (a plugin's planners need `plugin = LIB.so` in "
-                                       "[benchmark] or --plugin LIB.so); known planners: " +
-                                       joined(registry.names()));
-    }
+    const PlannerKind kind = std::dynamic_pointer_cast<ompl::control::SpaceInformation>(si)
+                                 ? PlannerKind::Control
+                                 : PlannerKind::Geometric;
+    const PlannerEntry* entry = registry.find(spec.shortName, kind);
+    if (!entry) throwNoSuchPlanner(registry, spec, kind);
     ompl::base::PlannerPtr planner = entry->allocate(si);
     if (spec.name) planner->setName(spec.name->value);
     for (const Setting& param : spec.params) {

@@ -87,10 +87,11 @@ void loadPlugin(PlannerRegistry& registry, const std::filesystem::path& library)
         const plugin::PlannerFactory& factory = factories[i];
         const std::string name = factory.shortName ? factory.shortName : "";
         checkName(library, name);
-        if (extended.find(name))
+        if (extended.find(name, PlannerKind::Geometric))
             refuse(library, "planner name '" + name + "' is already registered");
         if (!factory.allocate) refuse(library, "planner '" + name + "' has no allocate function");
-        extended.add({name, factory.className ? factory.className : name, factory.allocate});
+        extended.add({name, factory.className ? factory.className : name, factory.allocate,
+                      PlannerKind::Geometric});
     }
     registry = std::move(extended);
     // The planners' code lives in the library, so it is never closed: it stays loaded for the

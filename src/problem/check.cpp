@@ -10,13 +10,16 @@
 
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
+#include <ompl/control/spaces/RealVectorControlSpace.h>
 
 #include "bench_mpi/problem.hpp"
+#include "kinodynamic_systems.hpp"
 #include "problem_geometry.hpp"
 
 namespace bench_mpi {
 
 namespace ob = ompl::base;
+namespace oc = ompl::control;
 
 std::size_t PathCheck::invalidStates() const {
     return std::count_if(states.begin(), states.end(), [](const auto& s) { return !s.valid(); });
@@ -61,6 +64,39 @@ std::string boundsFact(const ProblemSpec& problem, const PositionBounds& bounds)
     }
     if (bounds.enlarged) text << ", enlarged to contain start and goal";
     return text.str();
+}
+
+std::string axesText(const std::vector<BoundedAxis>& axes) {
+    std::ostringstream text;
+    for (const BoundedAxis& axis : axes)
+        text << (&axis == &axes.front() ? "" : ", ") << axis.name << " [" << axis.low << ", "
+             << axis.high << ']';
+    return text.str();
+}
+
+// What a control problem adds: the system, its velocity and control bounds, its propagation.
+void addSystemFacts(const Problem& problem, std::vector<std::string>& facts) {
+    const KinodynamicSystem& system = kinodynamicSystem(problem.spec().problem.control);
+    std::ostringstream space;
+    space << "kinodynamic system " << system.name << ": state space "
+          << (system.kind == ProblemKind::SE2 ? "SE(2)" : "SE(3)") << " (weight 1)";
+    for (const VelocityPart& part : system.velocityParts) {
+        space << " x R^" << part.axes.size() << " (weight " << part.weight << ')';
+    }
+    facts.push_back(space.str());
+    for (const VelocityPart& part : system.velocityParts)
+        facts.push_back(std::string("velocity bounds") +
+                        (system.clampsVelocities ? " (clamped after each step): "
+                                                 : " (not clamped: leaving them is invalid): ") +
+                        axesText(part.axes));
+    facts.push_back("control bounds: " + axesText(system.controls));
+    const auto& si = static_cast<const oc::SpaceInformation&>(*problem.spaceInformation());
+    std::ostringstream propagation;
+    propagation << "propagation step " << si.getPropagationStepSize()
+                << " (RK4 steps of 0.01; odeint drops the remainder of each step), controls "
+                   "held for "
+                << si.getMinControlDuration() << " to " << si.getMaxControlDuration() << " steps";
+    facts.push_back(propagation.str());
 }
 
 std::string spaceFact(const ProblemSpec& problem) {
@@ -111,7 +147,10 @@ ProblemCheck checkProblem(Problem& problem) {
     } else {
         check.facts.push_back("no world: every state within the bounds is valid");
     }
-    check.facts.push_back(spaceFact(spec));
+    if (problem.isControl())
+        addSystemFacts(problem, check.facts);
+    else
+        check.facts.push_back(spaceFact(spec));
     check.facts.push_back(boundsFact(spec, positionBounds(spec, world ? &*world : nullptr)));
     check.start = checkState(problem, "start", problem.startState().get());
     check.goal = checkState(problem, "goal", problem.goalState().get());
@@ -158,11 +197,40 @@ double wrappedYaw(double yaw) {
     return wrapped;
 }
 
-ob::ScopedState<> pathState(const ob::StateSpacePtr& space, ProblemKind kind, const PathLine& line,
-                            const std::filesystem::path& pathFile) {
+// What readers of rounded files must do to a pose: wrap the yaw (GUI files may end at +pi, as
+// Barriers.path does) and renormalise the quaternion (Twistycooler.path is off by 7e-7).
+void tidyPose(ProblemKind kind, ob::State* pose, const SourceLocation& where) {
+    if (kind == ProblemKind::SE2) {
+        auto& se2 = *pose->as<ob::SE2StateSpace::StateType>();
+        se2.setYaw(wrappedYaw(se2.getYaw()));
+        return;
+    }
+    auto& q = pose->as<ob::SE3StateSpace::StateType>()->rotation();
+    const double norm = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
+    if (norm == 0) throw JobError(where, "the quaternion is zero");
+    q.x /= norm;
+    q.y /= norm;
+    q.z /= norm;
+    q.w /= norm;
+}
+
+// The state a line's first numbers give.
+ob::ScopedState<> lineState(const Problem& problem, const PathLine& line,
+                            const SourceLocation& where) {
+    const ob::StateSpacePtr& space = problem.spaceInformation()->getStateSpace();
+    ob::ScopedState<> state(space);
+    const std::size_t reals = space->getValueLocations().size();
+    space->copyFromReals(state.get(),
+                         std::vector<double>(line.values.begin(), line.values.begin() + reals));
+    ob::State* pose = state.get();
+    if (problem.isControl()) pose = poseOf(kinodynamicSystem(problem.spec().problem.control), pose);
+    tidyPose(problem.spec().problem.kind, pose, where);
+    return state;
+}
+
+void checkGeometricColumns(ProblemKind kind, const PathLine& line, const SourceLocation& where) {
     const std::size_t expected = kind == ProblemKind::SE2 ? 3 : 7;
     const std::size_t other = kind == ProblemKind::SE2 ? 7 : 3;
-    const SourceLocation where{pathFile.string(), line.line};
     if (line.values.size() == other)
         throw JobError(
             where, std::string("a ") + (kind == ProblemKind::SE2 ? "SE3" : "SE2") +
@@ -172,47 +240,134 @@ ob::ScopedState<> pathState(const ob::StateSpacePtr& space, ProblemKind kind, co
         throw JobError(where,
                        std::to_string(line.values.size()) + " numbers, expected " +
                            (kind == ProblemKind::SE2 ? "3 (x y yaw)" : "7 (x y z qx qy qz qw)"));
-    const std::vector<double>& v = line.values;
-    ob::ScopedState<> state(space);
-    if (kind == ProblemKind::SE2) {
-        auto& se2 = *state->as<ob::SE2StateSpace::StateType>();
-        se2.setXY(v[0], v[1]);
-        se2.setYaw(wrappedYaw(v[2]));  // GUI files may end at +pi (Barriers.path)
-        return state;
+}
+
+// One line of a control path (spec 10.1): the state, then what led to it from the line before.
+struct ControlLine {
+    int line = 0;
+    ob::ScopedState<> state;
+    std::vector<double> control;
+    double duration = 0;
+};
+
+std::vector<ControlLine> readControlPath(const Problem& problem, const std::vector<PathLine>& lines,
+                                         const std::filesystem::path& pathFile) {
+    const auto& si = static_cast<const oc::SpaceInformation&>(*problem.spaceInformation());
+    const std::size_t stateColumns = si.getStateSpace()->getValueLocations().size();
+    const std::size_t controlColumns = si.getControlSpace()->getDimension();
+    const std::size_t columns = stateColumns + controlColumns + 1;
+    std::vector<ControlLine> path;
+    for (const PathLine& line : lines) {
+        const SourceLocation where{pathFile.string(), line.line};
+        // printAsMatrix writes a path without controls as its one state alone.
+        const bool lone = lines.size() == 1 && line.values.size() == stateColumns;
+        if (line.values.size() != columns && !lone)
+            throw JobError(where, std::to_string(line.values.size()) + " numbers, expected " +
+                                      std::to_string(columns) +
+                                      " for this control problem: " + std::to_string(stateColumns) +
+                                      " of the state, " + std::to_string(controlColumns) +
+                                      " of the control, then its duration");
+        ControlLine entry{line.line, lineState(problem, line, where), {}, 0};
+        if (!lone) {
+            entry.control.assign(line.values.begin() + stateColumns, line.values.end() - 1);
+            entry.duration = line.values.back();
+        }
+        const bool zeroControl = std::all_of(entry.control.begin(), entry.control.end(),
+                                             [](double u) { return u == 0; });
+        if (path.empty() && !(zeroControl && entry.duration == 0))
+            throw JobError(where,
+                           "the first line is the start state, followed by zeros for the "
+                           "control and its duration");
+        if (entry.duration < 0) throw JobError(where, "the control's duration is negative");
+        path.push_back(std::move(entry));
     }
-    // Shipped files round quaternions (Twistycooler.path is off by 7e-7), so renormalise.
-    const double norm = std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5] + v[6] * v[6]);
-    if (norm == 0) throw JobError(where, "the quaternion is zero");
-    auto& se3 = *state->as<ob::SE3StateSpace::StateType>();
-    se3.setXYZ(v[0], v[1], v[2]);
-    se3.rotation().x = v[3] / norm;
-    se3.rotation().y = v[4] / norm;
-    se3.rotation().z = v[5] / norm;
-    se3.rotation().w = v[6] / norm;
-    return state;
+    return path;
+}
+
+// Printed with 6 significant digits, a value may exceed its bound by half a unit of the last
+// digit.
+bool withinPrintedBounds(double value, double low, double high) {
+    constexpr double halfLastDigit = 5e-6;
+    return value >= low - halfLastDigit * std::abs(low) &&
+           value <= high + halfLastDigit * std::abs(high);
+}
+
+// Propagates the control of `to` from `from`'s state as planners do (propagateWhileValid) and
+// says what is wrong, or nothing.
+std::string controlMotionProblem(const Problem& problem, const ControlLine& from,
+                                 const ControlLine& to) {
+    const auto& si = static_cast<const oc::SpaceInformation&>(*problem.spaceInformation());
+    const auto& bounds = si.getControlSpace()->as<oc::RealVectorControlSpace>()->getBounds();
+    const std::vector<BoundedAxis>& axes =
+        kinodynamicSystem(problem.spec().problem.control).controls;
+    oc::Control* control = si.allocControl();
+    std::string why;
+    auto* values = control->as<oc::RealVectorControlSpace::ControlType>()->values;
+    for (std::size_t i = 0; i < to.control.size(); ++i) {
+        values[i] = to.control[i];
+        if (why.empty() && !withinPrintedBounds(to.control[i], bounds.low[i], bounds.high[i])) {
+            std::ostringstream text;
+            text << "control " << axes[i].name << " = " << to.control[i] << " is outside ["
+                 << bounds.low[i] << ", " << bounds.high[i] << ']';
+            why = text.str();
+        }
+    }
+    // PathControl's own rounding of a duration to whole propagation steps.
+    const int steps = static_cast<int>(std::floor(0.5 + to.duration / si.getPropagationStepSize()));
+    ob::ScopedState<> end(si.getStateSpace());
+    const unsigned valid = si.propagateWhileValid(from.state.get(), control, steps, end.get());
+    si.freeControl(control);
+    if (!why.empty()) return why;
+    if (valid < static_cast<unsigned>(steps))
+        return "propagation step " + std::to_string(valid + 1) + " of " + std::to_string(steps) +
+               " is invalid";
+    const double miss = si.distance(end.get(), to.state.get());
+    if (miss > kControlPathTolerance * si.getMaximumExtent()) {
+        std::ostringstream text;
+        text << "propagating the control for " << steps << " steps ends " << miss
+             << " from this line's state";
+        return text.str();
+    }
+    return "";
 }
 
 }  // namespace
 
 PathCheck checkPath(Problem& problem, const std::filesystem::path& pathFile) {
     const std::vector<PathLine> lines = readPathFile(pathFile);
-    // The global context decides the motion resolution (longest_valid_segment_fraction, ...).
+    // The global context decides the motion resolution (longest_valid_segment_fraction, ...)
+    // and, for control problems, the propagation step.
     problem.prepare(problem.spec().problem.context);
     const ob::SpaceInformationPtr& si = problem.spaceInformation();
+    const ProblemKind kind = problem.spec().problem.kind;
 
-    std::vector<ob::ScopedState<>> states;
     PathCheck check;
     check.minClearance = std::numeric_limits<double>::infinity();
-    for (const PathLine& line : lines) {
-        states.push_back(
-            pathState(si->getStateSpace(), problem.spec().problem.kind, line, pathFile));
-        check.states.push_back(
-            checkState(problem, "path line " + std::to_string(line.line), states.back().get()));
+    const auto checkLineState = [&](int line, const ob::State* state) {
+        check.states.push_back(checkState(problem, "path line " + std::to_string(line), state));
         check.minClearance = std::min(check.minClearance, check.states.back().clearance);
+    };
+    if (problem.isControl()) {
+        const std::vector<ControlLine> path = readControlPath(problem, lines, pathFile);
+        for (const ControlLine& line : path) checkLineState(line.line, line.state.get());
+        for (std::size_t i = 1; i < path.size(); ++i) {
+            std::string why = controlMotionProblem(problem, path[i - 1], path[i]);
+            const bool valid = why.empty();
+            check.motions.push_back({path[i - 1].line, path[i].line, valid, std::move(why)});
+        }
+        check.goalDistance = si->distance(path.back().state.get(), problem.goalState().get());
+        return check;
+    }
+    std::vector<ob::ScopedState<>> states;
+    for (const PathLine& line : lines) {
+        const SourceLocation where{pathFile.string(), line.line};
+        checkGeometricColumns(kind, line, where);
+        states.push_back(lineState(problem, line, where));
+        checkLineState(line.line, states.back().get());
     }
     for (std::size_t i = 1; i < states.size(); ++i)
         check.motions.push_back({lines[i - 1].line, lines[i].line,
-                                 si->checkMotion(states[i - 1].get(), states[i].get())});
+                                 si->checkMotion(states[i - 1].get(), states[i].get()), ""});
     check.goalDistance = si->distance(states.back().get(), problem.goalState().get());
     return check;
 }

@@ -3,6 +3,7 @@
 // would ignore with a warning is an error here.
 
 #include <charconv>
+#include <cmath>
 #include <map>
 
 #include <ompl/base/objectives/MaximizeMinClearanceObjective.h>
@@ -13,12 +14,14 @@
 #include <ompl/base/samplers/MaximizeClearanceValidStateSampler.h>
 #include <ompl/base/samplers/ObstacleBasedValidStateSampler.h>
 #include <ompl/base/samplers/UniformValidStateSampler.h>
+#include <ompl/control/SpaceInformation.h>
 
 #include "space_defaults.hpp"
 
 namespace bench_mpi {
 
 namespace ob = ompl::base;
+namespace oc = ompl::control;
 
 namespace {
 
@@ -94,13 +97,54 @@ ob::OptimizationObjectivePtr makeObjective(ObjectiveKind kind, const ob::SpaceIn
 }
 
 void restoreDefaults(ob::SpaceInformation& si, const double longestValidSegmentFraction,
-                     const unsigned validSegmentCountFactor) {
+                     const unsigned validSegmentCountFactor,
+                     const std::optional<ControlDefaults>& control) {
     const ob::StateSpacePtr& space = si.getStateSpace();
     space->setLongestValidSegmentFraction(longestValidSegmentFraction);
     space->setValidSegmentCountFactor(validSegmentCountFactor);
     space->registerProjections();  // a fresh default projection, with computed cell sizes
     si.clearValidStateSamplerAllocator();
+    if (control) {
+        auto& controlSi = static_cast<oc::SpaceInformation&>(si);
+        controlSi.setPropagationStepSize(control->propagationStepSize);
+        controlSi.setMinMaxControlDuration(control->minControlDuration,
+                                           control->maxControlDuration);
+    }
     si.setup();  // recomputes segment lengths and binds params() to the fresh projection
+}
+
+// OMPL reads control durations with lexical_cast<unsigned>, which takes "-1" for 4294967295,
+// and control::SpaceInformation::setup throws (or silently picks a step size) for values it
+// cannot use. So the three control settings are checked here, where their lines are known.
+void checkControlSetting(const Setting& setting) {
+    if (setting.key == "propagation_step_size") {
+        const double step = numberIn(setting);
+        if (!(step > 0) || !std::isfinite(step))
+            throw JobError(setting.where, "propagation_step_size must be greater than 0, not '" +
+                                              setting.value + "'");
+        return;
+    }
+    if (setting.key != "min_control_duration" && setting.key != "max_control_duration") return;
+    unsigned steps = 0;
+    const std::string& text = setting.value;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), steps);
+    if (text.empty() || error != std::errc() || end != text.data() + text.size() || steps == 0)
+        throw JobError(setting.where, setting.key +
+                                          " must be a whole number of propagation "
+                                          "steps, 1 or more, not '" +
+                                          text + "'");
+}
+
+void checkControlDurations(const oc::SpaceInformation& si, const std::vector<Setting>& context) {
+    if (si.getMinControlDuration() <= si.getMaxControlDuration()) return;
+    const Setting* last = nullptr;  // the later of the two lines made them cross
+    for (const Setting& setting : context)
+        if (setting.key == "min_control_duration" || setting.key == "max_control_duration")
+            last = &setting;
+    throw JobError(last->where, "min_control_duration (" +
+                                    std::to_string(si.getMinControlDuration()) +
+                                    ") exceeds max_control_duration (" +
+                                    std::to_string(si.getMaxControlDuration()) + ")");
 }
 
 [[noreturn]] void throwUnknownKey(const Setting& setting, const ob::SpaceInformation& si,
@@ -138,6 +182,7 @@ std::optional<double> applyContext(ob::SpaceInformation& si, const ProblemSpec& 
                                "objective.threshold needs an objective ([problem] objective)");
             objectiveThreshold = numberIn(setting);
         } else if (si.params().hasParam(setting.key)) {
+            checkControlSetting(setting);
             setParam(si.params(), setting);
         } else if (samplerProbe && samplerProbe->params().hasParam(setting.key)) {
             setParam(samplerProbe->params(), setting);
@@ -153,6 +198,8 @@ std::optional<double> applyContext(ob::SpaceInformation& si, const ProblemSpec& 
                 instance->params().setParams(samplerParams);
                 return instance;
             });
+    if (const auto* controlSi = dynamic_cast<const oc::SpaceInformation*>(&si))
+        checkControlDurations(*controlSi, context);
     si.setup();  // a new segment fraction takes effect only here
     return objectiveThreshold;
 }
@@ -164,7 +211,7 @@ ob::ProblemDefinitionPtr Problem::prepare(const std::vector<Setting>& context) {
     // projection.cellsize_factor multiplies the current cell sizes, so it would compound.
     const auto restore = [this] {
         restoreDefaults(*si_, defaults_->longestValidSegmentFraction,
-                        defaults_->validSegmentCountFactor);
+                        defaults_->validSegmentCountFactor, defaults_->control);
         defaults_->changed = false;
     };
     if (defaults_->changed) restore();

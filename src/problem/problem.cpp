@@ -7,50 +7,51 @@
 #include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/tools/config/SelfConfig.h>
 
+#include "kinodynamic_systems.hpp"
 #include "problem_geometry.hpp"
 #include "space_defaults.hpp"
 
 namespace bench_mpi {
 
 namespace ob = ompl::base;
+namespace oc = ompl::control;
 
 namespace {
 
 // Spec 8.5: SE2 is a turn about z, then a move to (x, y, 0); SE3 a rotation by the state's
 // quaternion (stored x, y, z, w), then a move.
-Eigen::Isometry3d poseOf(ProblemKind kind, const ob::State* state) {
+Eigen::Isometry3d transformOf(ProblemKind kind, const ob::State* pose) {
     if (kind == ProblemKind::SE2) {
-        const auto& se2 = *state->as<ob::SE2StateSpace::StateType>();
+        const auto& se2 = *pose->as<ob::SE2StateSpace::StateType>();
         return Eigen::Translation3d(se2.getX(), se2.getY(), 0.0) *
                Eigen::AngleAxisd(se2.getYaw(), Eigen::Vector3d::UnitZ());
     }
-    const auto& se3 = *state->as<ob::SE3StateSpace::StateType>();
+    const auto& se3 = *pose->as<ob::SE3StateSpace::StateType>();
     const auto& q = se3.rotation();
     return Eigen::Translation3d(se3.getX(), se3.getY(), se3.getZ()) *
            Eigen::Quaterniond(q.w, q.x, q.y, q.z);
 }
 
-// OMPL.app's FCLStateValidityChecker: in bounds and no triangle of the robot touching one of
-// the world; the clearance is FCL's exact distance.
+// OMPL.app's FCLStateValidityChecker: the full state in bounds and no triangle of the robot
+// touching one of the world; the clearance is FCL's exact distance.
 class MeshValidityChecker : public ob::StateValidityChecker {
   public:
-    MeshValidityChecker(const ob::SpaceInformationPtr& si, const CollisionScene& scene,
-                        ProblemKind kind)
-        : ob::StateValidityChecker(si), scene_(scene), kind_(kind) {
+    MeshValidityChecker(const ob::SpaceInformationPtr& si, const Problem& problem)
+        : ob::StateValidityChecker(si), problem_(problem) {
         specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::EXACT;
     }
 
     bool isValid(const ob::State* state) const override {
-        return si_->satisfiesBounds(state) && !scene_.inCollision(poseOf(kind_, state));
+        return si_->satisfiesBounds(state) &&
+               !problem_.scene().inCollision(problem_.robotPose(state));
     }
 
     double clearance(const ob::State* state) const override {
-        return scene_.clearance(poseOf(kind_, state));
+        return problem_.scene().clearance(problem_.robotPose(state));
     }
 
   private:
-    const CollisionScene& scene_;
-    ProblemKind kind_;
+    const Problem& problem_;
 };
 
 ob::StateSpacePtr makeStateSpace(const ProblemSpec& problem) {
@@ -86,24 +87,36 @@ Problem::Problem(const ExperimentSpec& experiment) : spec_(experiment) {
     const Mesh* worldMesh = world ? &*world : nullptr;
     scene_ = std::make_unique<CollisionScene>(robot, robotShift(robot, problem.kind), worldMesh);
 
-    const ob::StateSpacePtr space = makeStateSpace(problem);
-    setPositionBounds(*space, problem.kind, positionBounds(problem, worldMesh).box);
-    // The SpaceInformation picks the motion validator for the space itself: discrete
-    // checking, or the Dubins / Reeds-Shepp validators that follow the curves.
-    si_ = std::make_shared<ob::SpaceInformation>(space);
-    si_->setStateValidityChecker(std::make_shared<MeshValidityChecker>(si_, *scene_, problem.kind));
+    const ob::RealVectorBounds bounds = positionBounds(problem, worldMesh).box;
+    if (isControl()) {
+        si_ = makeKinodynamicSpaceInformation(kinodynamicSystem(problem.control), bounds);
+    } else {
+        const ob::StateSpacePtr space = makeStateSpace(problem);
+        setPositionBounds(*space, problem.kind, bounds);
+        // The SpaceInformation picks the motion validator for the space itself: discrete
+        // checking, or the Dubins / Reeds-Shepp validators that follow the curves.
+        si_ = std::make_shared<ob::SpaceInformation>(space);
+    }
+    si_->setStateValidityChecker(std::make_shared<MeshValidityChecker>(si_, *this));
     si_->setup();
+    const ob::StateSpacePtr& space = si_->getStateSpace();
     defaults_ = std::make_unique<Defaults>(
         Defaults{space->getLongestValidSegmentFraction(), space->getValidSegmentCountFactor()});
+    if (isControl()) {
+        const auto& control = static_cast<const oc::SpaceInformation&>(*si_);
+        defaults_->control =
+            ControlDefaults{control.getPropagationStepSize(), control.getMinControlDuration(),
+                            control.getMaxControlDuration()};
+    }
 }
 
 Problem::~Problem() = default;
 
-namespace {
-
-ob::ScopedState<> stateAt(const ob::StateSpacePtr& space, ProblemKind kind, const Pose& pose) {
+ob::ScopedState<> Problem::stateAt(const Pose& pose) const {
+    const ob::StateSpacePtr& space = si_->getStateSpace();
+    if (isControl()) return kinodynamicState(kinodynamicSystem(spec_.problem.control), space, pose);
     ob::ScopedState<> state(space);
-    if (kind == ProblemKind::SE2) {
+    if (spec_.problem.kind == ProblemKind::SE2) {
         // The yaw is kept as written: outside [-pi, pi) it is an invalid state, as in OMPL.
         auto& se2 = *state->as<ob::SE2StateSpace::StateType>();
         se2.setXY(pose.x, pose.y);
@@ -116,18 +129,14 @@ ob::ScopedState<> stateAt(const ob::StateSpacePtr& space, ProblemKind kind, cons
     return state;
 }
 
-}  // namespace
+ob::ScopedState<> Problem::startState() const { return stateAt(spec_.problem.start); }
 
-ob::ScopedState<> Problem::startState() const {
-    return stateAt(si_->getStateSpace(), spec_.problem.kind, spec_.problem.start);
-}
-
-ob::ScopedState<> Problem::goalState() const {
-    return stateAt(si_->getStateSpace(), spec_.problem.kind, spec_.problem.goal);
-}
+ob::ScopedState<> Problem::goalState() const { return stateAt(spec_.problem.goal); }
 
 Eigen::Isometry3d Problem::robotPose(const ob::State* state) const {
-    return poseOf(spec_.problem.kind, state);
+    const ob::State* pose =
+        isControl() ? poseOf(kinodynamicSystem(spec_.problem.control), state) : state;
+    return transformOf(spec_.problem.kind, pose);
 }
 
 std::string Problem::describe(const ob::ProblemDefinitionPtr& pdef) const {

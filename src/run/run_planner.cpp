@@ -11,6 +11,7 @@
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/control/PathControl.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/util/Console.h>
@@ -112,6 +113,18 @@ ompl::base::PlannerTerminationCondition limits(double timeLimit, double memoryLi
             [memoryCap] { return residentMemoryBytes() >= memoryCap; }, 0.1));
 }
 
+// The solution properties of spec section 3.4: no smoothness, no strict check and no
+// simplification for control paths, whatever `simplify` says; the length is a duration.
+void recordControlSolution(const ompl::base::ProblemDefinitionPtr& pdef, PropertyMap& properties) {
+    const auto& path = static_cast<const ompl::control::PathControl&>(*pdef->getSolutionPath());
+    properties["approximate solution BOOLEAN"] = toText(pdef->hasApproximateSolution());
+    properties["solution difference REAL"] = formatReal(pdef->getSolutionDifference());
+    properties["solution length REAL"] = formatReal(path.length());
+    properties["solution clearance REAL"] = formatReal(path.asGeometric().clearance());
+    properties["solution segments INTEGER"] = std::to_string(path.getControlCount());
+    properties["correct solution BOOLEAN"] = toText(path.check());
+}
+
 // The solution properties of spec section 3.3, simplifying the path in place as OMPL does.
 void recordSolution(const ompl::base::SpaceInformationPtr& si,
                     const ompl::base::ProblemDefinitionPtr& pdef, bool simplify,
@@ -153,6 +166,17 @@ void recordPath(const ompl::base::SpaceInformationPtr& si,
                 RunRecord& record) {
     if (savePaths == SavePaths::None || !pdef->hasSolution()) return;
     if (savePaths == SavePaths::Best && !pdef->hasExactSolution()) return;
+    std::ostringstream text;
+    if (auto* controlPath =
+            dynamic_cast<ompl::control::PathControl*>(pdef->getSolutionPath().get())) {
+        // OMPL 1.5.2's PathControl::cost is not implemented (it returns the identity cost), so
+        // the best control path is the shortest in time: its length, the sum of its durations.
+        record.pathCost = controlPath->length();
+        controlPath->interpolate();
+        controlPath->printAsMatrix(text);
+        record.pathText = text.str();
+        return;
+    }
     auto& path = static_cast<ompl::geometric::PathGeometric&>(*pdef->getSolutionPath());
     // OMPL.app dereferences a missing objective here; path length is what users mean.
     auto objective = pdef->getOptimizationObjective();
@@ -162,7 +186,6 @@ void recordPath(const ompl::base::SpaceInformationPtr& si,
         objective->isCostBetterThan(ompl::base::Cost(1.0), ompl::base::Cost(0.0));
     record.pathCost = higherIsBetter ? -cost : cost;
     path.interpolate();
-    std::ostringstream text;
     path.printAsMatrix(text);
     record.pathText = text.str();
 }
@@ -212,7 +235,12 @@ RunRecord runPlanner(Problem& problem, const PlannerRegistry& registry, const Pl
         formatReal(si->getMotionValidator()->getValidMotionFraction());
     if (request.onSolved) request.onSolved(properties);
 
-    if (pdef->hasSolution()) recordSolution(si, pdef, request.simplify, properties);
+    if (pdef->hasSolution()) {
+        if (problem.isControl())
+            recordControlSolution(pdef, properties);
+        else
+            recordSolution(si, pdef, request.simplify, properties);
+    }
 
     ompl::base::PlannerData data(si);
     planner->getPlannerData(data);
@@ -242,7 +270,7 @@ ExperimentSetupRecord describeExperiment(Problem& problem, const PlannerRegistry
         }
         PlannerRecord record;
         // After setup: BIT* renames itself kBITstar there, and OMPL logs that name.
-        record.name = "geometric_" + planner->getName();
+        record.name = (problem.isControl() ? "control_" : "geometric_") + planner->getName();
         std::map<std::string, std::string> common;
         planner->params().getParams(common);
         si->params().getParams(common);

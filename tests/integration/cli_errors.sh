@@ -59,9 +59,15 @@ expect_exit 2 "$BENCH_MPI" "$bad"
 expect_output "start_in_wall.cfg:8: start state is not valid"
 no_output_written
 
+# A kinodynamic problem takes control planners only, and only the systems OMPL.app has.
 bad=$(variant control 's/^\[problem\]/[problem]\ncontrol = kinematic_car/')
 expect_exit 2 "$BENCH_MPI" "$bad"
-expect_output "not supported yet"
+expect_output "planner 'prm' is a geometric planner"
+no_output_written
+
+bad=$(variant control_unknown 's/^\[problem\]/[problem]\ncontrol = hovercraft/')
+expect_exit 2 "$BENCH_MPI" "$bad"
+expect_output "hovercraft"
 no_output_written
 
 # A database is never silently overwritten; the one there stays as it was.

@@ -54,6 +54,23 @@ ExperimentSpec se2Experiment(const ScratchDir& dir, const std::string& planner,
 
 }  // namespace
 
+ExperimentSpec easyControlExperiment(const ScratchDir& dir, const std::string& planner,
+                                     ControlSystem system) {
+    const bool spatial = system == ControlSystem::Blimp || system == ControlSystem::Quadrotor;
+    ExperimentSpec experiment = se2Experiment(dir, planner, {{-1, 3, -10, 1, 5, 10}});
+    ProblemSpec& problem = experiment.problem;
+    problem.name = "easy_control";
+    problem.control = system;
+    problem.objective = ObjectiveKind::None;
+    problem.objectiveThreshold.reset();
+    if (spatial) {
+        problem.kind = ProblemKind::SE3;
+        for (Pose* pose : {&problem.start, &problem.goal}) pose->axisZ = 1;  // angle 0
+        problem.volume = bench_mpi::Box{{-10, -10, -10}, {10, 10, 10}, {}};
+    }
+    return experiment;
+}
+
 ExperimentSpec easySE2Experiment(const ScratchDir& dir, const std::string& planner) {
     return se2Experiment(dir, planner, {{-1, 3, 0, 1, 5, 2}});
 }

@@ -16,4 +16,12 @@ ExperimentSpec easySE2Experiment(const ScratchDir& dir, const std::string& plann
 ExperimentSpec unsolvableSE2Experiment(const ScratchDir& dir,
                                        const std::string& planner = "rrtconnect");
 
+// A kinodynamic version of easySE2Experiment: `system` in the same box with the same pillar
+// (for the blimp and the quadrotor a 3D box, the pillar spanning its height), start (-5, 0, 0)
+// at rest, goal (5, 0, 0) at rest with a tolerance of 1, no objective, and one instance of the
+// control planner `planner`. Control planners rarely meet the goal exactly within short limits;
+// approximate solutions are what they mostly find.
+ExperimentSpec easyControlExperiment(const ScratchDir& dir, const std::string& planner = "kpiece",
+                                     ControlSystem system = ControlSystem::KinematicCar);
+
 }  // namespace bench_mpi::test

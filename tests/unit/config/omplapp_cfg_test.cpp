@@ -110,22 +110,12 @@ std::vector<std::filesystem::path> cfgFilesUnder(const std::filesystem::path& fo
     return files;
 }
 
-TEST(OmplAppCfgs, AllParseExceptTheKinodynamicOnes) {
+TEST(OmplAppCfgs, AllParse) {
     BENCH_MPI_REQUIRE_OMPLAPP(problems);
     const auto files = cfgFilesUnder(problems);
     ASSERT_GE(files.size(), 13u);
     for (const auto& file : files) {
         const std::string name = file.filename().string();
-        if (name == "Maze_kcar.cfg" || name == "BugTrap_dcar.cfg") {
-            try {
-                parseJobFile(file);
-                ADD_FAILURE() << name << " parsed";
-            } catch (const JobError& e) {
-                EXPECT_EQ(e.where().line, 5) << name;
-                EXPECT_NE(e.message().find("are not supported yet"), std::string::npos) << name;
-            }
-            continue;
-        }
         try {
             const Job job = parseJobFile(file);
             ASSERT_EQ(job.experiments.size(), 1u) << name;
@@ -150,6 +140,20 @@ TEST(OmplAppCfgs, DetectEachProblemsKind) {
               ProblemKind::SE3);
     EXPECT_EQ(parseJobFile(problems / "3D/Twistycooler.cfg").experiments.at(0).benchmark.savePaths,
               SavePaths::Best);
+}
+
+TEST(OmplAppCfgs, ReadTheKinodynamicCfgsWithTheirSystems) {
+    BENCH_MPI_REQUIRE_OMPLAPP(problems);
+    const ExperimentSpec car = parseJobFile(problems / "2D/Maze_kcar.cfg").experiments.at(0);
+    EXPECT_EQ(car.problem.control, ControlSystem::KinematicCar);
+    EXPECT_EQ(car.problem.kind, ProblemKind::SE2);
+    const ExperimentSpec dcar = parseJobFile(problems / "2D/BugTrap_dcar.cfg").experiments.at(0);
+    EXPECT_EQ(dcar.problem.control, ControlSystem::DynamicCar);
+    // Both list the same six control planners, run in OMPL.app's order.
+    std::vector<std::string> names;
+    for (const PlannerSpec& planner : dcar.planners) names.push_back(planner.shortName);
+    EXPECT_EQ(names,
+              (std::vector<std::string>{"est", "kpiece", "pdst", "rrt", "syclopest", "sycloprrt"}));
 }
 
 TEST(OmplAppCfgs, ReadCubiclesOptWithItsNamedInstances) {

@@ -236,12 +236,41 @@ TEST(TurningRadius, DefaultsToOneAndNeedsAStateSpace) {
               kAt + "3: turningradius = '0' must be greater than 0");
 }
 
-TEST(Control, IsNotSupportedYet) {
-    for (const std::string value : {"kinematic_car", "dynamic_car", "blimp", "quadrotor", "x"}) {
-        EXPECT_EQ(parseError(problemJob("control = " + value + "\n")),
-                  kAt + "2: control = " + value +
-                      ": kinodynamic problems (control=) are not supported yet");
-    }
+TEST(Control, SelectsAKinodynamicSystemThatFitsTheProblem) {
+    EXPECT_EQ(parseProblem("").control, ControlSystem::None);
+    EXPECT_EQ(parseProblem("control = kinematic_car\n").control, ControlSystem::KinematicCar);
+    EXPECT_EQ(parseProblem("control = dynamic_car\n").control, ControlSystem::DynamicCar);
+    EXPECT_EQ(parseProblem("control = blimp\n" + kSE3Pose).control, ControlSystem::Blimp);
+    EXPECT_EQ(parseProblem("control = quadrotor\n" + kSE3Pose).control, ControlSystem::Quadrotor);
+}
+
+TEST(Control, RejectsUnknownSystemsListingThoseOfTheProblemKind) {
+    EXPECT_EQ(parseError(problemJob("control = hovercraft\n")),
+              kAt +
+                  "2: control = 'hovercraft' is not a system for an SE2 problem; use "
+                  "kinematic_car, dynamic_car (or leave it out for geometric planning)");
+    EXPECT_EQ(parseError(problemJob("control =\n" + kSE3Pose)),
+              kAt +
+                  "2: control = '' is not a system for an SE3 problem; use blimp, quadrotor (or "
+                  "leave it out for geometric planning)");
+}
+
+TEST(Control, RejectsASystemOfTheOtherKind) {
+    EXPECT_EQ(parseError(problemJob("control = blimp\n")),
+              kAt +
+                  "2: control = 'blimp' moves in SE3 problems, but this is an SE2 problem; use "
+                  "kinematic_car, dynamic_car");
+    EXPECT_EQ(parseError(problemJob("control = kinematic_car\n" + kSE3Pose)),
+              kAt +
+                  "2: control = 'kinematic_car' moves in SE2 problems, but this is an SE3 "
+                  "problem; use blimp, quadrotor");
+}
+
+TEST(Control, RejectsAStateSpace) {
+    EXPECT_EQ(parseError(problemJob("control = kinematic_car\nstatespace = dubins\n")),
+              kAt +
+                  "3: statespace = 'dubins' does not apply to a control problem (control = "
+                  "'kinematic_car', line 2): the system defines its own state space");
 }
 
 TEST(SolutionLength, IsAcceptedWithAWarning) {

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "bench_mpi/planners.hpp"
 #include "bench_mpi/problem.hpp"
 #include "bench_mpi/run.hpp"
@@ -19,17 +21,49 @@ TEST(PlannerRegistry, HoldsEveryOmplAppShortName) {
                              "spars2",     "sst",        "lbtrrt",      "lazylbtrrt",
                              "trrt",       "fmt",        "bfmt",        "anytimepathshortening",
                              "cforest"})
-        EXPECT_NE(registry.find(name), nullptr) << name;
+        EXPECT_NE(registry.find(name, PlannerKind::Geometric), nullptr) << name;
     // ...and those OMPL.app cannot reach.
     for (const char* name : {"abitstar", "aitstar", "aps", "informedrrtstar", "sorrtstar",
                              "rrtsharp", "bitrrt", "prrt", "psbl", "rlrt", "birlrt", "qrrt"})
-        EXPECT_NE(registry.find(name), nullptr) << name;
-    EXPECT_EQ(registry.find("nosuchplanner"), nullptr);
+        EXPECT_NE(registry.find(name, PlannerKind::Geometric), nullptr) << name;
+    EXPECT_EQ(registry.find("nosuchplanner", PlannerKind::Geometric), nullptr);
+    EXPECT_EQ(registry.find("sycloprrt", PlannerKind::Geometric), nullptr);
 }
 
-TEST(PlannerRegistry, RefusesADuplicateName) {
+TEST(PlannerRegistry, HoldsOmplAppsControlPlanners) {
+    const PlannerRegistry registry = PlannerRegistry::builtin();
+    // CFGBenchmark::allocPlanner's control planners: every one of OMPL 1.5.2's but LTLPlanner.
+    EXPECT_EQ(registry.names(PlannerKind::Control),
+              (std::vector<std::string>{"est", "kpiece", "pdst", "rrt", "sst", "syclopest",
+                                        "sycloprrt"}));
+    EXPECT_EQ(registry.find("kpiece", PlannerKind::Control)->className, "ompl::control::KPIECE1");
+    EXPECT_EQ(registry.find("kpiece", PlannerKind::Geometric)->className,
+              "ompl::geometric::KPIECE1");
+    EXPECT_EQ(registry.find("rrtconnect", PlannerKind::Control), nullptr);
+}
+
+TEST(PlannerRegistry, ListsEveryEntryByNameThenKind) {
+    const PlannerRegistry registry = PlannerRegistry::builtin();
+    const std::vector<const PlannerEntry*> entries = registry.entries();
+    EXPECT_EQ(entries.size(), registry.names(PlannerKind::Geometric).size() +
+                                  registry.names(PlannerKind::Control).size());
+    const auto rrt = std::find_if(entries.begin(), entries.end(),
+                                  [](const PlannerEntry* e) { return e->shortName == "rrt"; });
+    ASSERT_NE(rrt, entries.end());
+    ASSERT_NE(rrt + 1, entries.end());
+    EXPECT_EQ((*rrt)->kind, PlannerKind::Geometric);
+    EXPECT_EQ(rrt[1]->shortName, "rrt");
+    EXPECT_EQ(rrt[1]->kind, PlannerKind::Control);
+    EXPECT_STREQ(kindName(rrt[1]->kind), "control");
+}
+
+TEST(PlannerRegistry, RefusesADuplicateNameOfTheSameKind) {
     PlannerRegistry registry = PlannerRegistry::builtin();
     EXPECT_THROW(registry.add(PlannerEntry{"rrt", "x", nullptr}), std::invalid_argument);
+    EXPECT_THROW(registry.add(PlannerEntry{"sst", "x", nullptr, PlannerKind::Control}),
+                 std::invalid_argument);
+    registry.add(PlannerEntry{"rrtconnect", "x", nullptr, PlannerKind::Control});
+    EXPECT_EQ(registry.find("rrtconnect", PlannerKind::Control)->className, "x");
 }
 
 class EachPlanner : public ::testing::TestWithParam<std::string> {};
@@ -65,9 +99,112 @@ TEST_P(EachPlanner, BuildsAcceptsItsParametersAndSolvesAnEasyProblem) {
     EXPECT_EQ(run.properties.at("correct solution BOOLEAN"), "1") << GetParam();
 }
 
-INSTANTIATE_TEST_SUITE_P(Registry, EachPlanner,
-                         ::testing::ValuesIn(PlannerRegistry::builtin().names()),
-                         [](const auto& info) { return info.param; });
+INSTANTIATE_TEST_SUITE_P(
+    Registry, EachPlanner,
+    ::testing::ValuesIn(PlannerRegistry::builtin().names(PlannerKind::Geometric)),
+    [](const auto& info) { return info.param; });
+
+class EachControlPlanner : public ::testing::TestWithParam<std::string> {};
+
+// Every control planner builds, takes back every parameter it declares, and finds at least an
+// approximate solution for the kinematic car in a second.
+TEST_P(EachControlPlanner, BuildsAcceptsItsParametersAndFindsASolution) {
+    const test::ScratchDir dir;
+    const ExperimentSpec experiment = test::easyControlExperiment(dir, GetParam());
+    Problem problem(experiment);
+    const PlannerRegistry registry = PlannerRegistry::builtin();
+    const auto planner = makePlanner(registry, experiment.planners[0], problem.spaceInformation());
+    EXPECT_EQ(planner->getName(),
+              registry.find(GetParam(), PlannerKind::Control)->className.substr(15));
+    planner->setProblemDefinition(problem.prepare({}));
+    planner->setup();
+    std::map<std::string, std::string> params;
+    planner->params().getParams(params);
+    PlannerSpec withParams = experiment.planners[0];
+    for (const auto& [name, value] : params)
+        withParams.params.push_back(Setting{name, value, {"easy.cfg", 2}});
+    EXPECT_NO_THROW(makePlanner(registry, withParams, problem.spaceInformation()));
+
+    RunRequest request;
+    request.timeLimit = 1;
+    request.seed = 5;
+    const RunRecord run = runPlanner(problem, registry, withParams, request);
+    const int status = std::stoi(run.properties.at("status ENUM"));
+    EXPECT_TRUE(status == 5 || status == 6) << status;  // approximate or exact
+    EXPECT_EQ(run.properties.count("solution difference REAL"), 1u);
+    EXPECT_EQ(run.properties.at("correct solution BOOLEAN"), "1");
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Registry, EachControlPlanner,
+    ::testing::ValuesIn(PlannerRegistry::builtin().names(PlannerKind::Control)),
+    [](const auto& info) { return info.param; });
+
+// The syclop planners' grid over the position, 16 x 16 x 16 in 3D: they plan for the blimp and
+// the quadrotor too.
+TEST(ControlPlanners, SyclopPlansInThreeDimensions) {
+    const test::ScratchDir dir;
+    const PlannerRegistry registry = PlannerRegistry::builtin();
+    for (const auto& [planner, system] :
+         {std::pair{"sycloprrt", ControlSystem::Blimp}, {"syclopest", ControlSystem::Quadrotor}}) {
+        SCOPED_TRACE(planner);
+        const ExperimentSpec experiment = test::easyControlExperiment(dir, planner, system);
+        Problem problem(experiment);
+        RunRequest request;
+        request.timeLimit = 0.5;
+        const RunRecord run = runPlanner(problem, registry, experiment.planners[0], request);
+        EXPECT_EQ(run.properties.count("solution difference REAL"), 1u);
+        EXPECT_GT(std::stoi(run.properties.at("graph states INTEGER")), 1);
+    }
+}
+
+TEST(MakePlanner, AGeometricPlannerOnAControlProblemIsAnError) {
+    const test::ScratchDir dir;
+    ExperimentSpec experiment = test::easyControlExperiment(dir, "rrtconnect");
+    experiment.planners[0].where = {"job.cfg", 12};
+    Problem problem(experiment);
+    try {
+        makePlanner(PlannerRegistry::builtin(), experiment.planners[0], problem.spaceInformation());
+        FAIL() << "no error";
+    } catch (const JobError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "job.cfg:12: planner 'rrtconnect' is a geometric planner, but this is a "
+                  "kinodynamic (control =) problem; known control planners: est, kpiece, pdst, "
+                  "rrt, sst, syclopest, sycloprrt");
+    }
+}
+
+TEST(MakePlanner, AControlPlannerOnAGeometricProblemIsAnError) {
+    const test::ScratchDir dir;
+    ExperimentSpec experiment = test::easySE2Experiment(dir, "syclopest");
+    experiment.planners[0].where = {"job.cfg", 4};
+    Problem problem(experiment);
+    try {
+        makePlanner(PlannerRegistry::builtin(), experiment.planners[0], problem.spaceInformation());
+        FAIL() << "no error";
+    } catch (const JobError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind("job.cfg:4: planner 'syclopest' is a control "
+                                              "planner, but this is a geometric (no control =) "
+                                              "problem; known geometric planners: abitstar, ",
+                                              0),
+                  0u)
+            << e.what();
+    }
+}
+
+TEST(MakePlanner, SharedNamesPickThePlannerOfTheProblemsKind) {
+    const test::ScratchDir dir;
+    const PlannerRegistry registry = PlannerRegistry::builtin();
+    Problem geometric(test::easySE2Experiment(dir, "kpiece"));
+    Problem control(test::easyControlExperiment(dir, "kpiece"));
+    PlannerSpec kpiece;
+    kpiece.shortName = "kpiece";
+    // Geometric KPIECE1 declares range; the control one does not.
+    EXPECT_TRUE(
+        makePlanner(registry, kpiece, geometric.spaceInformation())->params().hasParam("range"));
+    EXPECT_FALSE(
+        makePlanner(registry, kpiece, control.spaceInformation())->params().hasParam("range"));
+}
 
 TEST(MakePlanner, UnknownPlannerNamesTheLineAndListsKnownOnes) {
     const test::ScratchDir dir;

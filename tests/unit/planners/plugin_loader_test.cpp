@@ -27,9 +27,10 @@ std::string loadError(PlannerRegistry& registry, const std::filesystem::path& li
 
 // The names `registry` holds beyond the built-in ones.
 std::set<std::string> addedNames(const PlannerRegistry& registry) {
-    const std::vector<std::string> builtin = PlannerRegistry::builtin().names();
+    const std::vector<std::string> builtin =
+        PlannerRegistry::builtin().names(PlannerKind::Geometric);
     std::set<std::string> added;
-    for (const std::string& name : registry.names()) {
+    for (const std::string& name : registry.names(PlannerKind::Geometric)) {
         if (std::find(builtin.begin(), builtin.end(), name) == builtin.end()) added.insert(name);
     }
     return added;
@@ -48,7 +49,8 @@ TEST(ExamplePlugin, RegistersStraightLine) {
     PlannerRegistry registry = PlannerRegistry::builtin();
     loadPlugin(registry, BENCH_MPI_EXAMPLE_PLUGIN);
     EXPECT_EQ(addedNames(registry), (std::set<std::string>{"straightline"}));
-    EXPECT_EQ(registry.find("straightline")->className, "straight_line::StraightLinePlanner");
+    EXPECT_EQ(registry.find("straightline", PlannerKind::Geometric)->className,
+              "straight_line::StraightLinePlanner");
 }
 
 TEST(ExamplePlugin, TakesTheStraightMotionWhenItIsFree) {
@@ -108,7 +110,8 @@ TEST(MakePlanner, UnknownPlannerSaysHowToLoadAPlugin) {
     } catch (const JobError& e) {
         EXPECT_EQ(std::string(e.what()).rfind("easy.cfg:1: unknown planner 'straightline' (a "
                                               "plugin's planners need `plugin = LIB.so` in "
-                                              "[benchmark] or --plugin LIB.so); known planners: ",
+                                              "[benchmark] or --plugin LIB.so); known geometric "
+                                              "planners: ",
                                               0),
                   0u)
             << e.what();
@@ -122,7 +125,8 @@ TEST(FaultPlugin, RegistersOnePlannerPerMisbehaviour) {
               (std::set<std::string>{"segfault", "abort", "throws", "terminate", "exit0", "exit3",
                                      "spin", "spinblocksigterm", "membomb", "threads", "children",
                                      "flood", "sleepy"}));
-    EXPECT_EQ(registry.find("membomb")->className, "fault_injection::MemBombPlanner");
+    EXPECT_EQ(registry.find("membomb", PlannerKind::Geometric)->className,
+              "fault_injection::MemBombPlanner");
 }
 
 TEST(PluginLoader, RefusesANameThatIsTakenNamingIt) {
@@ -139,7 +143,7 @@ TEST(PluginLoader, AddsNothingFromALibraryWithOneBadName) {
               std::string("cannot load plugin ") + BENCH_MPI_MISNAMED_PLUGIN +
                   ": planner name 'CamelCase' has upper-case letters, which [planner] "
                   "lower-cases; register it in lower case");
-    EXPECT_EQ(registry.find("validname"), nullptr);
+    EXPECT_EQ(registry.find("validname", PlannerKind::Geometric), nullptr);
     EXPECT_TRUE(addedNames(registry).empty());
 }
 
@@ -171,8 +175,8 @@ TEST(PlannerRegistryFor, AddsTheJobsPluginsThenTheExtraOnes) {
     job.plugins.push_back({BENCH_MPI_EXAMPLE_PLUGIN, "libexample.so", {"job.cfg", 4}});
     const PlannerRegistry registry = plannerRegistryFor(job, {BENCH_MPI_FAULT_PLUGIN});
     EXPECT_EQ(addedNames(registry).size(), 14u);
-    EXPECT_NE(registry.find("straightline"), nullptr);
-    EXPECT_NE(registry.find("sleepy"), nullptr);
+    EXPECT_NE(registry.find("straightline", PlannerKind::Geometric), nullptr);
+    EXPECT_NE(registry.find("sleepy", PlannerKind::Geometric), nullptr);
 }
 
 TEST(PlannerRegistryFor, ReportsAJobsPluginAtItsLine) {

@@ -84,6 +84,11 @@ inline ExperimentSpec omplappExperiment(const std::filesystem::path& cfg) {
         if (take("objective").rfind("length", 0) == 0)
             problem.objective = ObjectiveKind::PathLength;
     }
+    const std::string control = take("control");
+    if (control == "kinematic_car") problem.control = ControlSystem::KinematicCar;
+    if (control == "dynamic_car") problem.control = ControlSystem::DynamicCar;
+    if (control == "blimp") problem.control = ControlSystem::Blimp;
+    if (control == "quadrotor") problem.control = ControlSystem::Quadrotor;
     if (keys.count("objective.threshold"))
         problem.objectiveThreshold = number("objective.threshold");
     for (const auto& [key, value] : keys)
