@@ -1,7 +1,10 @@
 #pragma once
 // The bench_mpi command line: `bench_mpi [options] job.cfg`, `bench_mpi --dry-run job.cfg`,
-// `bench_mpi check job.cfg [--path FILE]`. Exit status: 0 success, 1 a check found invalid
-// states or the run failed at run time, 2 a usage or job error (nothing was written).
+// `bench_mpi check job.cfg [--path FILE]`, `bench_mpi import DB LOG...`, `bench_mpi merge DB
+// OTHER.db...`. Exit status: 0 success, 1 a check found invalid states, the run failed at run
+// time or a database could not be written, 2 a usage or job error (nothing was written) or a
+// malformed log (import keeps the logs before it), 3 the job was stopped by a signal before it
+// was done (run it again with --resume to go on).
 
 #include <filesystem>
 #include <optional>
@@ -13,7 +16,7 @@
 
 namespace bench_mpi {
 
-enum class Command { Run, DryRun, Check, ListPlanners, Help, Version };
+enum class Command { Run, DryRun, Check, ListPlanners, Help, Version, Import, Merge };
 
 struct CommandLine {
     Command command = Command::Run;
@@ -22,11 +25,17 @@ struct CommandLine {
     std::optional<std::filesystem::path> pathFile;   // check --path FILE
     TaskOrder order = TaskOrder::RoundRobin;         // --order=roundrobin|ompl
     bool verbose = false;                            // --verbose: OMPL's own messages too
+    bool resume = false;     // --resume: go on with the job its database holds
     bool inProcess = false;  // --in-process: runs in the worker process, no hard limits
     // --plugin PATH, repeatable: planner plugins on top of the job's own, in the order given.
     // Made absolute when parsed, so that they mean the same on every rank.
     std::vector<std::filesystem::path> plugins;
+    // import DB LOG... and merge DB OTHER.db...: the database and what goes into it.
+    std::filesystem::path database;
+    std::vector<std::filesystem::path> inputs;
 };
+
+constexpr int kStoppedStatus = 3;
 
 // A bad flag or argument; the message names it.
 class UsageError : public std::runtime_error {

@@ -132,9 +132,11 @@ class TaskExecutor {
 };
 
 struct MasterReport {
-    std::uint64_t runsStored = 0;
+    std::uint64_t runsStored = 0;       // in this session
     std::uint64_t rejectedResults = 0;  // unknown or already finished tasks
     int failedWorkers = 0;
+    bool stopped = false;            // a stop was asked for before every task was done
+    std::uint64_t runsInFlight = 0;  // handed out but not stored when the master stopped
     double wallSeconds = 0;
     double threadCpuSeconds = 0;   // the master loop's own thread, user + system
     double processCpuSeconds = 0;  // its whole process (with MPI: all of rank 0)
@@ -142,14 +144,24 @@ struct MasterReport {
 
 struct MasterOptions {
     JobSource start;
+    // Tasks stored before (a job that resumes): never handed out again.
+    std::vector<std::uint64_t> alreadyStored;
+    // Polled in the master's loop; once true, no more tasks are handed out, results that
+    // arrive within kStopWindow are still stored, and runMaster returns.
+    std::function<bool()> stopRequested;
     // Called after each run is stored, from the master's loop.
     std::function<void(const Task&, const RunRecord&)> onRunStored;
 };
 
-// Hands out every task of `matrix` and stores every result through `recorder` (each committed
-// before its task counts as done), then stops the workers. The recorder must already hold
-// every experiment's setup. Throws std::runtime_error if every worker failed before the job
-// was done.
+// How long a stopping master still stores arriving results: mpirun kills every rank about
+// a second (odls_base_sigkill_timeout) after it forwards SIGTERM.
+constexpr std::chrono::milliseconds kStopWindow{200};
+
+// Hands out every task of `matrix` not already stored and stores every result through
+// `recorder` (each committed before its task counts as done), then stops the workers (if it
+// was stopped early with runs in flight, it leaves the workers to its caller). The recorder
+// must already hold every experiment's setup. Throws std::runtime_error if every worker failed
+// before the job was done.
 MasterReport runMaster(Transport& transport, const TaskMatrix& matrix, JobRecorder& recorder,
                        const MasterOptions& options);
 

@@ -38,8 +38,15 @@ struct ExperimentSummary {
 
 class JobRecorder {
   public:
-    // Creates the experiments rows (their setup text arrives later, from a worker).
+    // Creates the experiments rows (their setup text arrives later, from a worker); or, when
+    // the store already holds the job's (a job that resumes), takes them over, with the time
+    // spent on them so far. Throws StoreError if the store's experiments are not the job's.
     JobRecorder(const Job& job, std::uint64_t jobSeed, OutputFiles files, ResultStore store);
+
+    // The tasks already stored (all of them in a job that resumes).
+    std::vector<std::uint64_t> storedTaskIds() const;
+    // "running", "stopped" or "complete", in bench_job: what a batch script resubmits on.
+    void setJobState(const std::string& state);
 
     // A worker announced itself: its node gets a bench_nodes row (one per machine).
     void recordWorker(int rank, long pid, const NodeRecord& node);
@@ -68,6 +75,7 @@ class JobRecorder {
         std::set<std::int64_t> nodeIds;  // that ran its runs
         std::uint64_t runs = 0;
         double computeSeconds = 0;
+        double earlierSeconds = 0;  // total time of the sessions before a resume
     };
     struct Node {
         std::int64_t id = 0;
@@ -75,6 +83,7 @@ class JobRecorder {
     };
 
     void describeNodes(ExperimentState& experiment);
+    void adopt(const std::vector<StoredExperiment>& stored);
 
     void writePath(const Task& task, const RunRecord& run, ExperimentState& experiment);
 

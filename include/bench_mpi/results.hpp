@@ -19,10 +19,21 @@ struct sqlite3;
 
 namespace bench_mpi {
 
+namespace detail {
+class StoreTables;
+class WriterLock;
+}  // namespace detail
+
 // A database that cannot be created, opened or written.
 class StoreError : public std::runtime_error {
   public:
     using std::runtime_error::runtime_error;
+};
+
+// A malformed OMPL log: what() is "file:line: what is wrong".
+class LogError : public StoreError {
+  public:
+    using StoreError::StoreError;
 };
 
 // The fixed columns of one experiments row (spec section 2.2), in table order.
@@ -40,11 +51,43 @@ struct ExperimentRow {
     std::string setup;  // ends with '\n'
 };
 
+// An experiments row as stored, for a job that resumes.
+struct StoredExperiment {
+    std::int64_t id = 0;
+    ExperimentRow row;
+};
+
+// What importLog added.
+struct ImportedLog {
+    std::int64_t experimentId = 0;
+    std::string experimentName;
+    std::uint64_t runs = 0;
+};
+
+// What mergeDatabase added.
+struct MergedDatabase {
+    std::uint64_t experiments = 0;
+    std::uint64_t runs = 0;
+    std::uint64_t progressRows = 0;
+};
+
 class ResultStore {
   public:
     // Creates a new database with OMPL's schema. Throws StoreError if `file` already exists
-    // (a database is never silently overwritten) or cannot be created.
+    // (a database is never silently overwritten) or cannot be created. The store holds the
+    // database's writer lock (see open) for as long as it lives.
     static ResultStore create(const std::filesystem::path& file);
+
+    // Opens an existing database to add to it (resuming a job, importing logs, merging).
+    // Takes the writer lock: a second bench_mpi writing the same database is refused with a
+    // StoreError naming the process that holds it. Throws StoreError if the file is missing or
+    // is not a database of OMPL's schema.
+    static ResultStore open(const std::filesystem::path& file);
+
+    // The experiments rows, in id order.
+    std::vector<StoredExperiment> experiments() const;
+    // The task ids of every stored run (runs.task_id), for a job that resumes.
+    std::vector<std::uint64_t> storedTaskIds() const;
 
     ResultStore(ResultStore&&) noexcept;
     ResultStore& operator=(ResultStore&&) noexcept;
@@ -80,12 +123,29 @@ class ResultStore {
 
     const std::filesystem::path& file() const { return file_; }
 
+    // --- Logs from anywhere, and other databases ---
+
+    // Adds one OMPL-format log (OMPL's Benchmark, OMPL.app, MoveIt's variant of the
+    // preamble) in one transaction: the rows ompl_benchmark_statistics 1.5.2 would make of
+    // it, experiment properties included, then rebuilds the views. A malformed log throws
+    // LogError naming the file and line, and nothing of it is stored. Memory does not grow
+    // with the log's size. MoveIt's preamble ("Goal name" where OMPL's setup block is) is
+    // recognised by itself, without the script's --moveit.
+    ImportedLog importLog(const std::filesystem::path& log);
+
+    // Adds every experiment, planner configuration, run and progress row of another
+    // bench_mpi (or ompl_benchmark_statistics) database, with bench_mpi's own tables, in one
+    // transaction, then rebuilds the views; planner configurations are shared as the script
+    // shares them. Throws StoreError if `other` is missing, not a database of OMPL's schema,
+    // or this database itself.
+    MergedDatabase mergeDatabase(const std::filesystem::path& other);
+
   private:
-    ResultStore(std::filesystem::path file, sqlite3* db);
+    ResultStore(std::filesystem::path file, sqlite3* db, std::unique_ptr<detail::WriterLock> lock);
     std::filesystem::path file_;
     sqlite3* db_ = nullptr;
-    struct Cache;  // known columns and prepared statements (result_store.cpp)
-    std::unique_ptr<Cache> cache_;
+    std::unique_ptr<detail::StoreTables> tables_;  // columns and statements (store_tables.hpp)
+    std::unique_ptr<detail::WriterLock> lock_;
 };
 
 }  // namespace bench_mpi

@@ -1,4 +1,4 @@
 bench_mpi_module(cli SOURCES
     command_line.cpp run_command.cpp prepared_job.cpp run_job.cpp dry_run.cpp check_job.cpp
-    progress_line.cpp
+    progress_line.cpp stop_signals.cpp import_command.cpp merge_command.cpp
     DEPENDS bench_mpi_run bench_mpi_recorder bench_mpi_mpi)

@@ -15,12 +15,15 @@ std::string usageText() {
            "  bench_mpi --dry-run JOB.cfg             print the experiment x planner x run matrix\n"
            "  bench_mpi check JOB.cfg [--path FILE]   check the problem (and a .path file)\n"
            "  bench_mpi --list-planners               the planner names a job can use\n"
+           "  bench_mpi import DB LOG...              add OMPL logs to DB (created if missing)\n"
+           "  bench_mpi merge DB OTHER.db...          add the databases to DB (the same)\n"
            "options:\n"
            "  --out PREFIX        write PREFIX.db and PREFIX.log instead of next to the job\n"
            "  --order=roundrobin  hand out run 0 of every planner, then run 1, ... (default)\n"
            "  --order=ompl        OMPL's order: planner by planner\n"
            "  --plugin LIB.so     load the planners of a plugin library (repeatable)\n"
            "  --verbose           show OMPL's own messages\n"
+           "  --resume            go on with a stopped job: run the tasks its database lacks\n"
            "  --in-process        run planners in the worker process, without the per-run\n"
            "                      sandbox and its hard limits (for debugging a planner)\n"
            "  --help, --version\n";
@@ -45,6 +48,8 @@ CommandLine parseCommandLine(const std::vector<std::string>& arguments) {
             commandLine.command = Command::ListPlanners;
         } else if (argument == "--verbose") {
             commandLine.verbose = true;
+        } else if (argument == "--resume") {
+            commandLine.resume = true;
         } else if (argument == "--in-process") {
             commandLine.inProcess = true;
         } else if (argument == "--out") {
@@ -77,6 +82,18 @@ CommandLine parseCommandLine(const std::vector<std::string>& arguments) {
     }
     if (commandLine.pathFile && commandLine.command != Command::Check)
         throw UsageError("--path is an option of 'bench_mpi check'");
+    if (!positional.empty() && (positional.front() == "import" || positional.front() == "merge")) {
+        const std::string verb = positional.front();
+        if (commandLine.command != Command::Run)
+            throw UsageError("'" + verb + "' cannot be combined with --dry-run or --list-planners");
+        if (positional.size() < 3)
+            throw UsageError("'" + verb + "' needs a database and " +
+                             (verb == "import" ? "the logs to add" : "the databases to add"));
+        commandLine.command = verb == "import" ? Command::Import : Command::Merge;
+        commandLine.database = positional[1];
+        commandLine.inputs.assign(positional.begin() + 2, positional.end());
+        return commandLine;
+    }
     const bool needsJob = commandLine.command == Command::Run ||
                           commandLine.command == Command::DryRun ||
                           commandLine.command == Command::Check;

@@ -1,12 +1,22 @@
 #pragma once
 // The commands of the bench_mpi program; each returns the exit status (see cli.hpp).
 
+#include <filesystem>
+
 #include "bench_mpi/cli.hpp"
+#include "bench_mpi/results.hpp"
 
 namespace bench_mpi {
 
 int runJob(const CommandLine& commandLine);
 int printDryRun(const CommandLine& commandLine);
 int checkJob(const CommandLine& commandLine);
+// bench_mpi import DB LOG...: adds OMPL logs to the database (import_command.cpp).
+int importLogs(const CommandLine& commandLine);
+// bench_mpi merge DB OTHER.db...: adds other databases to it (merge_command.cpp).
+int mergeDatabases(const CommandLine& commandLine);
+
+// The database of import and merge: opened if it exists, else created with bench_mpi's schema.
+ResultStore openOrCreateStore(const std::filesystem::path& database);
 
 }  // namespace bench_mpi

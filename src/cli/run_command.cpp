@@ -23,8 +23,9 @@ int runCommand(const CommandLine& commandLine) {
             case Command::ListPlanners: {
                 // No job here: the built-in planners and the --plugin ones.
                 const PlannerRegistry registry = plannerRegistryFor(Job{}, commandLine.plugins);
-                for (const std::string& name : registry.names())
-                    std::cout << name << "  " << registry.find(name)->className << "\n";
+                for (const PlannerEntry* entry : registry.entries())
+                    std::cout << entry->shortName << "  " << kindName(entry->kind) << "  "
+                              << entry->className << "\n";
                 return 0;
             }
             case Command::DryRun:
@@ -33,6 +34,10 @@ int runCommand(const CommandLine& commandLine) {
                 return checkJob(commandLine);
             case Command::Run:
                 return runJob(commandLine);
+            case Command::Import:
+                return importLogs(commandLine);
+            case Command::Merge:
+                return mergeDatabases(commandLine);
         }
     } catch (const JobError& e) {
         std::cerr << "bench_mpi: " << e.what() << "\n";

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iostream>
 #include <random>
+#include <sstream>
 #include <thread>
 
 #include <ompl/util/Console.h>
@@ -10,9 +11,11 @@
 #include "bench_mpi/mpi.hpp"
 #include "bench_mpi/recorder.hpp"
 #include "bench_mpi/sandbox.hpp"
+#include "bench_mpi/version.hpp"
 #include "commands.hpp"
 #include "prepared_job.hpp"
 #include "progress_line.hpp"
+#include "stop_signals.hpp"
 
 namespace bench_mpi {
 namespace {
@@ -23,8 +26,32 @@ std::uint64_t chooseSeed() {
     return seed == 0 ? 1 : seed;
 }
 
-// Output folders are created; a database that exists is refused before any run.
-ResultStore createStore(const OutputFiles& files) {
+// What changed between the job a database was made for and the job given now, as the first
+// lines that differ.
+std::string jobChanges(const std::string& was, const std::string& now) {
+    std::istringstream before(was), after(now);
+    std::string lineBefore, lineAfter, changes;
+    int line = 0, shown = 0, differing = 0;
+    while (true) {
+        const bool moreBefore = static_cast<bool>(std::getline(before, lineBefore));
+        const bool moreAfter = static_cast<bool>(std::getline(after, lineAfter));
+        if (!moreBefore && !moreAfter) break;
+        ++line;
+        if (moreBefore && moreAfter && lineBefore == lineAfter) continue;
+        ++differing;
+        if (shown++ < 3)
+            changes += "\n  line " + std::to_string(line) + ": was '" +
+                       (moreBefore ? lineBefore : "(end of file)") + "', now '" +
+                       (moreAfter ? lineAfter : "(end of file)") + "'";
+    }
+    if (differing > shown) changes += "\n  (" + std::to_string(differing) + " lines differ)";
+    return changes;
+}
+
+// The job's store: a new database, or (with --resume) the one this job began, which must
+// hold exactly this job. A database that exists is never overwritten. Returns the seed to
+// use: the job's, the one chosen when the job began, or a new one.
+ResultStore openStore(const OutputFiles& files, const Job& job, bool resume, std::uint64_t& seed) {
     std::error_code error;
     for (const auto& folder : {files.database.parent_path(), files.pathsDir}) {
         if (!folder.empty()) std::filesystem::create_directories(folder, error);
@@ -32,8 +59,29 @@ ResultStore createStore(const OutputFiles& files) {
             throw JobError(
                 {}, "cannot create output folder " + folder.string() + ": " + error.message());
     }
+    const std::string db = files.database.string();
     try {
-        return ResultStore::create(files.database);
+        if (!std::filesystem::exists(files.database)) {
+            seed = job.seed ? *job.seed : chooseSeed();
+            return ResultStore::create(files.database);
+        }
+        if (!resume)
+            throw JobError({}, "database " + db +
+                                   " already exists; bench_mpi never overwrites a database: run "
+                                   "with --resume to go on with the job it holds, or give --out");
+        ResultStore store = ResultStore::open(files.database);
+        const auto version = store.jobValue("bench_mpi version");
+        if (version != std::string(BENCH_MPI_VERSION))
+            throw JobError({}, db + " was written by bench_mpi " + version.value_or("(unknown)") +
+                                   ", this is " + BENCH_MPI_VERSION +
+                                   ": runs of two versions would not mix; use another --out");
+        const auto text = store.jobValue("job text");
+        if (text != job.text)
+            throw JobError({job.file.string(), 0}, "this job changed since " + db +
+                                                       " was begun, so it cannot be resumed" +
+                                                       jobChanges(text.value_or(""), job.text));
+        seed = std::stoull(store.jobValue("seed").value_or("0"));
+        return store;
     } catch (const StoreError& e) {
         throw JobError({}, e.what());
     }
@@ -99,11 +147,16 @@ void printSummary(const std::vector<ExperimentSummary>& experiments, const Maste
     for (const auto& log : files.logs) std::cerr << "log: " << log.string() << "\n";
 }
 
-// The master's side: checks the job, creates the outputs, then farms the tasks out through
+struct MasterOutcome {
+    int status = 0;
+    bool workersBusy = false;  // stopped with runs in flight: the workers must be ended
+};
+
+// The master's side: checks the job, opens its store, then farms the tasks out through
 // `transport`. `startLocalWorker` (when there is no mpirun) starts the one worker thread once
 // the job has been checked.
-int runMasterSide(Transport& transport, const CommandLine& commandLine, bool ownProcess,
-                  const std::function<void(PreparedJob&)>& startLocalWorker) {
+MasterOutcome runMasterSide(Transport& transport, const CommandLine& commandLine, bool ownProcess,
+                            const std::function<void(PreparedJob&)>& startLocalWorker) {
     std::unique_ptr<PreparedJob> prepared;
     std::uint64_t seed = 0;
     OutputFiles files;
@@ -111,13 +164,17 @@ int runMasterSide(Transport& transport, const CommandLine& commandLine, bool own
     try {
         prepared = prepareJob(commandLine.jobFile, commandLine.plugins);
         const Job& job = prepared->job;
-        seed = job.seed ? *job.seed : chooseSeed();
         files = outputFilesFor(job, commandLine.outPrefix);
-        recorder.emplace(job, seed, files, createStore(files));
+        ResultStore store = openStore(files, job, commandLine.resume, seed);
+        try {
+            recorder.emplace(job, seed, files, std::move(store));
+        } catch (const StoreError& e) {
+            throw JobError({}, e.what());
+        }
     } catch (const JobError& e) {
         std::cerr << "bench_mpi: " << e.what() << "\n";
         if (!startLocalWorker) sendWorkersHome(transport);  // a local worker is not started yet
-        return 2;
+        return {2, false};
     }
     const Job& job = prepared->job;
     if (!job.seed)
@@ -126,19 +183,36 @@ int runMasterSide(Transport& transport, const CommandLine& commandLine, bool own
     for (const ExperimentSetupRecord& setup : prepared->setups) recorder->recordSetup(setup);
 
     const TaskMatrix matrix(job, seed, commandLine.order);
-    std::cerr << matrix.size() << " runs on " << transport.workerCount() << " worker"
-              << (transport.workerCount() == 1 ? "" : "s") << "\n";
-    ProgressLine progress(std::cerr, isatty(STDERR_FILENO), matrix.size());
     MasterOptions options;
     options.start = sourceOf(job, commandLine);
+    options.alreadyStored = recorder->storedTaskIds();
+    const std::uint64_t toRun = matrix.size() - options.alreadyStored.size();
+    if (!options.alreadyStored.empty())
+        std::cerr << "resuming: " << options.alreadyStored.size() << " of " << matrix.size()
+                  << " runs are stored already\n";
+    std::cerr << toRun << " runs on " << transport.workerCount() << " worker"
+              << (transport.workerCount() == 1 ? "" : "s") << "\n";
+    ProgressLine progress(std::cerr, isatty(STDERR_FILENO), toRun);
     options.onRunStored = [&](const Task&, const RunRecord& run) {
         progress.runFinished(!exactlySolved(run));
     };
+    const StopSignals stopSignals;
+    options.stopRequested = [&] { return stopSignals.received(); };
     if (startLocalWorker) startLocalWorker(*prepared);
+    recorder->setJobState("running");
     const MasterReport report = runMaster(transport, matrix, *recorder, options);
     progress.finish();
+    recorder->setJobState(report.stopped ? "stopped" : "complete");
     printSummary(recorder->finish(), report, ownProcess, files);
-    return 0;
+    if (!report.stopped) return {0, false};
+    std::cerr << "bench_mpi: stopped by signal " << stopSignals.signal() << ": "
+              << options.alreadyStored.size() + report.runsStored << " of " << matrix.size()
+              << " runs are stored (" << report.runsInFlight
+              << " in flight were dropped); the logs hold what is done. To go on:\n"
+              << "  bench_mpi --resume"
+              << (commandLine.outPrefix ? " --out " + commandLine.outPrefix->string() : "") << " "
+              << commandLine.jobFile.string() << "\n";
+    return {kStoppedStatus, report.runsInFlight > 0};
 }
 
 }  // namespace
@@ -152,6 +226,7 @@ int runJob(const CommandLine& commandLine) {
     if (launchedByMpi()) {
         MpiTransport transport(nullptr, nullptr);
         if (transport.rank() != 0) {
+            ignoreStopSignals();  // the master decides when to stop
             runWorker(transport, node,
                       [&](const JobSource& source) -> std::unique_ptr<TaskExecutor> {
                           if (commandLine.inProcess) return std::make_unique<WorkerJob>(source);
@@ -161,7 +236,10 @@ int runJob(const CommandLine& commandLine) {
         }
         if (transport.workerCount() > 0) {
             try {
-                return runMasterSide(transport, commandLine, true, {});
+                const MasterOutcome outcome = runMasterSide(transport, commandLine, true, {});
+                // Workers busy with runs would keep mpirun waiting; the data is committed.
+                if (outcome.workersBusy) transport.abortAll(outcome.status);
+                return outcome.status;
             } catch (const std::exception& e) {
                 // Every run stored so far is committed; the workers cannot go on alone.
                 std::cerr << "bench_mpi: " << e.what() << "\n";
@@ -179,7 +257,7 @@ int runJob(const CommandLine& commandLine) {
         worker.join();
     };
     try {
-        const int status =
+        const MasterOutcome outcome =
             runMasterSide(link.master(), commandLine, false, [&](PreparedJob& prepared) {
                 TaskRunner* runner = prepared.runner.get();
                 worker = std::thread([&link, &node, &commandLine, runner] {
@@ -191,8 +269,14 @@ int runJob(const CommandLine& commandLine) {
                               });
                 });
             });
+        if (outcome.workersBusy) {
+            // The worker thread is inside a run; its helper and run die with this process
+            // (they are sent SIGKILL when their parent goes). Everything stored is committed.
+            std::cerr.flush();
+            _exit(outcome.status);
+        }
         stopWorker();
-        return status;
+        return outcome.status;
     } catch (...) {
         stopWorker();
         throw;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <deque>
 #include <iostream>
+#include <optional>
 #include <stdexcept>
 
 #include "bench_mpi/mpi.hpp"
@@ -53,16 +54,31 @@ class Master {
         const auto start = Clock::now();
         const double threadCpuAtStart = cpuSeconds(RUSAGE_THREAD);
         const double processCpuAtStart = cpuSeconds(RUSAGE_SELF);
-        while (report_.runsStored < matrix_.size()) {
+        for (std::uint64_t id : options_.alreadyStored)
+            if (id < done_.size() && !done_[id]) {
+                done_[id] = true;
+                ++alreadyDone_;
+            }
+        std::optional<Clock::time_point> stopBy;
+        while (report_.runsStored + alreadyDone_ < matrix_.size()) {
+            if (!stopBy && options_.stopRequested && options_.stopRequested()) {
+                stopBy = Clock::now() + kStopWindow;
+                report_.stopped = true;
+            }
+            if (stopBy && (inFlight() == 0 || Clock::now() >= *stopBy)) break;
             if (liveWorkers() == 0 && !waitingForHellos())
-                throw std::runtime_error("every worker failed; " +
-                                         std::to_string(matrix_.size() - report_.runsStored) +
-                                         " runs were not done");
-            if (auto envelope = transport_.receive(std::chrono::milliseconds(200)))
-                handle(*envelope);
+                throw std::runtime_error(
+                    "every worker failed; " +
+                    std::to_string(matrix_.size() - report_.runsStored - alreadyDone_) +
+                    " runs were not done");
+            const auto wait =
+                stopBy ? std::chrono::milliseconds(10) : std::chrono::milliseconds(200);
+            if (auto envelope = transport_.receive(wait)) handle(*envelope);
         }
-        for (int rank = 1; rank < static_cast<int>(workers_.size()); ++rank)
-            if (!workers_[rank].gone) transport_.send(rank, MessageKind::Stop, {});
+        report_.runsInFlight = inFlight();
+        if (report_.runsInFlight == 0)
+            for (int rank = 1; rank < static_cast<int>(workers_.size()); ++rank)
+                if (!workers_[rank].gone) transport_.send(rank, MessageKind::Stop, {});
         report_.wallSeconds = std::chrono::duration<double>(Clock::now() - start).count();
         report_.threadCpuSeconds = cpuSeconds(RUSAGE_THREAD) - threadCpuAtStart;
         report_.processCpuSeconds = cpuSeconds(RUSAGE_SELF) - processCpuAtStart;
@@ -70,6 +86,12 @@ class Master {
     }
 
   private:
+    std::uint64_t inFlight() const {
+        std::uint64_t count = 0;
+        for (const WorkerState& worker : workers_) count += worker.inFlight.size();
+        return count;
+    }
+
     int liveWorkers() const {
         return static_cast<int>(std::count_if(workers_.begin() + 1, workers_.end(),
                                               [](const WorkerState& w) { return !w.gone; }));
@@ -159,12 +181,16 @@ class Master {
     }
 
     std::optional<std::uint64_t> nextTask() {
+        if (report_.stopped) return {};
         if (!retry_.empty()) {
             const std::uint64_t id = retry_.front();
             retry_.pop_front();
             return id;
         }
-        if (next_ < matrix_.size()) return matrix_.tasks()[next_++].id;
+        while (next_ < matrix_.size()) {
+            const std::uint64_t id = matrix_.tasks()[next_++].id;
+            if (!done_[id]) return id;
+        }
         return {};
     }
 
@@ -191,7 +217,8 @@ class Master {
     std::vector<WorkerState> workers_;  // by rank; [0] unused
     std::vector<bool> done_;            // by task id
     std::deque<std::uint64_t> retry_;
-    std::size_t next_ = 0;  // position in matrix_.tasks()
+    std::size_t next_ = 0;           // position in matrix_.tasks()
+    std::uint64_t alreadyDone_ = 0;  // stored before this session
     MasterReport report_;
 };
 

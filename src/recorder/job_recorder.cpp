@@ -55,6 +55,11 @@ OutputFiles outputFilesFor(const Job& job, const std::optional<std::filesystem::
 JobRecorder::JobRecorder(const Job& job, std::uint64_t jobSeed, OutputFiles files,
                          ResultStore store)
     : job_(job), files_(std::move(files)), store_(std::move(store)) {
+    const std::vector<StoredExperiment> stored = store_.experiments();
+    if (!stored.empty()) {
+        adopt(stored);
+        return;
+    }
     const std::string date = localTimeNow();
     for (const ExperimentSpec& spec : job.experiments) {
         ExperimentState state;
@@ -73,6 +78,26 @@ JobRecorder::JobRecorder(const Job& job, std::uint64_t jobSeed, OutputFiles file
     store_.setJobValue("job text", job.text);
     store_.setJobValue("seed", std::to_string(jobSeed));
 }
+
+void JobRecorder::adopt(const std::vector<StoredExperiment>& stored) {
+    if (stored.size() != job_.experiments.size())
+        throw StoreError(store_.file().string() + " holds " + std::to_string(stored.size()) +
+                         " experiments, the job " + std::to_string(job_.experiments.size()));
+    for (std::size_t e = 0; e < stored.size(); ++e) {
+        if (stored[e].row.name != job_.experiments[e].problem.name)
+            throw StoreError(store_.file().string() + " holds experiment '" + stored[e].row.name +
+                             "' where the job has '" + job_.experiments[e].problem.name + "'");
+        ExperimentState state;
+        state.id = stored[e].id;
+        state.row = stored[e].row;
+        state.earlierSeconds = stored[e].row.totalTime;  // time spent before this resume
+        experiments_.push_back(std::move(state));
+    }
+}
+
+std::vector<std::uint64_t> JobRecorder::storedTaskIds() const { return store_.storedTaskIds(); }
+
+void JobRecorder::setJobState(const std::string& state) { store_.setJobValue("state", state); }
 
 void JobRecorder::recordWorker(int rank, long pid, const NodeRecord& node) {
     const std::int64_t nodeId = store_.nodeId(node);

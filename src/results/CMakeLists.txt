@@ -1,6 +1,12 @@
 bench_mpi_module(results SOURCES
     result_store.cpp
+    store_tables.cpp
+    run_rows.cpp
+    writer_lock.cpp
     log_writer.cpp
+    log_import.cpp
+    log_lines.cpp
+    database_merge.cpp
     log_text.cpp
     property_column.cpp
     schema.cpp

@@ -1,5 +1,10 @@
 #include "log_text.hpp"
 
+#include <algorithm>
+#include <clocale>
+#include <cstdlib>
+#include <limits>
+
 namespace bench_mpi::detail {
 
 namespace {
@@ -7,8 +12,41 @@ namespace {
 bool isLineBreak(char c) { return c == '\n' || c == '\r'; }
 
 // The reader's NULL rule, for runs and progress alike.
-bool readsAsNull(const std::string& value) {
+bool readsAsNull(std::string_view value) {
     return value.empty() || value == "nan" || value == "inf";
+}
+
+bool isDigit(char c) { return c >= '0' && c <= '9'; }
+
+std::string_view stripped(std::string_view text) {
+    while (!text.empty() && isLogWhitespace(text.front())) text.remove_prefix(1);
+    while (!text.empty() && isLogWhitespace(text.back())) text.remove_suffix(1);
+    return text;
+}
+
+// Python's digitpart (digits, single '_' between two digits) at text[position], appended to
+// `digits` without the '_'; returns how many characters it took.
+std::size_t digitPart(std::string_view text, std::size_t position, std::string& digits) {
+    const std::size_t start = position;
+    while (position < text.size()) {
+        if (isDigit(text[position])) {
+            digits += text[position++];
+        } else if (text[position] == '_' && position > start && position + 1 < text.size() &&
+                   isDigit(text[position + 1])) {
+            ++position;
+        } else {
+            break;
+        }
+    }
+    return position - start;
+}
+
+bool equalsIgnoringCase(std::string_view text, std::string_view lowerCase) {
+    if (text.size() != lowerCase.size()) return false;
+    for (std::size_t i = 0; i < text.size(); ++i)
+        if ((text[i] >= 'A' && text[i] <= 'Z' ? text[i] - 'A' + 'a' : text[i]) != lowerCase[i])
+            return false;
+    return true;
 }
 
 }  // namespace
@@ -17,35 +55,114 @@ bool isLogWhitespace(char c) {
     return c == ' ' || (c >= '\t' && c <= '\r') || (c >= '\x1c' && c <= '\x1f');
 }
 
-std::vector<std::string> logWords(const std::string& text) {
-    std::vector<std::string> words;
-    std::string word;
-    for (char c : text) {
-        if (!isLogWhitespace(c)) {
-            word += c;
-        } else if (!word.empty()) {
-            words.push_back(std::move(word));
-            word.clear();
-        }
+std::vector<std::string> logWords(std::string_view text) {
+    std::vector<std::string_view> views;
+    logWords(text, views);
+    return std::vector<std::string>(views.begin(), views.end());
+}
+
+void logWords(std::string_view text, std::vector<std::string_view>& words) {
+    words.clear();
+    std::size_t start = 0;
+    for (std::size_t i = 0; i <= text.size(); ++i) {
+        if (i < text.size() && !isLogWhitespace(text[i])) continue;
+        if (i > start) words.push_back(text.substr(start, i - start));
+        start = i + 1;
     }
-    if (!word.empty()) words.push_back(std::move(word));
-    return words;
 }
 
-std::optional<std::string> storedRunValue(const std::string& value) {
-    if (readsAsNull(value)) return std::nullopt;
-    std::string text = oneLineField(value);
-    for (std::size_t i = 0; i + 1 < text.size(); ++i)
-        if (text[i] == ';' && text[i + 1] == ' ') text[i] = ',';
-    return text;
+void splitFields(std::string_view text, std::string_view separator,
+                 std::vector<std::string_view>& parts) {
+    // One pass rather than a find() per field: the fields of a log line are short.
+    parts.clear();
+    const char first = separator[0];
+    const std::string_view rest = separator.substr(1);
+    std::size_t start = 0;
+    for (std::size_t i = 0; i + separator.size() <= text.size(); ++i) {
+        if (text[i] != first || text.substr(i + 1, rest.size()) != rest) continue;
+        parts.push_back(text.substr(start, i - start));
+        start = i + separator.size();
+        i = start - 1;
+    }
+    parts.push_back(text.substr(start));
 }
 
-std::optional<std::string> storedProgressValue(const std::string& value) {
+std::optional<std::int64_t> pythonInt(std::string_view text) {
+    text = stripped(text);
+    std::size_t position = 0;
+    const bool negative = !text.empty() && text[0] == '-';
+    if (!text.empty() && (text[0] == '-' || text[0] == '+')) ++position;
+    std::string digits;
+    if (digitPart(text, position, digits) != text.size() - position || digits.empty())
+        return std::nullopt;
+    // Accumulated negatively, so that the smallest int64 fits.
+    std::int64_t value = 0;
+    for (char digit : digits) {
+        const int d = digit - '0';
+        if (value < (std::numeric_limits<std::int64_t>::min() + d) / 10) return std::nullopt;
+        value = value * 10 - d;
+    }
+    if (negative) return value;
+    if (value == std::numeric_limits<std::int64_t>::min()) return std::nullopt;
+    return -value;
+}
+
+std::optional<double> pythonFloat(std::string_view text) {
+    text = stripped(text);
+    std::string number;
+    std::size_t position = 0;
+    if (!text.empty() && (text[0] == '-' || text[0] == '+')) number += text[position++];
+    const auto word = text.substr(position);
+    const double sign = number == "-" ? -1.0 : 1.0;
+    if (equalsIgnoringCase(word, "inf") || equalsIgnoringCase(word, "infinity"))
+        return sign * std::numeric_limits<double>::infinity();
+    if (equalsIgnoringCase(word, "nan")) return std::numeric_limits<double>::quiet_NaN();
+
+    std::size_t digits = digitPart(text, position, number);
+    position += digits;
+    if (position < text.size() && text[position] == '.') {
+        number += text[position++];
+        const auto fraction = digitPart(text, position, number);
+        position += fraction;
+        digits += fraction;
+    }
+    if (digits == 0) return std::nullopt;
+    if (position < text.size() && (text[position] == 'e' || text[position] == 'E')) {
+        number += text[position++];
+        if (position < text.size() && (text[position] == '-' || text[position] == '+'))
+            number += text[position++];
+        const auto exponent = digitPart(text, position, number);
+        if (exponent == 0) return std::nullopt;
+        position += exponent;
+    }
+    if (position != text.size()) return std::nullopt;
+    // The grammar is checked, so strtod reads all of it; in the C locale whatever the
+    // program's, and out-of-range values become infinity or zero as Python makes them.
+    static const locale_t cLocale = newlocale(LC_ALL_MASK, "C", locale_t{});
+    return strtod_l(number.c_str(), nullptr, cLocale);
+}
+
+std::optional<std::string_view> storedRunValue(std::string_view value, std::string& rewritten) {
     if (readsAsNull(value)) return std::nullopt;
-    std::string text = value;
-    for (char& c : text)
-        if (c == ',' || c == ';' || isLineBreak(c)) c = ' ';
-    return text;
+    bool unchanged = true;  // as every value read from a log is: it was split on these
+    for (std::size_t i = 0; i < value.size() && unchanged; ++i)
+        unchanged = !isLineBreak(value[i]) &&
+                    !(value[i] == ';' && i + 1 < value.size() && value[i + 1] == ' ');
+    if (unchanged) return value;
+    rewritten = oneLineField(value);
+    for (std::size_t i = 0; i + 1 < rewritten.size(); ++i)
+        if (rewritten[i] == ';' && rewritten[i + 1] == ' ') rewritten[i] = ',';
+    return std::string_view(rewritten);
+}
+
+std::optional<std::string_view> storedProgressValue(std::string_view value,
+                                                    std::string& rewritten) {
+    if (readsAsNull(value)) return std::nullopt;
+    const auto separates = [](char c) { return c == ',' || c == ';' || isLineBreak(c); };
+    if (std::none_of(value.begin(), value.end(), separates)) return value;
+    rewritten.assign(value);
+    std::replace_if(rewritten.begin(), rewritten.end(), separates, ' ');
+    return std::string_view(rewritten);
 }
 
 std::string oneWordField(const std::string& text, const std::string& placeholder) {
@@ -54,8 +171,8 @@ std::string oneWordField(const std::string& text, const std::string& placeholder
     return word.empty() ? placeholder : word;
 }
 
-std::string oneLineField(const std::string& text) {
-    std::string line = text;
+std::string oneLineField(std::string_view text) {
+    std::string line(text);
     for (char& c : line)
         if (isLineBreak(c)) c = ' ';
     return line;

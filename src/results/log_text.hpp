@@ -3,8 +3,10 @@
 // The store applies them when it stores a value, so that the database already holds exactly
 // what a log written from it will read back as: the log never has to alter a value.
 
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace bench_mpi::detail {
@@ -12,16 +14,29 @@ namespace bench_mpi::detail {
 // The characters Python's str.split() (no argument) splits on, ASCII part; the reader splits
 // header lines and property names with it.
 bool isLogWhitespace(char c);
-std::vector<std::string> logWords(const std::string& text);
+std::vector<std::string> logWords(std::string_view text);
+// The same into `words` (cleared first), as views of `text`: for the log reader's every line.
+void logWords(std::string_view text, std::vector<std::string_view>& words);
+
+// Python's text.split(separator) into `parts` (cleared first), as views of `text`: the reader
+// splits run lines on "; ", progress lines on ';' and ',', enum lines on '|'.
+void splitFields(std::string_view text, std::string_view separator,
+                 std::vector<std::string_view>& parts);
+
+// What the reader does with counts and limits: Python's int() (optional sign, decimal digits,
+// '_' between digits) and float() (the same with a fraction and exponent, or inf, infinity and
+// nan in any case). std::nullopt where Python raises ValueError, or for an int beyond 64 bits.
+std::optional<std::int64_t> pythonInt(std::string_view text);
+std::optional<double> pythonFloat(std::string_view text);
 
 // A run value as stored: std::nullopt for what the reader turns into NULL ("", "nan", "inf").
 // Run values are separated by "; ", so a ';' before a space becomes ','; line breaks become
-// spaces.
-std::optional<std::string> storedRunValue(const std::string& value);
+// spaces. The result is `value` itself, or (only if it had to change) a view of `rewritten`.
+std::optional<std::string_view> storedRunValue(std::string_view value, std::string& rewritten);
 
 // A progress value as stored: NULL as for runs; ',' and ';' separate progress values and
-// samples, so they become spaces, as do line breaks.
-std::optional<std::string> storedProgressValue(const std::string& value);
+// samples, so they become spaces, as do line breaks. The result as for storedRunValue.
+std::optional<std::string_view> storedProgressValue(std::string_view value, std::string& rewritten);
 
 // A field the reader takes as the last word of its line (experiment name, hostname) or the first
 // (seed): each run of whitespace becomes one '_', and an empty field becomes `placeholder`.
@@ -29,7 +44,7 @@ std::string oneWordField(const std::string& text, const std::string& placeholder
 
 // A field the reader takes as a whole line (planner name, common property keys and values):
 // line breaks become spaces.
-std::string oneLineField(const std::string& text);
+std::string oneLineField(std::string_view text);
 
 // The date of "Starting at <date>": the reader joins its words with single spaces.
 std::string dateField(const std::string& text);

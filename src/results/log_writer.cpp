@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "bench_mpi/results.hpp"
+#include "log_text.hpp"
 #include "property_column.hpp"
 #include "schema.hpp"
 #include "sqlite_statement.hpp"
@@ -136,6 +137,34 @@ void writeHeader(std::ostream& out, const std::vector<LogColumn>& columns) {
     for (const auto& column : columns) out << column.header << '\n';
 }
 
+// The experiment's values of the columns after the fixed ones (from the experiment properties
+// of an imported log or a merged database), as "name TYPE = value" lines sorted by name, as
+// OMPL writes them. A column the reader would not map back to itself (a space or '-' in its
+// name, no plain type word) is left out, as is a value the line cannot carry (NULL, or empty:
+// the reader strips the line).
+void writeExperimentProperties(sqlite3* db, std::int64_t experimentId, StoredValueText& text,
+                               std::ostream& out) {
+    std::map<std::string, std::string> typeByName;
+    const auto& fixed = detail::experimentValueColumns();
+    for (auto& column : detail::tableColumns(db, "experiments")) {
+        const auto key = detail::columnKey(column.name);
+        if (key == "id" || std::find(fixed.begin(), fixed.end(), key) != fixed.end() ||
+            column.name.find_first_of(" -") != std::string::npos ||
+            !detail::isColumnType(column.declaredType))
+            continue;
+        typeByName.emplace(column.name, column.declaredType);
+    }
+    std::vector<std::string> lines;
+    for (const auto& [name, type] : typeByName) {
+        Statement value(db, "SELECT " + quoted(name) + " FROM experiments WHERE id = ?");
+        value.bind(1, experimentId).step();
+        const auto valueText = detail::oneLineField(text(value, 0));
+        if (!valueText.empty()) lines.push_back(name + " " + type + " = " + valueText);
+    }
+    out << lines.size() << " experiment properties\n";
+    for (const auto& line : lines) out << line << '\n';
+}
+
 void writeEnums(sqlite3* db, std::ostream& out) {
     Statement names(db, "SELECT DISTINCT name FROM enums ORDER BY name <> 'status', name");
     std::vector<std::string> enumNames;
@@ -232,7 +261,7 @@ void ResultStore::writeLog(std::int64_t experimentId, std::ostream& out) const {
     if (version.rfind("OMPL ", 0) == 0) version.erase(0, 5);
     out << "OMPL version " << version << '\n';
     out << "Experiment " << experiment.columnText(0) << '\n';
-    out << "0 experiment properties\n";
+    writeExperimentProperties(db_, experimentId, text, out);
     out << "Running on " << experiment.columnText(6) << '\n';
     out << "Starting at " << text(experiment, 8) << '\n';
     out << "<<<|\n" << experiment.columnText(10) << "|>>>\n";

@@ -11,14 +11,19 @@ namespace bench_mpi::detail {
 
 namespace {
 
-bool isPlainIdentifier(const std::string& word) {
+// Columns a property may not name: the fixed keys, and the rowid aliases the log writer orders by.
+const std::set<std::string> reservedRunColumns = {"id",    "experimentid", "plannerid",
+                                                  "rowid", "oid",          "_rowid_"};
+const std::set<std::string> reservedProgressColumns = {"runid", "rowid", "oid", "_rowid_"};
+
+}  // namespace
+
+bool isColumnType(const std::string& word) {
     if (word.empty() || std::isdigit(static_cast<unsigned char>(word[0]))) return false;
     for (char c : word)
         if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
     return sqlite3_keyword_check(word.data(), static_cast<int>(word.size())) == 0;
 }
-
-}  // namespace
 
 PropertyColumn propertyColumn(const std::string& propertyName) {
     auto words = logWords(propertyName);
@@ -27,7 +32,7 @@ PropertyColumn propertyColumn(const std::string& propertyName) {
                                     "' needs a name and a type word, as in 'time REAL'");
     PropertyColumn property;
     property.type = words.back();
-    if (!isPlainIdentifier(property.type))
+    if (!isColumnType(property.type))
         throw std::invalid_argument("property '" + propertyName + "' has type word '" +
                                     property.type +
                                     "'; a type is one word of letters, digits and '_' that is "
@@ -55,6 +60,54 @@ std::string logPropertyName(const PropertyColumn& property, const std::string& t
     std::string name = tableColumn;
     for (auto separator : property.wordSeparators) name[separator] = ' ';
     return name + " " + declaredType;
+}
+
+PropertyList PropertyList::forRuns() { return PropertyList(reservedRunColumns); }
+
+PropertyList PropertyList::forProgress() { return PropertyList(reservedProgressColumns); }
+
+void PropertyList::add(const std::string& propertyName) {
+    auto property = propertyColumn(propertyName);
+    const auto key = columnKey(property.column);
+    if (reservedColumns_->count(key))
+        throw std::invalid_argument("property '" + propertyName + "' would overwrite column " +
+                                    property.column);
+    const auto [earlier, isNew] = indexByKey_.emplace(key, names_.size());
+    if (!isNew)
+        throw std::invalid_argument("properties '" + names_[earlier->second] + "' and '" +
+                                    propertyName + "' name the same column " + property.column);
+    names_.push_back(propertyName);
+    columns_.push_back(std::move(property));
+}
+
+ExperimentProperty experimentProperty(std::string_view line) {
+    while (!line.empty() && isLogWhitespace(line.front())) line.remove_prefix(1);
+    while (!line.empty() && isLogWhitespace(line.back())) line.remove_suffix(1);
+    const auto equals = line.find(" = ");
+    if (equals == std::string_view::npos)
+        throw std::invalid_argument("an experiment property is 'name TYPE = value', not '" +
+                                    std::string(line) + "'");
+    ExperimentProperty property;
+    auto value = line.substr(equals + 3);
+    property.value = value.substr(0, value.find(" = "));
+
+    const auto nameAndType = line.substr(0, equals);
+    const auto typeStart = nameAndType.rfind(' ');
+    if (typeStart == std::string_view::npos)
+        throw std::invalid_argument("experiment property '" + std::string(line) +
+                                    "' needs a name before its type");
+    property.type = nameAndType.substr(typeStart + 1);
+    for (char c : nameAndType.substr(0, typeStart))
+        if (c != ' ') property.column += c == '-' ? '_' : c;
+    if (property.column.empty())
+        throw std::invalid_argument("experiment property '" + std::string(line) +
+                                    "' needs a name before its type");
+    if (!isColumnType(property.type))
+        throw std::invalid_argument("experiment property '" + std::string(line) +
+                                    "' has type word '" + property.type +
+                                    "'; a type is one word of letters, digits and '_' that is "
+                                    "not an SQL keyword (REAL, INTEGER, STRING, ...)");
+    return property;
 }
 
 }  // namespace bench_mpi::detail

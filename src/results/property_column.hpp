@@ -1,8 +1,12 @@
 #pragma once
-// How ompl_benchmark_statistics turns a run or progress property name into a column (spec
-// 1.5): "simplified solution length REAL" is column simplified_solution_length of type REAL.
+// How ompl_benchmark_statistics turns a property name into a column (spec 1.5): the run or
+// progress property "simplified solution length REAL" is column simplified_solution_length of
+// type REAL; the experiment property "num obstacles INTEGER = 10" is column numobstacles.
 
+#include <map>
+#include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace bench_mpi::detail {
@@ -13,9 +17,12 @@ struct PropertyColumn {
     std::vector<std::size_t> wordSeparators;  // positions of the joining '_' in `column`
 };
 
+// Whether `word` can be a column's declared type in the SQL bench_mpi writes: a plain
+// identifier that is not an SQL keyword (which would turn "ADD COLUMN x NULL" into a constraint).
+bool isColumnType(const std::string& word);
+
 // Throws std::invalid_argument for a name the reader or SQLite cannot take: fewer than two
-// words, or a type word that is not a plain identifier (or is an SQL keyword, which would turn
-// "ADD COLUMN x NULL" into a constraint).
+// words, or a type word that is not a column type.
 PropertyColumn propertyColumn(const std::string& propertyName);
 
 // SQLite compares identifiers ASCII-case-insensitively: "Time" and "time" are one column.
@@ -26,5 +33,40 @@ std::string columnKey(const std::string& column);
 // to case) with the words separated by spaces again, then the declared type.
 std::string logPropertyName(const PropertyColumn& property, const std::string& tableColumn,
                             const std::string& declaredType);
+
+// The run or progress properties of one run (or one planner block of a log), mapped to their
+// columns as they are added.
+class PropertyList {
+  public:
+    static PropertyList forRuns();
+    static PropertyList forProgress();
+
+    // Throws std::invalid_argument for a name propertyColumn refuses, one that would overwrite
+    // a key column of the table, or one whose column an earlier property already names.
+    void add(const std::string& propertyName);
+
+    const std::vector<std::string>& names() const { return names_; }
+    const std::vector<PropertyColumn>& columns() const { return columns_; }
+    std::size_t size() const { return names_.size(); }
+
+  private:
+    explicit PropertyList(const std::set<std::string>& reservedColumns)
+        : reservedColumns_(&reservedColumns) {}
+    const std::set<std::string>* reservedColumns_;
+    std::vector<std::string> names_;
+    std::vector<PropertyColumn> columns_;
+    std::map<std::string, std::size_t> indexByKey_;
+};
+
+// An experiment property line as the script reads it: split at the first " = " (the value ends
+// at a second one), the left part split on single spaces, its last word the type and the others
+// concatenated without separator, every '-' then made '_'. Throws std::invalid_argument for a
+// line without " = ", without a name, or whose type is not a column type.
+struct ExperimentProperty {
+    std::string column;
+    std::string type;
+    std::string value;
+};
+ExperimentProperty experimentProperty(std::string_view line);
 
 }  // namespace bench_mpi::detail

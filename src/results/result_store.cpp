@@ -1,30 +1,24 @@
 #include "bench_mpi/results.hpp"
 
-#include <map>
-#include <set>
+#include <limits>
 #include <stdexcept>
-#include <tuple>
-#include <unordered_map>
 #include <utility>
 
 #include "log_text.hpp"
 #include "property_column.hpp"
+#include "run_rows.hpp"
 #include "schema.hpp"
 #include "sqlite_statement.hpp"
+#include "store_tables.hpp"
+#include "writer_lock.hpp"
 
 namespace bench_mpi {
 
-using detail::columnKey;
 using detail::quoted;
 using detail::Statement;
 using detail::Transaction;
 
 namespace {
-
-// Columns a property may not name: the fixed keys, and the rowid aliases the log writer orders by.
-const std::set<std::string> reservedRunColumns = {"id",    "experimentid", "plannerid",
-                                                  "rowid", "oid",          "_rowid_"};
-const std::set<std::string> reservedProgressColumns = {"runid", "rowid", "oid", "_rowid_"};
 
 // What the log makes of the experiment's fields (see log_text.hpp); the store keeps exactly
 // that, so that the database and its log agree.
@@ -57,129 +51,58 @@ void bindExperiment(Statement& statement, const ExperimentRow& row) {
         .bind(11, row.setup);
 }
 
-// Maps each property name to its column before anything is written, so that a bad name
-// stores nothing.
-std::vector<detail::PropertyColumn> mapProperties(const std::vector<const std::string*>& names,
-                                                  const std::set<std::string>& reserved,
-                                                  const std::filesystem::path& file) {
-    std::vector<detail::PropertyColumn> mapped;
-    std::map<std::string, const std::string*> byColumn;
-    for (const auto* name : names) {
-        try {
-            auto property = detail::propertyColumn(*name);
-            const auto key = columnKey(property.column);
-            if (reserved.count(key))
-                throw std::invalid_argument("property '" + *name + "' would overwrite column " +
-                                            property.column);
-            const auto [other, isNew] = byColumn.emplace(key, name);
-            if (!isNew)
-                throw std::invalid_argument("properties '" + *other->second + "' and '" + *name +
-                                            "' of one run name the same column " + property.column);
-            mapped.push_back(std::move(property));
-        } catch (const std::invalid_argument& error) {
-            throw StoreError(file.string() + ": " + error.what());
-        }
-    }
-    return mapped;
-}
-
-// Adds the columns a run needs and returns each property's column as the table spells it.
-std::vector<std::string> ensureColumns(sqlite3* db, const std::string& table,
-                                       std::map<std::string, std::string>& known,
-                                       const std::vector<detail::PropertyColumn>& properties) {
-    std::vector<std::string> columns;
-    for (const auto& property : properties) {
-        const auto key = columnKey(property.column);
-        auto found = known.find(key);
-        if (found == known.end()) {
-            detail::execute(db, "ALTER TABLE " + quoted(table) + " ADD COLUMN " +
-                                    quoted(property.column) + " " + property.type);
-            found = known.emplace(key, property.column).first;
-        }
-        columns.push_back(found->second);
-    }
-    return columns;
-}
-
-std::string insertSql(const std::string& verb, const std::string& table,
-                      const std::vector<std::string>& columns) {
-    std::string names, placeholders;
-    for (const auto& column : columns) {
-        names += (names.empty() ? "" : ", ") + quoted(column);
-        placeholders += placeholders.empty() ? "?" : ", ?";
-    }
-    return verb + " INTO " + quoted(table) + " (" + names + ") VALUES (" + placeholders + ")";
-}
-
-void initializeDatabase(sqlite3* db) {
+// SQLite's connection settings of every store.
+void setConnectionOptions(sqlite3* db) {
     sqlite3_busy_timeout(db, 10000);
-    {
-        Statement journal(db, "PRAGMA journal_mode=WAL");
-        if (!journal.step() || journal.columnText(0) != "wal")
-            detail::throwStoreError(db, "cannot switch to WAL journaling");
+    detail::useWriteAheadLog(db);
+    detail::execute(db, "PRAGMA foreign_keys=ON");
+}
+
+// NOMUTEX: a store is used by one thread at a time (it was never safe otherwise), so SQLite's
+// locking of the connection on every call is cost without use.
+sqlite3* openConnection(const std::filesystem::path& file, int flags, const std::string& verb) {
+    sqlite3* db = nullptr;
+    const int rc = sqlite3_open_v2(file.c_str(), &db, flags | SQLITE_OPEN_NOMUTEX, nullptr);
+    if (rc != SQLITE_OK) {
+        const std::string message = db ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
+        sqlite3_close_v2(db);
+        throw StoreError("cannot " + verb + " database " + file.string() + ": " + message);
     }
-    // In WAL mode, NORMAL loses no committed transaction when the process dies (only an OS
-    // crash or power loss can lose the last ones), and it spares an fsync per run.
-    detail::execute(db, "PRAGMA synchronous=NORMAL; PRAGMA foreign_keys=ON");
-    Transaction transaction(db);
-    detail::createSchema(db);
-    transaction.commit();
+    return db;
+}
+
+double realOrNan(const Statement& row, int column) {
+    return row.columnType(column) == SQLITE_NULL ? std::numeric_limits<double>::quiet_NaN()
+                                                 : row.columnDouble(column);
 }
 
 }  // namespace
 
-// What the store remembers between runs so that a run costs only its inserts: the columns of
-// runs and progress (by columnKey, spelled as in the table), the property names already in
-// bench_planner_properties, and prepared statements by SQL text. After a failed write it is
-// dropped and reloaded from the database, which is the truth.
-struct ResultStore::Cache {
-    bool loaded = false;
-    std::map<std::string, std::string> runColumns;
-    std::map<std::string, std::string> progressColumns;
-    std::set<std::tuple<std::int64_t, std::int64_t, std::string, std::string>> recordedNames;
-    std::unordered_map<std::string, Statement> statements;
-
-    Statement& statement(sqlite3* db, const std::string& sql) {
-        auto found = statements.find(sql);
-        if (found == statements.end()) found = statements.emplace(sql, Statement(db, sql)).first;
-        return found->second.reset();
-    }
-
-    void load(sqlite3* db) {
-        if (loaded) return;
-        for (const auto& column : detail::tableColumns(db, "runs"))
-            runColumns[columnKey(column.name)] = column.name;
-        for (const auto& column : detail::tableColumns(db, "progress"))
-            progressColumns[columnKey(column.name)] = column.name;
-        loaded = true;
-    }
-
-    void forgetSchema() {
-        loaded = false;
-        runColumns.clear();
-        progressColumns.clear();
-        recordedNames.clear();
-    }
-};
-
-ResultStore::ResultStore(std::filesystem::path file, sqlite3* db)
-    : file_(std::move(file)), db_(db), cache_(std::make_unique<Cache>()) {}
+ResultStore::ResultStore(std::filesystem::path file, sqlite3* db,
+                         std::unique_ptr<detail::WriterLock> lock)
+    : file_(std::move(file)),
+      db_(db),
+      tables_(std::make_unique<detail::StoreTables>(db)),
+      lock_(std::move(lock)) {}
 
 ResultStore::ResultStore(ResultStore&& other) noexcept
     : file_(std::move(other.file_)),
       db_(std::exchange(other.db_, nullptr)),
-      cache_(std::move(other.cache_)) {}
+      tables_(std::move(other.tables_)),
+      lock_(std::move(other.lock_)) {}
 
 ResultStore& ResultStore::operator=(ResultStore&& other) noexcept {
     std::swap(file_, other.file_);
     std::swap(db_, other.db_);
-    std::swap(cache_, other.cache_);
+    std::swap(tables_, other.tables_);
+    std::swap(lock_, other.lock_);
     return *this;
 }
 
 ResultStore::~ResultStore() {
-    cache_.reset();  // its statements must be finalized before the connection closes
+    tables_.reset();  // its statements must be finalized before the connection closes
     if (db_) sqlite3_close_v2(db_);
+    // lock_ goes last: the next writer may start once the connection is closed.
 }
 
 ResultStore ResultStore::create(const std::filesystem::path& file) {
@@ -187,16 +110,25 @@ ResultStore ResultStore::create(const std::filesystem::path& file) {
     if (std::filesystem::exists(file, ignored))
         throw StoreError("database " + file.string() +
                          " already exists; bench_mpi never overwrites a database");
-    sqlite3* db = nullptr;
-    const int rc =
-        sqlite3_open_v2(file.c_str(), &db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
-    if (rc != SQLITE_OK) {
-        const std::string message = db ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
+    sqlite3* db = openConnection(file, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, "create");
+    std::unique_ptr<detail::WriterLock> lock;
+    try {
+        lock = std::make_unique<detail::WriterLock>(file);
+    } catch (const StoreError&) {
+        sqlite3_close_v2(db);  // the file is the lock holder's
+        throw;
+    }
+    // Another create() may have made and filled the file between our check and our lock.
+    if (std::filesystem::file_size(file, ignored) != 0) {
         sqlite3_close_v2(db);
-        throw StoreError("cannot create database " + file.string() + ": " + message);
+        throw StoreError("database " + file.string() +
+                         " already exists; bench_mpi never overwrites a database");
     }
     try {
-        initializeDatabase(db);
+        setConnectionOptions(db);
+        Transaction transaction(db);
+        detail::createMissingTables(db);
+        transaction.commit();
     } catch (const StoreError&) {
         // A half-made database would make the next attempt fail with "already exists".
         sqlite3_close_v2(db);
@@ -204,22 +136,87 @@ ResultStore ResultStore::create(const std::filesystem::path& file) {
             std::filesystem::remove(file.string() + suffix, ignored);
         throw;
     }
-    return ResultStore(file, db);
+    return ResultStore(file, db, std::move(lock));
+}
+
+ResultStore ResultStore::open(const std::filesystem::path& file) {
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(file, error))
+        throw StoreError("database " + file.string() + " does not exist" +
+                         (std::filesystem::exists(file, error) ? " (not a regular file)" : ""));
+    auto lock = std::make_unique<detail::WriterLock>(file);
+    sqlite3* db = openConnection(file, SQLITE_OPEN_READWRITE, "open");
+    try {
+        // The first read is where SQLite learns whether the file is a database at all.
+        if (!detail::hasTable(db, "experiments"))
+            throw StoreError("database " + file.string() +
+                             " is not one of OMPL's benchmark schema: it has no experiments table");
+        setConnectionOptions(db);
+        Transaction transaction(db);
+        detail::createMissingTables(db);
+        transaction.commit();
+    } catch (const StoreError&) {
+        const bool notDatabase = sqlite3_errcode(db) == SQLITE_NOTADB;
+        sqlite3_close_v2(db);
+        if (notDatabase)
+            throw StoreError("database " + file.string() + " is not an SQLite database");
+        throw;
+    }
+    return ResultStore(file, db, std::move(lock));
+}
+
+std::vector<StoredExperiment> ResultStore::experiments() const {
+    Statement select(db_,
+                     "SELECT id, name, totaltime, timelimit, memorylimit, runcount, version, "
+                     "hostname, cpuinfo, date, seed, setup FROM experiments ORDER BY id");
+    std::vector<StoredExperiment> experiments;
+    while (select.step()) {
+        StoredExperiment& stored = experiments.emplace_back();
+        stored.id = select.columnInt(0);
+        stored.row.name = select.columnText(1);
+        stored.row.totalTime = realOrNan(select, 2);
+        stored.row.timeLimit = realOrNan(select, 3);
+        stored.row.memoryLimit = realOrNan(select, 4);
+        stored.row.runCount = static_cast<int>(select.columnInt(5));
+        stored.row.version = select.columnText(6);
+        stored.row.hostname = select.columnText(7);
+        stored.row.cpuInfo = select.columnText(8);
+        stored.row.date = select.columnText(9);
+        stored.row.seed = select.columnText(10);
+        stored.row.setup = select.columnText(11);
+    }
+    return experiments;
+}
+
+std::vector<std::uint64_t> ResultStore::storedTaskIds() const {
+    std::vector<std::uint64_t> ids;
+    const std::string* column = tables_->findColumn("runs", "task_id");
+    if (!column) return ids;
+    Statement select(
+        db_, "SELECT " + quoted(*column) + " FROM runs WHERE " + quoted(*column) + " IS NOT NULL");
+    while (select.step()) ids.push_back(static_cast<std::uint64_t>(select.columnInt(0)));
+    return ids;
 }
 
 std::int64_t ResultStore::addExperiment(const ExperimentRow& row) {
-    auto& insert = cache_->statement(
-        db_,
+    Transaction transaction(db_);
+    // The enums of the runs bench_mpi records: OMPL's status and the termination reason.
+    // Added with the first experiment rather than with the database, so that a database made
+    // only to import logs holds exactly the enums of its logs.
+    tables_->addEnum("status", plannerStatusNames());
+    tables_->addEnum("termination", terminationNames());
+    auto& insert = tables_->statement(
         "INSERT INTO experiments (name, totaltime, timelimit, memorylimit, runcount, version, "
         "hostname, cpuinfo, date, seed, setup) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
     bindExperiment(insert, storedExperiment(row));
     insert.run();
-    return sqlite3_last_insert_rowid(db_);
+    const auto id = sqlite3_last_insert_rowid(db_);
+    transaction.commit();
+    return id;
 }
 
 void ResultStore::updateExperiment(std::int64_t experimentId, const ExperimentRow& row) {
-    auto& update = cache_->statement(
-        db_,
+    auto& update = tables_->statement(
         "UPDATE experiments SET name = ?, totaltime = ?, timelimit = ?, memorylimit = ?, "
         "runcount = ?, version = ?, hostname = ?, cpuinfo = ?, date = ?, seed = ?, setup = ? "
         "WHERE id = ?");
@@ -235,35 +232,23 @@ std::int64_t ResultStore::plannerConfigId(const PlannerRecord& planner) {
     PlannerRecord stored{detail::oneLineField(planner.name), {}};
     for (const auto& [key, value] : planner.commonProperties)
         stored.commonProperties[detail::oneLineField(key)] = detail::oneLineField(value);
-    const auto settings = stored.settings();
-
     Transaction transaction(db_);
-    auto& find =
-        cache_->statement(db_, "SELECT id FROM plannerConfigs WHERE name = ? AND settings = ?");
-    find.bind(1, stored.name).bind(2, settings);
-    std::int64_t id = 0;
-    if (find.step()) {
-        id = find.columnInt(0);
-        find.reset();
-    } else {
-        cache_->statement(db_, "INSERT INTO plannerConfigs (name, settings) VALUES (?, ?)")
-            .bind(1, stored.name)
-            .bind(2, settings)
-            .run();
-        id = sqlite3_last_insert_rowid(db_);
-    }
+    const auto id = tables_->plannerConfig(stored.name, stored.settings());
     transaction.commit();
     return id;
 }
 
 std::int64_t ResultStore::addRun(std::int64_t experimentId, std::int64_t plannerId,
                                  const RunRecord& run) {
-    std::vector<const std::string*> runNames;
-    for (const auto& entry : run.properties) runNames.push_back(&entry.first);
-    const auto runProperties = mapProperties(runNames, reservedRunColumns, file_);
-    std::vector<const std::string*> progressNames;
-    for (const auto& name : run.progressNames) progressNames.push_back(&name);
-    const auto progressProperties = mapProperties(progressNames, reservedProgressColumns, file_);
+    // Every name is mapped before anything is written, so that a bad name stores nothing.
+    auto runProperties = detail::PropertyList::forRuns();
+    auto progressProperties = detail::PropertyList::forProgress();
+    try {
+        for (const auto& entry : run.properties) runProperties.add(entry.first);
+        for (const auto& name : run.progressNames) progressProperties.add(name);
+    } catch (const std::invalid_argument& error) {
+        throw StoreError(file_.string() + ": " + error.what());
+    }
     for (const auto& sample : run.progress)
         if (sample.size() != run.progressNames.size())
             throw StoreError(file_.string() + ": a progress sample has " +
@@ -272,100 +257,43 @@ std::int64_t ResultStore::addRun(std::int64_t experimentId, std::int64_t planner
 
     try {
         Transaction transaction(db_);
-        cache_->load(db_);
-
-        auto runColumns = ensureColumns(db_, "runs", cache_->runColumns, runProperties);
-        runColumns.insert(runColumns.begin(), {"experimentid", "plannerid"});
-        auto& insertRun = cache_->statement(db_, insertSql("INSERT", "runs", runColumns));
-        insertRun.bind(1, experimentId).bind(2, plannerId);
-        int index = 3;
-        for (const auto& entry : run.properties)
-            insertRun.bind(index++, detail::storedRunValue(entry.second));
-        insertRun.run();
-        const std::int64_t runId = sqlite3_last_insert_rowid(db_);
-
+        std::vector<std::string_view> values;
+        for (const auto& entry : run.properties) values.push_back(entry.second);
+        const auto runId =
+            detail::RunRows(*tables_, experimentId, plannerId, runProperties).insert(values);
         if (!run.progressNames.empty()) {
             // The columns exist even before the first sample, as the log header will name them.
-            auto progressColumns =
-                ensureColumns(db_, "progress", cache_->progressColumns, progressProperties);
-            progressColumns.insert(progressColumns.begin(), "runid");
-            // A repeated (runid, time) is skipped, as the script skips it.
-            auto& insertSample =
-                cache_->statement(db_, insertSql("INSERT OR IGNORE", "progress", progressColumns));
-            for (const auto& sample : run.progress) {
-                insertSample.reset().bind(1, runId);
-                for (std::size_t i = 0; i < sample.size(); ++i)
-                    insertSample.bind(static_cast<int>(i) + 2,
-                                      detail::storedProgressValue(sample[i]));
-                insertSample.run();
-            }
+            std::vector<std::string_view> samples;
+            for (const auto& sample : run.progress)
+                samples.insert(samples.end(), sample.begin(), sample.end());
+            detail::ProgressRows(*tables_, experimentId, plannerId, progressProperties)
+                .insert(runId, run.progress.size(), samples);
         }
-
-        auto record = [&](const std::string& kind, const std::string& name) {
-            auto key = std::make_tuple(experimentId, plannerId, kind, name);
-            if (cache_->recordedNames.count(key)) return;
-            cache_
-                ->statement(db_,
-                            "INSERT OR IGNORE INTO bench_planner_properties VALUES (?, ?, ?, ?)")
-                .bind(1, experimentId)
-                .bind(2, plannerId)
-                .bind(3, kind)
-                .bind(4, name)
-                .run();
-            cache_->recordedNames.insert(std::move(key));
-        };
-        for (const auto* name : runNames) record("run", *name);
-        for (const auto* name : progressNames) record("progress", *name);
         if (!run.consoleTail.empty())
-            cache_->statement(db_, "INSERT INTO bench_console (runid, output) VALUES (?, ?)")
+            tables_->statement("INSERT INTO bench_console (runid, output) VALUES (?, ?)")
                 .bind(1, runId)
                 .bind(2, run.consoleTail)
                 .run();
-
         transaction.commit();
         return runId;
     } catch (...) {
-        cache_->forgetSchema();  // the rollback undid columns and names the cache holds
+        tables_->forget();  // the rollback undid columns and names the cache holds
         throw;
     }
 }
 
 std::int64_t ResultStore::nodeId(const NodeRecord& node) {
     Transaction transaction(db_);
-    auto& find = cache_->statement(db_,
-                                   "SELECT id FROM bench_nodes WHERE hostname = ? AND cpuinfo = ? "
-                                   "AND scheduler_job_id = ?");
-    find.bind(1, node.hostname).bind(2, node.cpuInfo).bind(3, node.schedulerJobId);
-    std::int64_t id = 0;
-    if (find.step()) {
-        id = find.columnInt(0);
-        find.reset();
-    } else {
-        cache_
-            ->statement(db_,
-                        "INSERT INTO bench_nodes (hostname, cpuinfo, cores, memory_bytes, os, "
-                        "ompl_version, bench_mpi_version, scheduler_job_id) "
-                        "VALUES (?, ?, ?, ?, ?, ?, ?, ?)")
-            .bind(1, node.hostname)
-            .bind(2, node.cpuInfo)
-            .bind(3, static_cast<std::int64_t>(node.cores))
-            .bind(4, static_cast<std::int64_t>(node.memoryBytes))
-            .bind(5, node.os)
-            .bind(6, node.omplVersion)
-            .bind(7, node.benchMpiVersion)
-            .bind(8, node.schedulerJobId)
-            .run();
-        id = sqlite3_last_insert_rowid(db_);
-    }
+    const auto id = tables_->node(node);
     transaction.commit();
     return id;
 }
 
 void ResultStore::addWorker(int rank, std::int64_t nodeId, long pid) {
-    cache_
-        ->statement(db_,
-                    "INSERT INTO bench_workers (rank, nodeid, pid, joined) "
-                    "VALUES (?, ?, ?, datetime('now', 'localtime'))")
+    tables_
+        ->statement(
+            "INSERT INTO bench_workers (rank, nodeid, pid, joined) "
+            "VALUES (?, ?, ?, datetime('now', 'localtime'))")
         .bind(1, static_cast<std::int64_t>(rank))
         .bind(2, nodeId)
         .bind(3, static_cast<std::int64_t>(pid))
@@ -379,7 +307,7 @@ void ResultStore::rebuildViews() {
 }
 
 void ResultStore::setJobValue(const std::string& key, const std::string& value) {
-    cache_->statement(db_, "INSERT OR REPLACE INTO bench_job (key, value) VALUES (?, ?)")
+    tables_->statement("INSERT OR REPLACE INTO bench_job (key, value) VALUES (?, ?)")
         .bind(1, key)
         .bind(2, value)
         .run();

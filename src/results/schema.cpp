@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include "bench_mpi/records.hpp"
 #include "sqlite_statement.hpp"
 
 namespace bench_mpi::detail {
@@ -33,30 +32,32 @@ const char* const omplTables = R"(CREATE TABLE IF NOT EXISTS experiments
 // each planner configuration used in each experiment, which the log headers list even when
 // every value of a property is NULL. bench_nodes: one row per machine that ran tasks (runs
 // name it in their node_id column); bench_workers: the ranks that ran on each;
-// bench_console: the end of what a run printed, for runs that did not end normally.
-const char* const benchTables = R"(CREATE TABLE bench_job (key TEXT PRIMARY KEY, value TEXT);
-CREATE TABLE bench_nodes
+// bench_console: the end of what a run printed, for runs that did not end normally. (SQLite
+// stores "CREATE TABLE name ...", without IF NOT EXISTS, whichever way a table was made.)
+const char* const benchTables =
+    R"(CREATE TABLE IF NOT EXISTS bench_job (key TEXT PRIMARY KEY, value TEXT);
+CREATE TABLE IF NOT EXISTS bench_nodes
         (id INTEGER PRIMARY KEY AUTOINCREMENT, hostname TEXT, cpuinfo TEXT, cores INTEGER,
         memory_bytes INTEGER, os TEXT, ompl_version TEXT, bench_mpi_version TEXT,
         scheduler_job_id TEXT);
-CREATE TABLE bench_console
+CREATE TABLE IF NOT EXISTS bench_console
         (runid INTEGER PRIMARY KEY, output TEXT,
         FOREIGN KEY (runid) REFERENCES runs(id) ON DELETE CASCADE);
-CREATE TABLE bench_workers
+CREATE TABLE IF NOT EXISTS bench_workers
         (rank INTEGER, nodeid INTEGER, pid INTEGER, joined DATETIME,
         FOREIGN KEY (nodeid) REFERENCES bench_nodes(id) ON DELETE CASCADE);
-CREATE TABLE bench_planner_properties
+CREATE TABLE IF NOT EXISTS bench_planner_properties
         (experimentid INTEGER, plannerid INTEGER, kind TEXT, name TEXT,
         PRIMARY KEY (experimentid, plannerid, kind, name),
         FOREIGN KEY (experimentid) REFERENCES experiments(id) ON DELETE CASCADE,
         FOREIGN KEY (plannerid) REFERENCES plannerConfigs(id) ON DELETE CASCADE))";
 
-// Verbatim from computeViews() of the script (its s0, s1 and s2 strings).
-std::string runsWithTotalTime(bool withSimplificationTime) {
-    return std::string(R"(SELECT plannerid, plannerConfigs.name AS plannerName, experimentid,
-            solved, )") +
-           (withSimplificationTime ? "time + simplification_time AS total_time"
-                                   : "time AS total_time") +
+// Verbatim from computeViews() of the script (its s0, s1 and s2 strings); `totalTime` is the
+// term that selects total_time.
+std::string runsWithTotalTime(const std::string& totalTime) {
+    return R"(SELECT plannerid, plannerConfigs.name AS plannerName, experimentid,
+            solved, )" +
+           totalTime +
            R"(
             FROM plannerConfigs INNER JOIN experiments INNER JOIN runs
             ON plannerConfigs.id=runs.plannerid AND experiments.id=runs.experimentid)";
@@ -85,33 +86,43 @@ std::string overallView(const std::string& runs) {
 
 }  // namespace
 
-void createSchema(sqlite3* db) {
+void createMissingTables(sqlite3* db) {
     execute(db, omplTables);
     execute(db, benchTables);
-    Statement insertEnum(db, "INSERT INTO enums VALUES (?, ?, ?)");
-    // OMPL's status, and bench_mpi's termination reason (records.hpp).
-    for (const auto& [name, values] : {std::make_pair("status", &plannerStatusNames()),
-                                       std::make_pair("termination", &terminationNames())}) {
-        for (std::size_t value = 0; value < values->size(); ++value)
-            insertEnum.reset()
-                .bind(1, std::string(name))
-                .bind(2, static_cast<std::int64_t>(value))
-                .bind(3, (*values)[value])
-                .run();
-    }
 }
 
 void rebuildOmplViews(sqlite3* db) {
     const auto columns = tableColumns(db, "runs");
-    const bool withSimplificationTime =
-        std::any_of(columns.begin(), columns.end(),
-                    [](const TableColumn& column) { return column.name == "simplification_time"; });
-    const auto runs = runsWithTotalTime(withSimplificationTime);
+    auto has = [&](const char* name) {
+        return std::any_of(columns.begin(), columns.end(),
+                           [&](const TableColumn& column) { return column.name == name; });
+    };
+    // The script's --moveit views read MoveIt's total_time column; it picks them by its flag,
+    // we by the columns: a database of MoveIt logs alone has total_time and no time.
+    const auto runs =
+        runsWithTotalTime(has("simplification_time") ? "time + simplification_time AS total_time"
+                          : has("time") || !has("total_time") ? "time AS total_time"
+                                                              : "total_time");
     execute(db, "DROP VIEW IF EXISTS bestPlannerConfigsPerExperiment");
     execute(db, "CREATE VIEW IF NOT EXISTS bestPlannerConfigsPerExperiment AS " +
                     perExperimentView(runs));
     execute(db, "DROP VIEW IF EXISTS bestPlannerConfigs");
     execute(db, "CREATE VIEW IF NOT EXISTS bestPlannerConfigs AS " + overallView(runs));
+}
+
+const std::vector<std::string>& experimentValueColumns() {
+    static const std::vector<std::string> columns = {
+        "name",     "totaltime", "timelimit", "memorylimit", "runcount", "version",
+        "hostname", "cpuinfo",   "date",      "seed",        "setup"};
+    return columns;
+}
+
+bool hasTable(sqlite3* db, const std::string& table) {
+    Statement find(db, "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = ?");
+    find.bind(1, table);
+    const bool found = find.step();
+    find.reset();
+    return found;
 }
 
 std::vector<TableColumn> tableColumns(sqlite3* db, const std::string& table) {

@@ -9,12 +9,20 @@
 
 namespace bench_mpi::detail {
 
-// Creates every table of a new store and the rows of the `status` enum.
-void createSchema(sqlite3* db);
+// Creates the tables a database lacks: all of them in a new store, the bench_ tables in a
+// database the script made (it creates its own tables this way when it appends).
+void createMissingTables(sqlite3* db);
 
 // Drops and recreates the script's two views. Like the script, total_time is
-// time + simplification_time only if runs has a column spelled exactly simplification_time.
+// time + simplification_time only if runs has a column spelled exactly simplification_time;
+// for a database of MoveIt logs (runs with total_time and without time) they are the views of
+// the script's --moveit.
 void rebuildOmplViews(sqlite3* db);
+
+// The experiments columns after id that the log's preamble fills, in table order.
+const std::vector<std::string>& experimentValueColumns();
+
+bool hasTable(sqlite3* db, const std::string& table);
 
 struct TableColumn {
     std::string name;

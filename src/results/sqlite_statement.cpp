@@ -38,6 +38,11 @@ Statement& Statement::reset() {
     return *this;
 }
 
+Statement& Statement::rewind() {
+    sqlite3_reset(statement_.get());
+    return *this;
+}
+
 Statement& Statement::bind(int index, const std::string& text) {
     if (sqlite3_bind_text(statement_.get(), index, text.data(), static_cast<int>(text.size()),
                           SQLITE_TRANSIENT) != SQLITE_OK)
@@ -52,6 +57,14 @@ Statement& Statement::bind(int index, const std::optional<std::string>& text) {
     return *this;
 }
 
+Statement& Statement::bindView(int index, std::optional<std::string_view> text) {
+    const int rc = text ? sqlite3_bind_text(statement_.get(), index, text->data(),
+                                            static_cast<int>(text->size()), SQLITE_STATIC)
+                        : sqlite3_bind_null(statement_.get(), index);
+    if (rc != SQLITE_OK) throwStoreError(db_, "cannot bind a value");
+    return *this;
+}
+
 Statement& Statement::bind(int index, std::int64_t value) {
     if (sqlite3_bind_int64(statement_.get(), index, value) != SQLITE_OK)
         throwStoreError(db_, "cannot bind an integer");
@@ -61,6 +74,12 @@ Statement& Statement::bind(int index, std::int64_t value) {
 Statement& Statement::bind(int index, double value) {
     if (sqlite3_bind_double(statement_.get(), index, value) != SQLITE_OK)
         throwStoreError(db_, "cannot bind a real");
+    return *this;
+}
+
+Statement& Statement::bind(int index, sqlite3_value* value) {
+    if (sqlite3_bind_value(statement_.get(), index, value) != SQLITE_OK)
+        throwStoreError(db_, "cannot bind a value");
     return *this;
 }
 
@@ -96,6 +115,40 @@ std::string Statement::columnText(int index) const {
     if (!text) return {};
     return std::string(reinterpret_cast<const char*>(text),
                        static_cast<std::size_t>(sqlite3_column_bytes(statement_.get(), index)));
+}
+
+sqlite3_value* Statement::columnValue(int index) const {
+    return sqlite3_column_value(statement_.get(), index);
+}
+
+int Statement::columnCount() const { return sqlite3_column_count(statement_.get()); }
+
+namespace {
+
+// Sets the journal mode; returns the mode the connection has after it (the old one if the
+// change was refused).
+std::string journalMode(sqlite3* db, const std::string& mode) {
+    Statement journal(db, "PRAGMA journal_mode=" + mode);
+    return journal.step() ? journal.columnText(0) : std::string();
+}
+
+}  // namespace
+
+void useWriteAheadLog(sqlite3* db) {
+    if (journalMode(db, "WAL") != "wal") throwStoreError(db, "cannot switch to WAL journaling");
+    execute(db, "PRAGMA synchronous=NORMAL");
+}
+
+RollbackJournal::RollbackJournal(sqlite3* db) : db_(db) {
+    switched_ = journalMode(db, "DELETE") == "delete";
+    if (switched_) execute(db, "PRAGMA synchronous=FULL");
+}
+
+RollbackJournal::~RollbackJournal() {
+    if (!switched_) return;
+    // Should another connection hold the database now, the next open() returns it to WAL.
+    sqlite3_exec(db_, "PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL", nullptr, nullptr,
+                 nullptr);
 }
 
 Transaction::Transaction(sqlite3* db) : db_(db) { execute(db, "BEGIN IMMEDIATE"); }

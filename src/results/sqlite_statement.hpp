@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace bench_mpi::detail {
 
@@ -26,10 +27,17 @@ class Statement {
 
     // Binding starts over: the previous run's state and bindings are dropped.
     Statement& reset();
+    // The previous run's state is dropped, its bindings kept: for a caller that binds every
+    // parameter again.
+    Statement& rewind();
     Statement& bind(int index, const std::string& text);                 // 1-based, bound as TEXT
     Statement& bind(int index, const std::optional<std::string>& text);  // nullopt: NULL
+    // Not copied: the text must stay as it is until the statement has run. nullopt: NULL.
+    Statement& bindView(int index, std::optional<std::string_view> text);
     Statement& bind(int index, std::int64_t value);
     Statement& bind(int index, double value);
+    // A value read by another statement (columnValue), with its type kept exactly.
+    Statement& bind(int index, sqlite3_value* value);
 
     // Advances to the next row: true if there is one. Throws on error.
     bool step();
@@ -40,6 +48,9 @@ class Statement {
     std::int64_t columnInt(int index) const;
     double columnDouble(int index) const;
     std::string columnText(int index) const;  // "" for NULL
+    // The value itself, valid until the statement steps or resets.
+    sqlite3_value* columnValue(int index) const;
+    int columnCount() const;
 
   private:
     struct Finalize {
@@ -47,6 +58,29 @@ class Statement {
     };
     sqlite3* db_;
     std::unique_ptr<sqlite3_stmt, Finalize> statement_;
+};
+
+// The journal of every store: WAL, so that a reader never waits and a killed writer loses no
+// committed transaction, with synchronous=NORMAL, which in WAL mode loses none when a process
+// dies (only an OS crash or power loss can lose the last ones) and spares an fsync per run.
+void useWriteAheadLog(sqlite3* db);
+
+// For one large transaction of mostly new pages (an import, a merge): WAL would write every
+// page twice (to the log, then the checkpoint into the database) and sync it twice; the
+// rollback journal writes it once, as ompl_benchmark_statistics does. While it lives, the
+// connection uses journal_mode=DELETE with synchronous=FULL (the script's own settings; still
+// safe against a kill or a power loss at any instant), if no other connection has the database
+// open; else it stays in WAL. Back to WAL when it goes.
+class RollbackJournal {
+  public:
+    explicit RollbackJournal(sqlite3* db);
+    RollbackJournal(const RollbackJournal&) = delete;
+    RollbackJournal& operator=(const RollbackJournal&) = delete;
+    ~RollbackJournal();
+
+  private:
+    sqlite3* db_;
+    bool switched_ = false;
 };
 
 // BEGIN IMMEDIATE on construction; rolls back unless commit() succeeded.

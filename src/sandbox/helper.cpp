@@ -1,4 +1,5 @@
 #include <dirent.h>
+#include <signal.h>
 #include <sys/prctl.h>
 #include <unistd.h>
 
@@ -36,6 +37,10 @@ int runSandboxHelper() {
     const int taskFd = sandbox::kHelperTaskFd;
     const int resultFd = sandbox::kHelperResultFd;
     closeInheritedDescriptors(taskFd, resultFd);
+    // The helper lives and dies with its worker, and signals sent to the worker's process
+    // group (a terminal's Ctrl-C, say) are the master's to act on, not the helper's.
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    setpgid(0, 0);
     // Descendants that a run leaves behind come to the helper when the run dies, to be ended.
     prctl(PR_SET_CHILD_SUBREAPER, 1);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);  // a run's warnings end up in its console tail

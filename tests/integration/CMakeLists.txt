@@ -37,3 +37,33 @@ set_tests_properties(integration.mpi_farm PROPERTIES RUN_SERIAL TRUE)
 bench_mpi_script_test(fault_injection fault_injection.sh)
 # It checks that no sandbox process of any bench_mpi is left, so nothing else may run.
 set_tests_properties(integration.fault_injection PROPERTIES RUN_SERIAL TRUE)
+bench_mpi_script_test(kill_resume kill_resume.sh)
+bench_mpi_script_test(stop_and_resume stop_and_resume.sh)
+bench_mpi_script_test(worker_loss worker_loss.sh)
+bench_mpi_script_test(resume_guards resume_guards.sh)
+# They count sandbox processes and Open MPI's leftovers of the whole machine.
+set_tests_properties(integration.kill_resume integration.stop_and_resume integration.worker_loss
+    PROPERTIES RUN_SERIAL TRUE)
+
+# Writes logs with OMPL's own Benchmark class, for the importer's tests.
+add_executable(ompl_benchmark_log ompl_benchmark_log.cpp)
+if(BENCH_MPI_SANITIZE)
+    target_sources(ompl_benchmark_log PRIVATE ${PROJECT_SOURCE_DIR}/tests/sanitizer/sanitizer_defaults.cpp)
+endif()
+target_link_libraries(ompl_benchmark_log PRIVATE bench_mpi_ompl bench_mpi_warnings)
+if(TARGET results_test)
+    target_compile_definitions(results_test PRIVATE
+        BENCH_MPI_OMPL_BENCHMARK_LOG="$<TARGET_FILE:ompl_benchmark_log>")
+    add_dependencies(results_test ompl_benchmark_log)
+endif()
+bench_mpi_script_test(import_merge_cli import_merge_cli.sh)
+set_property(TEST integration.import_merge_cli APPEND PROPERTY ENVIRONMENT
+    "OMPL_BENCHMARK_LOG=$<TARGET_FILE:ompl_benchmark_log>")
+
+# Cluster tests: a real Slurm started by the test (cluster/slurm/bench_mpi.sbatch under
+# slurmctld + slurmd) and three hosts made of network namespaces. They need root, start
+# daemons and count processes of the whole machine, so nothing else may run beside them.
+bench_mpi_script_test(slurm_cluster slurm_cluster.sh)
+bench_mpi_script_test(multi_host multi_host.sh)
+set_tests_properties(integration.slurm_cluster integration.multi_host
+    PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 LABELS "integration;cluster")

@@ -48,10 +48,27 @@ omplapp_dir() {
 
 # run_mpi RANKS ARGS...: mpirun with what tests need everywhere: more ranks than cores, and
 # root (CI runs as root).
+MPIRUN_FLAGS=(--oversubscribe --bind-to none)
+[ "$(id -u)" -ne 0 ] || MPIRUN_FLAGS+=(--allow-run-as-root)
 run_mpi() {
     local ranks=$1
     shift
-    local flags=(--oversubscribe --bind-to none)
-    [ "$(id -u)" -ne 0 ] || flags+=(--allow-run-as-root)
-    mpirun -n "$ranks" "${flags[@]}" "$@"
+    mpirun -n "$ranks" "${MPIRUN_FLAGS[@]}" "$@"
 }
+
+# MPI jobs that are killed leave Open MPI's session folders and shared-memory segments
+# behind; mpi_cleanup_start notes what is there, mpi_cleanup_end removes what appeared since.
+mpi_cleanup_start() {
+    ls -d /tmp/ompi.* /dev/shm/vader_segment.* 2>/dev/null | sort >"$SCRATCH/mpi_before" || true
+}
+mpi_cleanup_end() {
+    ls -d /tmp/ompi.* /dev/shm/vader_segment.* 2>/dev/null | sort >"$SCRATCH/mpi_after" || true
+    comm -13 "$SCRATCH/mpi_before" "$SCRATCH/mpi_after" | xargs -r rm -rf
+}
+
+# The rows a run of clock-independent planners must reproduce exactly.
+outcome_of() {
+    sql "$1" "SELECT task_id, status, graph_states, graph_motions, solution_length, simplified_solution_length FROM runs ORDER BY task_id"
+}
+
+sandbox_processes() { pgrep -f -- "--sandbox-helper" || true; }

@@ -15,3 +15,6 @@ target_link_libraries(perf_farm_overhead PRIVATE bench_mpi_mpi bench_mpi_warning
 add_executable(perf_isolation_overhead isolation_overhead.cpp)
 target_link_libraries(perf_isolation_overhead PRIVATE bench_mpi_run bench_mpi_sandbox
     bench_mpi_test_support bench_mpi_warnings)
+
+add_executable(perf_import_speed import_speed.cpp)
+target_link_libraries(perf_import_speed PRIVATE bench_mpi_results bench_mpi_warnings)

@@ -3,6 +3,8 @@
 #include <sqlite3.h>
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
@@ -10,30 +12,131 @@
 
 namespace bench_mpi::test {
 
-std::vector<std::vector<std::string>> queryRows(const std::filesystem::path& database,
-                                                const std::string& sql) {
+namespace {
+
+// Runs `sql` on a new connection to `database`, handing each row to `onRow`.
+template <class OnRow>
+void forEachRow(const std::filesystem::path& database, const std::string& sql, OnRow onRow) {
     sqlite3* db = nullptr;
     if (sqlite3_open_v2(database.c_str(), &db, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK) {
         sqlite3_close(db);
         throw std::runtime_error("cannot open " + database.string());
     }
-    std::vector<std::vector<std::string>> rows;
     sqlite3_stmt* statement = nullptr;
     if (sqlite3_prepare_v2(db, sql.c_str(), -1, &statement, nullptr) != SQLITE_OK) {
         const std::string message = sqlite3_errmsg(db);
         sqlite3_close(db);
         throw std::runtime_error(sql + ": " + message);
     }
-    while (sqlite3_step(statement) == SQLITE_ROW) {
+    while (sqlite3_step(statement) == SQLITE_ROW) onRow(statement);
+    sqlite3_finalize(statement);
+    sqlite3_close(db);
+}
+
+std::string typedValue(sqlite3_stmt* row, int column) {
+    const auto* text = reinterpret_cast<const char*>(sqlite3_column_text(row, column));
+    switch (sqlite3_column_type(row, column)) {
+        case SQLITE_NULL:
+            return "NULL";
+        case SQLITE_INTEGER:
+            return "i:" + std::string(text);
+        case SQLITE_FLOAT: {
+            char buffer[64];
+            std::snprintf(buffer, sizeof buffer, "%.17g", sqlite3_column_double(row, column));
+            return std::string("r:") + buffer;
+        }
+        case SQLITE_TEXT:
+            return "t:'" + std::string(text) + "'";
+        default:
+            return "blob";
+    }
+}
+
+}  // namespace
+
+std::vector<std::vector<std::string>> queryRows(const std::filesystem::path& database,
+                                                const std::string& sql) {
+    std::vector<std::vector<std::string>> rows;
+    forEachRow(database, sql, [&](sqlite3_stmt* statement) {
         auto& row = rows.emplace_back();
         for (int i = 0; i < sqlite3_column_count(statement); ++i) {
             const auto* text = sqlite3_column_text(statement, i);
             row.push_back(text ? reinterpret_cast<const char*>(text) : "NULL");
         }
-    }
-    sqlite3_finalize(statement);
-    sqlite3_close(db);
+    });
     return rows;
+}
+
+std::vector<std::vector<std::string>> typedRows(const std::filesystem::path& database,
+                                                const std::string& sql) {
+    std::vector<std::vector<std::string>> rows;
+    forEachRow(database, sql, [&](sqlite3_stmt* statement) {
+        auto& row = rows.emplace_back();
+        for (int i = 0; i < sqlite3_column_count(statement); ++i)
+            row.push_back(typedValue(statement, i));
+    });
+    return rows;
+}
+
+namespace {
+
+std::string joined(const std::vector<std::string>& values) {
+    std::string text;
+    for (const auto& value : values) text += (text.empty() ? "" : " | ") + value;
+    return text;
+}
+
+std::vector<std::vector<std::string>> schemaObjects(const std::filesystem::path& database,
+                                                    const std::string& type) {
+    return queryRows(
+        database, "SELECT name, sql FROM sqlite_master WHERE type = '" + type + "' ORDER BY name");
+}
+
+}  // namespace
+
+std::string databaseDump(const std::filesystem::path& database) {
+    std::string dump;
+    for (const auto& object :
+         queryRows(database, "SELECT type, name, sql FROM sqlite_master ORDER BY type, name")) {
+        dump += joined(object) + "\n";
+        if (object[0] != "table") continue;
+        for (const auto& row :
+             typedRows(database, "SELECT * FROM \"" + object[1] + "\" ORDER BY rowid"))
+            dump += "  " + joined(row) + "\n";
+    }
+    return dump;
+}
+
+std::vector<std::string> differencesFrom(const std::filesystem::path& ours,
+                                         const std::filesystem::path& theirs) {
+    std::vector<std::string> differences;
+    for (const auto& table : schemaObjects(theirs, "table")) {
+        const std::string name = table[0];
+        for (const auto& [what, sql] :
+             {std::make_pair("columns", "PRAGMA table_info(\"" + name + "\")"),
+              std::make_pair("rows", "SELECT * FROM \"" + name + "\" ORDER BY rowid")}) {
+            const auto ourRows = typedRows(ours, sql), theirRows = typedRows(theirs, sql);
+            for (std::size_t i = 0; i < std::max(ourRows.size(), theirRows.size()); ++i) {
+                const auto ourRow = i < ourRows.size() ? joined(ourRows[i]) : "(none)";
+                const auto theirRow = i < theirRows.size() ? joined(theirRows[i]) : "(none)";
+                if (ourRow != theirRow)
+                    differences.push_back(name + " " + what + " " + std::to_string(i) + ": ours " +
+                                          ourRow + ", theirs " + theirRow);
+            }
+        }
+    }
+    const auto ourViews = schemaObjects(ours, "view"), theirViews = schemaObjects(theirs, "view");
+    if (ourViews != theirViews) differences.push_back("the views differ");
+    return differences;
+}
+
+std::filesystem::path testData(const std::string& name) {
+    return std::filesystem::path(BENCH_MPI_TEST_DATA) / name;
+}
+
+std::string readFile(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
 std::string queryValue(const std::filesystem::path& database, const std::string& sql) {
@@ -67,6 +170,19 @@ CommandResult runStatisticsScript(const std::filesystem::path& database,
                                   const std::vector<std::filesystem::path>& logs,
                                   const ScratchDir& scratch) {
     return runCommand(commandLine(statisticsScript, "-d ", database, logs), scratch);
+}
+
+std::filesystem::path scriptDatabase(const std::string& name,
+                                     const std::vector<std::filesystem::path>& logs,
+                                     const ScratchDir& scratch, const std::string& options) {
+    const auto database = scratch.path() / name;
+    const auto result =
+        runCommand(commandLine(statisticsScript, options + (options.empty() ? "" : " ") + "-d ",
+                               database, logs),
+                   scratch);
+    if (result.exitStatus != 0)
+        throw std::runtime_error("ompl_benchmark_statistics failed: " + result.output);
+    return database;
 }
 
 CommandResult runRoundTripCheck(const std::filesystem::path& database,

@@ -22,6 +22,22 @@ std::vector<std::vector<std::string>> queryRows(const std::filesystem::path& dat
                                                 const std::string& sql);
 // The first value of the first row.
 std::string queryValue(const std::filesystem::path& database, const std::string& sql);
+// The rows with every value's type: i:5, r:0.25 (17 significant digits), t:'text', NULL.
+std::vector<std::vector<std::string>> typedRows(const std::filesystem::path& database,
+                                                const std::string& sql);
+
+// Everything a database holds: every table's and view's SQL, every table's rows (typed, in
+// rowid order). Two databases with the same dump hold the same data.
+std::string databaseDump(const std::filesystem::path& database);
+
+// Where `ours` differs from `theirs` in what `theirs` has: each of its tables' columns (all of
+// PRAGMA table_info) and rows (typed, in rowid order, so ids included), and its views' SQL.
+std::vector<std::string> differencesFrom(const std::filesystem::path& ours,
+                                         const std::filesystem::path& theirs);
+
+// A file of tests/data, and a file's text.
+std::filesystem::path testData(const std::string& name);
+std::string readFile(const std::filesystem::path& file);
 
 struct CommandResult {
     int exitStatus;
@@ -34,6 +50,10 @@ CommandResult runCommand(const std::string& commandLine, const ScratchDir& scrat
 CommandResult runStatisticsScript(const std::filesystem::path& database,
                                   const std::vector<std::filesystem::path>& logs,
                                   const ScratchDir& scratch);
+// The database the script makes of these logs (`options`: e.g. --moveit); throws if it fails.
+std::filesystem::path scriptDatabase(const std::string& name,
+                                     const std::vector<std::filesystem::path>& logs,
+                                     const ScratchDir& scratch, const std::string& options = "");
 // ompl_roundtrip_check database log...
 CommandResult runRoundTripCheck(const std::filesystem::path& database,
                                 const std::vector<std::filesystem::path>& logs,

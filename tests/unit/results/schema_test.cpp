@@ -32,7 +32,7 @@ TEST(ResultStoreSchema, FixedTablesHaveTheScriptsColumnsKeysAndForeignKeys) {
     BENCH_MPI_REQUIRE_STATISTICS_SCRIPT();
     test::ScratchDir scratch;
     const auto ours = scratch.path() / "results.db";
-    ResultStore::create(ours);
+    ResultStore::create(ours).addExperiment(ExperimentRow{});
     const auto theirs = scriptDatabase(scratch);
 
     // The script's tables also hold the log's property columns, after the fixed ones.
@@ -51,7 +51,8 @@ TEST(ResultStoreSchema, FixedTablesHaveTheScriptsColumnsKeysAndForeignKeys) {
     for (const std::string table : {"plannerConfigs", "enums"})
         EXPECT_EQ(queryValue(ours, "SELECT sql FROM sqlite_master WHERE name = '" + table + "'"),
                   queryValue(theirs, "SELECT sql FROM sqlite_master WHERE name = '" + table + "'"));
-    // OMPL's status enum as the script stores it; bench_mpi's termination enum beside it.
+    // An experiment of bench_mpi brings OMPL's status enum as the script stores it, and
+    // bench_mpi's termination enum beside it.
     EXPECT_EQ(queryRows(ours, "SELECT * FROM enums WHERE name = 'status' ORDER BY value"),
               queryRows(theirs, "SELECT * FROM enums ORDER BY name, value"));
     EXPECT_EQ(queryRows(ours,

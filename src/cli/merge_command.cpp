@@ -1,0 +1,17 @@
+#include <iostream>
+
+#include "commands.hpp"
+
+namespace bench_mpi {
+
+int mergeDatabases(const CommandLine& commandLine) {
+    ResultStore store = openOrCreateStore(commandLine.database);
+    for (const auto& other : commandLine.inputs) {
+        const MergedDatabase merged = store.mergeDatabase(other);
+        std::cout << other.string() << ": " << merged.experiments << " experiments, " << merged.runs
+                  << " runs, " << merged.progressRows << " progress rows\n";
+    }
+    return 0;
+}
+
+}  // namespace bench_mpi

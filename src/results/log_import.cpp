@@ -1,0 +1,450 @@
+// ResultStore::importLog: an OMPL log read line by line as readBenchmarkLog() of
+// ompl_benchmark_statistics 1.5.2 reads it (spec 1.2-1.7), quirks included: optional lines that
+// are put back when their words do not match, the experiment name and hostname as the last
+// word of their lines, settings texts with their line breaks, run values split on "; " and the
+// last piece dropped, '' / nan / inf as NULL, progress line j attached to run j of its planner
+// block, the '.' after a progress section taken unchecked, everything after the announced
+// planners ignored. Intended differences: identifiers are quoted, one transaction per log, a
+// malformed log fails with its file and line (where the script raises, loops forever at the end
+// of the file, or accepts a log cut short in its last progress section), counts must not be
+// negative, an experiment property "id" is refused, and MoveIt's preamble is recognised by
+// itself.
+
+#include <algorithm>
+#include <map>
+#include <optional>
+
+#include "bench_mpi/results.hpp"
+#include "log_lines.hpp"
+#include "log_text.hpp"
+#include "property_column.hpp"
+#include "run_rows.hpp"
+#include "schema.hpp"
+#include "sqlite_statement.hpp"
+#include "store_tables.hpp"
+
+namespace bench_mpi {
+
+namespace {
+
+using detail::LogLines;
+
+// A word position as Python indexes a list: from the end if negative.
+struct ExpectedWord {
+    int index;
+    std::string_view word;
+};
+
+std::string shown(std::string_view line) {
+    if (!line.empty() && line.back() == '\n') line.remove_suffix(1);
+    constexpr std::size_t longest = 80;
+    return line.size() > longest ? std::string(line.substr(0, longest)) + "..." : std::string(line);
+}
+
+bool startsWith(std::string_view text, std::string_view prefix) {
+    return text.substr(0, prefix.size()) == prefix;
+}
+
+std::string_view withoutLineBreak(std::string_view line) {
+    if (!line.empty() && line.back() == '\n') line.remove_suffix(1);
+    return line;
+}
+
+// The fields of the experiments row, as the script computes them.
+struct Preamble {
+    std::string version;
+    std::string name;
+    std::string hostname;
+    std::string date;
+    std::string setup;
+    std::optional<std::string> cpuInfo;
+    std::string seed;
+    double timeLimit = 0;
+    double memoryLimit = 0;
+    std::int64_t runCount = -1;
+    double totalTime = 0;
+};
+
+class LogImport {
+  public:
+    LogImport(detail::StoreTables& tables, LogLines& lines) : tables_(tables), lines_(lines) {}
+
+    ImportedLog read() {
+        Preamble preamble;
+        readExperimentHeader(preamble);
+        readSetup(preamble);
+        if (auto runCount = optionalWords({{-3, "runs"}, {-2, "per"}, {-1, "planner"}},
+                                          "'<n> runs per planner' or the total time"))
+            preamble.runCount = integer((*runCount)[0], "the run count");
+        preamble.totalTime = real(requiredWords({{-3, "collect"}, {-2, "the"}, {-1, "data"}},
+                                                "'<t> seconds spent to collect the data'")[0],
+                                  "the total time");
+        readEnums();
+        ImportedLog imported;
+        imported.experimentName = preamble.name;
+        imported.experimentId = insertExperiment(preamble);
+
+        const auto planners =
+            count(requiredWords({{-1, "planners"}}, "'<n> planners'")[0], "planners");
+        for (std::int64_t planner = 1; planner <= planners; ++planner)
+            imported.runs += readPlannerBlock(imported.experimentId, planner, planners);
+        return imported;
+    }
+
+  private:
+    // The line, or a failure saying what the end of the log lacks.
+    std::string_view requiredLine(const std::string& what) {
+        std::string_view line;
+        if (!lines_.next(line)) lines_.fail("the log ends where it should have " + what);
+        return line;
+    }
+
+    // readLogValue() of the script: the words of the next line if those at the expected
+    // positions are the expected words (checked in order); else the line is put back. A line
+    // too short for a position fails, as the script fails (IndexError).
+    std::optional<std::vector<std::string_view>> optionalWords(
+        std::initializer_list<ExpectedWord> expected, const std::string& what) {
+        const auto line = requiredLine(what);
+        detail::logWords(line, words_);
+        const auto size = static_cast<int>(words_.size());
+        for (const auto& [index, word] : expected) {
+            const int position = index < 0 ? size + index : index;
+            if (position < 0 || position >= size)
+                lines_.fail("expected " + what + ", found '" + shown(line) + "'");
+            if (words_[static_cast<std::size_t>(position)] != word) {
+                lines_.unread();
+                return std::nullopt;
+            }
+        }
+        return words_;
+    }
+
+    std::vector<std::string_view> requiredWords(std::initializer_list<ExpectedWord> expected,
+                                                const std::string& what) {
+        auto words = optionalWords(expected, what);
+        if (!words) {
+            std::string_view line;
+            lines_.next(line);  // the line put back, to name it
+            lines_.fail("expected " + what + ", found '" + shown(line) + "'");
+        }
+        return *words;
+    }
+
+    // The first word of a line that starts with a count ("3 runs"), as int() reads it.
+    std::int64_t countLine(const std::string& what) {
+        const auto line = requiredLine(what);
+        detail::logWords(line, words_);
+        if (words_.empty()) lines_.fail("expected " + what + ", found an empty line");
+        return count(words_[0], what);
+    }
+
+    std::int64_t integer(std::string_view word, const std::string& what) {
+        const auto value = detail::pythonInt(word);
+        if (!value) lines_.fail(what + " '" + std::string(word) + "' is not an integer");
+        return *value;
+    }
+
+    std::int64_t count(std::string_view word, const std::string& what) {
+        const auto value = integer(word, "the number of " + what);
+        if (value < 0)
+            lines_.fail("the number of " + what + " is " + std::to_string(value) +
+                        "; a count cannot be negative");
+        return value;
+    }
+
+    double real(std::string_view word, const std::string& what) {
+        const auto value = detail::pythonFloat(word);
+        if (!value) lines_.fail(what + " '" + std::string(word) + "' is not a number");
+        return *value;
+    }
+
+    // A <<<| ... |>>> block: everything between the line starting with "<<<|" and the first
+    // line starting with "|>>>", line breaks included.
+    std::string blockText(std::size_t openedAt) {
+        std::string text;
+        for (;;) {
+            std::string_view line;
+            if (!lines_.next(line))
+                lines_.fail("no line starting with '|>>>' closes the block opened at line " +
+                            std::to_string(openedAt));
+            if (startsWith(line, "|>>>")) return text;
+            text += line;
+        }
+    }
+
+    void readExperimentHeader(Preamble& preamble) {
+        // "OMPL version 1.5.2": the first word and the last; Debian's 1.5.2 writes no version,
+        // so its logs read as "OMPL version". Without the line, "OMPL 0.0.0" (for Planner Arena).
+        if (auto words = optionalWords({{1, "version"}}, "'OMPL version <v>' or 'Experiment'"))
+            preamble.version = std::string(words->front()) + " " + std::string(words->back());
+        else
+            preamble.version = "OMPL 0.0.0";
+        preamble.name =
+            requiredWords({{0, "Experiment"}}, "'Experiment <name>'").back();  // the last word
+
+        if (auto words = optionalWords({{-2, "experiment"}, {-1, "properties"}},
+                                       "'<n> experiment properties' or 'Running on <host>'")) {
+            const auto properties = count((*words)[0], "experiment properties");
+            for (std::int64_t i = 0; i < properties; ++i)
+                addExperimentProperty(requiredLine("experiment property " + std::to_string(i + 1) +
+                                                   " of " + std::to_string(properties)));
+        }
+        // The script adds the columns in sorted order, before it reads on.
+        for (auto& [column, property] : experimentProperties_)
+            property.column = tables_.column("experiments", column, property.type);
+
+        preamble.hostname = requiredWords({{0, "Running"}}, "'Running on <host>'").back();
+        const auto started = requiredLine("'Starting at <date>'");
+        if (!startsWith(started, "Starting"))
+            lines_.fail("expected 'Starting at <date>', found '" + shown(started) + "'");
+        detail::logWords(started, words_);
+        for (std::size_t i = 2; i < words_.size(); ++i)
+            preamble.date += (i > 2 ? " " : "") + std::string(words_[i]);
+    }
+
+    void addExperimentProperty(std::string_view line) {
+        detail::ExperimentProperty property;
+        try {
+            property = detail::experimentProperty(line);
+        } catch (const std::invalid_argument& error) {
+            lines_.fail(error.what());
+        }
+        const auto key = detail::columnKey(property.column);
+        if (key == "id") lines_.fail("an experiment property cannot be named id");
+        // The script's INSERT names a fixed column twice, and SQLite keeps the first.
+        const auto& fixed = detail::experimentValueColumns();
+        if (std::find(fixed.begin(), fixed.end(), key) != fixed.end()) return;
+        const auto [spelling, isNew] = experimentPropertyKeys_.emplace(key, property.column);
+        if (!isNew && spelling->second != property.column)
+            lines_.fail("experiment properties " + spelling->second + " and " + property.column +
+                        " name the same column");
+        // A repeated name: the last value and type count, as in the script's dict.
+        experimentProperties_[property.column] = std::move(property);
+    }
+
+    // OMPL's setup block, CPU block, seed and limits; or MoveIt's goal name and time limit.
+    void readSetup(Preamble& preamble) {
+        const auto line = requiredLine("'<<<|' opening the setup block");
+        if (!startsWith(line, "<<<|")) {
+            detail::logWords(line, words_);
+            if (words_.empty() || words_[0] != "Goal")
+                lines_.fail(
+                    "expected '<<<|' opening the setup block (or MoveIt's 'Goal name "
+                    "<name>'), found '" +
+                    shown(line) + "'");
+            lines_.unread();
+            preamble.setup =
+                requiredWords({{0, "Goal"}, {1, "name"}}, "MoveIt's 'Goal name <name>'").back();
+            preamble.seed = "0";
+            preamble.timeLimit = timeLimit();
+            return;  // MoveIt records no CPU and no memory limit: NULL and 0, as the script
+        }
+        preamble.setup = blockText(lines_.lineNumber());
+        std::string_view cpuLine;
+        if (lines_.next(cpuLine)) {
+            if (startsWith(cpuLine, "<<<|"))
+                preamble.cpuInfo = blockText(lines_.lineNumber());
+            else
+                lines_.unread();
+        }
+        preamble.seed =
+            requiredWords({{-2, "random"}, {-1, "seed"}}, "'<seed> is the random seed'").front();
+        preamble.timeLimit = timeLimit();
+        preamble.memoryLimit =
+            real(requiredWords({{-3, "MB"}, {-2, "per"}, {-1, "run"}}, "'<m> MB per run'")[0],
+                 "the memory limit");
+    }
+
+    double timeLimit() {
+        return real(
+            requiredWords({{-3, "seconds"}, {-2, "per"}, {-1, "run"}}, "'<t> seconds per run'")[0],
+            "the time limit");
+    }
+
+    // Each enum's rows are inserted only if the database has no enum of that name yet.
+    void readEnums() {
+        const auto words = optionalWords({{-2, "enum"}}, "'<n> enum type' or '<n> planners'");
+        if (!words) return;
+        const auto enums = count((*words)[0], "enum types");
+        for (std::int64_t i = 0; i < enums; ++i) {
+            detail::splitFields(
+                withoutLineBreak(requiredLine("enum line " + std::to_string(i + 1))), "|", fields_);
+            tables_.addEnum(std::string(fields_[0]),
+                            std::vector<std::string>(fields_.begin() + 1, fields_.end()));
+        }
+    }
+
+    std::int64_t insertExperiment(const Preamble& preamble) {
+        auto columns = detail::experimentValueColumns();
+        for (const auto& entry : experimentProperties_) columns.push_back(entry.second.column);
+        auto& insert = tables_.statement(detail::insertSql("INSERT", "experiments", columns));
+        insert.bind(1, preamble.name)
+            .bind(2, preamble.totalTime)
+            .bind(3, preamble.timeLimit)
+            .bind(4, preamble.memoryLimit)
+            .bind(5, preamble.runCount)
+            .bind(6, preamble.version)
+            .bind(7, preamble.hostname)
+            .bind(8, preamble.cpuInfo)
+            .bind(9, preamble.date)
+            .bind(10, preamble.seed)
+            .bind(11, preamble.setup);
+        int index = 12;
+        for (const auto& entry : experimentProperties_) insert.bind(index++, entry.second.value);
+        insert.run();
+        return sqlite3_last_insert_rowid(tables_.db());
+    }
+
+    // Property lines "<name words> <TYPE>": the words joined by single spaces.
+    detail::PropertyList readProperties(detail::PropertyList properties, std::int64_t count,
+                                        const std::string& what) {
+        for (std::int64_t i = 0; i < count; ++i) {
+            const auto line =
+                requiredLine(what + " " + std::to_string(i + 1) + " of " + std::to_string(count));
+            detail::logWords(line, words_);
+            std::string name;
+            for (const auto word : words_) name += (name.empty() ? "" : " ") + std::string(word);
+            try {
+                properties.add(name);
+            } catch (const std::invalid_argument& error) {
+                lines_.fail(error.what());
+            }
+        }
+        return properties;
+    }
+
+    // One planner block; returns its number of runs.
+    std::uint64_t readPlannerBlock(std::int64_t experimentId, std::int64_t planner,
+                                   std::int64_t planners) {
+        const std::string name(withoutLineBreak(requiredLine(
+            "the name of planner " + std::to_string(planner) + " of " + std::to_string(planners))));
+        const auto of = " of planner " + name;
+        const auto commonProperties = countLine("'<n> common properties'" + of);
+        std::string settings;
+        for (std::int64_t i = 0; i < commonProperties; ++i) {
+            settings += requiredLine("common property " + std::to_string(i + 1) + of);
+            settings += ';';
+        }
+        const auto plannerId = tables_.plannerConfig(name, settings);
+
+        const auto runProperties =
+            readProperties(detail::PropertyList::forRuns(),
+                           countLine("'<n> properties for each run'" + of), "run property");
+        const auto runs = countLine("'<n> runs'" + of);
+        detail::RunRows runRows(tables_, experimentId, plannerId, runProperties);
+        // Runs inserted one after another in one transaction get consecutive ids
+        // (AUTOINCREMENT): run j of the block is firstRunId + j.
+        std::int64_t firstRunId = 0;
+        for (std::int64_t run = 0; run < runs; ++run) {
+            std::string_view line;  // (not requiredLine: no message to build for every run)
+            if (!lines_.next(line))
+                lines_.fail("the log ends where it should have run " + std::to_string(run + 1) +
+                            " of " + std::to_string(runs) + of);
+            detail::splitFields(line, "; ", fields_);
+            fields_.pop_back();
+            if (fields_.size() != runProperties.size())
+                lines_.fail("run " + std::to_string(run + 1) + of + " has " +
+                            std::to_string(fields_.size()) + " values for its " +
+                            std::to_string(runProperties.size()) +
+                            " properties (each value ends with '; ')");
+            const auto id = runRows.insert(fields_);
+            if (run == 0) firstRunId = id;
+        }
+
+        auto end = requiredLine("'.' ending planner " + name);
+        while (!end.empty() && detail::isLogWhitespace(end.front())) end.remove_prefix(1);
+        while (!end.empty() && detail::isLogWhitespace(end.back())) end.remove_suffix(1);
+        if (end != ".") {
+            detail::logWords(end, words_);
+            if (words_.empty())
+                lines_.fail("expected '.' ending planner " + name +
+                            " or its '<n> progress properties for each run', found an empty line");
+            const auto progressProperties =
+                readProperties(detail::PropertyList::forProgress(),
+                               count(words_[0], "progress properties" + of), "progress property");
+            readProgress(experimentId, plannerId, progressProperties, firstRunId, runs, of);
+            requiredLine("'.' ending planner " + name);  // unchecked, as the script takes it
+        }
+        return static_cast<std::uint64_t>(runs);
+    }
+
+    void readProgress(std::int64_t experimentId, std::int64_t plannerId,
+                      const detail::PropertyList& properties, std::int64_t firstRunId,
+                      std::int64_t runs, const std::string& of) {
+        const auto lines = countLine("'<n> runs' of the progress" + of);
+        detail::ProgressRows samples(tables_, experimentId, plannerId, properties);
+        for (std::int64_t line = 0; line < lines; ++line) {
+            std::string_view text;
+            if (!lines_.next(text))
+                lines_.fail("the log ends where it should have progress line " +
+                            std::to_string(line + 1) + " of " + std::to_string(lines) + of);
+            detail::splitFields(text, ";", samples_);
+            samples_.pop_back();
+            // The script looks run j up only for a line with samples.
+            if (!samples_.empty() && line >= runs)
+                lines_.fail("progress line " + std::to_string(line + 1) + of +
+                            " has no run: the planner has " + std::to_string(runs) + " runs");
+            values_.clear();
+            for (const auto sample : samples_) {
+                detail::splitFields(sample, ",", fields_);
+                fields_.pop_back();
+                if (fields_.size() != properties.size())
+                    lines_.fail("a progress sample" + of + " has " +
+                                std::to_string(fields_.size()) + " values for its " +
+                                std::to_string(properties.size()) +
+                                " progress properties (each value ends with ',')");
+                values_.insert(values_.end(), fields_.begin(), fields_.end());
+            }
+            samples.insert(firstRunId + line, samples_.size(), values_);
+        }
+    }
+
+    detail::StoreTables& tables_;
+    LogLines& lines_;
+    // By column name as the log spells it, sorted, as the script adds them; after the
+    // columns are added, each holds the column as the table spells it.
+    std::map<std::string, detail::ExperimentProperty> experimentProperties_;
+    std::map<std::string, std::string> experimentPropertyKeys_;  // columnKey -> spelling
+    // Reused for every line, so that reading allocates nothing per line.
+    std::vector<std::string_view> words_, fields_, samples_, values_;
+};
+
+}  // namespace
+
+namespace {
+
+// Off while a log is imported: every row it inserts refers to a row it has just inserted or
+// found, so the foreign keys hold by construction, and checking them costs a lookup per row.
+// (SQLite ignores the pragma inside a transaction, hence outside it.)
+class ForeignKeysOff {
+  public:
+    explicit ForeignKeysOff(sqlite3* db) : db_(db) {
+        detail::execute(db, "PRAGMA foreign_keys=OFF");
+    }
+    ForeignKeysOff(const ForeignKeysOff&) = delete;
+    ForeignKeysOff& operator=(const ForeignKeysOff&) = delete;
+    ~ForeignKeysOff() { sqlite3_exec(db_, "PRAGMA foreign_keys=ON", nullptr, nullptr, nullptr); }
+
+  private:
+    sqlite3* db_;
+};
+
+}  // namespace
+
+ImportedLog ResultStore::importLog(const std::filesystem::path& log) {
+    detail::LogLines lines(log);
+    const ForeignKeysOff foreignKeysOff(db_);
+    const detail::RollbackJournal journal(db_);
+    try {
+        detail::Transaction transaction(db_);
+        const auto imported = LogImport(*tables_, lines).read();
+        detail::rebuildOmplViews(db_);
+        transaction.commit();
+        return imported;
+    } catch (...) {
+        tables_->forget();  // the rollback undid columns the cache holds
+        throw;
+    }
+}
+
+}  // namespace bench_mpi

@@ -1,0 +1,136 @@
+#include "store_tables.hpp"
+
+#include "bench_mpi/results.hpp"
+#include "property_column.hpp"
+#include "schema.hpp"
+
+namespace bench_mpi::detail {
+
+Statement& StoreTables::statement(const std::string& sql) {
+    auto found = statements_.find(sql);
+    if (found == statements_.end()) found = statements_.emplace(sql, Statement(db_, sql)).first;
+    return found->second.reset();
+}
+
+std::map<std::string, std::string>& StoreTables::columns(const std::string& table) {
+    auto found = columnsByTable_.find(table);
+    if (found == columnsByTable_.end()) {
+        found = columnsByTable_.emplace(table, std::map<std::string, std::string>()).first;
+        for (const auto& column : tableColumns(db_, table))
+            found->second.emplace(columnKey(column.name), column.name);
+    }
+    return found->second;
+}
+
+const std::string* StoreTables::findColumn(const std::string& table, const std::string& column) {
+    const auto& known = columns(table);
+    const auto found = known.find(columnKey(column));
+    return found == known.end() ? nullptr : &found->second;
+}
+
+const std::string& StoreTables::column(const std::string& table, const std::string& column,
+                                       const std::string& type) {
+    auto& known = columns(table);
+    const auto key = columnKey(column);
+    auto found = known.find(key);
+    if (found == known.end()) {
+        // The type goes into the SQL as it is: it must be one plain word.
+        if (!type.empty() && !isColumnType(type))
+            throw StoreError(std::string(sqlite3_db_filename(db_, "main")) +
+                             ": cannot add column " + column + " to " + table + ": type '" + type +
+                             "' is not one plain word that is not an SQL keyword");
+        execute(db_, "ALTER TABLE " + quoted(table) + " ADD COLUMN " + quoted(column) +
+                         (type.empty() ? "" : " " + type));
+        found = known.emplace(key, column).first;
+    }
+    return found->second;
+}
+
+std::int64_t StoreTables::plannerConfig(const std::string& name,
+                                        const std::optional<std::string>& settings) {
+    auto& find = statement("SELECT id FROM plannerConfigs WHERE name = ? AND settings IS ?");
+    find.bind(1, name).bind(2, settings);
+    if (find.step()) {
+        const auto id = find.columnInt(0);
+        find.reset();
+        return id;
+    }
+    statement("INSERT INTO plannerConfigs (name, settings) VALUES (?, ?)")
+        .bind(1, name)
+        .bind(2, settings)
+        .run();
+    return sqlite3_last_insert_rowid(db_);
+}
+
+bool StoreTables::hasEnum(const std::string& name) {
+    auto& find = statement("SELECT 1 FROM enums WHERE name = ?");
+    find.bind(1, name);
+    const bool found = find.step();
+    find.reset();
+    return found;
+}
+
+void StoreTables::addEnum(const std::string& name, const std::vector<std::string>& descriptions) {
+    if (hasEnum(name)) return;
+    auto& insert = statement("INSERT INTO enums VALUES (?, ?, ?)");
+    for (std::size_t value = 0; value < descriptions.size(); ++value)
+        insert.reset()
+            .bind(1, name)
+            .bind(2, static_cast<std::int64_t>(value))
+            .bind(3, descriptions[value])
+            .run();
+}
+
+std::int64_t StoreTables::node(const NodeRecord& node) {
+    auto& find = statement(
+        "SELECT id FROM bench_nodes WHERE hostname = ? AND cpuinfo = ? AND scheduler_job_id = ?");
+    find.bind(1, node.hostname).bind(2, node.cpuInfo).bind(3, node.schedulerJobId);
+    if (find.step()) {
+        const auto id = find.columnInt(0);
+        find.reset();
+        return id;
+    }
+    statement(
+        "INSERT INTO bench_nodes (hostname, cpuinfo, cores, memory_bytes, os, ompl_version, "
+        "bench_mpi_version, scheduler_job_id) VALUES (?, ?, ?, ?, ?, ?, ?, ?)")
+        .bind(1, node.hostname)
+        .bind(2, node.cpuInfo)
+        .bind(3, static_cast<std::int64_t>(node.cores))
+        .bind(4, static_cast<std::int64_t>(node.memoryBytes))
+        .bind(5, node.os)
+        .bind(6, node.omplVersion)
+        .bind(7, node.benchMpiVersion)
+        .bind(8, node.schedulerJobId)
+        .run();
+    return sqlite3_last_insert_rowid(db_);
+}
+
+void StoreTables::recordPlannerProperty(std::int64_t experimentId, std::int64_t plannerId,
+                                        const std::string& kind, const std::string& name) {
+    auto key = std::make_tuple(experimentId, plannerId, kind, name);
+    if (recordedNames_.count(key)) return;
+    statement("INSERT OR IGNORE INTO bench_planner_properties VALUES (?, ?, ?, ?)")
+        .bind(1, experimentId)
+        .bind(2, plannerId)
+        .bind(3, kind)
+        .bind(4, name)
+        .run();
+    recordedNames_.insert(std::move(key));
+}
+
+void StoreTables::forget() {
+    columnsByTable_.clear();
+    recordedNames_.clear();
+}
+
+std::string insertSql(const std::string& verb, const std::string& table,
+                      const std::vector<std::string>& columns) {
+    std::string names, placeholders;
+    for (const auto& column : columns) {
+        names += (names.empty() ? "" : ", ") + quoted(column);
+        placeholders += placeholders.empty() ? "?" : ", ?";
+    }
+    return verb + " INTO " + quoted(table) + " (" + names + ") VALUES (" + placeholders + ")";
+}
+
+}  // namespace bench_mpi::detail
