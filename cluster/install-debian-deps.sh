@@ -11,6 +11,8 @@ packages=(
     libsqlite3-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
     # OMPL's reference log reader (ompl_benchmark_statistics), the sqlite3 shell, lscpu
     ompl-demos sqlite3 util-linux procps
+    # network namespaces and ss for the cluster tests (Slurm itself: install-slurm-for-tests.sh)
+    iproute2
 )
 
 missing=()
