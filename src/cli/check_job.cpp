@@ -1,5 +1,7 @@
 #include <iostream>
 
+#include <ompl/util/Console.h>
+
 #include "bench_mpi/problem.hpp"
 #include "commands.hpp"
 #include "prepared_job.hpp"
@@ -23,6 +25,8 @@ int checkJob(const CommandLine& commandLine) {
         throw JobError({job.file.string(), 0},
                        "--path needs a job with one experiment; this one has " +
                            std::to_string(job.experiments.size()));
+    // Setting planners up warns of defaults (SST: "no optimization objective"): noise here.
+    if (!commandLine.verbose) ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     bool allValid = true;
     for (const ExperimentSpec& experiment : job.experiments) {
         Problem problem(experiment);

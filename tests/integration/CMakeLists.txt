@@ -29,6 +29,8 @@ bench_mpi_script_test(window3d_roundtrip job_roundtrip.sh window3d.cfg 15)
 bench_mpi_script_test(multi_experiment_roundtrip job_roundtrip.sh multi.cfg 30)
 bench_mpi_script_test(optimizing_roundtrip job_roundtrip.sh optimizing2d.cfg 12)
 bench_mpi_script_test(ompl_order_roundtrip job_roundtrip.sh quick2d.cfg 30 --order=ompl)
+# Control runs through the MPI farm and the sandbox, as geometric ones.
+bench_mpi_script_test(kinodynamic_roundtrip job_roundtrip.sh kinodynamic.cfg 32 --ranks 3)
 bench_mpi_script_test(progress_rows progress_rows.sh)
 bench_mpi_script_test(check_omplapp_paths check_omplapp_paths.sh)
 bench_mpi_script_test(omplapp_rrtconnect omplapp_rrtconnect.sh)

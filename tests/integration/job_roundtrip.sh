@@ -2,14 +2,20 @@
 # Runs a job from jobs/ and checks what it wrote: every task once in the database, and the
 # log(s) giving the same experiments, planner configurations, runs and progress rows through
 # OMPL's own ompl_benchmark_statistics as our database holds.
-#   job_roundtrip.sh JOB.cfg EXPECTED_RUNS [bench_mpi options...]
+#   job_roundtrip.sh JOB.cfg EXPECTED_RUNS [--ranks N] [bench_mpi options...]
+# With --ranks N it runs under mpirun -n N, else as one process.
 source "$(dirname "$0")/lib.sh"
 job=$1
 expected_runs=$2
 shift 2
+launch=()
+if [ "${1:-}" = --ranks ]; then
+    launch=(run_mpi "$2")
+    shift 2
+fi
 
 out="$SCRATCH/result"
-expect_exit 0 "$BENCH_MPI" --out "$out" "$@" "$SOURCE_DIR/jobs/$job"
+expect_exit 0 "${launch[@]}" "$BENCH_MPI" --out "$out" "$@" "$SOURCE_DIR/jobs/$job"
 [ -f "$out.db" ] || fail "no database"
 
 runs=$(sql "$out.db" "SELECT COUNT(*) FROM runs")
