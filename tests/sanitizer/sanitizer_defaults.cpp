@@ -15,6 +15,8 @@ const char* __lsan_default_suppressions() {
     return
         // SST::monteCarloProp allocates states it never frees.
         "leak:ompl::geometric::SST::monteCarloProp\n"
+        // The control SST's witnesses: states and controls it never frees.
+        "leak:ompl::control::SST::findClosestWitness\n"
         // LazyLBTRRT's goal motions.
         "leak:ompl::geometric::LazyLBTRRT::createGoalMotion\n"
         // LazyPRM and LazyPRMstar clone states in solve() and lose some.

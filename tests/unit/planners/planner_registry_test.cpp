@@ -10,6 +10,14 @@
 namespace bench_mpi {
 namespace {
 
+// Planning under AddressSanitizer is about ten times slower; the Syclop planners' setup alone
+// (100,000 free-volume samples) then takes most of a second.
+#ifdef BENCH_MPI_SANITIZED_BUILD
+constexpr double kPlanningSlowdown = 10;
+#else
+constexpr double kPlanningSlowdown = 1;
+#endif
+
 TEST(PlannerRegistry, HoldsEveryOmplAppShortName) {
     const PlannerRegistry registry = PlannerRegistry::builtin();
     // OMPL.app 1.5.2's KNOWN_PLANNERS, minus the control-only syclop planners.
@@ -126,7 +134,7 @@ TEST_P(EachControlPlanner, BuildsAcceptsItsParametersAndFindsASolution) {
     EXPECT_NO_THROW(makePlanner(registry, withParams, problem.spaceInformation()));
 
     RunRequest request;
-    request.timeLimit = 1;
+    request.timeLimit = 1 * kPlanningSlowdown;
     request.seed = 5;
     const RunRecord run = runPlanner(problem, registry, withParams, request);
     const int status = std::stoi(run.properties.at("status ENUM"));
@@ -151,7 +159,7 @@ TEST(ControlPlanners, SyclopPlansInThreeDimensions) {
         const ExperimentSpec experiment = test::easyControlExperiment(dir, planner, system);
         Problem problem(experiment);
         RunRequest request;
-        request.timeLimit = 0.5;
+        request.timeLimit = 0.5 * kPlanningSlowdown;
         const RunRecord run = runPlanner(problem, registry, experiment.planners[0], request);
         EXPECT_EQ(run.properties.count("solution difference REAL"), 1u);
         EXPECT_GT(std::stoi(run.properties.at("graph states INTEGER")), 1);
