@@ -77,11 +77,6 @@ class JobRecorder {
         double computeSeconds = 0;
         double earlierSeconds = 0;  // total time of the sessions before a resume
     };
-    struct Node {
-        std::int64_t id = 0;
-        NodeRecord record;
-    };
-
     void describeNodes(ExperimentState& experiment);
     void adopt(const std::vector<StoredExperiment>& stored);
 
@@ -91,7 +86,7 @@ class JobRecorder {
     OutputFiles files_;
     ResultStore store_;
     std::vector<ExperimentState> experiments_;
-    std::map<int, Node> nodesByRank_;
+    std::map<int, std::int64_t> nodeIdsByRank_;  // bench_nodes ids
 };
 
 }  // namespace bench_mpi

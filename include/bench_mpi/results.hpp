@@ -52,6 +52,13 @@ struct ExperimentRow {
 };
 
 // An experiments row as stored, for a job that resumes.
+// A machine that ran runs of an experiment (bench_nodes).
+struct ExperimentNode {
+    std::int64_t id = 0;
+    std::string hostname;
+    std::string cpuInfo;
+};
+
 struct StoredExperiment {
     std::int64_t id = 0;
     ExperimentRow row;
@@ -88,6 +95,9 @@ class ResultStore {
     std::vector<StoredExperiment> experiments() const;
     // The task ids of every stored run (runs.task_id), for a job that resumes.
     std::vector<std::uint64_t> storedTaskIds() const;
+    // The machines that ran the experiment's runs, in bench_nodes order, over every session
+    // that added to it.
+    std::vector<ExperimentNode> nodesOfExperiment(std::int64_t experimentId) const;
 
     ResultStore(ResultStore&&) noexcept;
     ResultStore& operator=(ResultStore&&) noexcept;

@@ -91,6 +91,8 @@ void JobRecorder::adopt(const std::vector<StoredExperiment>& stored) {
         state.id = stored[e].id;
         state.row = stored[e].row;
         state.earlierSeconds = stored[e].row.totalTime;  // time spent before this resume
+        for (const ExperimentNode& node : store_.nodesOfExperiment(state.id))
+            state.nodeIds.insert(node.id);
         experiments_.push_back(std::move(state));
     }
 }
@@ -102,19 +104,18 @@ void JobRecorder::setJobState(const std::string& state) { store_.setJobValue("st
 void JobRecorder::recordWorker(int rank, long pid, const NodeRecord& node) {
     const std::int64_t nodeId = store_.nodeId(node);
     store_.addWorker(rank, nodeId, pid);
-    nodesByRank_[rank] = Node{nodeId, node};
+    nodeIdsByRank_[rank] = nodeId;
 }
 
 void JobRecorder::describeNodes(ExperimentState& experiment) {
     // ompl_benchmark_statistics keeps one word of "Running on": the hosts joined by commas.
+    // From the store, so that a resumed experiment names the nodes of earlier sessions too.
     std::string hosts, cpuInfo;
-    std::set<std::int64_t> described;
-    for (const auto& [rank, node] : nodesByRank_) {
-        if (!experiment.nodeIds.count(node.id) || !described.insert(node.id).second) continue;
-        hosts += (hosts.empty() ? "" : ",") + node.record.hostname;
+    for (const ExperimentNode& node : store_.nodesOfExperiment(experiment.id)) {
+        hosts += (hosts.empty() ? "" : ",") + node.hostname;
         // With several nodes, each one's lscpu text under a header, as `head` labels files.
-        if (experiment.nodeIds.size() > 1) cpuInfo += "==> " + node.record.hostname + " <==\n";
-        cpuInfo += node.record.cpuInfo;
+        if (experiment.nodeIds.size() > 1) cpuInfo += "==> " + node.hostname + " <==\n";
+        cpuInfo += node.cpuInfo;
     }
     experiment.row.hostname = hosts;
     experiment.row.cpuInfo = cpuInfo;
@@ -145,11 +146,11 @@ void JobRecorder::recordRun(const Task& task, RunRecord run, int rank) {
     ExperimentState& experiment = experiments_.at(task.experiment);
     if (experiment.plannerIds.empty())
         throw std::logic_error("a run arrived before its experiment's setup");
-    const Node& node = nodesByRank_.at(rank);
+    const std::int64_t nodeId = nodeIdsByRank_.at(rank);
     run.properties["worker rank INTEGER"] = std::to_string(rank);
-    run.properties["node id INTEGER"] = std::to_string(node.id);
+    run.properties["node id INTEGER"] = std::to_string(nodeId);
     store_.addRun(experiment.id, experiment.plannerIds.at(task.planner), run);
-    if (experiment.nodeIds.insert(node.id).second) describeNodes(experiment);
+    if (experiment.nodeIds.insert(nodeId).second) describeNodes(experiment);
     experiment.lastEnd = std::chrono::steady_clock::now();
     ++experiment.runs;
     const auto time = run.properties.find("time REAL");

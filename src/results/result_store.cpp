@@ -198,6 +198,18 @@ std::vector<std::uint64_t> ResultStore::storedTaskIds() const {
     return ids;
 }
 
+std::vector<ExperimentNode> ResultStore::nodesOfExperiment(std::int64_t experimentId) const {
+    std::vector<ExperimentNode> nodes;
+    const std::string* column = tables_->findColumn("runs", "node_id");
+    if (!column) return nodes;
+    Statement select(db_, "SELECT id, hostname, cpuinfo FROM bench_nodes WHERE id IN (SELECT " +
+                              quoted(*column) + " FROM runs WHERE experimentid = ?) ORDER BY id");
+    select.bind(1, experimentId);
+    while (select.step())
+        nodes.push_back({select.columnInt(0), select.columnText(1), select.columnText(2)});
+    return nodes;
+}
+
 std::int64_t ResultStore::addExperiment(const ExperimentRow& row) {
     Transaction transaction(db_);
     // The enums of the runs bench_mpi records: OMPL's status and the termination reason.

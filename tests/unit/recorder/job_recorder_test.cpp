@@ -123,6 +123,38 @@ TEST(JobRecorder, StoresRunsWithTheirWorkerAndNodeAndWritesEveryLog) {
     }
 }
 
+// A job resumed on another machine: the experiment names the nodes of both sessions.
+TEST(JobRecorder, AResumedExperimentNamesTheNodesOfEverySession) {
+    const test::ScratchDir dir;
+    const Job job = twoExperimentJob(dir.path());
+    const OutputFiles files = outputFilesFor(job, std::nullopt);
+    const TaskMatrix matrix(job, 9, TaskOrder::Ompl);
+    const std::vector<Task>& tasks = matrix.tasks();
+    {
+        JobRecorder first(job, 9, files, ResultStore::create(files.database));
+        first.recordWorker(1, 100, nodeNamed("alpha"));
+        first.recordSetup(setupOf(0));
+        first.taskStarted(tasks[0]);
+        first.recordRun(tasks[0], runOf(tasks[0]), 1);
+    }
+    {
+        JobRecorder resumed(job, 9, files, ResultStore::open(files.database));
+        EXPECT_EQ(resumed.storedTaskIds(), std::vector<std::uint64_t>{tasks[0].id});
+        resumed.recordWorker(1, 200, nodeNamed("beta"));
+        resumed.recordSetup(setupOf(0));
+        resumed.recordSetup(setupOf(1));
+        for (std::size_t t = 1; t < tasks.size(); ++t) {
+            resumed.taskStarted(tasks[t]);
+            resumed.recordRun(tasks[t], runOf(tasks[t]), 1);
+        }
+        resumed.finish();
+    }
+    EXPECT_EQ(query(files.database, "SELECT name, hostname FROM experiments ORDER BY id"),
+              "maze|alpha,beta\nforest|beta\n");
+    EXPECT_EQ(query(files.database, "SELECT cpuinfo FROM experiments WHERE name = 'maze'"),
+              "==> alpha <==\nModel name: alpha cpu\n==> beta <==\nModel name: beta cpu\n\n");
+}
+
 TEST(JobRecorder, BestPathKeepsOnlyTheCheapestFileNamedByItsRun) {
     const test::ScratchDir dir;
     Job job = twoExperimentJob(dir.path(), SavePaths::Best);
