@@ -89,6 +89,21 @@ double copyOnWriteFaultMicroseconds() {
     return perFault;
 }
 
+// The floor of any fork-per-run design here: fork this process (the problem loaded, as the
+// helper holds it), let the child exit at once, reap it. Median over `times`.
+double bareForkMilliseconds(int times) {
+    std::vector<double> seconds;
+    for (int i = 0; i < times; ++i) {
+        const auto start = Clock::now();
+        const pid_t child = fork();
+        if (child == 0) _exit(0);
+        waitpid(child, nullptr, 0);
+        seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+    }
+    std::nth_element(seconds.begin(), seconds.begin() + seconds.size() / 2, seconds.end());
+    return seconds[seconds.size() / 2] * 1e3;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -123,6 +138,7 @@ int main(int argc, char** argv) {
     // The helper has been reaped, and with it the counts of the runs it reaped.
     const double faultsPerRun = double(childPageFaults() - faultsBefore) / (runs + 1);
     const double faultMicroseconds = copyOnWriteFaultMicroseconds();
+    const double forkMilliseconds = bareForkMilliseconds(runs);
 
     std::printf("bugtrap (%s), %d runs of rrtconnect with a 1 ms limit\n\n", cfg.c_str(), runs);
     std::printf("%-28s %12s %12s\n", "", "median ms", "mean ms");
@@ -136,5 +152,7 @@ int main(int argc, char** argv) {
         "\nA run's process takes %.0f page faults (helper's included); on this machine a\n"
         "copy-on-write fault costs %.1f us, so they account for %.2f ms of each run.\n",
         faultsPerRun, faultMicroseconds, faultsPerRun * faultMicroseconds / 1e3);
+    std::printf("fork + immediate exit + wait of this process (problem loaded): %.3f ms\n",
+                forkMilliseconds);
     return 0;
 }
