@@ -17,7 +17,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "bench_mpi/mpi.hpp"
 #include "bench_mpi/recorder.hpp"
@@ -26,10 +29,11 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// A run: spin for a fixed time, then report properties shaped like a real run's.
+// A run: spin for a fixed time, then report properties shaped like a real run's. The gaps
+// between runs go to `waits`, which outlives the executor (runWorker destroys it).
 class SpinExecutor : public bench_mpi::TaskExecutor {
   public:
-    explicit SpinExecutor(double seconds) : seconds_(seconds) {}
+    SpinExecutor(double seconds, std::vector<double>& waits) : seconds_(seconds), waits_(waits) {}
     bench_mpi::RunRecord run(const bench_mpi::Task& task) override {
         const auto start = Clock::now();
         if (last_) waits_.push_back(std::chrono::duration<double>(start - *last_).count());
@@ -50,12 +54,11 @@ class SpinExecutor : public bench_mpi::TaskExecutor {
         last_ = Clock::now();
         return run;
     }
-    const std::vector<double>& waits() const { return waits_; }
 
   private:
     const double seconds_;
     std::optional<Clock::time_point> last_;
-    std::vector<double> waits_;
+    std::vector<double>& waits_;
 };
 
 bench_mpi::Job syntheticJob(unsigned runs) {
@@ -90,13 +93,11 @@ int main(int argc, char** argv) {
     bench_mpi::MpiTransport transport(&argc, &argv);
 
     if (transport.rank() != 0) {
-        SpinExecutor* executor = nullptr;
+        std::vector<double> waits;
         bench_mpi::runWorker(transport, node, [&](const bench_mpi::JobSource&) {
-            auto made = std::make_unique<SpinExecutor>(runSeconds);
-            executor = made.get();
-            return made;
+            return std::make_unique<SpinExecutor>(runSeconds, waits);
         });
-        std::fprintf(stderr, "wait %g\n", executor ? median(executor->waits()) : 0.0);
+        std::fprintf(stderr, "wait %g\n", median(waits));
         return 0;
     }
 
