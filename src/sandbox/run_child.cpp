@@ -284,7 +284,6 @@ RunRecord IsolatedRuns::run(TaskRunner& runner, const Task& task) {
     runner.problem(task.experiment);  // built here, shared by every child
     const Pipe result = makePipe();
     const Pipe output = makePipe();
-    const std::uint64_t residentAtFork = residentBytes(getpid());
     const std::uint64_t dataAtFork = dataSegmentBytes(getpid());
     std::cout.flush();
     std::fflush(nullptr);  // nothing of the helper's buffers may be printed twice
@@ -296,12 +295,16 @@ RunRecord IsolatedRuns::run(TaskRunner& runner, const Task& task) {
         runChild(runner, task, dataAtFork, result.write, output.write);
     }
     setpgid(child, child);  // also here, so that a kill never races the child's own call
+    // What the run inherited: the child's own resident set just after fork (the pages whose
+    // mappings fork copied), not the helper's, which also holds file pages the child has not
+    // mapped yet and would let a run take that much more than its cap.
+    const std::uint64_t inheritedRss = residentBytes(child);
     close(result.write);
     close(output.write);
     fcntl(result.read, F_SETFL, O_NONBLOCK);
     fcntl(output.read, F_SETFL, O_NONBLOCK);
     Observation seen;
-    watch(child, limits, result.read, output.read, residentAtFork, seen);
+    watch(child, limits, result.read, output.read, inheritedRss, seen);
     close(result.read);
     close(output.read);
     if (seen.reaped)

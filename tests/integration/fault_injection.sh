@@ -38,9 +38,10 @@ check_database() {
     # Hard timeout: time_limit 0.5 + grace 0.3, within 0.1 s.
     late=$(sql "$db" "SELECT COUNT(*) FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid WHERE p.name LIKE 'geometric_Spin%' AND (time < 0.8 OR time > 0.9)")
     [ "$late" -eq 0 ] || fail "$label: $late hard timeouts outside [0.8, 0.9] s"
-    # The memory bomb's peak stays near its 100 MB cap (the run also holds what it inherited).
+    # The memory bomb's peak stays near its 100 MB cap (the run also holds what it inherited
+    # from the helper: a few MB here).
     bomb=$(sql "$db" "SELECT MAX(memory) FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid WHERE p.name = 'geometric_MemBomb'")
-    awk -v m="$bomb" 'BEGIN { exit !(m > 100 && m < 100 * 1.05 + 150) }' || fail "$label: memory bomb peaked at $bomb MB"
+    awk -v m="$bomb" 'BEGIN { exit !(m > 100 && m < 100 * 1.05 + 10) }' || fail "$label: memory bomb peaked at $bomb MB"
     tails=$(sql "$db" "SELECT COUNT(*) FROM bench_console c JOIN runs r ON r.id = c.runid WHERE r.termination <> 0")
     [ "$tails" -gt 0 ] || fail "$label: no console output kept for failed runs"
     "${OMPL_ROUNDTRIP_CHECK:?}" "$db" "${db%.db}.log" >/dev/null || fail "$label: round trip differs"

@@ -162,14 +162,17 @@ TEST_F(RunInChild, APlannerThatNeverStopsIsKilledAtTheLimitPlusGrace) {
 TEST_F(RunInChild, AMemoryBombIsStoppedNearItsCap) {
     if (kSanitizedBuild) GTEST_SKIP() << "AddressSanitizer's shadow memory counts as the run's";
     const double capMb = 400;
-    // What a run holds without adding anything: the problem it shares with the helper.
+    // The peak of a run that adds almost nothing: what it inherited, plus the few MB of code
+    // and data any run faults in, which count against the cap too.
     const double idle = std::stod(run("sleepy", 0.05).properties.at("memory REAL"));
     const RunRecord record = run("membomb", 30, 1, capMb);
     EXPECT_EQ(record.properties.at("status ENUM"), "7");
     EXPECT_EQ(termination(record), "memory limit");
-    // It added at most 5% more than its cap (the bomb adds 10 MB at a time).
-    EXPECT_LT(std::stod(record.properties.at("memory REAL")) - idle, capMb * 1.05);
-    EXPECT_GT(std::stod(record.properties.at("memory REAL")) - idle, capMb);
+    // It added at most 5% more than its cap (the bomb adds 10 MB at a time), and was not
+    // stopped short of it by more than an idle run's own few MB.
+    const double added = std::stod(record.properties.at("memory REAL")) - idle;
+    EXPECT_LT(added, capMb * 1.05);
+    EXPECT_GT(added, capMb - 10);
     EXPECT_LT(wallSeconds_, 5.0);
     expectNoChildLeft();
 }
