@@ -97,8 +97,12 @@ TEST(ControlPathCheck, AChangedControlDoesNotReproduceTheNextState) {
     const test::ScratchDir dir;
     Problem problem(freeSpaceExperiment(dir, ControlSystem::KinematicCar));
     std::vector<std::string> lines = linesOf(randomPathText(problem, 4));
-    // Line 3: x y yaw speed steering duration; a slightly different steering angle.
-    lines[2] = withNumber(lines[2], 4, "0.1");
+    // Line 3: x y yaw speed steering duration. The controls are random (OMPL's sampler), so
+    // the new one is the opposite full speed: a motion it cannot reproduce, whatever it was.
+    std::istringstream words(lines[2]);
+    double x, y, yaw, speed;
+    words >> x >> y >> yaw >> speed;
+    lines[2] = withNumber(lines[2], 3, speed < 0 ? "4.5" : "-4.5");
     const PathCheck check = checkPath(problem, dir.write("path.path", joinedLines(lines)));
     EXPECT_EQ(check.invalidMotions(), 1u);
     EXPECT_FALSE(check.motions[1].valid);
