@@ -95,8 +95,8 @@ class ResultStore {
     std::vector<StoredExperiment> experiments() const;
     // The task ids of every stored run (runs.task_id), for a job that resumes.
     std::vector<std::uint64_t> storedTaskIds() const;
-    // The machines that ran the experiment's runs, in bench_nodes order, over every session
-    // that added to it.
+    // The machines that ran the experiment's runs, over every session that added to it, in
+    // the order of their lowest worker rank.
     std::vector<ExperimentNode> nodesOfExperiment(std::int64_t experimentId) const;
 
     ResultStore(ResultStore&&) noexcept;

@@ -202,8 +202,12 @@ std::vector<ExperimentNode> ResultStore::nodesOfExperiment(std::int64_t experime
     std::vector<ExperimentNode> nodes;
     const std::string* column = tables_->findColumn("runs", "node_id");
     if (!column) return nodes;
-    Statement select(db_, "SELECT id, hostname, cpuinfo FROM bench_nodes WHERE id IN (SELECT " +
-                              quoted(*column) + " FROM runs WHERE experimentid = ?) ORDER BY id");
+    // In the order of their lowest worker rank (the order mpirun places ranks on hosts), not
+    // of their ids, which follow the order in which the workers happened to announce.
+    Statement select(db_, "SELECT id, hostname, cpuinfo FROM bench_nodes n WHERE id IN (SELECT " +
+                              quoted(*column) +
+                              " FROM runs WHERE experimentid = ?) ORDER BY (SELECT MIN(rank) "
+                              "FROM bench_workers w WHERE w.nodeid = n.id), id");
     select.bind(1, experimentId);
     while (select.step())
         nodes.push_back({select.columnInt(0), select.columnText(1), select.columnText(2)});

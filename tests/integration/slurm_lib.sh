@@ -145,6 +145,15 @@ slurm_wait_job() {
     return 1
 }
 
+# slurm_explain ID: why a job is where it is, for a failure message (to stderr).
+slurm_explain() {
+    {
+        echo "job $1: $(slurm_job_field "$1" JobState), reason $(slurm_job_field "$1" Reason)"
+        slurm_cmd sinfo -N -o '%N %T %E' || true
+        tail -n 20 "$SLURM_DIR"/log/slurmctld.log || true
+    } >&2
+}
+
 # The pids of every process started under this cluster (the job's processes inherit its
 # SLURM_CONF, the daemons were started with it), but this shell and its subshells.
 slurm_processes() {

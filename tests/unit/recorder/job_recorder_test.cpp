@@ -123,6 +123,25 @@ TEST(JobRecorder, StoresRunsWithTheirWorkerAndNodeAndWritesEveryLog) {
     }
 }
 
+// Workers announce in any order; the hosts are named in the order of their ranks.
+TEST(JobRecorder, NamesTheNodesInTheOrderOfTheirRanks) {
+    const test::ScratchDir dir;
+    const Job job = twoExperimentJob(dir.path());
+    const OutputFiles files = outputFilesFor(job, std::nullopt);
+    const TaskMatrix matrix(job, 9, TaskOrder::Ompl);
+    const std::vector<Task>& tasks = matrix.tasks();
+    JobRecorder recorder(job, 9, files, ResultStore::create(files.database));
+    recorder.recordWorker(2, 200, nodeNamed("beta"));
+    recorder.recordWorker(1, 100, nodeNamed("alpha"));
+    recorder.recordSetup(setupOf(0));
+    recorder.taskStarted(tasks[0]);
+    recorder.recordRun(tasks[0], runOf(tasks[0]), 2);
+    recorder.taskStarted(tasks[1]);
+    recorder.recordRun(tasks[1], runOf(tasks[1]), 1);
+    EXPECT_EQ(query(files.database, "SELECT hostname FROM experiments WHERE name = 'maze'"),
+              "alpha,beta\n");
+}
+
 // A job resumed on another machine: the experiment names the nodes of both sessions.
 TEST(JobRecorder, AResumedExperimentNamesTheNodesOfEverySession) {
     const test::ScratchDir dir;
