@@ -140,7 +140,7 @@ warned_job() {
     "${OMPL_ROUNDTRIP_CHECK:?}" "$db" "$SCRATCH/results/$name.log" >/dev/null || fail "the log at the stop is not the database's"
     # Slurm makes a requeued batch job wait two minutes (its begin time); the test does not.
     scontrol update JobId="$id" StartTime=now
-    state=$(slurm_wait_job "$id" 120) || { slurm_explain "$id"; fail "requeued job $id did not end: $state"; }
+    state=$(slurm_wait_job "$id" 120) || { job_output "$name" "$id" >&2; slurm_explain "$id"; fail "requeued job $id did not end: $state"; }
     [ "$state" = COMPLETED ] || { job_output "$name" "$id"; fail "requeued job $id ended $state"; }
     exactly "$db" 120
     job_output "$name" "$id" | grep -qF "(restart 1)" || fail "the second part did not run as restart 1"
@@ -159,7 +159,7 @@ started=$SECONDS
 id=$(sbatch --parsable cancel.sbatch)
 until_stored "$db" 10 cancel "$id"
 scancel "$id"
-state=$(slurm_wait_job "$id" 60) || { slurm_explain "$id"; fail "cancelled job $id did not end: $state"; }
+state=$(slurm_wait_job "$id" 60) || { job_output cancel "$id" >&2; slurm_explain "$id"; fail "cancelled job $id did not end: $state"; }
 [ "$state" = CANCELLED ] || { job_output cancel "$id"; fail "cancelled job $id shows $state"; }
 until_gone "$id"
 [ "$(sql "$db" "PRAGMA integrity_check")" = ok ] || fail "integrity_check after scancel"
@@ -180,7 +180,7 @@ cancelled=$id
 # Resubmitted once the node is back to idle, as a user would (it may still be completing).
 slurm_wait_idle 1
 id=$(sbatch --parsable cancel.sbatch)
-state=$(slurm_wait_job "$id" 120) || { slurm_explain "$id"; fail "resubmitted job $id did not end: $state"; }
+state=$(slurm_wait_job "$id" 120) || { job_output cancel "$id" >&2; slurm_explain "$id"; fail "resubmitted job $id did not end: $state"; }
 [ "$state" = COMPLETED ] || { job_output cancel "$id"; fail "resubmitted job $id ended $state"; }
 exactly "$db" 120
 "${OMPL_ROUNDTRIP_CHECK:?}" "$db" "$SCRATCH/results/cancelled.log" >/dev/null || fail "the log is not the database's"
