@@ -57,6 +57,9 @@ Pipe makePipe() {
     prctl(PR_SET_PDEATHSIG, SIGKILL);  // a run never outlives its helper
     dup2(outputFd, STDOUT_FILENO);
     dup2(outputFd, STDERR_FILENO);
+    // A crash ends the run with its own signal: handlers the process inherited (Open MPI's
+    // backtrace printer, a sanitizer's report) would turn it into an exit with a status.
+    for (int crash : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) signal(crash, SIG_DFL);
     int status = 0;
     try {
         // A backstop under the watchdog: allocations past the cap (with slack for thread

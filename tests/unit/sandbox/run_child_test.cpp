@@ -108,7 +108,7 @@ TEST_F(RunInChild, ANormalPlannerCompletesWithTheSameResultAsInProcess) {
 TEST_F(RunInChild, ASegfaultIsACrashBySignal11) {
     const RunRecord record = run("segfault");
     EXPECT_EQ(record.properties.at("status ENUM"), "7");
-    EXPECT_EQ(termination(record), "signal");
+    ASSERT_EQ(termination(record), "signal") << "the run printed:\n" << record.consoleTail;
     EXPECT_EQ(record.properties.at("termination signal INTEGER"), "11");
     EXPECT_EQ(record.properties.at("solved BOOLEAN"), "0");
     expectNoChildLeft();
@@ -118,7 +118,8 @@ TEST_F(RunInChild, AbortAndTerminateAreCrashesBySignal6) {
     for (const char* planner : {"abort", "terminate"}) {
         const RunRecord record = run(planner);
         EXPECT_EQ(record.properties.at("status ENUM"), "7") << planner;
-        EXPECT_EQ(termination(record), "signal") << planner;
+        ASSERT_EQ(termination(record), "signal") << planner << ", the run printed:\n"
+                                                 << record.consoleTail;
         EXPECT_EQ(record.properties.at("termination signal INTEGER"), "6") << planner;
     }
     // What the run printed is kept: the C++ runtime's last words.
