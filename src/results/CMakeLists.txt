@@ -5,6 +5,7 @@ bench_mpi_module(results SOURCES
     writer_lock.cpp
     log_writer.cpp
     log_import.cpp
+    insert_thread.cpp
     log_lines.cpp
     database_merge.cpp
     log_text.cpp
@@ -12,4 +13,4 @@ bench_mpi_module(results SOURCES
     schema.cpp
     sqlite_statement.cpp
     DEPENDS bench_mpi_records)
-target_link_libraries(bench_mpi_results PRIVATE SQLite::SQLite3)
+target_link_libraries(bench_mpi_results PRIVATE SQLite::SQLite3 Threads::Threads)

@@ -12,9 +12,11 @@
 
 #include <algorithm>
 #include <map>
+#include <memory>
 #include <optional>
 
 #include "bench_mpi/results.hpp"
+#include "insert_thread.hpp"
 #include "log_lines.hpp"
 #include "log_text.hpp"
 #include "property_column.hpp"
@@ -65,6 +67,37 @@ struct Preamble {
     double totalTime = 0;
 };
 
+// Runs, or progress lines, the reader hands the insert thread at once: handing over costs a
+// wake-up of the other thread, which must be rare next to the rows' work.
+constexpr std::size_t rowsPerPost = 256;
+
+// Rows read but not yet inserted: their values, prepared, with their texts copied out of the
+// lines they were read from.
+struct ValueBatch {
+    std::string text;                        // the Text values' texts, one after the other
+    std::vector<detail::BoundValue> values;  // a Text value's text is set by seal()
+    std::vector<std::size_t> textEnds;       // per Text value, where its text ends in `text`
+    std::size_t rows = 0;
+
+    bool empty() const { return rows == 0; }
+    void add(const detail::BoundValue& value) {
+        values.push_back(value);
+        if (value.kind != detail::BoundValue::Kind::Text) return;
+        text.append(value.text);
+        textEnds.push_back(text.size());
+    }
+    // Points the Text values into `text`: once, when the batch no longer changes.
+    void seal() {
+        std::size_t begin = 0, next = 0;
+        for (auto& value : values) {
+            if (value.kind != detail::BoundValue::Kind::Text) continue;
+            const std::size_t end = textEnds[next++];
+            value.text = std::string_view(text).substr(begin, end - begin);
+            begin = end;
+        }
+    }
+};
+
 class LogImport {
   public:
     LogImport(detail::StoreTables& tables, LogLines& lines) : tables_(tables), lines_(lines) {}
@@ -88,6 +121,7 @@ class LogImport {
             count(requiredWords({{-1, "planners"}}, "'<n> planners'")[0], "planners");
         for (std::int64_t planner = 1; planner <= planners; ++planner)
             imported.runs += readPlannerBlock(imported.experimentId, planner, planners);
+        inserts_.idle();  // every row is in before the caller commits
         return imported;
     }
 
@@ -191,7 +225,7 @@ class LogImport {
         }
         // The script adds the columns in sorted order, before it reads on.
         for (auto& [column, property] : experimentProperties_)
-            property.column = tables_.column("experiments", column, property.type);
+            property.column = tables().column("experiments", column, property.type);
 
         preamble.hostname = requiredWords({{0, "Running"}}, "'Running on <host>'").back();
         const auto started = requiredLine("'Starting at <date>'");
@@ -269,15 +303,15 @@ class LogImport {
         for (std::int64_t i = 0; i < enums; ++i) {
             detail::splitFields(
                 withoutLineBreak(requiredLine("enum line " + std::to_string(i + 1))), "|", fields_);
-            tables_.addEnum(std::string(fields_[0]),
-                            std::vector<std::string>(fields_.begin() + 1, fields_.end()));
+            tables().addEnum(std::string(fields_[0]),
+                             std::vector<std::string>(fields_.begin() + 1, fields_.end()));
         }
     }
 
     std::int64_t insertExperiment(const Preamble& preamble) {
         auto columns = detail::experimentValueColumns();
         for (const auto& entry : experimentProperties_) columns.push_back(entry.second.column);
-        auto& insert = tables_.statement(detail::insertSql("INSERT", "experiments", columns));
+        auto& insert = tables().statement(detail::insertSql("INSERT", "experiments", columns));
         insert.bind(1, preamble.name)
             .bind(2, preamble.totalTime)
             .bind(3, preamble.timeLimit)
@@ -292,7 +326,7 @@ class LogImport {
         int index = 12;
         for (const auto& entry : experimentProperties_) insert.bind(index++, entry.second.value);
         insert.run();
-        return sqlite3_last_insert_rowid(tables_.db());
+        return sqlite3_last_insert_rowid(tables().db());
     }
 
     // Property lines "<name words> <TYPE>": the words joined by single spaces.
@@ -325,16 +359,30 @@ class LogImport {
             settings += requiredLine("common property " + std::to_string(i + 1) + of);
             settings += ';';
         }
-        const auto plannerId = tables_.plannerConfig(name, settings);
+        const auto plannerId = tables().plannerConfig(name, settings);
 
         const auto runProperties =
             readProperties(detail::PropertyList::forRuns(),
                            countLine("'<n> properties for each run'" + of), "run property");
         const auto runs = countLine("'<n> runs'" + of);
-        detail::RunRows runRows(tables_, experimentId, plannerId, runProperties);
+        // The inserts run on inserts_'s thread, which may still hold these when a bad line
+        // ends the import.
+        const auto runRows =
+            std::make_shared<detail::RunRows>(tables(), experimentId, plannerId, runProperties);
         // Runs inserted one after another in one transaction get consecutive ids
         // (AUTOINCREMENT): run j of the block is firstRunId + j.
-        std::int64_t firstRunId = 0;
+        const auto firstRunId = std::make_shared<std::int64_t>(0);
+        ValueBatch batch;
+        const auto postBatch = [&] {
+            if (batch.empty()) return;
+            inserts_.post(
+                [runRows, firstRunId, batch = std::make_shared<ValueBatch>(std::move(batch))] {
+                    batch->seal();
+                    const auto id = runRows->insert(batch->rows, batch->values.data());
+                    if (*firstRunId == 0) *firstRunId = id;
+                });
+            batch = ValueBatch();
+        };
         for (std::int64_t run = 0; run < runs; ++run) {
             std::string_view line;  // (not requiredLine: no message to build for every run)
             if (!lines_.next(line))
@@ -347,9 +395,12 @@ class LogImport {
                             std::to_string(fields_.size()) + " values for its " +
                             std::to_string(runProperties.size()) +
                             " properties (each value ends with '; ')");
-            const auto id = runRows.insert(fields_);
-            if (run == 0) firstRunId = id;
+            for (std::size_t i = 0; i < fields_.size(); ++i)
+                batch.add(runRows->prepare(i, fields_[i], rewritten_));
+            if (++batch.rows == rowsPerPost) postBatch();
         }
+        postBatch();
+        inserts_.idle();  // for firstRunId
 
         auto end = requiredLine("'.' ending planner " + name);
         while (!end.empty() && detail::isLogWhitespace(end.front())) end.remove_prefix(1);
@@ -362,7 +413,7 @@ class LogImport {
             const auto progressProperties =
                 readProperties(detail::PropertyList::forProgress(),
                                count(words_[0], "progress properties" + of), "progress property");
-            readProgress(experimentId, plannerId, progressProperties, firstRunId, runs, of);
+            readProgress(experimentId, plannerId, progressProperties, *firstRunId, runs, of);
             requiredLine("'.' ending planner " + name);  // unchecked, as the script takes it
         }
         return static_cast<std::uint64_t>(runs);
@@ -372,7 +423,25 @@ class LogImport {
                       const detail::PropertyList& properties, std::int64_t firstRunId,
                       std::int64_t runs, const std::string& of) {
         const auto lines = countLine("'<n> runs' of the progress" + of);
-        detail::ProgressRows samples(tables_, experimentId, plannerId, properties);
+        const auto samples =
+            std::make_shared<detail::ProgressRows>(tables(), experimentId, plannerId, properties);
+        // Lines read but not yet posted: their values, and each line's run id and samples.
+        ValueBatch batch;
+        std::vector<std::pair<std::int64_t, std::size_t>> batchLines;
+        const auto postBatch = [&] {
+            if (batchLines.empty()) return;
+            inserts_.post([samples, batch = std::make_shared<ValueBatch>(std::move(batch)),
+                           lines = std::move(batchLines), width = properties.size()] {
+                batch->seal();
+                std::size_t first = 0;
+                for (const auto& [runId, count] : lines) {
+                    samples->insert(runId, count, batch->values.data() + first);
+                    first += count * width;
+                }
+            });
+            batch = ValueBatch();
+            batchLines.clear();
+        };
         for (std::int64_t line = 0; line < lines; ++line) {
             std::string_view text;
             if (!lines_.next(text))
@@ -384,7 +453,6 @@ class LogImport {
             if (!samples_.empty() && line >= runs)
                 lines_.fail("progress line " + std::to_string(line + 1) + of +
                             " has no run: the planner has " + std::to_string(runs) + " runs");
-            values_.clear();
             for (const auto sample : samples_) {
                 detail::splitFields(sample, ",", fields_);
                 fields_.pop_back();
@@ -393,10 +461,19 @@ class LogImport {
                                 std::to_string(fields_.size()) + " values for its " +
                                 std::to_string(properties.size()) +
                                 " progress properties (each value ends with ',')");
-                values_.insert(values_.end(), fields_.begin(), fields_.end());
+                for (std::size_t i = 0; i < fields_.size(); ++i)
+                    batch.add(samples->prepare(i, fields_[i], rewritten_));
             }
-            samples.insert(firstRunId + line, samples_.size(), values_);
+            batchLines.emplace_back(firstRunId + line, samples_.size());
+            if (++batch.rows == rowsPerPost) postBatch();
         }
+        postBatch();
+    }
+
+    // The store, once every insert posted has run: the reader's own use of the connection.
+    detail::StoreTables& tables() {
+        inserts_.idle();
+        return tables_;
     }
 
     detail::StoreTables& tables_;
@@ -406,7 +483,9 @@ class LogImport {
     std::map<std::string, detail::ExperimentProperty> experimentProperties_;
     std::map<std::string, std::string> experimentPropertyKeys_;  // columnKey -> spelling
     // Reused for every line, so that reading allocates nothing per line.
-    std::vector<std::string_view> words_, fields_, samples_, values_;
+    std::vector<std::string_view> words_, fields_, samples_;
+    std::string rewritten_;         // a value that must change, until ValueBatch::add copies it
+    detail::InsertThread inserts_;  // last: it stops first, before what its inserts use
 };
 
 }  // namespace

@@ -73,16 +73,20 @@ void logWords(std::string_view text, std::vector<std::string_view>& words) {
 
 void splitFields(std::string_view text, std::string_view separator,
                  std::vector<std::string_view>& parts) {
-    // One pass rather than a find() per field: the fields of a log line are short.
+    // memchr for the separator's first character, then a compare of the rest where it is.
     parts.clear();
     const char first = separator[0];
     const std::string_view rest = separator.substr(1);
-    std::size_t start = 0;
-    for (std::size_t i = 0; i + separator.size() <= text.size(); ++i) {
-        if (text[i] != first || text.substr(i + 1, rest.size()) != rest) continue;
-        parts.push_back(text.substr(start, i - start));
-        start = i + separator.size();
-        i = start - 1;
+    std::size_t start = 0, from = 0;
+    while (true) {
+        const std::size_t at = text.find(first, from);
+        if (at == std::string_view::npos || at + separator.size() > text.size()) break;
+        if (text.compare(at + 1, rest.size(), rest) == 0) {
+            parts.push_back(text.substr(start, at - start));
+            start = from = at + separator.size();
+        } else {
+            from = at + 1;
+        }
     }
     parts.push_back(text.substr(start));
 }

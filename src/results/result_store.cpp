@@ -273,17 +273,25 @@ std::int64_t ResultStore::addRun(std::int64_t experimentId, std::int64_t planner
 
     try {
         Transaction transaction(db_);
-        std::vector<std::string_view> values;
-        for (const auto& entry : run.properties) values.push_back(entry.second);
-        const auto runId =
-            detail::RunRows(*tables_, experimentId, plannerId, runProperties).insert(values);
+        // Each value's text, where one must change (see storedRunValue); sized once, so that
+        // the prepared values' views stay valid.
+        std::vector<std::string> rewritten(run.properties.size());
+        std::vector<detail::BoundValue> values;
+        detail::RunRows runRows(*tables_, experimentId, plannerId, runProperties);
+        for (const auto& entry : run.properties)
+            values.push_back(
+                runRows.prepare(values.size(), entry.second, rewritten[values.size()]));
+        const auto runId = runRows.insert(1, values.data());
         if (!run.progressNames.empty()) {
             // The columns exist even before the first sample, as the log header will name them.
-            std::vector<std::string_view> samples;
+            detail::ProgressRows progressRows(*tables_, experimentId, plannerId,
+                                              progressProperties);
+            rewritten.assign(run.progress.size() * run.progressNames.size(), std::string());
+            values.clear();
             for (const auto& sample : run.progress)
-                samples.insert(samples.end(), sample.begin(), sample.end());
-            detail::ProgressRows(*tables_, experimentId, plannerId, progressProperties)
-                .insert(runId, run.progress.size(), samples);
+                for (std::size_t i = 0; i < sample.size(); ++i)
+                    values.push_back(progressRows.prepare(i, sample[i], rewritten[values.size()]));
+            progressRows.insert(runId, run.progress.size(), values.data());
         }
         if (!run.consoleTail.empty())
             tables_->statement("INSERT INTO bench_console (runid, output) VALUES (?, ?)")

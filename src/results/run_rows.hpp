@@ -5,6 +5,7 @@
 // once; each row then costs its bindings. Inside the caller's transaction.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -14,39 +15,77 @@
 
 namespace bench_mpi::detail {
 
+// A value ready to be bound: NULL, an integer, or text.
+struct BoundValue {
+    enum class Kind : unsigned char { Null, Integer, Text };
+    Kind kind = Kind::Null;
+    std::int64_t integer = 0;
+    std::string_view text;
+};
+
+// The INSERTs of 1 to maxRows rows into some columns of a table, each prepared when first used:
+// one statement per few rows, not one per row, is what makes a log's many rows cheap.
+class MultiRowInsert {
+  public:
+    MultiRowInsert(StoreTables& tables, std::string verb, std::string table,
+                   std::vector<std::string> columns, std::size_t maxRows);
+    // A value of column `column` as the log has it (nullopt: NULL). A canonical integer is
+    // bound as a number where the column's affinity stores the two alike, which spares SQLite
+    // converting the text; anything else as the text the script binds.
+    BoundValue prepare(std::size_t column, std::optional<std::string_view> value) const;
+    // Inserts `rows` rows: each is `keys` (the first columns), then its values, which follow
+    // the previous row's.
+    void insert(std::size_t rows, const std::vector<std::int64_t>& keys, const BoundValue* values);
+
+  private:
+    Statement& statement(std::size_t rows);  // reset, for `rows` rows
+
+    StoreTables& tables_;
+    std::string verb_, table_;
+    std::vector<std::string> columns_;
+    std::vector<bool> integersAsNumbers_;  // per column: its affinity is not BLOB
+    std::vector<Statement*> byRows_;
+    std::vector<BoundValue> statementValues_;  // one statement's, keys included
+};
+
+// Prepare() may run on another thread than insert(): it reads only what the constructor set.
 class RunRows {
   public:
+    // Runs inserted per statement (27 parameters each for OMPL's 25 properties, far below
+    // SQLite's limit of 32766).
+    static constexpr std::size_t runsPerInsert = 32;
+
     RunRows(StoreTables& tables, std::int64_t experimentId, std::int64_t plannerId,
             const PropertyList& properties);
-    // One value per property, in the list's order, as the log has them ('', nan and inf are
-    // NULL; see storedRunValue). Returns the runs.id.
-    std::int64_t insert(const std::vector<std::string_view>& values);
+    // Property `property`'s value as the log has it ('', nan and inf are NULL; see
+    // storedRunValue); its text may be in `rewritten`.
+    BoundValue prepare(std::size_t property, std::string_view value, std::string& rewritten) const;
+    // `count` runs of prepared values, one value per property in the list's order, one run
+    // after the other. Returns the runs.id of the first: the others follow it (AUTOINCREMENT,
+    // in one transaction).
+    std::int64_t insert(std::size_t count, const BoundValue* values);
 
   private:
     sqlite3* db_;
     std::int64_t experimentId_, plannerId_;
-    Statement& insert_;
-    std::vector<std::string> rewritten_;  // per column, for values that must change
+    MultiRowInsert insert_;
 };
 
 class ProgressRows {
   public:
+    static constexpr std::size_t samplesPerInsert = 64;
+
     ProgressRows(StoreTables& tables, std::int64_t experimentId, std::int64_t plannerId,
                  const PropertyList& properties);
-    // `samples` samples of one run: one value per property for each sample, one sample after
-    // the other. A sample whose time the run already has is skipped, as the script skips it.
-    void insert(std::int64_t runId, std::size_t samples,
-                const std::vector<std::string_view>& values);
+    // As RunRows::prepare, for a progress value (see storedProgressValue).
+    BoundValue prepare(std::size_t property, std::string_view value, std::string& rewritten) const;
+    // `samples` samples of one run: one prepared value per property for each sample, one
+    // sample after the other. A sample whose time the run already has is skipped, as the
+    // script skips it.
+    void insert(std::int64_t runId, std::size_t samples, const BoundValue* values);
 
   private:
-    // The INSERT of `samples` rows at once: one statement per few samples, not one per sample,
-    // is what makes a log's progress section cheap.
-    Statement& insertOf(std::size_t samples);
-
-    StoreTables& tables_;
-    std::vector<std::string> columns_;  // runid, then the properties' columns
-    std::vector<Statement*> insertBySamples_;
-    std::vector<std::string> rewritten_;  // per value of a statement, for values that must change
+    MultiRowInsert insert_;
 };
 
 }  // namespace bench_mpi::detail

@@ -12,12 +12,12 @@ Statement& StoreTables::statement(const std::string& sql) {
     return found->second.reset();
 }
 
-std::map<std::string, std::string>& StoreTables::columns(const std::string& table) {
+std::map<std::string, TableColumn>& StoreTables::columns(const std::string& table) {
     auto found = columnsByTable_.find(table);
     if (found == columnsByTable_.end()) {
-        found = columnsByTable_.emplace(table, std::map<std::string, std::string>()).first;
-        for (const auto& column : tableColumns(db_, table))
-            found->second.emplace(columnKey(column.name), column.name);
+        found = columnsByTable_.emplace(table, std::map<std::string, TableColumn>()).first;
+        for (auto& column : tableColumns(db_, table))
+            found->second.emplace(columnKey(column.name), std::move(column));
     }
     return found->second;
 }
@@ -25,7 +25,7 @@ std::map<std::string, std::string>& StoreTables::columns(const std::string& tabl
 const std::string* StoreTables::findColumn(const std::string& table, const std::string& column) {
     const auto& known = columns(table);
     const auto found = known.find(columnKey(column));
-    return found == known.end() ? nullptr : &found->second;
+    return found == known.end() ? nullptr : &found->second.name;
 }
 
 const std::string& StoreTables::column(const std::string& table, const std::string& column,
@@ -41,9 +41,13 @@ const std::string& StoreTables::column(const std::string& table, const std::stri
                              "' is not one plain word that is not an SQL keyword");
         execute(db_, "ALTER TABLE " + quoted(table) + " ADD COLUMN " + quoted(column) +
                          (type.empty() ? "" : " " + type));
-        found = known.emplace(key, column).first;
+        found = known.emplace(key, TableColumn{column, type}).first;
     }
-    return found->second;
+    return found->second.name;
+}
+
+const std::string& StoreTables::declaredType(const std::string& table, const std::string& column) {
+    return columns(table).at(columnKey(column)).declaredType;
 }
 
 std::int64_t StoreTables::plannerConfig(const std::string& name,

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "bench_mpi/records.hpp"
+#include "schema.hpp"
 #include "sqlite_statement.hpp"
 
 namespace bench_mpi::detail {
@@ -56,15 +57,19 @@ class StoreTables {
     void recordPlannerProperty(std::int64_t experimentId, std::int64_t plannerId,
                                const std::string& kind, const std::string& name);
 
+    // The declared type of a column column() or findColumn() found.
+    const std::string& declaredType(const std::string& table, const std::string& column);
+
     void forget();
 
   private:
-    std::map<std::string, std::string>& columns(const std::string& table);
+    std::map<std::string, TableColumn>& columns(const std::string& table);
 
     sqlite3* db_;
     std::unordered_map<std::string, Statement> statements_;
-    // By table, then by columnKey: the column as the table spells it. Loaded when first used.
-    std::map<std::string, std::map<std::string, std::string>> columnsByTable_;
+    // By table, then by columnKey: the column as the table spells it, and its declared type.
+    // Loaded when first used.
+    std::map<std::string, std::map<std::string, TableColumn>> columnsByTable_;
     std::set<std::tuple<std::int64_t, std::int64_t, std::string, std::string>> recordedNames_;
 };
 

@@ -334,5 +334,40 @@ TEST(LogImport, AMalformedLogNamesItsLineAndStoresNothing) {
     EXPECT_EQ(queryValue(database, "SELECT COUNT(fresh_column) FROM runs"), "2");
 }
 
+// Past the first few thousand runs, the inserts run behind the reading on a thread of their own:
+// a bad line there still stores nothing, and the error still names it.
+TEST(LogImport, ABadLineAfterThousandsOfRunsStoresNothingEither) {
+    std::istringstream example(test::readFile(testData("maze_se2_example.log")));
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(example, line);) lines.push_back(line);
+    ASSERT_EQ(lines[58], "2 runs");  // of geometric_RRTConnect, its runs on lines 60 and 61
+    std::string text;
+    for (std::size_t i = 0; i < 58; ++i) text += lines[i] + "\n";
+    text += "6000 runs\n";
+    for (int run = 1; run <= 6000; ++run) text += (run == 5000 ? "0; " : lines[59]) + "\n";
+    for (std::size_t i = 61; i < lines.size(); ++i) text += lines[i] + "\n";
+
+    ScratchDir scratch;
+    const auto database = scratch.path() / "ours.db";
+    auto store = ResultStore::create(database);
+    store.importLog(testData("maze_se2_example.log"));
+    const auto before = test::databaseDump(database);
+    const auto log = scratch.write("long.log", text);
+    try {
+        store.importLog(log);
+        ADD_FAILURE() << "imported";
+    } catch (const LogError& error) {
+        EXPECT_EQ(std::string(error.what()),
+                  log.string() +
+                      ":5059: run 5000 of planner geometric_RRTConnect has 1 values for its 23 "
+                      "properties (each value ends with '; ')");
+    }
+    EXPECT_EQ(test::databaseDump(database), before);
+    // Without the bad line, all 6000 are there (next to the 2 + 2 runs of each other import).
+    text.replace(text.find("\n0; \n") + 1, 3, lines[59]);
+    store.importLog(scratch.write("good.log", text));
+    EXPECT_EQ(queryValue(database, "SELECT COUNT(*) FROM runs"), std::to_string(4 + 6000 + 2));
+}
+
 }  // namespace
 }  // namespace bench_mpi
