@@ -62,8 +62,9 @@ bench_mpi_unit_test(sandbox SERIAL bench_mpi_run bench_mpi_test_problems)
 if(TARGET sandbox_test)
     target_include_directories(sandbox_test PRIVATE ${PROJECT_SOURCE_DIR}/src/sandbox)
     target_compile_definitions(sandbox_test PRIVATE
-        BENCH_MPI_FAULT_PLUGIN="$<TARGET_FILE:bench_mpi_fault_planners>")
-    add_dependencies(sandbox_test bench_mpi_fault_planners)
+        BENCH_MPI_FAULT_PLUGIN="$<TARGET_FILE:bench_mpi_fault_planners>"
+        BENCH_MPI_EXECUTABLE="$<TARGET_FILE:bench_mpi>")
+    add_dependencies(sandbox_test bench_mpi_fault_planners bench_mpi)
 endif()
 
 add_subdirectory(fault_injection)

@@ -42,13 +42,23 @@ class Sandbox {
     Sandbox(const Sandbox&) = delete;
     Sandbox& operator=(const Sandbox&) = delete;
 
-    // Runs the task in a fresh child of the helper. Throws std::runtime_error only if the
-    // helper itself is gone (which no planner can cause).
-    RunRecord run(const Task& task);
+    // Runs the task in a fresh child of the helper. The helper itself ends a run at
+    // time_limit + grace; should it not answer within `answerWithinSeconds` (it is wedged:
+    // stopped, or stuck in the kernel), it is killed with its run and replaced, and the run
+    // is a hard timeout that says so. Throws std::runtime_error only if the helper is gone
+    // (which no planner can cause).
+    RunRecord run(const Task& task, double answerWithinSeconds);
 
   private:
     struct Helper;
+    void startHelper();
+    void endHelper();
+    void reapAbandoned();  // those of the killed helpers that have died
+
+    std::string program_;
+    JobSource job_;
     std::unique_ptr<Helper> helper_;
+    std::vector<int> abandoned_;  // pids of helpers killed for not answering
 };
 
 // The argument that makes bench_mpi a sandbox helper, and the helper's whole life: reads the

@@ -121,10 +121,17 @@ class WorkerJob : public TaskExecutor {
 // Every run in a process of its own (the default).
 class SandboxExecutor : public TaskExecutor {
   public:
-    explicit SandboxExecutor(const JobSource& source) : sandbox_(currentExecutable(), source) {}
-    RunRecord run(const Task& task) override { return sandbox_.run(task); }
+    explicit SandboxExecutor(const JobSource& source)
+        : job_(parseJob(source.text, source.file)), sandbox_(currentExecutable(), source) {}
+    RunRecord run(const Task& task) override {
+        // The helper answers by time_limit + grace; the margin covers building a problem.
+        const BenchmarkSpec& benchmark = job_.experiments.at(task.experiment).benchmark;
+        return sandbox_.run(task, benchmark.timeLimit + benchmark.grace + kHelperMarginSeconds);
+    }
 
   private:
+    static constexpr double kHelperMarginSeconds = 30;
+    Job job_;
     Sandbox sandbox_;
 };
 

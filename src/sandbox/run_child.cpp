@@ -248,15 +248,10 @@ RunRecord recordOf(const Task& task, Observation& seen) {
     } else {
         termination = Termination::ExitWithoutResult;
     }
-    properties["termination ENUM"] = std::to_string(static_cast<int>(termination));
-    if (termination != Termination::Completed && !seen.final) {
-        // The planner's own status if solve() returned before things went wrong; else OMPL's
-        // nearest: Timeout for a hard timeout, Crash for everything else.
-        if (!seen.solved)
-            properties["status ENUM"] = termination == Termination::HardTimeout ? "4" : "7";
-        properties.emplace("solved BOOLEAN", "0");
-        properties.emplace("time REAL", formatReal(seen.seconds));
-    }
+    if (termination != Termination::Completed && !seen.final)
+        markUnfinished(properties, termination, seen.solved.has_value(), seen.seconds);
+    else
+        properties["termination ENUM"] = std::to_string(static_cast<int>(termination));
     // The run process's peak resident set and its CPU time: what it measured of itself at
     // its end, or what wait4 reports of it when it did not get there.
     if (!seen.final) {
@@ -271,6 +266,30 @@ RunRecord recordOf(const Task& task, Observation& seen) {
 }
 
 }  // namespace
+
+void markUnfinished(PropertyMap& properties, Termination termination, bool solveReturned,
+                    double seconds) {
+    properties["termination ENUM"] = std::to_string(static_cast<int>(termination));
+    // The planner's own status if solve() returned before things went wrong; else OMPL's
+    // nearest: Timeout for a hard timeout, Crash for everything else.
+    if (!solveReturned)
+        properties["status ENUM"] = termination == Termination::HardTimeout ? "4" : "7";
+    properties.emplace("solved BOOLEAN", "0");
+    properties.emplace("time REAL", formatReal(seconds));
+}
+
+RunRecord wedgedHelperRecord(const Task& task, double seconds, double answerWithinSeconds) {
+    RunRecord record;
+    record.taskId = task.id;
+    record.properties["task id INTEGER"] = std::to_string(task.id);
+    record.properties["run seed INTEGER"] = std::to_string(task.seed);
+    markUnfinished(record.properties, Termination::HardTimeout, false, seconds);
+    record.consoleTail = "bench_mpi: the sandbox helper did not answer within " +
+                         formatReal(answerWithinSeconds) +
+                         " s (time_limit + grace + margin); it was killed with this run and "
+                         "replaced\n";
+    return record;
+}
 
 IsolatedRuns::~IsolatedRuns() { finish(); }
 

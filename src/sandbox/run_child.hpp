@@ -33,6 +33,15 @@ struct ChildLimits {
     double memoryLimit = 0;  // MB the run may add to its resident memory
 };
 
+// What a run that did not end by itself records: its termination, OMPL's nearest status
+// unless solve() had returned one (Timeout for a hard timeout, Crash for the rest), not solved,
+// and the seconds it had.
+void markUnfinished(PropertyMap& properties, Termination termination, bool solveReturned,
+                    double seconds);
+
+// The record of a run whose helper did not answer in time: a hard timeout, saying why.
+RunRecord wedgedHelperRecord(const Task& task, double seconds, double answerWithinSeconds);
+
 // Runs tasks, each in a fresh child process forked from this one (so the problems already
 // built here are shared copy-on-write), and watches each until it has reported or is gone.
 class IsolatedRuns {

@@ -1,11 +1,14 @@
 #include "bench_mpi/sandbox.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
@@ -13,6 +16,7 @@
 
 #include "bench_mpi/wire.hpp"
 #include "helper_protocol.hpp"
+#include "run_child.hpp"
 
 extern char** environ;
 
@@ -47,8 +51,12 @@ struct Sandbox::Helper {
     int resultFd = -1;  // read end
 };
 
-Sandbox::Sandbox(const std::string& program, const JobSource& job)
-    : helper_(std::make_unique<Helper>()) {
+Sandbox::Sandbox(const std::string& program, const JobSource& job) : program_(program), job_(job) {
+    startHelper();
+}
+
+void Sandbox::startHelper() {
+    helper_ = std::make_unique<Helper>();
     int tasks[2], results[2];
     if (pipe2(tasks, O_CLOEXEC) != 0 || pipe2(results, O_CLOEXEC) != 0) throw systemError("pipe");
     const int helperTasks = aboveHelperDescriptors(tasks[0]);
@@ -58,7 +66,7 @@ Sandbox::Sandbox(const std::string& program, const JobSource& job)
     posix_spawn_file_actions_adddup2(&actions, helperTasks, sandbox::kHelperTaskFd);
     posix_spawn_file_actions_adddup2(&actions, helperResults, sandbox::kHelperResultFd);
     std::string argument = kSandboxHelperArgument;
-    char* argv[] = {const_cast<char*>(program.c_str()), argument.data(), nullptr};
+    char* argv[] = {const_cast<char*>(program_.c_str()), argument.data(), nullptr};
     // Every symbol bound when the helper starts: with lazy binding each run's process would
     // look up (and copy the pages of) every function it calls for the first time.
     std::string bindNow = "LD_BIND_NOW=1";
@@ -66,7 +74,7 @@ Sandbox::Sandbox(const std::string& program, const JobSource& job)
     for (char** variable = environ; *variable; ++variable) environment.push_back(*variable);
     environment.push_back(nullptr);
     const int failed =
-        posix_spawn(&helper_->pid, program.c_str(), &actions, nullptr, argv, environment.data());
+        posix_spawn(&helper_->pid, program_.c_str(), &actions, nullptr, argv, environment.data());
     posix_spawn_file_actions_destroy(&actions);
     close(helperTasks);
     close(helperResults);
@@ -74,19 +82,49 @@ Sandbox::Sandbox(const std::string& program, const JobSource& job)
     helper_->resultFd = results[0];
     if (failed != 0) {
         errno = failed;
-        throw systemError("cannot start the sandbox helper " + program);
+        throw systemError("cannot start the sandbox helper " + program_);
     }
-    writeFrame(helper_->taskFd, static_cast<int>(sandbox::HelperMessage::Job), encode(job));
+    writeFrame(helper_->taskFd, static_cast<int>(sandbox::HelperMessage::Job), encode(job_));
 }
 
-Sandbox::~Sandbox() {
+void Sandbox::endHelper() {
     close(helper_->taskFd);  // the helper ends at the end of its task pipe
     close(helper_->resultFd);
     if (helper_->pid > 0) waitpid(helper_->pid, nullptr, 0);
 }
 
-RunRecord Sandbox::run(const Task& task) {
+Sandbox::~Sandbox() {
+    endHelper();
+    reapAbandoned();
+}
+
+void Sandbox::reapAbandoned() {
+    std::vector<pid_t> left;
+    for (const pid_t pid : abandoned_)
+        if (waitpid(pid, nullptr, WNOHANG) == 0) left.push_back(pid);
+    abandoned_ = std::move(left);
+}
+
+RunRecord Sandbox::run(const Task& task, double answerWithinSeconds) {
+    reapAbandoned();
+    const auto start = std::chrono::steady_clock::now();
     writeFrame(helper_->taskFd, static_cast<int>(sandbox::HelperMessage::Task), encode(task));
+    pollfd result{helper_->resultFd, POLLIN, 0};
+    int ready;
+    do ready = poll(&result, 1, static_cast<int>(answerWithinSeconds * 1000));
+    while (ready < 0 && errno == EINTR);
+    if (ready == 0) {
+        // Its run goes with it: the run's process dies with its helper (PR_SET_PDEATHSIG).
+        // It is not waited for: a process stuck in the kernel can take long to die of SIGKILL.
+        kill(helper_->pid, SIGKILL);
+        close(helper_->taskFd);
+        close(helper_->resultFd);
+        abandoned_.push_back(helper_->pid);
+        startHelper();
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return sandbox::wedgedHelperRecord(task, seconds, answerWithinSeconds);
+    }
     const auto frame = readFrame(helper_->resultFd);
     if (!frame) throw std::runtime_error("the sandbox helper ended unexpectedly");
     if (frame->kind == static_cast<int>(sandbox::HelperMessage::Failure))

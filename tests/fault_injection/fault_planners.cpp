@@ -161,6 +161,18 @@ class FloodPlanner : public ob::Planner {
     }
 };
 
+// Stops the process that runs it (SIGSTOP to its parent, the sandbox helper), then waits for
+// its termination condition: a helper that no longer answers, as a wedged one would not.
+class StopsHelperPlanner : public ob::Planner {
+  public:
+    explicit StopsHelperPlanner(const ob::SpaceInformationPtr& si)
+        : ob::Planner(si, "StopsHelper") {}
+    ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
+        kill(getppid(), SIGSTOP);
+        return waitForTermination(ptc);
+    }
+};
+
 // The well-behaved reference: polls the termination condition every 1 ms, finds nothing.
 class SleepyPlanner : public ob::Planner {
   public:
@@ -195,4 +207,5 @@ BENCH_MPI_PLUGIN_PLANNERS({
     {"children", "fault_injection::ChildrenPlanner", fi::allocate<fi::ChildrenPlanner>},
     {"flood", "fault_injection::FloodPlanner", fi::allocate<fi::FloodPlanner>},
     {"sleepy", "fault_injection::SleepyPlanner", fi::allocate<fi::SleepyPlanner>},
+    {"stopshelper", "fault_injection::StopsHelperPlanner", fi::allocate<fi::StopsHelperPlanner>},
 })

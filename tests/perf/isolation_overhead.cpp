@@ -132,8 +132,10 @@ int main(int argc, char** argv) {
     const long faultsBefore = childPageFaults();
     {
         bench_mpi::Sandbox sandbox(argv[1], source);
-        sandbox.run(matrix.tasks().front());  // the helper loads the problem once
-        isolated = time(matrix, [&](const bench_mpi::Task& task) { sandbox.run(task); });
+        const double answerWithin = 60;  // seconds; the runs here take milliseconds
+        sandbox.run(matrix.tasks().front(), answerWithin);  // the helper loads the problem once
+        isolated =
+            time(matrix, [&](const bench_mpi::Task& task) { sandbox.run(task, answerWithin); });
     }
     // The helper has been reaped, and with it the counts of the runs it reaped.
     const double faultsPerRun = double(childPageFaults() - faultsBefore) / (runs + 1);
