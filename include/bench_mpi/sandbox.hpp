@@ -11,6 +11,7 @@
 // planner does costs that one run. This header knows no OMPL.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,14 +46,18 @@ class Sandbox {
     // Runs the task in a fresh child of the helper. The helper itself ends a run at
     // time_limit + grace; should it not answer within `answerWithinSeconds` (it is wedged:
     // stopped, or stuck in the kernel), it is killed with its run and replaced, and the run
-    // is a hard timeout that says so. Throws std::runtime_error only if the helper is gone
-    // (which no planner can cause).
+    // starts again on the new helper; if that one does not answer either, the run is a hard
+    // timeout that says so. Throws std::runtime_error only if the helper is gone (which no
+    // planner can cause).
     RunRecord run(const Task& task, double answerWithinSeconds);
 
   private:
     struct Helper;
     void startHelper();
     void endHelper();
+    // The helper's answer, or nothing if it gave none in time (it has then been replaced).
+    std::optional<RunRecord> runOnHelper(const Task& task, double answerWithinSeconds);
+    void replaceHelper();  // kills the helper (and its run) and starts a new one
     void reapAbandoned();  // those of the killed helpers that have died
 
     std::string program_;

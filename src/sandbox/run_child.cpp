@@ -286,8 +286,8 @@ RunRecord wedgedHelperRecord(const Task& task, double seconds, double answerWith
     markUnfinished(record.properties, Termination::HardTimeout, false, seconds);
     record.consoleTail = "bench_mpi: the sandbox helper did not answer within " +
                          formatReal(answerWithinSeconds) +
-                         " s (time_limit + grace + margin); it was killed with this run and "
-                         "replaced\n";
+                         " s (time_limit + grace + margin), twice: each time it was killed with "
+                         "this run and replaced\n";
     return record;
 }
 

@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -105,31 +106,51 @@ void Sandbox::reapAbandoned() {
     abandoned_ = std::move(left);
 }
 
-RunRecord Sandbox::run(const Task& task, double answerWithinSeconds) {
-    reapAbandoned();
-    const auto start = std::chrono::steady_clock::now();
+std::optional<RunRecord> Sandbox::runOnHelper(const Task& task, double answerWithinSeconds) {
     writeFrame(helper_->taskFd, static_cast<int>(sandbox::HelperMessage::Task), encode(task));
     pollfd result{helper_->resultFd, POLLIN, 0};
     int ready;
     do ready = poll(&result, 1, static_cast<int>(answerWithinSeconds * 1000));
     while (ready < 0 && errno == EINTR);
     if (ready == 0) {
-        // Its run goes with it: the run's process dies with its helper (PR_SET_PDEATHSIG).
-        // It is not waited for: a process stuck in the kernel can take long to die of SIGKILL.
-        kill(helper_->pid, SIGKILL);
-        close(helper_->taskFd);
-        close(helper_->resultFd);
-        abandoned_.push_back(helper_->pid);
-        startHelper();
-        const double seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        return sandbox::wedgedHelperRecord(task, seconds, answerWithinSeconds);
+        replaceHelper();
+        return std::nullopt;
     }
     const auto frame = readFrame(helper_->resultFd);
     if (!frame) throw std::runtime_error("the sandbox helper ended unexpectedly");
     if (frame->kind == static_cast<int>(sandbox::HelperMessage::Failure))
         throw std::runtime_error(decode<std::string>(frame->payload));
     return decode<RunRecord>(frame->payload);
+}
+
+void Sandbox::replaceHelper() {
+    // Its run goes with it: the run's process dies with its helper (PR_SET_PDEATHSIG).
+    // It is not waited for: a process stuck in the kernel can take long to die of SIGKILL.
+    kill(helper_->pid, SIGKILL);
+    close(helper_->taskFd);
+    close(helper_->resultFd);
+    abandoned_.push_back(helper_->pid);
+    startHelper();
+}
+
+RunRecord Sandbox::run(const Task& task, double answerWithinSeconds) {
+    reapAbandoned();
+    if (auto record = runOnHelper(task, answerWithinSeconds)) return *record;
+    // A helper that stalls once is far likelier the machine's doing (a process stuck in the
+    // kernel) than the planner's, and a timeout recorded for it would be a made-up result:
+    // the run starts again, with its seed, on the new helper.
+    const std::string firstAttempt = "bench_mpi: the sandbox helper did not answer within " +
+                                     formatReal(answerWithinSeconds) +
+                                     " s; it was killed with this run and replaced, and the run "
+                                     "was started again\n";
+    const auto start = std::chrono::steady_clock::now();
+    if (auto record = runOnHelper(task, answerWithinSeconds)) {
+        record->consoleTail = firstAttempt + record->consoleTail;
+        return *record;
+    }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return sandbox::wedgedHelperRecord(task, seconds, answerWithinSeconds);
 }
 
 }  // namespace bench_mpi

@@ -173,6 +173,23 @@ class StopsHelperPlanner : public ob::Planner {
     }
 };
 
+// Stops its helper as StopsHelper does, but only while the file named by the environment
+// variable BENCH_MPI_FAULT_MARKER does not exist (it creates it): a helper that stalls once.
+// Otherwise it behaves as Sleepy.
+class StopsHelperOncePlanner : public ob::Planner {
+  public:
+    explicit StopsHelperOncePlanner(const ob::SpaceInformationPtr& si)
+        : ob::Planner(si, "StopsHelperOnce") {}
+    ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
+        const char* marker = std::getenv("BENCH_MPI_FAULT_MARKER");
+        if (marker && access(marker, F_OK) != 0) {
+            if (std::FILE* created = std::fopen(marker, "w")) std::fclose(created);
+            kill(getppid(), SIGSTOP);
+        }
+        return waitForTermination(ptc);
+    }
+};
+
 // The well-behaved reference: polls the termination condition every 1 ms, finds nothing.
 class SleepyPlanner : public ob::Planner {
   public:
@@ -208,4 +225,6 @@ BENCH_MPI_PLUGIN_PLANNERS({
     {"flood", "fault_injection::FloodPlanner", fi::allocate<fi::FloodPlanner>},
     {"sleepy", "fault_injection::SleepyPlanner", fi::allocate<fi::SleepyPlanner>},
     {"stopshelper", "fault_injection::StopsHelperPlanner", fi::allocate<fi::StopsHelperPlanner>},
+    {"stopshelperonce", "fault_injection::StopsHelperOncePlanner",
+     fi::allocate<fi::StopsHelperOncePlanner>},
 })
