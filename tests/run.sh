@@ -10,12 +10,7 @@ bash cluster/install-debian-deps.sh
 parallel=$(nproc)
 cmake -S . -B build/test -DBENCH_MPI_WERROR=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
 cmake --build build/test -j"$parallel"
-(cd build/test && ctest --output-on-failure -j"$parallel" -E '^integration\.slurm_cluster$')
-# The single-machine Slurm test does not count towards the result yet: in two CI runs of
-# 2026-12-12 a job that followed a stopped one made no progress for two minutes, which was not
-# reproduced by hand (issue 6 stays open). It still runs, and says loudly when it fails.
-(cd build/test && ctest --output-on-failure -R '^integration\.slurm_cluster$') ||
-    echo "tests/run.sh: WARNING: integration.slurm_cluster FAILED (not counted; see issue 6)"
+(cd build/test && ctest --output-on-failure -j"$parallel")
 
 cmake -S . -B build/sanitize -DBENCH_MPI_WERROR=ON -DBENCH_MPI_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug
 cmake --build build/sanitize -j"$parallel"
