@@ -74,8 +74,8 @@ stored() {
 
 # until_stored DB N NAME JOBID: until the running job has stored N runs.
 until_stored() {
-    local i state
-    for i in $(seq 600); do
+    local state until=$((SECONDS + 150))
+    while [ $SECONDS -lt $until ]; do
         [ "$(stored "$1")" -ge "$2" ] && return 0
         state=$(slurm_job_field "$4" JobState)
         [ "$state" = RUNNING ] || [ "$state" = PENDING ] ||
@@ -83,7 +83,7 @@ until_stored() {
         sleep 0.1
     done
     job_output "$3" "$4"
-    fail "job $4 stored no $2 runs within 60 s"
+    fail "job $4 stored no $2 runs within 150 s"
 }
 
 # until_gone JOBID: until no process of the job is left.
@@ -102,11 +102,15 @@ until_gone() {
 
 job_output() { cat "$SCRATCH/$1-$2.out"; }
 
+# The waits below are only bounds for a failure: a sandbox helper that stalls (this VM does
+# that now and then) holds its run for time_limit + grace + 30 s, twice when the new helper
+# stalls too, and a job must be given that time.
+
 # 1. A small job, start to end.
 batch_script quick2d "$SOURCE_DIR/jobs/quick2d.cfg" "$SCRATCH/results/quick2d"
 started=$SECONDS
 id=$(sbatch --parsable quick2d.sbatch)
-state=$(slurm_wait_job "$id" 120) || { job_output quick2d "$id"; fail "job $id did not end: $state"; }
+state=$(slurm_wait_job "$id" 240) || { job_output quick2d "$id"; fail "job $id did not end: $state"; }
 [ "$state" = COMPLETED ] && [ "$(slurm_job_field "$id" ExitCode)" = 0:0 ] ||
     { job_output quick2d "$id"; fail "job $id ended $state $(slurm_job_field "$id" ExitCode)"; }
 db=$SCRATCH/results/quick2d.db
@@ -126,7 +130,7 @@ warned_job() {
     id=$(sbatch --parsable "$name.sbatch")
     until_stored "$db" 10 "$name" "$id"
     scancel --signal=USR1 --batch "$id"
-    state=$(slurm_wait_job "$id" 90 requeued) || { job_output "$name" "$id"; fail "job $id was not requeued: $state"; }
+    state=$(slurm_wait_job "$id" 180 requeued) || { job_output "$name" "$id"; fail "job $id was not requeued: $state"; }
     [ "$state" = PENDING ] || { job_output "$name" "$id"; fail "job $id is $state, not requeued"; }
     output=$(job_output "$name" "$id")
     for text in "SIGUSR1 received" "job state: stopped" "requeueing job $id"; do
@@ -140,7 +144,7 @@ warned_job() {
     "${OMPL_ROUNDTRIP_CHECK:?}" "$db" "$SCRATCH/results/$name.log" >/dev/null || fail "the log at the stop is not the database's"
     # Slurm makes a requeued batch job wait two minutes (its begin time); the test does not.
     scontrol update JobId="$id" StartTime=now
-    state=$(slurm_wait_job "$id" 120) || { job_output "$name" "$id" >&2; slurm_explain "$id"; fail "requeued job $id did not end: $state"; }
+    state=$(slurm_wait_job "$id" 240) || { job_output "$name" "$id" >&2; slurm_explain "$id"; fail "requeued job $id did not end: $state"; }
     [ "$state" = COMPLETED ] || { job_output "$name" "$id"; fail "requeued job $id ended $state"; }
     exactly "$db" 120
     job_output "$name" "$id" | grep -qF "(restart 1)" || fail "the second part did not run as restart 1"
@@ -159,7 +163,7 @@ started=$SECONDS
 id=$(sbatch --parsable cancel.sbatch)
 until_stored "$db" 10 cancel "$id"
 scancel "$id"
-state=$(slurm_wait_job "$id" 60) || { job_output cancel "$id" >&2; slurm_explain "$id"; fail "cancelled job $id did not end: $state"; }
+state=$(slurm_wait_job "$id" 120) || { job_output cancel "$id" >&2; slurm_explain "$id"; fail "cancelled job $id did not end: $state"; }
 [ "$state" = CANCELLED ] || { job_output cancel "$id"; fail "cancelled job $id shows $state"; }
 until_gone "$id"
 [ "$(sql "$db" "PRAGMA integrity_check")" = ok ] || fail "integrity_check after scancel"
@@ -180,7 +184,7 @@ cancelled=$id
 # Resubmitted once the node is back to idle, as a user would (it may still be completing).
 slurm_wait_idle 1
 id=$(sbatch --parsable cancel.sbatch)
-state=$(slurm_wait_job "$id" 120) || { job_output cancel "$id" >&2; slurm_explain "$id"; fail "resubmitted job $id did not end: $state"; }
+state=$(slurm_wait_job "$id" 240) || { job_output cancel "$id" >&2; slurm_explain "$id"; fail "resubmitted job $id did not end: $state"; }
 [ "$state" = COMPLETED ] || { job_output cancel "$id"; fail "resubmitted job $id ended $state"; }
 exactly "$db" 120
 "${OMPL_ROUNDTRIP_CHECK:?}" "$db" "$SCRATCH/results/cancelled.log" >/dev/null || fail "the log is not the database's"
