@@ -114,9 +114,12 @@ struct BenchmarkSpec {
     SavePaths savePaths = SavePaths::None;
     bool simplify = true;
     double progressInterval = 0.05;  // seconds between progress samples (OMPL's default)
-    // Seconds a run may take beyond time_limit (simplification and measuring included) before
-    // its process is killed.
+    // Seconds a run's solve() may take beyond time_limit before its process is killed.
     double grace = 1.0;
+    // Seconds the run has, once solve() has returned, to simplify and measure its solution
+    // (`measurement_limit`; default max(10, time_limit), which OMPL.app's hardest shipped
+    // problems need).
+    double measurementLimit = 10.0;
 };
 
 struct ExperimentSpec {

@@ -92,12 +92,15 @@ NodeRecord describeLocalNode();
 // status property stays within OMPL's own enum (Timeout for a hard timeout, Crash for the
 // rest), so Planner Arena reads it.
 enum class Termination : int {
-    Completed = 0,          // the planner returned and every property was measured
-    HardTimeout = 1,        // killed at time_limit + grace
-    MemoryLimit = 2,        // killed (or refused memory) for exceeding mem_limit
-    Signal = 3,             // died of a signal (segfault, abort, ...)
-    Exception = 4,          // the planner threw
-    ExitWithoutResult = 5,  // the run's process exited before reporting a result
+    Completed = 0,           // the planner returned and every property was measured
+    HardTimeout = 1,         // killed at time_limit + grace
+    MemoryLimit = 2,         // killed (or refused memory) for exceeding mem_limit
+    Signal = 3,              // died of a signal (segfault, abort, ...)
+    Exception = 4,           // the planner threw
+    ExitWithoutResult = 5,   // the run's process exited before reporting a result
+    MeasurementTimeout = 6,  // solve() returned, but simplifying or measuring overran its limit
+    MalformedResult = 7,     // the run's process sent bytes that are not a result
+    SandboxFailure = 8,      // the run's helper failed twice (died, stalled, could not fork)
 };
 const std::vector<std::string>& terminationNames();  // by value: "completed", "hard timeout", ...
 

@@ -1,5 +1,6 @@
 #include "benchmark_section.hpp"
 
+#include <algorithm>
 #include <limits>
 
 #include "setting_list.hpp"
@@ -10,9 +11,9 @@ namespace {
 
 const KeyList kRequiredKeys = {"time_limit", "mem_limit", "run_count"};
 const KeyList kJobLevelKeys = {"seed", "output", "plugin"};
-const KeyList kBenchmarkKeys = {"time_limit", "mem_limit", "run_count", "output",
-                                "save_paths", "simplify",  "seed",      "progress_interval",
-                                "grace",      "plugin"};
+const KeyList kBenchmarkKeys = {"time_limit", "mem_limit",         "run_count", "output",
+                                "save_paths", "simplify",          "seed",      "progress_interval",
+                                "grace",      "measurement_limit", "plugin"};
 
 unsigned readRunCount(const Setting& setting) {
     const auto count = decimalDigits(setting);
@@ -99,6 +100,9 @@ BenchmarkSpec readBenchmark(const std::vector<Setting>& settings, const SourceLo
     if (const Setting* s = findSetting(settings, "progress_interval"))
         benchmark.progressInterval = positiveNumber(*s);
     if (const Setting* s = findSetting(settings, "grace")) benchmark.grace = nonNegativeNumber(*s);
+    benchmark.measurementLimit = std::max(10.0, benchmark.timeLimit);
+    if (const Setting* s = findSetting(settings, "measurement_limit"))
+        benchmark.measurementLimit = positiveNumber(*s);
     return benchmark;
 }
 

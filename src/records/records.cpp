@@ -58,7 +58,9 @@ const std::vector<std::string>& plannerStatusNames() {
 
 const std::vector<std::string>& terminationNames() {
     static const std::vector<std::string> names = {
-        "completed", "hard timeout", "memory limit", "signal", "exception", "exit without result"};
+        "completed",      "hard timeout",        "memory limit",        "signal",
+        "exception",      "exit without result", "measurement timeout", "malformed result",
+        "sandbox failure"};
     return names;
 }
 
