@@ -25,14 +25,26 @@ struct RunRequest {
     std::uint64_t taskId = 0;
     std::uint32_t seed = 1;  // OMPL's RNG seed for the run
 
-    // Called from the progress thread with every sample as it is taken, and once solve() has
-    // returned with the properties known by then (time, status, solved, ...). A sandboxed run
-    // streams both out of its process, so that a run killed later still keeps them.
+    // Called from the progress thread with every sample as it is taken; and once solve() has
+    // returned, then again after each later measurement (the solution's properties, its
+    // simplification, the planner's data), with every property known by then. A sandboxed run
+    // streams both out of its process, so that a run killed or crashing later keeps them.
     std::function<void(const std::vector<std::string>& names,
                        const std::vector<std::string>& sample)>
         onProgressSample;
-    std::function<void(const PropertyMap& properties)> onSolved;
+    std::function<void(const PropertyMap& properties)> onMeasured;
 };
+
+// The planner's own run properties (PlannerData::properties) added to what bench_mpi measured.
+// A planner never replaces a measured value: a name whose column (the name without its type
+// word, compared as SQLite compares column names) bench_mpi uses is stored as
+// "planner <name>". A value that does not read as its type (REAL, INTEGER, BOOLEAN, ENUM) is
+// stored as NULL. Each such change is described in `notes`, one line each.
+void addPlannerProperties(const PropertyMap& plannerProperties, PropertyMap& properties,
+                          std::string& notes);
+
+// The names of the run properties bench_mpi itself records, from solve() to the database.
+const std::vector<std::string>& measuredPropertyNames();
 
 // Runs `planner` on `problem`. OMPL's RNG is seeded with request.seed before the planner or any
 // sampler exists, so a run is reproduced by its seed. A planner that throws ends as status

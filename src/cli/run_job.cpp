@@ -124,9 +124,11 @@ class SandboxExecutor : public TaskExecutor {
     explicit SandboxExecutor(const JobSource& source)
         : job_(parseJob(source.text, source.file)), sandbox_(currentExecutable(), source) {}
     RunRecord run(const Task& task) override {
-        // The helper answers by time_limit + grace; the margin covers building a problem.
+        // The helper answers by time_limit + grace + measurement_limit; the margin covers
+        // building a problem.
         const BenchmarkSpec& benchmark = job_.experiments.at(task.experiment).benchmark;
-        return sandbox_.run(task, benchmark.timeLimit + benchmark.grace + kHelperMarginSeconds);
+        return sandbox_.run(task, benchmark.timeLimit + benchmark.grace +
+                                      benchmark.measurementLimit + kHelperMarginSeconds);
     }
 
   private:

@@ -1,10 +1,13 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <condition_variable>
 #include <fstream>
+#include <locale>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -126,9 +129,10 @@ void recordControlSolution(const ompl::base::ProblemDefinitionPtr& pdef, Propert
 }
 
 // The solution properties of spec section 3.3, simplifying the path in place as OMPL does.
+// `measured` is called once the found path is measured, before simplification.
 void recordSolution(const ompl::base::SpaceInformationPtr& si,
                     const ompl::base::ProblemDefinitionPtr& pdef, bool simplify,
-                    PropertyMap& properties) {
+                    PropertyMap& properties, const std::function<void()>& measured) {
     auto& path = static_cast<ompl::geometric::PathGeometric&>(*pdef->getSolutionPath());
     const auto& space = si->getStateSpace();
     const unsigned factor = space->getValidSegmentCountFactor();
@@ -150,6 +154,7 @@ void recordSolution(const ompl::base::SpaceInformationPtr& si,
     properties["correct solution BOOLEAN"] = toText(path.check());
     properties["correct solution strict BOOLEAN"] = toText(strictCheck());
     if (!simplify) return;
+    measured();
     // A fresh simplifier, created after the run's seed, so simplification is reproducible.
     ompl::geometric::PathSimplifier simplifier(si, pdef->getGoal());
     const auto start = Clock::now();
@@ -190,7 +195,103 @@ void recordPath(const ompl::base::SpaceInformationPtr& si,
     record.pathText = text.str();
 }
 
+// The column a run property becomes (spec 1.5: the words but the type, joined by '_'), in
+// lower case: SQLite's column names ignore ASCII case.
+std::string columnKey(const std::string& name) {
+    std::istringstream words(name);
+    std::vector<std::string> parts;
+    for (std::string word; words >> word;) parts.push_back(word);
+    if (!parts.empty()) parts.pop_back();
+    std::string key;
+    for (const auto& part : parts) key += (key.empty() ? "" : "_") + part;
+    for (char& c : key) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return key;
+}
+
+std::string typeWord(const std::string& name) {
+    const auto last = name.find_last_of(' ');
+    return last == std::string::npos ? std::string() : name.substr(last + 1);
+}
+
+bool readsAsInteger(const std::string& text) {
+    std::size_t digits = text.size() > 0 && (text[0] == '-' || text[0] == '+') ? 1 : 0;
+    return digits < text.size() &&
+           text.find_first_not_of("0123456789", digits) == std::string::npos;
+}
+
+bool readsAsReal(const std::string& text) {
+    if (text.empty()) return false;
+    std::istringstream in(text);
+    in.imbue(std::locale::classic());
+    double value;
+    if (in >> value && in.peek() == std::char_traits<char>::eof()) return true;
+    // OMPL formats non-finite values as inf, -inf, nan and -nan.
+    return text == "inf" || text == "-inf" || text == "nan" || text == "-nan";
+}
+
+// Whether a value reads as what its type word says; types bench_mpi does not know pass.
+bool readsAsItsType(const std::string& type, const std::string& value) {
+    if (type == "REAL" || type == "DOUBLE") return readsAsReal(value);
+    if (type == "INTEGER" || type == "BOOLEAN" || type == "ENUM") return readsAsInteger(value);
+    return true;
+}
+
 }  // namespace
+
+const std::vector<std::string>& measuredPropertyNames() {
+    // Everything runPlanner, the sandbox and the recorder write, whatever the run did.
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> all = {"task id INTEGER",
+                                        "run seed INTEGER",
+                                        "termination ENUM",
+                                        "termination signal INTEGER",
+                                        "time REAL",
+                                        "memory REAL",
+                                        "cpu time REAL",
+                                        "status ENUM",
+                                        "solved BOOLEAN",
+                                        "valid segment fraction REAL",
+                                        "approximate solution BOOLEAN",
+                                        "solution difference REAL",
+                                        "correct solution BOOLEAN",
+                                        "correct solution strict BOOLEAN",
+                                        "simplification time REAL",
+                                        "simplified correct solution BOOLEAN",
+                                        "simplified correct solution strict BOOLEAN",
+                                        "graph states INTEGER",
+                                        "graph motions INTEGER",
+                                        "worker rank INTEGER",
+                                        "node id INTEGER"};
+        for (const char* prefix : {"", "simplified "})
+            for (const char* path : {"solution length REAL", "solution smoothness REAL",
+                                     "solution clearance REAL", "solution segments INTEGER"})
+                all.push_back(std::string(prefix) + path);
+        return all;
+    }();
+    return names;
+}
+
+void addPlannerProperties(const PropertyMap& plannerProperties, PropertyMap& properties,
+                          std::string& notes) {
+    std::set<std::string> taken;
+    for (const auto& name : measuredPropertyNames()) taken.insert(columnKey(name));
+    for (const auto& [name, value] : properties) taken.insert(columnKey(name));
+    for (const auto& [name, value] : plannerProperties) {
+        std::string stored = name;
+        while (taken.count(columnKey(stored))) stored = "planner " + stored;
+        if (stored != name)
+            notes += "bench_mpi: the planner's property '" + name + "' is stored as '" + stored +
+                     "': bench_mpi measures '" + name.substr(0, name.find_last_of(' ')) + "'\n";
+        taken.insert(columnKey(stored));
+        if (readsAsItsType(typeWord(name), value)) {
+            properties[stored] = value;
+            continue;
+        }
+        properties[stored] = "";  // stored as NULL
+        notes += "bench_mpi: the planner's property '" + name + "' = '" + value +
+                 "' is not of type " + typeWord(name) + "; stored as NULL\n";
+    }
+}
 
 RunRecord runPlanner(Problem& problem, const PlannerRegistry& registry, const PlannerSpec& spec,
                      const RunRequest& request) {
@@ -233,20 +334,27 @@ RunRecord runPlanner(Problem& problem, const PlannerRegistry& registry, const Pl
     properties["solved BOOLEAN"] = toText(pdef->hasExactSolution());
     properties["valid segment fraction REAL"] =
         formatReal(si->getMotionValidator()->getValidMotionFraction());
-    if (request.onSolved) request.onSolved(properties);
+    const auto measured = [&] {
+        if (request.onMeasured) request.onMeasured(properties);
+    };
+    measured();
 
     if (pdef->hasSolution()) {
         if (problem.isControl())
             recordControlSolution(pdef, properties);
         else
-            recordSolution(si, pdef, request.simplify, properties);
+            recordSolution(si, pdef, request.simplify, properties, measured);
+        measured();
     }
 
     ompl::base::PlannerData data(si);
     planner->getPlannerData(data);
     properties["graph states INTEGER"] = std::to_string(data.numVertices());
     properties["graph motions INTEGER"] = std::to_string(data.numEdges());
-    for (const auto& [name, value] : data.properties) properties[name] = value;
+    std::string notes;
+    addPlannerProperties(data.properties, properties, notes);
+    if (!notes.empty()) record.consoleTail = notes;
+    measured();
 
     recordPath(si, pdef, request.savePaths, record);
     return record;

@@ -76,8 +76,8 @@ Pipe makePipe() {
             writeFrame(resultFd, static_cast<int>(ChildMessage::ProgressSample),
                        encode(ProgressSample{names, values}));
         };
-        request.onSolved = [resultFd](const PropertyMap& properties) {
-            writeFrame(resultFd, static_cast<int>(ChildMessage::Solved), encode(properties));
+        request.onMeasured = [resultFd](const PropertyMap& properties) {
+            writeFrame(resultFd, static_cast<int>(ChildMessage::Measured), encode(properties));
         };
         RunRecord record = runPlanner(runner.problem(task.experiment), runner.registry(),
                                       runner.planner(task), request);
@@ -119,7 +119,8 @@ class ConsoleTail {
 
 // Everything the helper learns about one child.
 struct Observation {
-    std::optional<PropertyMap> solved;
+    std::optional<PropertyMap> measured;  // the latest, once solve() has returned
+    std::optional<Clock::time_point> solveReturnedAt;
     std::optional<RunRecord> final;
     std::optional<std::string> failure;
     std::vector<std::string> progressNames;
@@ -139,8 +140,9 @@ struct Observation {
                 progress.push_back(std::move(sample.values));
                 break;
             }
-            case ChildMessage::Solved:
-                solved = decode<PropertyMap>(frame.payload);
+            case ChildMessage::Measured:
+                measured = decode<PropertyMap>(frame.payload);
+                if (!solveReturnedAt) solveReturnedAt = Clock::now();
                 break;
             case ChildMessage::Final:
                 final = decode<RunRecord>(frame.payload);
@@ -172,9 +174,16 @@ bool drain(int fd, const std::function<void(const char*, std::size_t)>& sink) {
 void watch(pid_t child, const ChildLimits& limits, int resultFd, int outputFd,
            std::size_t baselineRss, Observation& seen) {
     const auto start = Clock::now();
-    const auto deadline =
-        start + std::chrono::duration_cast<Clock::duration>(
-                    std::chrono::duration<double>(limits.timeLimit + limits.grace));
+    const auto after = [](Clock::time_point from, double seconds) {
+        return from +
+               std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+    };
+    // solve() has until time_limit + grace; once it has returned, simplifying and measuring
+    // have measurement_limit of their own.
+    const auto deadline = [&] {
+        return seen.solveReturnedAt ? after(*seen.solveReturnedAt, limits.measurementLimit)
+                                    : after(start, limits.timeLimit + limits.grace);
+    };
     const std::uint64_t cap = static_cast<std::uint64_t>(limits.memoryLimit * 1024 * 1024);
     FrameReader frames;
     bool resultOpen = true, outputOpen = true;
@@ -215,7 +224,8 @@ void watch(pid_t child, const ChildLimits& limits, int resultFd, int outputFd,
         const auto now = Clock::now();
         if (exitedAt || now - lastLook < kWatchInterval) continue;
         lastLook = now;
-        if (now >= deadline) stop(Termination::HardTimeout);
+        if (now >= deadline())
+            stop(seen.solveReturnedAt ? Termination::MeasurementTimeout : Termination::HardTimeout);
         if (treeResidentBytes(child, baselineRss) > cap) stop(Termination::MemoryLimit);
     }
     if (seen.final) killProcessGroup(child);  // it is done; its exit is reaped later
@@ -226,8 +236,8 @@ RunRecord recordOf(const Task& task, Observation& seen) {
     RunRecord record;
     if (seen.final)
         record = std::move(*seen.final);
-    else if (seen.solved)
-        record.properties = *seen.solved;
+    else if (seen.measured)
+        record.properties = *seen.measured;
     PropertyMap& properties = record.properties;
     record.taskId = task.id;
     properties["task id INTEGER"] = std::to_string(task.id);
@@ -249,7 +259,7 @@ RunRecord recordOf(const Task& task, Observation& seen) {
         termination = Termination::ExitWithoutResult;
     }
     if (termination != Termination::Completed && !seen.final)
-        markUnfinished(properties, termination, seen.solved.has_value(), seen.seconds);
+        markUnfinished(properties, termination, seen.measured.has_value(), seen.seconds);
     else
         properties["termination ENUM"] = std::to_string(static_cast<int>(termination));
     // The run process's peak resident set and its CPU time: what it measured of itself at
@@ -259,7 +269,7 @@ RunRecord recordOf(const Task& task, Observation& seen) {
         properties["cpu time REAL"] = formatReal(cpuSeconds(seen.usage));
     }
     if (termination != Termination::Completed) {
-        record.consoleTail = seen.console.text();
+        record.consoleTail += seen.console.text();
         if (seen.failure) record.consoleTail += "\nbench_mpi: " + *seen.failure + "\n";
     }
     return record;
@@ -302,7 +312,8 @@ void IsolatedRuns::finish() {
 RunRecord IsolatedRuns::run(TaskRunner& runner, const Task& task) {
     finish();
     const BenchmarkSpec& benchmark = runner.job().experiments.at(task.experiment).benchmark;
-    const ChildLimits limits{benchmark.timeLimit, benchmark.grace, benchmark.memLimit};
+    const ChildLimits limits{benchmark.timeLimit, benchmark.grace, benchmark.measurementLimit,
+                             benchmark.memLimit};
     runner.problem(task.experiment);  // built here, shared by every child
     const Pipe result = makePipe();
     const Pipe output = makePipe();

@@ -12,7 +12,7 @@ namespace bench_mpi::sandbox {
 // Frames from a run's process to the helper.
 enum class ChildMessage : int {
     ProgressSample = 1,  // ProgressSample
-    Solved = 2,          // PropertyMap: what solve() left, before post-processing
+    Measured = 2,        // PropertyMap: all known so far, once solve() has returned (repeated)
     Final = 3,           // RunRecord (its progress was streamed before)
     Failed = 4,          // std::string: an error outside the planner's solve()
 };
@@ -28,14 +28,15 @@ struct ProgressSample {
 };
 
 struct ChildLimits {
-    double timeLimit = 0;    // the run's own limit, which the planner is asked to keep
-    double grace = 1;        // seconds beyond it before the child is killed
-    double memoryLimit = 0;  // MB the run may add to its resident memory
+    double timeLimit = 0;          // the run's own limit, which the planner is asked to keep
+    double grace = 1;              // seconds beyond it before the child is killed
+    double measurementLimit = 10;  // seconds after solve() returns, to simplify and measure
+    double memoryLimit = 0;        // MB the run may add to its resident memory
 };
 
 // What a run that did not end by itself records: its termination, OMPL's nearest status
-// unless solve() had returned one (Timeout for a hard timeout, Crash for the rest), not solved,
-// and the seconds it had.
+// unless solve() had returned one (then every property measured since is kept too) (Timeout for a
+// hard timeout, Crash for the rest), not solved, and the seconds it had.
 void markUnfinished(PropertyMap& properties, Termination termination, bool solveReturned,
                     double seconds);
 

@@ -15,6 +15,8 @@
 #include <vector>
 
 #include <ompl/base/Planner.h>
+#include <ompl/base/PlannerData.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <bench_mpi/plugin.hpp>
 
 namespace fault_injection {
@@ -199,6 +201,66 @@ class SleepyPlanner : public ob::Planner {
     }
 };
 
+// The four below solve as RRTConnect does, then misbehave in what bench_mpi calls after
+// solve() returns, while it measures the run: getPlannerData.
+class SolvesThenMisbehaves : public ompl::geometric::RRTConnect {
+  public:
+    SolvesThenMisbehaves(const ob::SpaceInformationPtr& si, const std::string& name)
+        : RRTConnect(si) {
+        setName(name);
+    }
+};
+
+// Takes 2 s to hand over its planner data: longer than the faults jobs' time_limit + grace.
+class SlowDataPlanner : public SolvesThenMisbehaves {
+  public:
+    explicit SlowDataPlanner(const ob::SpaceInformationPtr& si)
+        : SolvesThenMisbehaves(si, "SlowData") {}
+    void getPlannerData(ob::PlannerData& data) const override {
+        std::this_thread::sleep_for(std::chrono::seconds(2));
+        RRTConnect::getPlannerData(data);
+    }
+};
+
+// Never hands over its planner data.
+class HangDataPlanner : public SolvesThenMisbehaves {
+  public:
+    explicit HangDataPlanner(const ob::SpaceInformationPtr& si)
+        : SolvesThenMisbehaves(si, "HangData") {}
+    void getPlannerData(ob::PlannerData&) const override {
+        for (;;) pause();
+    }
+};
+
+// Writes through a null pointer when asked for its planner data: SIGSEGV after the solution
+// was measured.
+class CrashDataPlanner : public SolvesThenMisbehaves {
+  public:
+    explicit CrashDataPlanner(const ob::SpaceInformationPtr& si)
+        : SolvesThenMisbehaves(si, "CrashData") {}
+    void getPlannerData(ob::PlannerData&) const override {
+        volatile int* volatile nowhere = nullptr;
+        *nowhere = 1;
+    }
+};
+
+// Reports run properties named like bench_mpi's own measurements, and values that are not
+// of their type.
+class ClashingDataPlanner : public SolvesThenMisbehaves {
+  public:
+    explicit ClashingDataPlanner(const ob::SpaceInformationPtr& si)
+        : SolvesThenMisbehaves(si, "ClashingData") {}
+    void getPlannerData(ob::PlannerData& data) const override {
+        RRTConnect::getPlannerData(data);
+        data.properties["time REAL"] = "0.001";
+        data.properties["termination ENUM"] = "not a number";
+        data.properties["Memory INTEGER"] = "1";
+        data.properties["status ENUM"] = "6";
+        data.properties["best cost REAL"] = "cheap";
+        data.properties["iterations INTEGER"] = "42";
+    }
+};
+
 template <class P>
 ob::PlannerPtr allocate(const ob::SpaceInformationPtr& si) {
     return std::make_shared<P>(si);
@@ -227,4 +289,8 @@ BENCH_MPI_PLUGIN_PLANNERS({
     {"stopshelper", "fault_injection::StopsHelperPlanner", fi::allocate<fi::StopsHelperPlanner>},
     {"stopshelperonce", "fault_injection::StopsHelperOncePlanner",
      fi::allocate<fi::StopsHelperOncePlanner>},
+    {"slowdata", "fault_injection::SlowDataPlanner", fi::allocate<fi::SlowDataPlanner>},
+    {"hangdata", "fault_injection::HangDataPlanner", fi::allocate<fi::HangDataPlanner>},
+    {"crashdata", "fault_injection::CrashDataPlanner", fi::allocate<fi::CrashDataPlanner>},
+    {"clashingdata", "fault_injection::ClashingDataPlanner", fi::allocate<fi::ClashingDataPlanner>},
 })

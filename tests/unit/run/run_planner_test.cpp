@@ -204,5 +204,48 @@ TEST(DescribeExperiment, NamesPlannersAsOmplLogsThem) {
     EXPECT_EQ(setup.setupText.back(), '\n');
 }
 
+TEST(PlannerProperties, AClashWithAMeasuredColumnIsStoredUnderThePlannersName) {
+    PropertyMap properties{{"time REAL", "1.5"}, {"solved BOOLEAN", "1"}};
+    std::string notes;
+    addPlannerProperties({{"Time INTEGER", "3"},  // the column `time`, as SQLite compares
+                          {"solved  BOOLEAN", "0"},
+                          {"memory REAL", "2"},  // measured later, by the sandbox
+                          {"planner time REAL", "4"},
+                          {"iterations INTEGER", "12"}},
+                         properties, notes);
+    EXPECT_EQ(properties.at("time REAL"), "1.5");
+    EXPECT_EQ(properties.at("solved BOOLEAN"), "1");
+    EXPECT_EQ(properties.at("planner Time INTEGER"), "3");
+    EXPECT_EQ(properties.at("planner solved  BOOLEAN"), "0");
+    EXPECT_EQ(properties.at("planner memory REAL"), "2");
+    // The planner's own "planner time" was free until "Time INTEGER" took it: the map's order.
+    EXPECT_EQ(properties.count("planner time REAL") + properties.count("planner planner time REAL"),
+              1u);
+    EXPECT_EQ(properties.at("iterations INTEGER"), "12");
+    EXPECT_EQ(properties.count("memory REAL"), 0u);
+    EXPECT_NE(notes.find("'Time INTEGER' is stored as 'planner Time INTEGER'"), std::string::npos);
+}
+
+TEST(PlannerProperties, AValueThatIsNotOfItsTypeIsStoredAsNull) {
+    PropertyMap properties;
+    std::string notes;
+    addPlannerProperties({{"best cost REAL", "cheap"},
+                          {"cost DOUBLE", "-inf"},
+                          {"iterations INTEGER", "1e3"},
+                          {"approximate BOOLEAN", "yes"},
+                          {"label STRING", "anything"},
+                          {"distance REAL", "8.7646e-05"}},
+                         properties, notes);
+    EXPECT_EQ(properties.at("best cost REAL"), "");
+    EXPECT_EQ(properties.at("cost DOUBLE"), "-inf");
+    EXPECT_EQ(properties.at("iterations INTEGER"), "");
+    EXPECT_EQ(properties.at("approximate BOOLEAN"), "");
+    EXPECT_EQ(properties.at("label STRING"), "anything");
+    EXPECT_EQ(properties.at("distance REAL"), "8.7646e-05");
+    EXPECT_NE(notes.find("'iterations INTEGER' = '1e3' is not of type INTEGER; stored as NULL"),
+              std::string::npos)
+        << notes;
+}
+
 }  // namespace
 }  // namespace bench_mpi

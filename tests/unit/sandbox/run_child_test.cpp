@@ -209,5 +209,62 @@ TEST_F(RunInChild, ProgressSamplesTakenBeforeAKillAreKept) {
     EXPECT_LE(record.progress.size(), 10u);
 }
 
+// Once solve() has returned, the run has measurement_limit for the rest, whatever time_limit
+// and grace are: a run that simplifies and measures for longer than grace is not a timeout.
+TEST_F(RunInChild, MeasuringAfterSolveHasItsOwnLimit) {
+    const RunRecord record = run("slowdata", 0.3, 0.2);  // its planner data takes 2 s
+    ASSERT_EQ(termination(record), "completed") << record.consoleTail;
+    EXPECT_EQ(record.properties.at("status ENUM"), "6");
+    EXPECT_EQ(record.properties.count("graph states INTEGER"), 1u);
+}
+
+TEST_F(RunInChild, AnOverrunWhileMeasuringIsAMeasurementTimeoutThatKeepsWhatWasMeasured) {
+    job_.experiments = {test::easySE2Experiment(dir_, "hangdata")};
+    job_.experiments[0].benchmark.timeLimit = 5;
+    job_.experiments[0].benchmark.measurementLimit = 0.5;
+    TaskRunner runner(job_, registry_);
+    const RunRecord record = runs_.run(runner, Task{1, 0, 0, 0, 3});
+    EXPECT_EQ(termination(record), "measurement timeout");
+    // The planner's own status and every property measured before the overrun.
+    EXPECT_EQ(record.properties.at("status ENUM"), "6");
+    EXPECT_EQ(record.properties.at("solved BOOLEAN"), "1");
+    EXPECT_EQ(record.properties.at("correct solution BOOLEAN"), "1");
+    EXPECT_EQ(record.properties.count("simplified solution length REAL"), 1u);
+    EXPECT_LT(std::stod(record.properties.at("time REAL")), 5.0);  // solve()'s time, kept
+    EXPECT_EQ(record.properties.count("graph states INTEGER"), 0u);
+    expectNoChildLeft();
+}
+
+TEST_F(RunInChild, ACrashWhileMeasuringKeepsWhatWasMeasuredBefore) {
+    const RunRecord record = run("crashdata", 5);
+    ASSERT_EQ(termination(record), "signal") << record.consoleTail;
+    EXPECT_EQ(record.properties.at("termination signal INTEGER"), "11");
+    EXPECT_EQ(record.properties.at("status ENUM"), "6");
+    EXPECT_EQ(record.properties.at("solved BOOLEAN"), "1");
+    EXPECT_EQ(record.properties.at("correct solution BOOLEAN"), "1");
+    EXPECT_EQ(record.properties.count("simplified correct solution BOOLEAN"), 1u);
+    expectNoChildLeft();
+}
+
+TEST_F(RunInChild, APlannersPropertiesNeverReplaceMeasuredOnes) {
+    const RunRecord record = run("clashingdata", 5);
+    ASSERT_EQ(termination(record), "completed") << record.consoleTail;
+    const PropertyMap& properties = record.properties;
+    EXPECT_EQ(properties.at("status ENUM"), "6");
+    EXPECT_NE(properties.at("time REAL"), "0.001");
+    EXPECT_EQ(properties.at("planner time REAL"), "0.001");
+    EXPECT_EQ(properties.at("planner status ENUM"), "6");
+    EXPECT_EQ(properties.at("planner Memory INTEGER"), "1");
+    EXPECT_EQ(properties.at("planner termination ENUM"), "");  // not a number: NULL
+    EXPECT_EQ(properties.at("best cost REAL"), "");
+    EXPECT_EQ(properties.at("iterations INTEGER"), "42");
+    EXPECT_NE(record.consoleTail.find("'best cost REAL' = 'cheap' is not of type REAL"),
+              std::string::npos)
+        << record.consoleTail;
+    EXPECT_NE(record.consoleTail.find("'time REAL' is stored as 'planner time REAL'"),
+              std::string::npos)
+        << record.consoleTail;
+}
+
 }  // namespace
 }  // namespace bench_mpi
