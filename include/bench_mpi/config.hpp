@@ -5,6 +5,7 @@
 // This module knows nothing of OMPL: keys it cannot judge alone (planner parameters,
 // SpaceInformation parameters) are kept as Settings and checked by the modules that can.
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -106,6 +107,21 @@ struct PlannerSpec {
     // The global context with this instance's `problem.K = V` lines on top (instance wins).
     std::vector<Setting> context;
 };
+
+// The bounds the parser puts on [benchmark] numbers, so that every conversion downstream fits
+// its type. Seconds (time_limit, grace, measurement_limit, progress_interval): at most a week,
+// so that their sum plus the sandbox's margins, in milliseconds, fits an int (poll's timeout,
+// 24.8 days) and, in nanoseconds, a std::chrono duration. mem_limit: at most 2^40 MB, so that
+// its bytes, times the sandbox's 1.25 backstop, fit 64 bits. run_count: at most matrix.hpp's
+// kMaxRunSeed, so that one planner instance's runs never share a seed (and it fits an int).
+constexpr double kMaxSeconds = 7 * 24 * 3600.0;
+constexpr double kMaxMemLimitMb = 1099511627776.0;  // 2^40
+// A shorter progress interval would have the sampling thread spin instead of sample.
+constexpr double kMinProgressInterval = 0.001;
+constexpr unsigned kMaxRunCount = 2147483562u;
+// A name at most this long keeps the file names made from it (<job>.<name>.log,
+// <name>_<planner>_<run>.path) within the 255 bytes a file name may have.
+constexpr std::size_t kMaxExperimentNameLength = 128;
 
 struct BenchmarkSpec {
     double timeLimit = 0;  // seconds per run

@@ -15,6 +15,15 @@ const KeyList kBenchmarkKeys = {"time_limit", "mem_limit",         "run_count", 
                                 "save_paths", "simplify",          "seed",      "progress_interval",
                                 "grace",      "measurement_limit", "plugin"};
 
+// time_limit + grace + measurement_limit and the sandbox's margins (well under an hour), in
+// milliseconds, must fit poll()'s int timeout.
+static_assert((3 * kMaxSeconds + 3600) * 1000 < std::numeric_limits<int>::max());
+constexpr std::string_view kSecondsUnit = "seconds (a week)";
+
+double readSeconds(const Setting& setting, LowEnd lowEnd) {
+    return numberWithin(setting, 0, lowEnd, kMaxSeconds, kSecondsUnit);
+}
+
 unsigned readRunCount(const Setting& setting) {
     const auto count = decimalDigits(setting);
     if (count == 0u) {
@@ -22,10 +31,11 @@ unsigned readRunCount(const Setting& setting) {
                                           ": OMPL's \"as many runs as fit in time_limit\" mode is "
                                           "not supported; give the number of runs (1 or more)");
     }
-    if (!count || *count > std::numeric_limits<unsigned>::max()) {
+    if (!count || *count > kMaxRunCount) {
         throw JobError(setting.where, quoted(setting) + " must be a number of runs from 1 to " +
-                                          std::to_string(std::numeric_limits<unsigned>::max()) +
-                                          ", in decimal digits");
+                                          std::to_string(kMaxRunCount) +
+                                          ", in decimal digits (each run of a planner gets a "
+                                          "seed of its own)");
     }
     return static_cast<unsigned>(*count);
 }
@@ -91,18 +101,21 @@ BenchmarkSpec readBenchmark(const std::vector<Setting>& settings, const SourceLo
                                       "required)");
     }
     BenchmarkSpec benchmark;
-    benchmark.timeLimit = positiveNumber(*findSetting(settings, "time_limit"));
-    benchmark.memLimit = positiveNumber(*findSetting(settings, "mem_limit"));
+    benchmark.timeLimit = readSeconds(*findSetting(settings, "time_limit"), LowEnd::Excluded);
+    benchmark.memLimit = numberWithin(*findSetting(settings, "mem_limit"), 0, LowEnd::Excluded,
+                                      kMaxMemLimitMb, "MB (2^40)");
     benchmark.runCount = readRunCount(*findSetting(settings, "run_count"));
     if (const Setting* s = findSetting(settings, "save_paths"))
         benchmark.savePaths = readSavePaths(*s);
     if (const Setting* s = findSetting(settings, "simplify")) benchmark.simplify = readSimplify(*s);
     if (const Setting* s = findSetting(settings, "progress_interval"))
-        benchmark.progressInterval = positiveNumber(*s);
-    if (const Setting* s = findSetting(settings, "grace")) benchmark.grace = nonNegativeNumber(*s);
+        benchmark.progressInterval =
+            numberWithin(*s, kMinProgressInterval, LowEnd::Included, kMaxSeconds, kSecondsUnit);
+    if (const Setting* s = findSetting(settings, "grace"))
+        benchmark.grace = readSeconds(*s, LowEnd::Included);
     benchmark.measurementLimit = std::max(10.0, benchmark.timeLimit);
     if (const Setting* s = findSetting(settings, "measurement_limit"))
-        benchmark.measurementLimit = positiveNumber(*s);
+        benchmark.measurementLimit = readSeconds(*s, LowEnd::Excluded);
     return benchmark;
 }
 

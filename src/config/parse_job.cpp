@@ -1,6 +1,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "bench_mpi/config.hpp"
@@ -140,6 +141,28 @@ void checkExperimentNames(const std::vector<ExperimentSettings>& settings,
     }
 }
 
+// Task ids number every run of the job (experiments x planners x runs) and are stored as SQLite
+// INTEGERs, so their count must stay within int64. (With run_count at most kMaxRunCount, only
+// billions of planner instances could pass it: the check keeps the sum from wrapping.)
+void checkTaskCount(const std::vector<ExperimentSettings>& settings,
+                    const std::vector<ExperimentSpec>& experiments) {
+    constexpr auto kMaxTasks = static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max());
+    std::uint64_t tasks = 0;
+    for (std::size_t i = 0; i < experiments.size(); ++i) {
+        const std::uint64_t planners = experiments[i].planners.size();
+        const std::uint64_t runs = experiments[i].benchmark.runCount;
+        if (planners > (kMaxTasks - tasks) / runs) {
+            const Setting& runCount = *findSetting(settings[i].benchmark, "run_count");
+            throw JobError(runCount.where, quoted(runCount) + " for " + std::to_string(planners) +
+                                               " planner instances: the job would have more "
+                                               "than " +
+                                               std::to_string(kMaxTasks) +
+                                               " tasks, more than task ids can number");
+        }
+        tasks += planners * runs;
+    }
+}
+
 }  // namespace
 
 Job parseJob(std::string_view text, const std::filesystem::path& file) {
@@ -160,6 +183,7 @@ Job parseJob(std::string_view text, const std::filesystem::path& file) {
     for (const ExperimentSettings& experiment : settings)
         job.experiments.push_back(readExperiment(experiment, jobFolder, job.warnings));
     checkExperimentNames(settings, job.experiments);
+    checkTaskCount(settings, job.experiments);
     return job;
 }
 

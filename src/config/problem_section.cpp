@@ -1,6 +1,7 @@
 #include "problem_section.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "cfg_text.hpp"
 #include "setting_list.hpp"
@@ -55,21 +56,50 @@ std::string poseKey(std::string_view pose, std::string_view key) {
     return std::string(pose) + "." + std::string(key);
 }
 
+// What a name's offending byte is called in a message.
+std::string described(char c) {
+    if (c == ' ') return "a space";
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte > 0x20 && byte < 0x7f) return "'" + std::string(1, c) + "'";
+    char text[] = "byte 0x00";
+    std::snprintf(text, sizeof text, "byte 0x%02x", byte);
+    return text;
+}
+
+bool isNameCharacter(char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-' || c == '.' || c == '+';
+}
+
+// The name becomes part of file names (<job>.<name>.log, <name>_<planner>_<run>.path) and
+// OMPL's log reader keeps only its last word; every name OMPL.app ships fits this set.
 std::string readName(const std::vector<Setting>& settings) {
     const Setting* name = findSetting(settings, "name");
     if (!name) return "NO_NAME";
-    if (name->value.empty()) {
+    const std::string& value = name->value;
+    if (value.empty()) {
         throw JobError(name->where,
                        "name is empty; give the experiment a name, or leave the key out to get "
                        "OMPL's NO_NAME");
     }
-    if (name->value.find_first_of(" \t") != std::string::npos) {
-        throw JobError(name->where, quoted(*name) +
-                                        " contains whitespace; OMPL's log reader keeps only the "
-                                        "last word of an experiment name, so join the words "
-                                        "(e.g. with '_')");
+    constexpr std::string_view kRule =
+        ": experiment names become file names, so they may hold only letters, digits, '_', "
+        "'-', '.' and '+', and start with a letter, digit or '_' (not a hidden file or an "
+        "option)";
+    const auto bad = std::find_if_not(value.begin(), value.end(), isNameCharacter);
+    if (bad != value.end())
+        throw JobError(name->where,
+                       quoted(*name) + " contains " + described(*bad) + std::string(kRule));
+    if (std::string_view("-.+").find(value.front()) != std::string_view::npos)
+        throw JobError(name->where, quoted(*name) + " starts with " + described(value.front()) +
+                                        std::string(kRule));
+    if (value.size() > kMaxExperimentNameLength) {
+        throw JobError(name->where, "name is " + std::to_string(value.size()) +
+                                        " characters long; experiment names become file names, "
+                                        "so they may have at most " +
+                                        std::to_string(kMaxExperimentNameLength));
     }
-    return name->value;
+    return value;
 }
 
 MeshFile readMesh(const Setting& setting, const std::filesystem::path& jobFolder) {

@@ -2,10 +2,25 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <sstream>
 
 namespace bench_mpi {
 
-std::string quoted(const Setting& setting) { return setting.key + " = '" + setting.value + "'"; }
+std::string quoted(const Setting& setting) {
+    std::string value;
+    for (const char c : setting.value) {
+        const auto byte = static_cast<unsigned char>(c);
+        if (byte >= 0x20 && byte != 0x7f) {
+            value += c;
+            continue;
+        }
+        char escaped[5];
+        std::snprintf(escaped, sizeof escaped, "\\x%02x", byte);
+        value += escaped;
+    }
+    return setting.key + " = '" + value + "'";
+}
 
 bool valueStartsWith(const Setting& setting, std::string_view prefix) {
     return std::string_view(setting.value).substr(0, prefix.size()) == prefix;
@@ -21,7 +36,7 @@ double numberValue(const Setting& setting) {
         !std::isfinite(value)) {
         throw JobError(setting.where, quoted(setting) + " is not a number");
     }
-    return value;
+    return value + 0.0;  // -0 is 0: no negative zero reaches a sign test or a log
 }
 
 double positiveNumber(const Setting& setting) {
@@ -33,6 +48,20 @@ double positiveNumber(const Setting& setting) {
 double nonNegativeNumber(const Setting& setting) {
     const double value = numberValue(setting);
     if (value < 0) throw JobError(setting.where, quoted(setting) + " must be 0 or more");
+    return value;
+}
+
+double numberWithin(const Setting& setting, double low, LowEnd lowEnd, double high,
+                    std::string_view unit) {
+    const double value = numberValue(setting);
+    const bool aboveLow = lowEnd == LowEnd::Included ? value >= low : value > low;
+    if (!aboveLow || value > high) {
+        std::ostringstream range;
+        range.precision(15);
+        range << (lowEnd == LowEnd::Included ? " must be from " : " must be greater than ") << low
+              << (lowEnd == LowEnd::Included ? " to " : " and at most ") << high << ' ' << unit;
+        throw JobError(setting.where, quoted(setting) + range.str());
+    }
     return value;
 }
 

@@ -16,6 +16,13 @@ double numberValue(const Setting& setting);
 
 // numberValue, which must be greater than 0.
 double positiveNumber(const Setting& setting);
+
+// Whether a range's lower end belongs to it: grace may be 0, a time limit may not.
+enum class LowEnd { Included, Excluded };
+
+// numberValue within [low, high] (or (low, high]); the message states the range in `unit`.
+double numberWithin(const Setting& setting, double low, LowEnd lowEnd, double high,
+                    std::string_view unit);
 // numberValue, which must be 0 or more.
 double nonNegativeNumber(const Setting& setting);
 
@@ -29,7 +36,8 @@ std::filesystem::path pathValue(const Setting& setting, const std::filesystem::p
 // OMPL.app's prefix match of values (objective, save_paths): "length_x" matches "length".
 bool valueStartsWith(const Setting& setting, std::string_view prefix);
 
-// "key = 'value'": how messages quote a setting.
+// "key = 'value'": how messages quote a setting (control characters as \xNN, so that a
+// message stays one printable line).
 std::string quoted(const Setting& setting);
 
 }  // namespace bench_mpi

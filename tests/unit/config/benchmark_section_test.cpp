@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
+#include "bench_mpi/matrix.hpp"
 #include "job_text.hpp"
 
 namespace bench_mpi::test {
@@ -40,20 +44,81 @@ TEST(Benchmark, NamesTheMissingKeysForTheWholeFileWithoutTheSection) {
 
 TEST(Benchmark, NeedsPositiveLimits) {
     EXPECT_EQ(parseError(benchmarkJob("time_limit = 0\n")),
-              kAt + "10: time_limit = '0' must be greater than 0");
+              kAt +
+                  "10: time_limit = '0' must be greater than 0 and at most 604800 seconds (a "
+                  "week)");
     EXPECT_EQ(parseError(benchmarkJob("time_limit = 1s\n")),
               kAt + "10: time_limit = '1s' is not a number");
     EXPECT_EQ(parseError(benchmarkJob("mem_limit = -1\n")),
-              kAt + "10: mem_limit = '-1' must be greater than 0");
+              kAt +
+                  "10: mem_limit = '-1' must be greater than 0 and at most 1099511627776 MB "
+                  "(2^40)");
 }
+
+// Past these bounds a conversion downstream would overflow: seconds as poll()'s int
+// milliseconds, MB as 64-bit bytes.
+TEST(Benchmark, BoundsLimitsWhereTheirConversionsStillFit) {
+    const BenchmarkSpec largest = parseBenchmark(
+        "time_limit = 604800\nmem_limit = 1099511627776\ngrace = 604800\n"
+        "measurement_limit = 604800\nprogress_interval = 604800\n");
+    EXPECT_EQ(largest.timeLimit, kMaxSeconds);
+    EXPECT_EQ(largest.memLimit, kMaxMemLimitMb);
+    EXPECT_EQ(largest.grace, kMaxSeconds);
+    EXPECT_EQ(largest.measurementLimit, kMaxSeconds);
+    EXPECT_EQ(largest.progressInterval, kMaxSeconds);
+    EXPECT_EQ(parseError(benchmarkJob("time_limit = 604800.5\n")),
+              kAt +
+                  "10: time_limit = '604800.5' must be greater than 0 and at most 604800 "
+                  "seconds (a week)");
+    EXPECT_EQ(parseError(benchmarkJob("mem_limit = 1.2e12\n")),
+              kAt +
+                  "10: mem_limit = '1.2e12' must be greater than 0 and at most 1099511627776 "
+                  "MB (2^40)");
+}
+
+TEST(Benchmark, RejectsInfinityNanHexAndOutOfRangeNumbers) {
+    for (const std::string key :
+         {"time_limit", "mem_limit", "grace", "measurement_limit", "progress_interval"}) {
+        for (const std::string value :
+             {"inf", "-inf", "infinity", "nan", "-nan", "nan(1)", "0x10", "0x1p3", "1e400", "1e"}) {
+            EXPECT_EQ(parseError(benchmarkJob(key + " = " + value + "\n")),
+                      kAt + "10: " + key + " = '" + value + "' is not a number")
+                << key << " = " << value;
+        }
+    }
+}
+
+TEST(Benchmark, ReadsNegativeZeroAsZero) {
+    const BenchmarkSpec benchmark = parseBenchmark("grace = -0\n");
+    EXPECT_EQ(benchmark.grace, 0.0);
+    EXPECT_FALSE(std::signbit(benchmark.grace));
+    EXPECT_EQ(parseError(benchmarkJob("time_limit = -0.0\n")),
+              kAt +
+                  "10: time_limit = '-0.0' must be greater than 0 and at most 604800 seconds "
+                  "(a week)");
+}
+
+TEST(Benchmark, QuotesControlCharactersInValuesAsEscapes) {
+    EXPECT_EQ(parseError(benchmarkJob("time_limit = 1\x01\n")),
+              kAt + "10: time_limit = '1\\x01' is not a number");
+    EXPECT_EQ(parseError(benchmarkJob(std::string("mem_limit = 5") + '\0' + "\n")),
+              kAt + "10: mem_limit = '5\\x00' is not a number");
+}
+
+// One planner instance's runs must never share a seed (matrix.hpp), and the recorder keeps the
+// run count as an int.
+static_assert(kMaxRunCount == kMaxRunSeed);
+static_assert(kMaxRunCount <= static_cast<unsigned>(std::numeric_limits<int>::max()));
 
 TEST(RunCount, IsAPlainDecimalCount) {
     EXPECT_EQ(parseBenchmark("run_count = 007\n").runCount, 7u);
-    EXPECT_EQ(parseBenchmark("run_count = 4294967295\n").runCount, 4294967295u);
-    for (const std::string value : {"2.5", "-1", "+3", "1e3", "ten", "", "4294967296"}) {
+    EXPECT_EQ(parseBenchmark("run_count = 2147483562\n").runCount, 2147483562u);
+    for (const std::string value :
+         {"2.5", "-1", "+3", "1e3", "ten", "", "0x10", "2147483563", "4294967296"}) {
         EXPECT_EQ(parseError(benchmarkJob("run_count = " + value + "\n")),
                   kAt + "10: run_count = '" + value +
-                      "' must be a number of runs from 1 to 4294967295, in decimal digits")
+                      "' must be a number of runs from 1 to 2147483562, in decimal digits (each "
+                      "run of a planner gets a seed of its own)")
             << value;
     }
 }
@@ -98,17 +163,46 @@ TEST(Simplify, RejectsWordsAndOtherNumbers) {
     }
 }
 
-TEST(ProgressInterval, IsPositiveSeconds) {
+TEST(ProgressInterval, IsAtLeastAMillisecond) {
     EXPECT_EQ(parseBenchmark("progress_interval = 0.5\n").progressInterval, 0.5);
-    EXPECT_EQ(parseError(benchmarkJob("progress_interval = 0\n")),
-              kAt + "10: progress_interval = '0' must be greater than 0");
+    EXPECT_EQ(parseBenchmark("progress_interval = 0.001\n").progressInterval, 0.001);
+    for (const std::string value : {"0", "0.0009", "-1", "604801"}) {
+        EXPECT_EQ(parseError(benchmarkJob("progress_interval = " + value + "\n")),
+                  kAt + "10: progress_interval = '" + value +
+                      "' must be from 0.001 to 604800 seconds (a week)")
+            << value;
+    }
+}
+
+TEST(ProgressInterval, MayExceedTheTimeLimit) {
+    // The run then records no progress rows, as OMPL's Benchmark would.
+    EXPECT_EQ(parseBenchmark("time_limit = 1\nprogress_interval = 5\n").progressInterval, 5);
 }
 
 TEST(Grace, IsSecondsOfZeroOrMoreDefaultingToOne) {
     EXPECT_EQ(parse(kValidJob).experiments[0].benchmark.grace, 1.0);
     EXPECT_EQ(parseBenchmark("grace = 0\n").grace, 0.0);
     EXPECT_EQ(parseBenchmark("grace = 2.5\n").grace, 2.5);
-    EXPECT_EQ(parseError(benchmarkJob("grace = -1\n")), kAt + "10: grace = '-1' must be 0 or more");
+    for (const std::string value : {"-1", "604801"}) {
+        EXPECT_EQ(parseError(benchmarkJob("grace = " + value + "\n")),
+                  kAt + "10: grace = '" + value + "' must be from 0 to 604800 seconds (a week)")
+            << value;
+    }
+}
+
+TEST(MeasurementLimit, DefaultsToTheTimeLimitButAtLeastTenSeconds) {
+    EXPECT_EQ(parseBenchmark("time_limit = 2\n").measurementLimit, 10.0);
+    EXPECT_EQ(parseBenchmark("time_limit = 60\n").measurementLimit, 60.0);
+    EXPECT_EQ(parseBenchmark("measurement_limit = 0.5\n").measurementLimit, 0.5);
+}
+
+TEST(MeasurementLimit, IsPositiveSecondsUpToAWeek) {
+    for (const std::string value : {"0", "-2", "604801"}) {
+        EXPECT_EQ(parseError(benchmarkJob("measurement_limit = " + value + "\n")),
+                  kAt + "10: measurement_limit = '" + value +
+                      "' must be greater than 0 and at most 604800 seconds (a week)")
+            << value;
+    }
 }
 
 TEST(Seed, IsAJobLevelPositive63BitInteger) {
@@ -169,11 +263,11 @@ TEST(Plugin, NeedsAPath) {
 }
 
 TEST(BenchmarkKeys, RejectsUnknownKeysListingTheKnownOnes) {
-    EXPECT_EQ(
-        parseError(benchmarkJob("runs = 5\n")),
-        kAt +
-            "10: unknown key 'runs' in [benchmark]; known keys: time_limit, mem_limit, "
-            "run_count, output, save_paths, simplify, seed, progress_interval, grace, plugin");
+    EXPECT_EQ(parseError(benchmarkJob("runs = 5\n")),
+              kAt +
+                  "10: unknown key 'runs' in [benchmark]; known keys: time_limit, mem_limit, "
+                  "run_count, output, save_paths, simplify, seed, progress_interval, grace, "
+                  "measurement_limit, plugin");
     EXPECT_EQ(parseError(benchmarkJob("Time_Limit = 5\n")),
               kAt + "10: Time_Limit: keys are case-sensitive: did you mean 'time_limit'?");
 }

@@ -280,20 +280,64 @@ TEST(SolutionLength, IsAcceptedWithAWarning) {
     EXPECT_TRUE(job.experiments.at(0).problem.context.empty());
 }
 
-TEST(Name, DefaultsToOmplsNoName) {
-    EXPECT_EQ(parseProblem("").name, "NO_NAME");
-    EXPECT_EQ(parseProblem("name = Maze_2D-v1\n").name, "Maze_2D-v1");
+TEST(Name, DefaultsToOmplsNoName) { EXPECT_EQ(parseProblem("").name, "NO_NAME"); }
+
+TEST(Name, MayHoldLettersDigitsAndFileNameSafePunctuation) {
+    for (const std::string name :
+         {"Maze_2D-v1", "cubicles.se3", "RRT+PRM", "_draft", "9x9", "a..b"})
+        EXPECT_EQ(parseProblem("name = " + name + "\n").name, name);
+    EXPECT_EQ(parseProblem("name = " + std::string(kMaxExperimentNameLength, 'n') + "\n").name,
+              std::string(kMaxExperimentNameLength, 'n'));
 }
 
-TEST(Name, RejectsWhitespaceAndEmptyNames) {
-    EXPECT_EQ(parseError(problemJob("name = my maze\n")),
-              kAt +
-                  "2: name = 'my maze' contains whitespace; OMPL's log reader keeps only the "
-                  "last word of an experiment name, so join the words (e.g. with '_')");
+const std::string kNameRule =
+    ": experiment names become file names, so they may hold only letters, digits, '_', '-', "
+    "'.' and '+', and start with a letter, digit or '_' (not a hidden file or an option)";
+
+TEST(Name, RejectsWhatAFileNameCannotHold) {
+    const std::pair<std::string, std::string> cases[] = {
+        {"my maze", "a space"},
+        {"a/b", "'/'"},
+        {"../up", "'/'"},
+        {"maze\tv2", "byte 0x09"},
+        {"caf\xc3\xa9", "byte 0xc3"},
+        {"a*b", "'*'"},
+        {"back\\slash", "'\\'"},
+        {"x:y", "':'"},
+    };
+    for (const auto& [name, what] : cases) {
+        EXPECT_EQ(parseError(problemJob("name = " + name + "\n")),
+                  kAt + "2: name = '" + (name == "maze\tv2" ? "maze\\x09v2" : name) +
+                      "' contains " + what + kNameRule)
+            << name;
+    }
+}
+
+TEST(Name, RejectsNulAndControlCharactersQuotingThemAsEscapes) {
+    EXPECT_EQ(parseError(problemJob(std::string("name = a") + '\0' + "b\n")),
+              kAt + "2: name = 'a\\x00b' contains byte 0x00" + kNameRule);
+    EXPECT_EQ(parseError(problemJob("name = a\x1b[31m\n")),
+              kAt + "2: name = 'a\\x1b[31m' contains byte 0x1b" + kNameRule);
+}
+
+TEST(Name, RejectsALeadingDotDashOrPlus) {
+    for (const std::string name : {".hidden", "..", "-rf", "+1"}) {
+        EXPECT_EQ(parseError(problemJob("name = " + name + "\n")),
+                  kAt + "2: name = '" + name + "' starts with '" + name.front() + "'" + kNameRule)
+            << name;
+    }
+}
+
+TEST(Name, RejectsEmptyAndOverlongNames) {
     EXPECT_EQ(parseError(problemJob("name =\n")),
               kAt +
                   "2: name is empty; give the experiment a name, or leave the key out to get "
                   "OMPL's NO_NAME");
+    EXPECT_EQ(
+        parseError(problemJob("name = " + std::string(kMaxExperimentNameLength + 1, 'n') + "\n")),
+        kAt +
+            "2: name is 129 characters long; experiment names become file names, so "
+            "they may have at most 128");
 }
 
 TEST(Context, KeepsUndeclaredKeysLowerCasedInFileOrder) {
