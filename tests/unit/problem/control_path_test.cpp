@@ -1,14 +1,15 @@
 // checkPath on control paths (spec 10.1): the file format OMPL's PathControl::printAsMatrix
 // writes, re-propagated control by control.
 
-#include <ompl/base/spaces/SE3StateSpace.h>
-#include <ompl/control/spaces/RealVectorControlSpace.h>
-#include <iostream>
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include <gtest/gtest.h>
+#include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/control/PathControl.h>
 #include <ompl/control/SpaceInformation.h>
+#include <ompl/control/spaces/RealVectorControlSpace.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include "bench_mpi/problem.hpp"
@@ -176,55 +177,63 @@ TEST(ControlPathCheck, MalformedFilesAreJobErrorsAtTheLine) {
                 "the control's duration is negative");
 }
 
-TEST(ControlPathCheck, MEASURE) {
+// How far re-propagating each line's control, for its duration, from the previous line's
+// printed state ends from the line's printed state, relative to the space's maximum extent:
+// the worst over the path.
+double worstRelativeMiss(Problem& problem, const std::string& text) {
+    const auto si = std::static_pointer_cast<oc::SpaceInformation>(problem.spaceInformation());
+    const ob::StateSpacePtr& space = si->getStateSpace();
+    const std::size_t stateValues = space->getValueLocations().size();
+    std::vector<ob::ScopedState<>> states;
+    std::vector<std::vector<double>> controls;
+    std::vector<double> durations;
+    for (const std::string& line : linesOf(text)) {
+        std::istringstream words(line);
+        std::vector<double> values;
+        for (double value; words >> value;) values.push_back(value);
+        ob::ScopedState<> state(space);
+        space->copyFromReals(state.get(), {values.begin(), values.begin() + stateValues});
+        // The file's quaternions are rounded too; readers renormalise them, as checkPath does.
+        if (problem.spec().problem.kind == ProblemKind::SE3) {
+            auto& q =
+                state->as<ob::CompoundState>()->as<ob::SE3StateSpace::StateType>(0)->rotation();
+            const double norm = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
+            q.x /= norm;
+            q.y /= norm;
+            q.z /= norm;
+            q.w /= norm;
+        }
+        states.push_back(state);
+        controls.emplace_back(values.begin() + stateValues, values.end() - 1);
+        durations.push_back(values.back());
+    }
+    oc::Control* control = si->allocControl();
+    ob::ScopedState<> end(space);
+    double worst = 0;
+    for (std::size_t i = 1; i < states.size(); ++i) {
+        for (std::size_t j = 0; j < controls[i].size(); ++j)
+            control->as<oc::RealVectorControlSpace::ControlType>()->values[j] = controls[i][j];
+        const auto steps =
+            static_cast<unsigned>(std::lround(durations[i] / si->getPropagationStepSize()));
+        si->propagate(states[i - 1].get(), control, steps, end.get());
+        worst = std::max(worst, si->distance(end.get(), states[i].get()) / si->getMaximumExtent());
+    }
+    si->freeControl(control);
+    return worst;
+}
+
+// save_paths writes 6 significant digits, so re-propagating a saved path cannot land exactly
+// on its states; checkPath's tolerance must absorb that with a wide margin (problem.hpp).
+TEST(ControlPathCheck, PrintedPathsMissTheirStatesByFarLessThanTheTolerance) {
     const test::ScratchDir dir;
     for (ControlSystem system : kSystems) {
+        SCOPED_TRACE(static_cast<int>(system));
         Problem problem(freeSpaceExperiment(dir, system));
         double worst = 0;
-        for (int n = 0; n < 30; ++n) {
-            const std::string text = randomPathText(problem, 10);
-            const auto si =
-                std::static_pointer_cast<oc::SpaceInformation>(problem.spaceInformation());
-            // parse
-            std::vector<std::vector<double>> rows;
-            std::istringstream in(text);
-            for (std::string line; std::getline(in, line);) {
-                std::istringstream w(line);
-                std::vector<double> v;
-                double x;
-                while (w >> x) v.push_back(x);
-                rows.push_back(v);
-            }
-            std::size_t nr = si->getStateSpace()->getValueLocations().size();
-            for (std::size_t i = 1; i < rows.size(); ++i) {
-                ob::ScopedState<> a(si->getStateSpace()), b(si->getStateSpace()),
-                    e(si->getStateSpace());
-                si->getStateSpace()->copyFromReals(
-                    a.get(), std::vector<double>(rows[i - 1].begin(), rows[i - 1].begin() + nr));
-                si->getStateSpace()->copyFromReals(
-                    b.get(), std::vector<double>(rows[i].begin(), rows[i].begin() + nr));
-                if (nr > 5) {
-                    for (auto* s2 : {a.get(), b.get()}) {
-                        auto& q = s2->as<ob::CompoundState>()
-                                      ->as<ob::SE3StateSpace::StateType>(0)
-                                      ->rotation();
-                        double nn = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
-                        q.x /= nn;
-                        q.y /= nn;
-                        q.z /= nn;
-                        q.w /= nn;
-                    }
-                }
-                oc::Control* c = si->allocControl();
-                for (std::size_t j = 0; j < si->getControlSpace()->getDimension(); ++j)
-                    c->as<oc::RealVectorControlSpace::ControlType>()->values[j] = rows[i][nr + j];
-                si->propagate(a.get(), c, 1, e.get());
-                worst = std::max(worst, si->distance(e.get(), b.get()) / si->getMaximumExtent());
-                si->freeControl(c);
-            }
-        }
-        std::cout << "system " << static_cast<int>(system) << " worst miss / extent " << worst
-                  << "\n";
+        for (int path = 0; path < 30; ++path)
+            worst = std::max(worst, worstRelativeMiss(problem, randomPathText(problem, 10)));
+        EXPECT_GT(worst, 0);  // the rounding is real: a tolerance of 0 would reject good paths
+        EXPECT_LT(worst, kControlPathTolerance / 10) << "worst miss " << worst << " x the extent";
     }
 }
 
