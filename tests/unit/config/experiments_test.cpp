@@ -218,6 +218,26 @@ TEST(ExperimentNames, MustBeUnique) {
                   "experiment names must be unique within a job");
 }
 
+// Names are the experiments' log files (<job>.<name>.log), compared as file names are here:
+// byte for byte.
+TEST(ExperimentNames, ThatDifferOnlyInCaseAreDifferent) {
+    const Job job = parse(kValidJob +
+                          "[experiment]\n[problem]\nname = Maze\n"
+                          "[experiment]\n[problem]\nname = maze\n");
+    ASSERT_EQ(job.experiments.size(), 2u);
+    EXPECT_EQ(job.experiments[0].problem.name, "Maze");
+    EXPECT_EQ(job.experiments[1].problem.name, "maze");
+}
+
+TEST(ExperimentNames, AreCheckedInEachExperiment) {
+    EXPECT_EQ(parseError(kValidJob + "[experiment]\n[problem]\nname = a\n"
+                                     "[experiment]\n[problem]\nname = ../b\n"),
+              kAt +
+                  "20: name = '../b' contains '/': experiment names become file names, so they "
+                  "may hold only letters, digits, '_', '-', '.' and '+', and start with a "
+                  "letter, digit or '_' (not a hidden file or an option)");
+}
+
 TEST(Warnings, AreGivenOncePerLine) {
     const Job job = parse(problemJob("solution_length = 3\n") +
                           "[experiment]\n[problem]\nname = a\n[experiment]\n[problem]\nname = b\n");
