@@ -25,7 +25,7 @@ for cycle in $(seq 1 20); do
     [ "$stored" -eq "$distinct" ] || fail "cycle $cycle: a task stored twice ($stored rows, $distinct tasks)"
     [ "$stored" -ge "$before" ] || fail "cycle $cycle: runs were lost ($before before, $stored now)"
     before=$stored
-    for i in $(seq 1 20); do [ -z "$(sandbox_processes)" ] && break; sleep 0.1; done
+    for i in $(seq 1 300); do [ -z "$(sandbox_processes)" ] && break; sleep 0.1; done
     [ -z "$(sandbox_processes)" ] || fail "cycle $cycle: sandbox processes outlived the master"
 done
 echo "after 20 kills: $before of $runs runs stored"

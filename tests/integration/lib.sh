@@ -72,3 +72,22 @@ outcome_of() {
 }
 
 sandbox_processes() { pgrep -f -- "--sandbox-helper" || true; }
+
+# wait_until SECONDS WHAT COMMAND...: polls COMMAND every 0.1 s until it succeeds, and fails
+# naming WHAT after SECONDS. Make SECONDS generous: a passing run waits for the event, never
+# for the bound, which only decides how long a failing one takes to say so.
+wait_until() {
+    local seconds=$1 what=$2
+    shift 2
+    local deadline=$((SECONDS + seconds))
+    until "$@"; do
+        [ "$SECONDS" -lt "$deadline" ] || fail "$what did not happen within $seconds s"
+        sleep 0.1
+    done
+}
+
+# has_runs DB N: DB exists and holds at least N runs. (sqlite3 is never pointed at a database
+# that does not exist yet: it would create the file that bench_mpi must create.)
+has_runs() {
+    [ -f "$1" ] && [ "$(sql "$1" "SELECT COUNT(*) FROM runs" 2>/dev/null || echo 0)" -ge "$2" ]
+}

@@ -9,10 +9,15 @@ out="$SCRATCH/study"
 
 "$BENCH_MPI" --out "$out" "$SCRATCH/job.cfg" >"$SCRATCH/first.out" 2>&1 &
 first=$!
-for i in $(seq 1 50); do [ -f "$out.db" ] && break; sleep 0.1; done
-sleep 0.3
+trap 'kill -CONT "$first" 2>/dev/null || true; rm -rf "$SCRATCH"' EXIT
+# Once it has stored a run it holds the writer lock with its pid recorded; stopped, it cannot
+# finish (and unlock) while the second one tries.
+wait_until 120 "the first bench_mpi's first stored run" has_runs "$out.db" 1
+kill -STOP "$first"
+! has_runs "$out.db" 120 || fail "the first bench_mpi finished before the second could try"
 expect_exit 2 "$BENCH_MPI" --resume --out "$out" "$SCRATCH/job.cfg"
 expect_output "is being written by another bench_mpi (pid $first"
+kill -CONT "$first"
 wait "$first" || fail "the first bench_mpi failed"
 [ "$(sql "$out.db" "SELECT COUNT(*) FROM runs")" -eq 120 ] || fail "the first job did not complete"
 echo "a second writer is refused while the first runs"

@@ -14,7 +14,8 @@ out="$SCRATCH/farm"
 # mpirun itself in the background (not a subshell), so that the signal reaches it.
 mpirun -n 3 "${MPIRUN_FLAGS[@]}" "$BENCH_MPI" --out "$out" "$job" >"$SCRATCH/out" 2>&1 &
 pid=$!
-sleep 1.5
+# Stopped once runs are being stored, so that some are and some are not.
+wait_until 120 "a first stored run" has_runs "$out.db" 1
 kill -TERM "$pid"
 status=0
 wait "$pid" || status=$?
@@ -36,7 +37,7 @@ for signal in INT USR1; do
     out="$SCRATCH/local_$signal"
     "$BENCH_MPI" --out "$out" "$job" >"$SCRATCH/out" 2>&1 &
     pid=$!
-    sleep 1
+    wait_until 120 "SIG$signal: a first stored run" has_runs "$out.db" 1
     kill -"$signal" "$pid"
     status=0
     wait "$pid" || status=$?

@@ -10,14 +10,13 @@ out="$SCRATCH/farm"
 # mpirun itself in the background (not a subshell), so that the signal reaches it.
 mpirun -n 3 "${MPIRUN_FLAGS[@]}" "$BENCH_MPI" --out "$out" "$job" >"$SCRATCH/out" 2>&1 &
 pid=$!
-worker=""
-for i in $(seq 1 50); do
-    sleep 0.1
-    [ -f "$out.db" ] || continue
+# Killed once the farm is under way: rank 1 has joined and runs are being stored.
+worker_at_work() {
+    has_runs "$out.db" 6 || return 1
     worker=$(sql "$out.db" "SELECT pid FROM bench_workers WHERE rank = 1" 2>/dev/null || true)
-    [ -n "$worker" ] && [ "$(sql "$out.db" "SELECT COUNT(*) FROM runs")" -gt 5 ] && break
-done
-[ -n "$worker" ] || fail "no worker found"
+    [ -n "$worker" ]
+}
+wait_until 120 "worker rank 1 at work (6 runs stored)" worker_at_work
 kill -9 "$worker"
 status=0
 wait "$pid" || status=$?
@@ -25,7 +24,7 @@ wait "$pid" || status=$?
 [ "$(sql "$out.db" "PRAGMA integrity_check")" = ok ] || fail "integrity_check failed"
 stored=$(sql "$out.db" "SELECT COUNT(*) FROM runs")
 echo "worker rank 1 killed: mpirun exited $status with $stored runs stored"
-for i in $(seq 1 30); do [ -z "$(sandbox_processes)" ] && break; sleep 0.1; done
+for i in $(seq 1 300); do [ -z "$(sandbox_processes)" ] && break; sleep 0.1; done
 [ -z "$(sandbox_processes)" ] || fail "sandbox processes left: $(sandbox_processes)"
 expect_exit 0 run_mpi 3 "$BENCH_MPI" --resume --out "$out" "$job"
 [ "$(sql "$out.db" "SELECT COUNT(DISTINCT task_id) || ' ' || COUNT(*) FROM runs")" = "$runs $runs" ] || fail "resume incomplete"
