@@ -4,12 +4,12 @@
 # that hold, normal planners' results unchanged whoever runs them, and no process left.
 source "$(dirname "$0")/lib.sh"
 job="$SOURCE_DIR/tests/data/faults.cfg"
+bomb_job="$SOURCE_DIR/tests/data/membomb.cfg"
 plugin=${FAULT_PLUGIN:?}
-planners=15
+planners=14
 runs=$((planners * 2))
 
-helpers_alive() { pgrep -f -- "--sandbox-helper" || true; }
-[ -z "$(helpers_alive)" ] || fail "sandbox helpers alive before the test (run it alone)"
+[ -z "$(sandbox_processes)" ] || fail "this build's sandbox helpers alive before the test (run it alone)"
 
 # planner -> "status termination" expected for both of its runs
 declare -A expected=(
@@ -17,7 +17,7 @@ declare -A expected=(
     [geometric_Segfault]="7 signal" [geometric_Abort]="7 signal" [geometric_Throws]="7 exception"
     [geometric_Terminate]="7 signal" [geometric_Exit0]="7 exit without result"
     [geometric_Exit3]="7 exit without result" [geometric_Spin]="4 hard timeout"
-    [geometric_SpinBlockSigterm]="4 hard timeout" [geometric_MemBomb]="7 memory limit"
+    [geometric_SpinBlockSigterm]="4 hard timeout"
     [geometric_Threads]="4 completed" [geometric_Children]="4 completed"
     [geometric_Flood]="4 completed" [geometric_Sleepy]="4 completed"
 )
@@ -35,23 +35,38 @@ check_database() {
                         JOIN enums e ON e.name = 'termination' AND e.value = r.termination")
     signals=$(sql "$db" "SELECT p.name || '=' || r.termination_signal FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid WHERE r.termination_signal IS NOT NULL GROUP BY p.name ORDER BY p.name" | tr '\n' ' ')
     [ "$signals" = "geometric_Abort=6 geometric_Segfault=11 geometric_Terminate=6 " ] || fail "$label: signals $signals"
-    # Hard timeout: time_limit 0.5 + grace 0.3, within 0.1 s.
-    late=$(sql "$db" "SELECT COUNT(*) FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid WHERE p.name LIKE 'geometric_Spin%' AND (time < 0.8 OR time > 0.9)")
-    [ "$late" -eq 0 ] || fail "$label: $late hard timeouts outside [0.8, 0.9] s"
-    # The memory bomb's peak stays near its 100 MB cap (the run also holds what it inherited
-    # from the helper: a few MB here).
-    bomb=$(sql "$db" "SELECT MAX(memory) FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid WHERE p.name = 'geometric_MemBomb'")
-    awk -v m="$bomb" 'BEGIN { exit !(m > 100 && m < 100 * 1.05 + 10) }' || fail "$label: memory bomb peaked at $bomb MB"
+    # A hard timeout (its termination is checked above) cannot come before time_limit 0.5 +
+    # grace 0.3; how late it comes depends on the machine's load, and
+    # tests/perf/hard_timeout_overshoot.sh prints it.
+    early=$(sql "$db" "SELECT COUNT(*) FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid WHERE p.name LIKE 'geometric_Spin%' AND time < 0.8")
+    [ "$early" -eq 0 ] || fail "$label: $early hard timeouts before time_limit + grace (0.8 s)"
     tails=$(sql "$db" "SELECT COUNT(*) FROM bench_console c JOIN runs r ON r.id = c.runid WHERE r.termination <> 0")
     [ "$tails" -gt 0 ] || fail "$label: no console output kept for failed runs"
     "${OMPL_ROUNDTRIP_CHECK:?}" "$db" "${db%.db}.log" >/dev/null || fail "$label: round trip differs"
     sql "$db" "SELECT r.task_id, r.graph_states, r.solution_length FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid WHERE p.name IN ('geometric_RRTConnect', 'geometric_KPIECE1') ORDER BY r.task_id" >"${db%.db}.normal"
-    [ -z "$(helpers_alive)" ] || fail "$label: sandbox processes left behind: $(helpers_alive)"
+    [ -z "$(sandbox_processes)" ] || fail "$label: sandbox processes left behind: $(sandbox_processes)"
     zombies=$(ps -eo stat=,comm= | awk '$1 ~ /^Z/ && $2 ~ /bench_mpi/' | wc -l)
     [ "$zombies" -eq 0 ] || fail "$label: $zombies zombie processes"
     echo "$label: $runs rows, statuses and terminations as expected, nothing left running"
 }
 
+# Both runs of the memory bomb end at the memory limit, their peak near the 100 MB cap (a run
+# also holds what it inherited from the helper: a few MB here).
+check_bomb() {
+    local db=$1 label=$2
+    [ "$(sql "$db" "SELECT GROUP_CONCAT(r.status || ' ' || e.description, ',') FROM runs r
+                    JOIN enums e ON e.name = 'termination' AND e.value = r.termination")" = "7 memory limit,7 memory limit" ] ||
+        fail "$label: the memory bomb's runs did not both end at the memory limit"
+    bomb=$(sql "$db" "SELECT MAX(memory) FROM runs")
+    awk -v m="$bomb" 'BEGIN { exit !(m > 100 && m < 100 * 1.05 + 10) }' || fail "$label: memory bomb peaked at $bomb MB"
+    [ -z "$(sandbox_processes)" ] || fail "$label: sandbox processes left behind: $(sandbox_processes)"
+    echo "$label: the memory bomb ended at its cap, twice"
+}
+
+expect_exit 0 "$BENCH_MPI" --plugin "$plugin" --out "$SCRATCH/bomb_alone" "$bomb_job"
+check_bomb "$SCRATCH/bomb_alone.db" "memory bomb without mpirun"
+expect_exit 0 run_mpi 3 "$BENCH_MPI" --plugin "$plugin" --out "$SCRATCH/bomb_farm" "$bomb_job"
+check_bomb "$SCRATCH/bomb_farm.db" "memory bomb, mpirun -n 3"
 expect_exit 0 "$BENCH_MPI" --plugin "$plugin" --out "$SCRATCH/alone" "$job"
 check_database "$SCRATCH/alone.db" "without mpirun"
 expect_exit 0 run_mpi 3 "$BENCH_MPI" --plugin "$plugin" --order=ompl --out "$SCRATCH/farm" "$job"

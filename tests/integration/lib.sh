@@ -71,7 +71,10 @@ outcome_of() {
     sql "$1" "SELECT task_id, status, graph_states, graph_motions, solution_length, simplified_solution_length FROM runs ORDER BY task_id"
 }
 
-sandbox_processes() { pgrep -f -- "--sandbox-helper" || true; }
+# This build's sandbox helpers and their runs (which share their command line), named as the
+# program starts them (its /proc/self/exe): other builds on the machine run tests too.
+SANDBOX_COMMAND="$(readlink -f "$BENCH_MPI") --sandbox-helper"
+sandbox_processes() { pgrep -fx -- "$SANDBOX_COMMAND" || true; }
 
 # wait_until SECONDS WHAT COMMAND...: polls COMMAND every 0.1 s until it succeeds, and fails
 # naming WHAT after SECONDS. Make SECONDS generous: a passing run waits for the event, never
