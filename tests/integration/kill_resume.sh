@@ -18,15 +18,21 @@ for cycle in $(seq 1 20); do
     sleep "0.$((RANDOM % 6 + 1))"
     kill -9 "$pid" 2>/dev/null || true
     wait "$pid" 2>/dev/null || true
+    for i in $(seq 1 300); do [ -z "$(sandbox_processes)" ] && break; sleep 0.1; done
+    [ -z "$(sandbox_processes)" ] || fail "cycle $cycle: sandbox processes outlived the master"
     [ -f "$out.db" ] || continue  # killed before it made the database
     [ "$(sql "$out.db" "PRAGMA integrity_check")" = ok ] || fail "cycle $cycle: integrity_check failed"
+    if [ "$(sql "$out.db" "SELECT COUNT(*) FROM sqlite_master WHERE name = 'runs'")" -eq 0 ]; then
+        [ "$before" -eq 0 ] || fail "cycle $cycle: the runs table is gone"
+        continue  # killed before it made its tables
+    fi
+    # A kill may come before the first run is stored, when runs has no task_id column yet.
     stored=$(sql "$out.db" "SELECT COUNT(*) FROM runs")
-    distinct=$(sql "$out.db" "SELECT COUNT(DISTINCT task_id) FROM runs")
+    distinct=0
+    [ "$stored" -eq 0 ] || distinct=$(sql "$out.db" "SELECT COUNT(DISTINCT task_id) FROM runs")
     [ "$stored" -eq "$distinct" ] || fail "cycle $cycle: a task stored twice ($stored rows, $distinct tasks)"
     [ "$stored" -ge "$before" ] || fail "cycle $cycle: runs were lost ($before before, $stored now)"
     before=$stored
-    for i in $(seq 1 300); do [ -z "$(sandbox_processes)" ] && break; sleep 0.1; done
-    [ -z "$(sandbox_processes)" ] || fail "cycle $cycle: sandbox processes outlived the master"
 done
 echo "after 20 kills: $before of $runs runs stored"
 expect_exit 0 "$BENCH_MPI" --resume --out "$out" "$job"
