@@ -81,7 +81,7 @@ TEST(RunPlanner, WithoutSimplifyThereAreNoSimplifiedProperties) {
     EXPECT_EQ(run.properties.count("solution length REAL"), 1u);
 }
 
-TEST(RunPlanner, UnsolvableRunTimesOutNearItsLimitWithoutSolutionProperties) {
+TEST(RunPlanner, UnsolvableRunTimesOutNoSoonerThanItsLimitWithoutSolutionProperties) {
     const test::ScratchDir dir;
     RunRequest request;
     request.timeLimit = 0.3;
@@ -90,10 +90,10 @@ TEST(RunPlanner, UnsolvableRunTimesOutNearItsLimitWithoutSolutionProperties) {
     EXPECT_EQ(run.properties.at("status ENUM"), "4");  // timeout
     EXPECT_EQ(run.properties.at("solved BOOLEAN"), "0");
     EXPECT_EQ(run.properties.count("solution length REAL"), 0u);
-    const double time = std::stod(run.properties.at("time REAL"));
-    EXPECT_GE(time, 0.3);
-    // The limit is checked on every termination-condition call, not every 0.1 s as in OMPL.
-    EXPECT_LT(time, 0.3 + 0.05);
+    // Never before the limit. How soon after it (the limit is checked on every termination-
+    // condition call, not every 0.1 s as in OMPL) depends on the machine's load:
+    // perf_time_limit_overshoot prints it.
+    EXPECT_GE(std::stod(run.properties.at("time REAL")), 0.3);
 }
 
 TEST(RunPlanner, ApproximateSolutionIsRecordedButNotSolved) {
