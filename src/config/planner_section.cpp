@@ -97,6 +97,16 @@ class PlannerSection {
             throw JobError(param.where,
                            spec.shortName + ".name is empty; give the name the log should show");
         }
+        // It is part of the path files' names (<experiment>_geometric_<name>_<run>.path) and of a
+        // log line; spaces and '*' are fine there (OMPL.app allows them), these are not.
+        const auto bad = std::find_if(param.value.begin(), param.value.end(), [](char c) {
+            return c == '/' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
+        });
+        if (bad != param.value.end()) {
+            throw JobError(param.where, spec.shortName + "." + quoted(param) +
+                                            " contains a '/' or a control character; the name "
+                                            "becomes part of path file names");
+        }
         spec.name = std::move(param);
     }
 

@@ -72,6 +72,17 @@ TEST(Planners, NameIsKeptApartFromParams) {
                   "may be given only once");
 }
 
+TEST(Planners, NameHoldsNoSlashOrControlCharacter) {
+    const std::string because =
+        "' contains a '/' or a control character; the name becomes part of path file names";
+    EXPECT_EQ(parseError(plannerJob("rrt =\nrrt.name = a/b\n")),
+              kAt + "15: rrt.name = 'a/b" + because);
+    EXPECT_EQ(parseError(plannerJob("rrt =\nrrt.name = a\tb\n")),
+              kAt + "15: rrt.name = 'a\\x09b" + because);
+    EXPECT_EQ(parseError(plannerJob(std::string("rrt =\nrrt.name = a") + '\0' + "\n")),
+              kAt + "15: rrt.name = 'a\\x00" + because);
+}
+
 TEST(Planners, RejectARepeatedParamOnOneInstance) {
     EXPECT_EQ(parseError(plannerJob("rrt =\nrrt.range = 1\nprm =\nrrt.range = 2\n")),
               kAt +
