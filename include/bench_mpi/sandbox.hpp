@@ -8,7 +8,8 @@
 // helper keeps the tail. The helper kills the child's whole process group at
 // time_limit + grace or when it grows past mem_limit, reaps it with wait4, and turns what it
 // saw into exactly one RunRecord with a truthful status and termination reason. Whatever a
-// planner does costs that one run. This header knows no OMPL.
+// planner does costs that one run: never a forged result, a dead or hung worker, or a
+// process left behind. This header knows no OMPL.
 
 #include <memory>
 #include <optional>
@@ -33,6 +34,21 @@ struct JobSource {
     }
 };
 
+// How a node keeps a run's processes apart from everything else. PidNamespace: the helper is
+// PID 1 of a PID namespace of its own (with its own /proc), so no run can signal it or see
+// anything outside, and when the helper dies the kernel kills every process in it.
+// Subreaper: where the kernel allows no namespace, the helper is a child subreaper, which
+// adopts whatever a run leaves, but runs can signal it and see the rest of the system.
+enum class SandboxIsolation { PidNamespace, Subreaper };
+const char* isolationName(SandboxIsolation isolation);  // "pid namespace", "subreaper"
+
+// What this node's helpers use: a PID namespace where the kernel allows one (root, or an
+// unprivileged user namespace), tried once per process; set kNoPidNamespaceVariable (to any
+// non-empty value) to have helpers started as subreapers, e.g. to let a run signal its helper
+// in a test, or to trace runs from outside.
+constexpr const char* kNoPidNamespaceVariable = "BENCH_MPI_NO_PID_NAMESPACE";
+SandboxIsolation sandboxIsolation();
+
 // The worker's handle on its helper process.
 class Sandbox {
   public:
@@ -44,24 +60,39 @@ class Sandbox {
     Sandbox& operator=(const Sandbox&) = delete;
 
     // Runs the task in a fresh child of the helper. The helper itself ends a run at
-    // time_limit + grace; should it not answer within `answerWithinSeconds` (it is wedged:
-    // stopped, or stuck in the kernel), it is killed with its run and replaced, and the run
-    // starts again on the new helper; if that one does not answer either, the run is a hard
-    // timeout that says so. Throws std::runtime_error only if the helper is gone (which no
-    // planner can cause).
+    // time_limit + grace. Should the helper fail during the run (not answer within
+    // `answerWithinSeconds`: stopped, or stuck in the kernel; die, be killed; fail to fork;
+    // answer with bytes that are no record of this task), it is killed with its run and
+    // replaced, and the run starts again on the new helper, with its seed. If that one fails
+    // too, the run is recorded as a hard timeout (neither answered in time) or a sandbox
+    // failure, whose console tail says what happened both times. Throws std::runtime_error
+    // for a job error the helper met (a mesh missing on this node), or if no helper can be
+    // started: the worker's failures, which no planner can cause.
     RunRecord run(const Task& task, double answerWithinSeconds);
+
+    // The isolation of its helpers: sandboxIsolation() when it was made, unless the kernel
+    // then refused a namespace.
+    SandboxIsolation isolation() const { return isolation_; }
 
   private:
     struct Helper;
+    struct Attempt {                      // one try of a task on a helper
+        std::optional<RunRecord> record;  // its answer, or else
+        bool stalled = false;             // it gave none in time,
+        std::string failure;              // what went wrong (the helper has been replaced)
+    };
     void startHelper();
     void endHelper();
-    // The helper's answer, or nothing if it gave none in time (it has then been replaced).
-    std::optional<RunRecord> runOnHelper(const Task& task, double answerWithinSeconds);
+    Attempt runOnHelper(const Task& task, double answerWithinSeconds);
+    // Replaces the helper after `what` went wrong with it; if it `hasEnded` (or is ending),
+    // it is reaped first and how it ended is added to `what`.
+    Attempt failedHelper(const std::string& what, bool hasEnded);
     void replaceHelper();  // kills the helper (and its run) and starts a new one
     void reapAbandoned();  // those of the killed helpers that have died
 
     std::string program_;
     JobSource job_;
+    SandboxIsolation isolation_;
     std::unique_ptr<Helper> helper_;
     std::vector<int> abandoned_;  // pids of helpers killed for not answering
 };

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <boost/archive/binary_iarchive.hpp>
 #include <boost/archive/binary_oarchive.hpp>
@@ -47,23 +48,37 @@ struct Frame {
     std::string payload;
 };
 
+// Bytes that are not a frame within the reader's bounds: a payload larger than its limit, a
+// kind that is no int. The writer is at fault, not the reader.
+class FrameError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+// Payload limits, checked on a frame's header before anything is allocated for it: a run's
+// record (with its path and console tail), and the control messages (a job, a task).
+constexpr std::uint64_t kResultFrameLimit = std::uint64_t{64} << 20;
+constexpr std::uint64_t kControlFrameLimit = std::uint64_t{16} << 20;
+
 // Writes a whole frame, retrying interrupted and partial writes. Throws std::runtime_error
 // (with errno's text) if the descriptor is closed or broken.
 void writeFrame(int fd, int kind, const std::string& payload);
 
-// Reads one whole frame, blocking; nothing at a clean end of file. Throws std::runtime_error
-// for a frame cut short or a read error.
-std::optional<Frame> readFrame(int fd);
+// Reads one whole frame, blocking; nothing at a clean end of file. Throws FrameError for a
+// header beyond the limit, std::runtime_error for a frame cut short or a read error.
+std::optional<Frame> readFrame(int fd, std::uint64_t maxPayload);
 
-// Frames from a non-blocking descriptor, as bytes arrive.
+// Frames from a non-blocking descriptor, as bytes arrive. It holds at most one incomplete
+// frame (header and up to maxPayload bytes).
 class FrameReader {
   public:
-    void append(const char* bytes, std::size_t size) { buffer_.append(bytes, size); }
-    // The next complete frame, if one has arrived.
-    std::optional<Frame> next();
-    bool empty() const { return buffer_.empty(); }
+    explicit FrameReader(std::uint64_t maxPayload) : maxPayload_(maxPayload) {}
+    // The frames these bytes complete, in order. Throws FrameError as soon as a header beyond
+    // the limit has arrived.
+    std::vector<Frame> append(const char* bytes, std::size_t size);
 
   private:
+    std::uint64_t maxPayload_;
     std::string buffer_;
 };
 

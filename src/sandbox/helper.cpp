@@ -1,4 +1,3 @@
-#include <dirent.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <unistd.h>
@@ -16,36 +15,33 @@
 namespace bench_mpi {
 namespace {
 
-// The helper keeps only its two pipes and the standard streams: whatever else it inherited
-// (MPI's sockets, say) must not reach the runs.
-void closeInheritedDescriptors(int keepA, int keepB) {
-    std::vector<int> open;
-    if (DIR* fds = opendir("/proc/self/fd")) {
-        while (dirent* entry = readdir(fds)) {
-            const int fd = std::atoi(entry->d_name);
-            if (fd > STDERR_FILENO && fd != keepA && fd != keepB && fd != dirfd(fds))
-                open.push_back(fd);
-        }
-        closedir(fds);
-    }
-    for (int fd : open) close(fd);
+void answer(sandbox::HelperMessage kind, const std::string& payload) {
+    writeFrame(sandbox::kHelperResultFd, static_cast<int>(kind), payload);
 }
 
 }  // namespace
 
 int runSandboxHelper() {
     const int taskFd = sandbox::kHelperTaskFd;
-    const int resultFd = sandbox::kHelperResultFd;
-    closeInheritedDescriptors(taskFd, resultFd);
+    // The helper keeps only its two pipes and the standard streams: whatever else it inherited
+    // (MPI's sockets, say) must not reach the runs.
+    static_assert(sandbox::kHelperResultFd == sandbox::kHelperTaskFd + 1);
+    close_range(sandbox::kHelperResultFd + 1, ~0U, 0);
+    // Started with every signal blocked from a PID namespace's clone (see sandbox.cpp); its
+    // runs get no mask from the worker either way.
+    sigset_t none;
+    sigemptyset(&none);
+    sigprocmask(SIG_SETMASK, &none, nullptr);
     // The helper lives and dies with its worker, and signals sent to the worker's process
     // group (a terminal's Ctrl-C, say) are the master's to act on, not the helper's.
     prctl(PR_SET_PDEATHSIG, SIGKILL);
     setpgid(0, 0);
-    // Descendants that a run leaves behind come to the helper when the run dies, to be ended.
-    prctl(PR_SET_CHILD_SUBREAPER, 1);
+    // Not dumpable: a run of another user than root cannot open the helper's pipes through
+    // /proc/<helper>/fd.
+    prctl(PR_SET_DUMPABLE, 0);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);  // a run's warnings end up in its console tail
     try {
-        const auto jobFrame = readFrame(taskFd);
+        const auto jobFrame = readFrame(taskFd, kControlFrameLimit);
         if (!jobFrame || jobFrame->kind != static_cast<int>(sandbox::HelperMessage::Job))
             throw std::runtime_error("the sandbox helper expected the job first");
         const JobSource source = decode<JobSource>(jobFrame->payload);
@@ -54,23 +50,24 @@ int runSandboxHelper() {
             plannerRegistryFor(job, {source.plugins.begin(), source.plugins.end()});
         TaskRunner runner(job, registry);
         sandbox::IsolatedRuns runs;
-        while (const auto frame = readFrame(taskFd)) {
+        while (const auto frame = readFrame(taskFd, kControlFrameLimit)) {
             const Task task = decode<Task>(frame->payload);
             RunRecord record;
             try {
                 record = runs.run(runner, task);
-            } catch (const JobError& e) {  // e.g. a mesh missing on this node
-                writeFrame(resultFd, static_cast<int>(sandbox::HelperMessage::Failure),
-                           encode(std::string(e.what())));
+            } catch (const JobError& e) {  // e.g. a mesh missing on this node: the worker's
+                answer(sandbox::HelperMessage::JobFailure, encode(std::string(e.what())));
+                return 1;
+            } catch (const std::exception& e) {  // e.g. fork failed: this helper's alone
+                answer(sandbox::HelperMessage::HelperFailure, encode(std::string(e.what())));
                 return 1;
             }
-            writeFrame(resultFd, static_cast<int>(sandbox::HelperMessage::Result), encode(record));
+            answer(sandbox::HelperMessage::Result, encode(record));
         }
         return 0;
     } catch (const std::exception& e) {
         try {
-            writeFrame(resultFd, static_cast<int>(sandbox::HelperMessage::Failure),
-                       encode(std::string(e.what())));
+            answer(sandbox::HelperMessage::JobFailure, encode(std::string(e.what())));
         } catch (...) {
         }
         return 1;

@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <vector>
 
 namespace bench_mpi::sandbox {
 namespace {
@@ -34,39 +33,36 @@ std::uint64_t residentBytes(pid_t pid) {
     return resident * static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
 }
 
-std::uint64_t dataSegmentBytes(pid_t pid) {
-    std::ifstream status("/proc/" + std::to_string(pid) + "/status");
-    std::string key;
-    std::uint64_t kilobytes = 0;
-    while (status >> key) {
-        if (key == "VmData:") {
-            status >> kilobytes;
-            return kilobytes * 1024;
-        }
-        status.ignore(1 << 20, '\n');
-    }
-    return 0;
+std::vector<pid_t> descendants() {
+    std::vector<pid_t> found = childrenOf(getpid());
+    for (std::size_t next = 0; next < found.size(); ++next)
+        for (const pid_t child : childrenOf(found[next])) found.push_back(child);
+    return found;
 }
 
-std::uint64_t treeResidentBytes(pid_t root, std::uint64_t inheritedBytes) {
+std::uint64_t descendantsResidentBytes(std::uint64_t inheritedBytes) {
     std::uint64_t total = 0;
-    std::vector<pid_t> pending{root};
-    while (!pending.empty()) {
-        const pid_t pid = pending.back();
-        pending.pop_back();
+    for (const pid_t pid : descendants()) {
         const std::uint64_t resident = residentBytes(pid);
         if (resident > inheritedBytes) total += resident - inheritedBytes;
-        for (pid_t child : childrenOf(pid)) pending.push_back(child);
     }
     return total;
 }
 
-void killProcessGroup(pid_t group) { ::kill(-group, SIGKILL); }
+void killDescendants() {
+    for (const pid_t pid : descendants()) ::kill(pid, SIGKILL);
+}
 
-void killAndReapOrphans() {
-    for (pid_t child : childrenOf(getpid())) {
-        ::kill(child, SIGKILL);
-        waitpid(child, nullptr, 0);
+void killAndReapDescendants() {
+    while (true) {
+        const std::vector<pid_t> alive = descendants();
+        if (alive.empty()) break;
+        for (const pid_t pid : alive) ::kill(pid, SIGKILL);
+        // A child of this pass was killed and not yet reaped, so this returns; whatever it
+        // orphaned is adopted here before it is reaped, and met by the next pass.
+        waitpid(-1, nullptr, 0);
+        while (waitpid(-1, nullptr, WNOHANG) > 0) {
+        }
     }
 }
 

@@ -1,27 +1,33 @@
 #pragma once
-// What the sandbox helper needs to know about, and do to, the processes a run leaves.
+// What the sandbox helper needs to know about, and do to, the processes of a run. The helper
+// runs one run at a time and is a child subreaper (or the init of a PID namespace of its
+// own), so every process below it belongs to the current run, whatever its process group or
+// session: a process that leaves its parent is adopted by the helper, not by the system's
+// init.
 
 #include <sys/types.h>
 
 #include <cstdint>
+#include <vector>
 
 namespace bench_mpi::sandbox {
 
 // Resident set of one process (bytes); 0 if it is gone.
 std::uint64_t residentBytes(pid_t pid);
-// Its data segment as the kernel counts it for RLIMIT_DATA (bytes).
-std::uint64_t dataSegmentBytes(pid_t pid);
 
-// What a run holds in memory beyond what it inherited: over the process and every
-// descendant, the resident set above `inheritedBytes` (each forked one shares the inherited
-// pages copy-on-write, so they are subtracted for each).
-std::uint64_t treeResidentBytes(pid_t root, std::uint64_t inheritedBytes);
+// Every process below this one (children, theirs, ...), zombies included.
+std::vector<pid_t> descendants();
 
-// SIGKILL to the whole process group (threads and the processes it started).
-void killProcessGroup(pid_t group);
+// What the run holds in memory beyond what it inherited: over every descendant, the
+// resident set above `inheritedBytes` (each forked one shares the inherited pages
+// copy-on-write, so they are subtracted for each).
+std::uint64_t descendantsResidentBytes(std::uint64_t inheritedBytes);
 
-// Kills and reaps every remaining child of this process: descendants of runs that left their
-// process group are adopted by the helper (a child subreaper) when their parent dies.
-void killAndReapOrphans();
+// SIGKILL to every descendant, by pid (a process group or session it left does not matter).
+void killDescendants();
+
+// Kills and reaps every descendant, pass after pass until none is left: a process forked
+// while a pass was under way, or orphaned by it, is adopted here and ended by the next.
+void killAndReapDescendants();
 
 }  // namespace bench_mpi::sandbox

@@ -1,10 +1,12 @@
 #include "run_child.hpp"
 
 #include <fcntl.h>
+#include <linux/capability.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -30,9 +32,13 @@ constexpr std::size_t kConsoleTailBytes = 16 * 1024;
 // How often the helper looks at a running child's memory and the clock: a bomb taking
 // 1 GB/s gets about 5 MB past its cap.
 constexpr auto kWatchInterval = std::chrono::milliseconds(5);
-// How long pipes may stay open after the child is gone (descendants that escaped its
-// process group may hold them) before the helper stops listening.
+// How long pipes may stay open after the child is gone before the helper stops listening:
+// its descendants are killed then, so only a process it handed them to elsewhere (over a
+// socket, say) could hold them that long.
 constexpr auto kDrainAfterExit = std::chrono::milliseconds(200);
+
+// The descriptor a run's process finds its result pipe on.
+constexpr int kRunResultFd = 3;
 
 struct Pipe {
     int read = -1, write = -1;
@@ -50,26 +56,48 @@ Pipe makePipe() {
     return {fds[0], fds[1]};
 }
 
-// The child: never returns.
-[[noreturn]] void runChild(TaskRunner& runner, const Task& task, std::uint64_t dataAtFork,
-                           int resultFd, int outputFd) {
-    setpgid(0, 0);
-    prctl(PR_SET_PDEATHSIG, SIGKILL);  // a run never outlives its helper
+// A run's process holds its own two pipes and nothing else the helper has: with the helper's
+// pipes to its worker it could forge the helper's answers or take its tasks. Stdin reads
+// /dev/null, stdout and stderr go to the output pipe, the result pipe is kRunResultFd.
+void keepOnlyTheRunsDescriptors(int resultFd, int outputFd) {
+    // Above the numbers they go to first, wherever the helper's pipes happened to be.
+    resultFd = fcntl(resultFd, F_DUPFD, kRunResultFd + 1);
+    outputFd = fcntl(outputFd, F_DUPFD, kRunResultFd + 1);
+    const int nothing = open("/dev/null", O_RDONLY);
+    dup2(nothing, STDIN_FILENO);
     dup2(outputFd, STDOUT_FILENO);
     dup2(outputFd, STDERR_FILENO);
+    dup2(resultFd, kRunResultFd);
+    close_range(kRunResultFd + 1, ~0U, 0);
+}
+
+// A run as root could still reach the helper's pipes through /proc/<helper>/fd; without
+// CAP_SYS_PTRACE it cannot open those of a process that is not dumpable (the helper is not).
+void dropTracingCapability() {
+    prctl(PR_CAPBSET_DROP, CAP_SYS_PTRACE);  // nor can it regain it by exec
+    __user_cap_header_struct header{_LINUX_CAPABILITY_VERSION_3, 0};
+    __user_cap_data_struct data[_LINUX_CAPABILITY_U32S_3]{};
+    if (syscall(SYS_capget, &header, data) != 0) return;
+    const std::uint32_t ptrace = ~(1u << (CAP_SYS_PTRACE % 32));
+    auto& set = data[CAP_SYS_PTRACE / 32];
+    set.effective &= ptrace;
+    set.permitted &= ptrace;
+    set.inheritable &= ptrace;
+    syscall(SYS_capset, &header, data);
+}
+
+// The child: never returns.
+[[noreturn]] void runChild(TaskRunner& runner, const Task& task, int resultPipe, int outputPipe) {
+    setpgid(0, 0);
+    prctl(PR_SET_PDEATHSIG, SIGKILL);  // a run never outlives its helper
+    keepOnlyTheRunsDescriptors(resultPipe, outputPipe);
+    dropTracingCapability();
+    const int resultFd = kRunResultFd;
     // A crash ends the run with its own signal: handlers the process inherited (Open MPI's
     // backtrace printer, a sanitizer's report) would turn it into an exit with a status.
     for (int crash : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) signal(crash, SIG_DFL);
     int status = 0;
     try {
-        // A backstop under the watchdog: allocations past the cap (with slack for thread
-        // stacks, which count as data but are mostly never touched) fail at once.
-        const double memoryLimit = runner.job().experiments.at(task.experiment).benchmark.memLimit;
-        const rlim_t backstop =
-            dataAtFork + static_cast<rlim_t>(memoryLimit * 1.25 * 1024 * 1024) + (512u << 20);
-        const rlimit data{backstop, backstop};
-        setrlimit(RLIMIT_DATA, &data);
-
         RunRequest request = runner.request(task);
         request.onProgressSample = [resultFd](const std::vector<std::string>& names,
                                               const std::vector<std::string>& values) {
@@ -122,6 +150,7 @@ struct Observation {
     std::optional<PropertyMap> solved;
     std::optional<RunRecord> final;
     std::optional<std::string> failure;
+    std::optional<std::string> malformed;  // what was wrong with bytes on the result pipe
     std::vector<std::string> progressNames;
     std::vector<std::vector<std::string>> progress;
     ConsoleTail console;
@@ -148,6 +177,8 @@ struct Observation {
             case ChildMessage::Failed:
                 failure = decode<std::string>(frame.payload);
                 break;
+            default:
+                throw FrameError("a frame of unknown kind " + std::to_string(frame.kind));
         }
     }
 };
@@ -176,12 +207,12 @@ void watch(pid_t child, const ChildLimits& limits, int resultFd, int outputFd,
         start + std::chrono::duration_cast<Clock::duration>(
                     std::chrono::duration<double>(limits.timeLimit + limits.grace));
     const std::uint64_t cap = static_cast<std::uint64_t>(limits.memoryLimit * 1024 * 1024);
-    FrameReader frames;
+    FrameReader frames(kResultFrameLimit);
     bool resultOpen = true, outputOpen = true;
     std::optional<Clock::time_point> exitedAt;
     auto stop = [&](Termination reason) {
         if (!seen.killedFor) seen.killedFor = reason;
-        killProcessGroup(child);
+        killDescendants();
     };
     auto lastLook = start;
     while (!seen.final) {
@@ -189,10 +220,10 @@ void watch(pid_t child, const ChildLimits& limits, int resultFd, int outputFd,
             seen.reaped = true;
             exitedAt = Clock::now();
             seen.seconds = std::chrono::duration<double>(*exitedAt - start).count();
-            killProcessGroup(child);  // what it started in its group goes with it
         }
-        // Gone: take what is still in the pipes (descendants that left its process group may
-        // hold them open for a while).
+        // Gone: what it started goes with it (every pass, for those forked meanwhile), so
+        // that pipes they hold close; take what is still in them.
+        if (exitedAt) killDescendants();
         if (exitedAt &&
             ((!resultOpen && !outputOpen) || Clock::now() - *exitedAt > kDrainAfterExit))
             break;
@@ -204,10 +235,18 @@ void watch(pid_t child, const ChildLimits& limits, int resultFd, int outputFd,
             poll(fds, count, static_cast<int>(kWatchInterval.count()));
         else
             std::this_thread::sleep_for(std::chrono::milliseconds(1));
-        if (resultOpen)
-            resultOpen = drain(
-                resultFd, [&](const char* bytes, std::size_t size) { frames.append(bytes, size); });
-        while (auto frame = frames.next()) seen.take(*frame);
+        if (resultOpen) {
+            try {
+                resultOpen = drain(resultFd, [&](const char* bytes, std::size_t size) {
+                    for (const Frame& frame : frames.append(bytes, size)) seen.take(frame);
+                });
+            } catch (const std::exception& e) {  // bytes no run of ours writes
+                if (seen.final) break;           // what came after its record is ignored
+                seen.malformed = e.what();
+                resultOpen = false;
+                stop(Termination::MalformedResult);
+            }
+        }
         if (outputOpen)
             outputOpen = drain(outputFd, [&](const char* bytes, std::size_t size) {
                 seen.console.append(bytes, size);
@@ -216,9 +255,9 @@ void watch(pid_t child, const ChildLimits& limits, int resultFd, int outputFd,
         if (exitedAt || now - lastLook < kWatchInterval) continue;
         lastLook = now;
         if (now >= deadline) stop(Termination::HardTimeout);
-        if (treeResidentBytes(child, baselineRss) > cap) stop(Termination::MemoryLimit);
+        if (descendantsResidentBytes(baselineRss) > cap) stop(Termination::MemoryLimit);
     }
-    if (seen.final) killProcessGroup(child);  // it is done; its exit is reaped later
+    if (seen.final) killDescendants();  // it is done; its exit is reaped later
 }
 
 // One record from what was seen, with a truthful status and termination reason.
@@ -248,8 +287,10 @@ RunRecord recordOf(const Task& task, Observation& seen) {
     } else {
         termination = Termination::ExitWithoutResult;
     }
+    // A run that sent bytes that are no result is a crash, whatever it said before.
+    const bool solveReturned = seen.solved && termination != Termination::MalformedResult;
     if (termination != Termination::Completed && !seen.final)
-        markUnfinished(properties, termination, seen.solved.has_value(), seen.seconds);
+        markUnfinished(properties, termination, solveReturned, seen.seconds);
     else
         properties["termination ENUM"] = std::to_string(static_cast<int>(termination));
     // The run process's peak resident set and its CPU time: what it measured of itself at
@@ -261,6 +302,9 @@ RunRecord recordOf(const Task& task, Observation& seen) {
     if (termination != Termination::Completed) {
         record.consoleTail = seen.console.text();
         if (seen.failure) record.consoleTail += "\nbench_mpi: " + *seen.failure + "\n";
+        if (seen.malformed)
+            record.consoleTail += "\nbench_mpi: the run's process sent a malformed result (" +
+                                  *seen.malformed + "); it was killed\n";
     }
     return record;
 }
@@ -278,26 +322,25 @@ void markUnfinished(PropertyMap& properties, Termination termination, bool solve
     properties.emplace("time REAL", formatReal(seconds));
 }
 
-RunRecord wedgedHelperRecord(const Task& task, double seconds, double answerWithinSeconds) {
+RunRecord unansweredRecord(const Task& task, Termination termination, double seconds,
+                           const std::string& why) {
     RunRecord record;
     record.taskId = task.id;
     record.properties["task id INTEGER"] = std::to_string(task.id);
     record.properties["run seed INTEGER"] = std::to_string(task.seed);
-    markUnfinished(record.properties, Termination::HardTimeout, false, seconds);
-    record.consoleTail = "bench_mpi: the sandbox helper did not answer within " +
-                         formatReal(answerWithinSeconds) +
-                         " s (time_limit + grace + margin), twice: each time it was killed with "
-                         "this run and replaced\n";
+    markUnfinished(record.properties, termination, false, seconds);
+    record.consoleTail = why;
     return record;
+}
+
+IsolatedRuns::IsolatedRuns() {
+    // Whatever a run starts stays below this process, to be counted and ended with the run.
+    prctl(PR_SET_CHILD_SUBREAPER, 1);
 }
 
 IsolatedRuns::~IsolatedRuns() { finish(); }
 
-void IsolatedRuns::finish() {
-    if (unreaped_ > 0) waitpid(unreaped_, nullptr, 0);  // it was sent SIGKILL
-    unreaped_ = -1;
-    killAndReapOrphans();
-}
+void IsolatedRuns::finish() { killAndReapDescendants(); }
 
 RunRecord IsolatedRuns::run(TaskRunner& runner, const Task& task) {
     finish();
@@ -306,7 +349,6 @@ RunRecord IsolatedRuns::run(TaskRunner& runner, const Task& task) {
     runner.problem(task.experiment);  // built here, shared by every child
     const Pipe result = makePipe();
     const Pipe output = makePipe();
-    const std::uint64_t dataAtFork = dataSegmentBytes(getpid());
     std::cout.flush();
     std::fflush(nullptr);  // nothing of the helper's buffers may be printed twice
     const pid_t child = fork();
@@ -314,7 +356,7 @@ RunRecord IsolatedRuns::run(TaskRunner& runner, const Task& task) {
     if (child == 0) {
         close(result.read);
         close(output.read);
-        runChild(runner, task, dataAtFork, result.write, output.write);
+        runChild(runner, task, result.write, output.write);
     }
     setpgid(child, child);  // also here, so that a kill never races the child's own call
     // What the run inherited: the child's own resident set just after fork (the pages whose
@@ -329,10 +371,7 @@ RunRecord IsolatedRuns::run(TaskRunner& runner, const Task& task) {
     watch(child, limits, result.read, output.read, inheritedRss, seen);
     close(result.read);
     close(output.read);
-    if (seen.reaped)
-        killAndReapOrphans();
-    else
-        unreaped_ = child;
+    if (seen.reaped) finish();  // else it had reported: it is reaped at the next run's start
     return recordOf(task, seen);
 }
 

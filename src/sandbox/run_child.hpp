@@ -39,14 +39,16 @@ struct ChildLimits {
 void markUnfinished(PropertyMap& properties, Termination termination, bool solveReturned,
                     double seconds);
 
-// The record of a run whose helper did not answer in time: a hard timeout, saying why.
-RunRecord wedgedHelperRecord(const Task& task, double seconds, double answerWithinSeconds);
+// The record of a run whose helper gave no answer (it stalled, died, ...): `termination`,
+// the seconds it had, and a console tail that says why.
+RunRecord unansweredRecord(const Task& task, Termination termination, double seconds,
+                           const std::string& why);
 
 // Runs tasks, each in a fresh child process forked from this one (so the problems already
 // built here are shared copy-on-write), and watches each until it has reported or is gone.
 class IsolatedRuns {
   public:
-    IsolatedRuns() = default;
+    IsolatedRuns();  // makes this process a child subreaper
     ~IsolatedRuns();
     IsolatedRuns(const IsolatedRuns&) = delete;
     IsolatedRuns& operator=(const IsolatedRuns&) = delete;
@@ -55,12 +57,9 @@ class IsolatedRuns {
     // before the fork, so no run pays for loading meshes.
     RunRecord run(TaskRunner& runner, const Task& task);
 
-    // Waits for the last run's process (sent SIGKILL once it had reported) and ends whatever
-    // it left behind. Each run() starts with this; the destructor ends with it.
+    // Ends and reaps the last run's process (sent SIGKILL once it had reported) and
+    // whatever it left behind. Each run() starts with this; the destructor ends with it.
     void finish();
-
-  private:
-    pid_t unreaped_ = -1;
 };
 
 }  // namespace bench_mpi::sandbox

@@ -2,13 +2,16 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sched.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/mount.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <optional>
@@ -36,7 +39,108 @@ int aboveHelperDescriptors(int fd) {
     return moved;
 }
 
+// What the child of clone() does, all of it prepared beforehand: it shares the worker's
+// memory until it calls execve, so it may make system calls and nothing else.
+struct NamespaceLaunch {
+    const char* program = nullptr;  // nullptr: a probe, which ends once its /proc is mounted
+    char** argv = nullptr;
+    char** environment = nullptr;
+    int taskFd = -1, resultFd = -1;
+    int error = 0;  // errno of the step that failed, written by the child
+};
+
+// The first process of a new PID namespace and mount namespace: it mounts a /proc of its
+// own, so that the pids the helper reads there are those of its namespace.
+int launchInNamespace(void* argument) {
+    NamespaceLaunch& launch = *static_cast<NamespaceLaunch*>(argument);
+    // Private first: the new /proc must not propagate to the system's mounts.
+    if (mount(nullptr, "/", nullptr, MS_REC | MS_PRIVATE, nullptr) != 0 ||
+        mount("proc", "/proc", "proc", MS_NOSUID | MS_NODEV | MS_NOEXEC, nullptr) != 0) {
+        launch.error = errno;
+        _exit(127);
+    }
+    if (!launch.program) _exit(0);
+    if (dup2(launch.taskFd, sandbox::kHelperTaskFd) < 0 ||
+        dup2(launch.resultFd, sandbox::kHelperResultFd) < 0) {
+        launch.error = errno;
+        _exit(127);
+    }
+    execve(launch.program, launch.argv, launch.environment);
+    launch.error = errno;
+    _exit(127);
+}
+
+// Starts `launch` as PID 1 of new PID and mount namespaces; -1 if the kernel does not allow
+// it (no privilege, no namespaces) or the child could not get its /proc.
+pid_t cloneIntoNamespace(NamespaceLaunch& launch) {
+    std::vector<char> stack(64 * 1024);
+    // Every signal blocked meanwhile: no handler of the worker may run in the child, which
+    // shares its memory. The helper unblocks them as it starts.
+    sigset_t all, old;
+    sigfillset(&all);
+    pthread_sigmask(SIG_SETMASK, &all, &old);
+    const pid_t pid = clone(launchInNamespace, stack.data() + stack.size(),
+                            CLONE_NEWPID | CLONE_NEWNS | CLONE_VM | CLONE_VFORK | SIGCHLD, &launch);
+    pthread_sigmask(SIG_SETMASK, &old, nullptr);
+    if (pid > 0 && launch.error != 0) {
+        waitpid(pid, nullptr, 0);
+        return -1;
+    }
+    return pid;
+}
+
+bool pidNamespacesWork() {
+    NamespaceLaunch probe;
+    const pid_t pid = cloneIntoNamespace(probe);
+    if (pid < 0) return false;
+    int status = 0;
+    return waitpid(pid, &status, 0) == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+// Writes a frame to the helper. A helper that is gone makes it an error (EPIPE), never the
+// worker's death: SIGPIPE is blocked in this thread for the write, and one it raised is taken
+// before the signal is unblocked.
+void writeToHelper(int fd, sandbox::HelperMessage kind, const std::string& payload) {
+    sigset_t pipeSignal, old;
+    sigemptyset(&pipeSignal);
+    sigaddset(&pipeSignal, SIGPIPE);
+    pthread_sigmask(SIG_BLOCK, &pipeSignal, &old);
+    std::optional<std::runtime_error> failed;
+    try {
+        writeFrame(fd, static_cast<int>(kind), payload);
+    } catch (const std::runtime_error& e) {
+        failed = e;
+        const timespec now{0, 0};
+        sigtimedwait(&pipeSignal, nullptr, &now);
+    }
+    pthread_sigmask(SIG_SETMASK, &old, nullptr);
+    if (failed) throw *failed;
+}
+
+// A job error the helper met (a mesh missing on this node): the worker's failure, not the
+// helper's, so it goes past the attempts' handling to the worker.
+class HelperJobFailure : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+std::string describeExit(int status) {
+    if (WIFSIGNALED(status)) return "was killed by signal " + std::to_string(WTERMSIG(status));
+    return "exited with status " + std::to_string(WEXITSTATUS(status));
+}
+
 }  // namespace
+
+const char* isolationName(SandboxIsolation isolation) {
+    return isolation == SandboxIsolation::PidNamespace ? "pid namespace" : "subreaper";
+}
+
+SandboxIsolation sandboxIsolation() {
+    if (const char* off = std::getenv(kNoPidNamespaceVariable); off && *off)
+        return SandboxIsolation::Subreaper;
+    static const bool namespaces = pidNamespacesWork();
+    return namespaces ? SandboxIsolation::PidNamespace : SandboxIsolation::Subreaper;
+}
 
 std::string currentExecutable() {
     std::error_code error;
@@ -52,7 +156,8 @@ struct Sandbox::Helper {
     int resultFd = -1;  // read end
 };
 
-Sandbox::Sandbox(const std::string& program, const JobSource& job) : program_(program), job_(job) {
+Sandbox::Sandbox(const std::string& program, const JobSource& job)
+    : program_(program), job_(job), isolation_(sandboxIsolation()) {
     startHelper();
 }
 
@@ -62,10 +167,6 @@ void Sandbox::startHelper() {
     if (pipe2(tasks, O_CLOEXEC) != 0 || pipe2(results, O_CLOEXEC) != 0) throw systemError("pipe");
     const int helperTasks = aboveHelperDescriptors(tasks[0]);
     const int helperResults = aboveHelperDescriptors(results[1]);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_adddup2(&actions, helperTasks, sandbox::kHelperTaskFd);
-    posix_spawn_file_actions_adddup2(&actions, helperResults, sandbox::kHelperResultFd);
     std::string argument = kSandboxHelperArgument;
     char* argv[] = {const_cast<char*>(program_.c_str()), argument.data(), nullptr};
     // Every symbol bound when the helper starts: with lazy binding each run's process would
@@ -74,9 +175,22 @@ void Sandbox::startHelper() {
     std::vector<char*> environment{bindNow.data()};
     for (char** variable = environ; *variable; ++variable) environment.push_back(*variable);
     environment.push_back(nullptr);
-    const int failed =
-        posix_spawn(&helper_->pid, program_.c_str(), &actions, nullptr, argv, environment.data());
-    posix_spawn_file_actions_destroy(&actions);
+    int failed = 0;
+    if (isolation_ == SandboxIsolation::PidNamespace) {
+        NamespaceLaunch launch{program_.c_str(), argv, environment.data(), helperTasks,
+                               helperResults};
+        helper_->pid = cloneIntoNamespace(launch);
+        if (helper_->pid < 0) isolation_ = SandboxIsolation::Subreaper;
+    }
+    if (isolation_ == SandboxIsolation::Subreaper) {
+        posix_spawn_file_actions_t actions;
+        posix_spawn_file_actions_init(&actions);
+        posix_spawn_file_actions_adddup2(&actions, helperTasks, sandbox::kHelperTaskFd);
+        posix_spawn_file_actions_adddup2(&actions, helperResults, sandbox::kHelperResultFd);
+        failed = posix_spawn(&helper_->pid, program_.c_str(), &actions, nullptr, argv,
+                             environment.data());
+        posix_spawn_file_actions_destroy(&actions);
+    }
     close(helperTasks);
     close(helperResults);
     helper_->taskFd = tasks[1];
@@ -85,7 +199,7 @@ void Sandbox::startHelper() {
         errno = failed;
         throw systemError("cannot start the sandbox helper " + program_);
     }
-    writeFrame(helper_->taskFd, static_cast<int>(sandbox::HelperMessage::Job), encode(job_));
+    writeToHelper(helper_->taskFd, sandbox::HelperMessage::Job, encode(job_));
 }
 
 void Sandbox::endHelper() {
@@ -106,51 +220,120 @@ void Sandbox::reapAbandoned() {
     abandoned_ = std::move(left);
 }
 
-std::optional<RunRecord> Sandbox::runOnHelper(const Task& task, double answerWithinSeconds) {
-    writeFrame(helper_->taskFd, static_cast<int>(sandbox::HelperMessage::Task), encode(task));
+Sandbox::Attempt Sandbox::runOnHelper(const Task& task, double answerWithinSeconds) {
+    try {
+        writeToHelper(helper_->taskFd, sandbox::HelperMessage::Task, encode(task));
+    } catch (const std::runtime_error& e) {
+        return failedHelper(
+            "the sandbox helper could not be given the task (" + std::string(e.what()) + ")", true);
+    }
     pollfd result{helper_->resultFd, POLLIN, 0};
     int ready;
     do ready = poll(&result, 1, static_cast<int>(answerWithinSeconds * 1000));
     while (ready < 0 && errno == EINTR);
     if (ready == 0) {
-        replaceHelper();
-        return std::nullopt;
+        Attempt stalled = failedHelper(
+            "the sandbox helper did not answer within " + formatReal(answerWithinSeconds) + " s",
+            false);
+        stalled.stalled = true;
+        return stalled;
     }
-    const auto frame = readFrame(helper_->resultFd);
-    if (!frame) throw std::runtime_error("the sandbox helper ended unexpectedly");
-    if (frame->kind == static_cast<int>(sandbox::HelperMessage::Failure))
-        throw std::runtime_error(decode<std::string>(frame->payload));
-    return decode<RunRecord>(frame->payload);
+    std::optional<Frame> frame;
+    try {
+        frame = readFrame(helper_->resultFd, kResultFrameLimit);
+    } catch (const std::exception& e) {
+        return failedHelper(
+            "the sandbox helper's answer could not be read (" + std::string(e.what()) + ")", false);
+    }
+    if (!frame) return failedHelper("the sandbox helper ended before it answered", true);
+    try {
+        switch (static_cast<sandbox::HelperMessage>(frame->kind)) {
+            case sandbox::HelperMessage::JobFailure:
+                throw HelperJobFailure(decode<std::string>(frame->payload));
+            case sandbox::HelperMessage::HelperFailure:
+                return failedHelper("the sandbox helper could not run it (" +
+                                        decode<std::string>(frame->payload) + ")",
+                                    true);
+            case sandbox::HelperMessage::Result: {
+                RunRecord record = decode<RunRecord>(frame->payload);
+                if (record.taskId != task.id)
+                    return failedHelper("the sandbox helper answered for task " +
+                                            std::to_string(record.taskId) + ", not " +
+                                            std::to_string(task.id),
+                                        false);
+                return Attempt{std::move(record), false, {}};
+            }
+            default:
+                return failedHelper("the sandbox helper answered with a frame of unknown kind " +
+                                        std::to_string(frame->kind),
+                                    false);
+        }
+    } catch (const HelperJobFailure&) {
+        throw;
+    } catch (const std::exception& e) {
+        return failedHelper(
+            "the sandbox helper's answer was malformed (" + std::string(e.what()) + ")", false);
+    }
+}
+
+Sandbox::Attempt Sandbox::failedHelper(const std::string& what, bool hasEnded) {
+    std::string told = what;
+    if (hasEnded) {
+        // Gone or going: the pipe's end, or its own last word. Its status says how it ended.
+        int status = 0;
+        kill(helper_->pid, SIGKILL);
+        if (waitpid(helper_->pid, &status, 0) == helper_->pid)
+            told += "; it " + describeExit(status);
+        helper_->pid = -1;
+    }
+    replaceHelper();
+    Attempt attempt;
+    attempt.failure = told;
+    return attempt;
 }
 
 void Sandbox::replaceHelper() {
-    // Its run goes with it: the run's process dies with its helper (PR_SET_PDEATHSIG).
+    // Its run goes with it: the run's process dies with its helper (PR_SET_PDEATHSIG), and in
+    // a PID namespace everything in it dies with the helper, its init.
     // It is not waited for: a process stuck in the kernel can take long to die of SIGKILL.
-    kill(helper_->pid, SIGKILL);
+    if (helper_->pid > 0) {
+        kill(helper_->pid, SIGKILL);
+        abandoned_.push_back(helper_->pid);
+    }
     close(helper_->taskFd);
     close(helper_->resultFd);
-    abandoned_.push_back(helper_->pid);
     startHelper();
 }
 
 RunRecord Sandbox::run(const Task& task, double answerWithinSeconds) {
     reapAbandoned();
-    if (auto record = runOnHelper(task, answerWithinSeconds)) return *record;
-    // A helper that stalls once is far likelier the machine's doing (a process stuck in the
-    // kernel) than the planner's, and a timeout recorded for it would be a made-up result:
-    // the run starts again, with its seed, on the new helper.
-    const std::string firstAttempt = "bench_mpi: the sandbox helper did not answer within " +
-                                     formatReal(answerWithinSeconds) +
-                                     " s; it was killed with this run and replaced, and the run "
-                                     "was started again\n";
+    Attempt first = runOnHelper(task, answerWithinSeconds);
+    if (first.record) return *first.record;
+    // A helper that fails once is far likelier the machine's doing (a process stuck in the
+    // kernel, a fork refused) than the planner's, and a result recorded for it would be a
+    // made-up one: the run starts again, with its seed, on the new helper.
+    const std::string firstAttempt =
+        "bench_mpi: " + first.failure +
+        "; it was killed with this run and replaced, and the run was started again\n";
     const auto start = std::chrono::steady_clock::now();
-    if (auto record = runOnHelper(task, answerWithinSeconds)) {
-        record->consoleTail = firstAttempt + record->consoleTail;
-        return *record;
+    Attempt second = runOnHelper(task, answerWithinSeconds);
+    if (second.record) {
+        second.record->consoleTail = firstAttempt + second.record->consoleTail;
+        return *second.record;
     }
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return sandbox::wedgedHelperRecord(task, seconds, answerWithinSeconds);
+    if (first.stalled && second.stalled)
+        return sandbox::unansweredRecord(
+            task, Termination::HardTimeout, seconds,
+            "bench_mpi: the sandbox helper did not answer within " +
+                formatReal(answerWithinSeconds) +
+                " s (time_limit + grace + margin), twice: each time it was killed with this "
+                "run and replaced\n");
+    return sandbox::unansweredRecord(task, Termination::SandboxFailure, seconds,
+                                     "bench_mpi: the sandbox helper failed twice on this run, and "
+                                     "each time it was replaced. First: " +
+                                         first.failure + ". Then: " + second.failure + ".\n");
 }
 
 }  // namespace bench_mpi

@@ -1,6 +1,8 @@
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <climits>
 #include <cstring>
 
 #include "bench_mpi/wire.hpp"
@@ -17,6 +19,16 @@ struct FrameHeader {
 
 std::runtime_error systemError(const char* what) {
     return std::runtime_error(std::string(what) + ": " + std::strerror(errno));
+}
+
+// The header's checks, before a byte of its payload is allocated: a size within the limit
+// (so no sum with it can wrap) and a kind that is an int.
+void checkHeader(const FrameHeader& header, std::uint64_t maxPayload) {
+    if (header.size > maxPayload)
+        throw FrameError("a frame of " + std::to_string(header.size) +
+                         " bytes, over the limit of " + std::to_string(maxPayload));
+    if (header.kind < INT_MIN || header.kind > INT_MAX)
+        throw FrameError("a frame of kind " + std::to_string(header.kind));
 }
 
 void writeAll(int fd, const char* bytes, std::size_t size) {
@@ -58,23 +70,45 @@ void writeFrame(int fd, int kind, const std::string& payload) {
     writeAll(fd, frame.data(), frame.size());
 }
 
-std::optional<Frame> readFrame(int fd) {
+std::optional<Frame> readFrame(int fd, std::uint64_t maxPayload) {
     FrameHeader header{};
     if (!readAll(fd, reinterpret_cast<char*>(&header), sizeof header)) return {};
+    checkHeader(header, maxPayload);
     Frame frame{static_cast<int>(header.kind), std::string(header.size, '\0')};
     if (header.size > 0 && !readAll(fd, frame.payload.data(), header.size))
         throw std::runtime_error("pipe closed in the middle of a message");
     return frame;
 }
 
-std::optional<Frame> FrameReader::next() {
-    FrameHeader header{};
-    if (buffer_.size() < sizeof header) return {};
-    std::memcpy(&header, buffer_.data(), sizeof header);
-    if (buffer_.size() < sizeof header + header.size) return {};
-    Frame frame{static_cast<int>(header.kind), buffer_.substr(sizeof header, header.size)};
-    buffer_.erase(0, sizeof header + header.size);
-    return frame;
+std::vector<Frame> FrameReader::append(const char* bytes, std::size_t size) {
+    // Takes only the bytes the frame under way still lacks, so the buffer never holds more.
+    const auto take = [&](std::size_t wanted) {
+        const std::size_t taken = std::min(wanted, size);
+        buffer_.append(bytes, taken);
+        bytes += taken;
+        size -= taken;
+    };
+    const auto header = [this] {
+        FrameHeader header{};
+        std::memcpy(&header, buffer_.data(), sizeof header);
+        return header;
+    };
+    std::vector<Frame> frames;
+    while (size > 0) {
+        if (buffer_.size() < sizeof(FrameHeader)) {
+            take(sizeof(FrameHeader) - buffer_.size());
+            if (buffer_.size() < sizeof(FrameHeader)) break;
+            checkHeader(header(), maxPayload_);
+        }
+        const std::size_t frameBytes = sizeof(FrameHeader) + header().size;
+        take(frameBytes - buffer_.size());
+        if (buffer_.size() == frameBytes) {
+            frames.push_back(
+                {static_cast<int>(header().kind), buffer_.substr(sizeof(FrameHeader))});
+            buffer_.clear();
+        }
+    }
+    return frames;
 }
 
 }  // namespace bench_mpi

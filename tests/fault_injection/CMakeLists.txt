@@ -7,6 +7,8 @@ function(bench_mpi_test_plugin name source)
 endfunction()
 
 bench_mpi_test_plugin(bench_mpi_fault_planners fault_planners.cpp)
+# Some write bench_mpi's own frames (forged ones).
+target_link_libraries(bench_mpi_fault_planners PRIVATE Boost::serialization)
 # Its planners must misbehave for real: UBSan would stop the null write before it segfaults.
 if(BENCH_MPI_SANITIZE)
     target_compile_options(bench_mpi_fault_planners PRIVATE -fno-sanitize=all)

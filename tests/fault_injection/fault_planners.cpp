@@ -2,7 +2,11 @@
 // planner does. Each solve() does exactly the one thing its comment says. Most of them kill,
 // hang or flood the process that runs them: never run them in a test's own process.
 
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/mman.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -10,12 +14,16 @@
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <fstream>
+#include <iterator>
 #include <stdexcept>
 #include <thread>
 #include <vector>
 
 #include <ompl/base/Planner.h>
 #include <bench_mpi/plugin.hpp>
+#include <bench_mpi/records.hpp>
+#include <bench_mpi/wire.hpp>
 
 namespace fault_injection {
 namespace {
@@ -190,6 +198,190 @@ class StopsHelperOncePlanner : public ob::Planner {
     }
 };
 
+// The processes the planners below start are named (their comm, as pgrep sees it) so that a
+// test can tell whether any of them is left.
+void nameThisProcess(const char* name) { prctl(PR_SET_NAME, name); }
+
+// A new session in a forked child, as a daemon starts: out of the run's process group.
+pid_t forkIntoNewSession(const char* name) {
+    const pid_t child = fork();
+    if (child == 0) {
+        setsid();
+        nameThisProcess(name);
+    }
+    return child;
+}
+
+// A frame header as bench_mpi's wire format writes it (kind, then size).
+std::string frameHeader(std::int64_t kind, std::uint64_t size) {
+    std::string header(reinterpret_cast<const char*>(&kind), sizeof kind);
+    header.append(reinterpret_cast<const char*>(&size), sizeof size);
+    return header;
+}
+
+// Writes to every descriptor 0..1023, whatever it is, in order: a valid-looking header that
+// announces an 8 EB payload, a result frame (kind 3) of garbage, a frame of an unknown kind,
+// and a well-formed record claiming another task (task 424242, solved). Then behaves as Sleepy.
+class ForgeFramesPlanner : public ob::Planner {
+  public:
+    explicit ForgeFramesPlanner(const ob::SpaceInformationPtr& si)
+        : ob::Planner(si, "ForgeFrames") {}
+    ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
+        bench_mpi::RunRecord forged;
+        forged.taskId = 424242;
+        forged.properties = {{"solved BOOLEAN", "1"}, {"status ENUM", "6"}};
+        const std::string garbage(64, '\x5a');
+        const std::string frames[] = {
+            frameHeader(3, std::uint64_t{1} << 63),
+            frameHeader(3, garbage.size()) + garbage,
+            frameHeader(99, 0),
+            frameHeader(3, bench_mpi::encode(forged).size()) + bench_mpi::encode(forged),
+        };
+        for (int fd = 0; fd < 1024; ++fd)
+            for (const std::string& frame : frames)
+                if (write(fd, frame.data(), frame.size()) < 0) break;
+        return waitForTermination(ptc);
+    }
+};
+
+// Closes every descriptor it has, then behaves as Sleepy.
+class CloseFdsPlanner : public ob::Planner {
+  public:
+    explicit CloseFdsPlanner(const ob::SpaceInformationPtr& si) : ob::Planner(si, "CloseFds") {}
+    ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
+        close_range(0, ~0U, 0);
+        return waitForTermination(ptc);
+    }
+};
+
+// Whether this process is in its sandbox helper's PID namespace: its /proc's PID 1 is the
+// helper (outside one, PID 1 is the system's init).
+bool inTheHelpersPidNamespace() {
+    std::ifstream cmdline("/proc/1/cmdline");
+    const std::string text{std::istreambuf_iterator<char>(cmdline), {}};
+    return getppid() == 1 && text.find("--sandbox-helper") != std::string::npos;
+}
+
+// SIGKILL to its parent, the sandbox helper; inside the helper's PID namespace (where that
+// does nothing) also to every process it may signal (kill(-1): outside a namespace that
+// would be every process of the user, so it is done only inside). Then behaves as Sleepy.
+class KillsHelperPlanner : public ob::Planner {
+  public:
+    explicit KillsHelperPlanner(const ob::SpaceInformationPtr& si)
+        : ob::Planner(si, "KillsHelper") {}
+    ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
+        const bool contained = inTheHelpersPidNamespace();
+        kill(getppid(), SIGKILL);
+        if (contained) kill(-1, SIGKILL);
+        return waitForTermination(ptc);
+    }
+};
+
+// Opens its helper's pipe to the worker through /proc/<helper>/fd/4 and, if that works,
+// writes a well-formed answer there for another task (424242); then behaves as Sleepy.
+class ForgesHelperAnswerPlanner : public ob::Planner {
+  public:
+    explicit ForgesHelperAnswerPlanner(const ob::SpaceInformationPtr& si)
+        : ob::Planner(si, "ForgesHelperAnswer") {}
+    ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
+        const std::string pipe = "/proc/" + std::to_string(getppid()) + "/fd/4";
+        const int fd = open(pipe.c_str(), O_WRONLY);
+        if (fd >= 0) {
+            bench_mpi::RunRecord forged;
+            forged.taskId = 424242;
+            const std::string payload = bench_mpi::encode(forged);
+            const std::string frame = frameHeader(3, payload.size()) + payload;
+            if (write(fd, frame.data(), frame.size()) < 0) std::perror("forgeshelperanswer");
+            close(fd);
+        }
+        return waitForTermination(ptc);
+    }
+};
+
+// Leaves its process group and session as a daemon does (setsid, then fork, so that the
+// grandchild is orphaned), the grandchild touching 400 MB and sleeping forever; the run
+// itself waits for its termination condition, holding nothing.
+class EscapingBombPlanner : public ob::Planner {
+  public:
+    explicit EscapingBombPlanner(const ob::SpaceInformationPtr& si)
+        : ob::Planner(si, "EscapingBomb") {}
+    ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
+        const pid_t child = forkIntoNewSession("fault_bomb");
+        if (child == 0) {
+            if (fork() == 0) {
+                // mmap and memset, not new: a forked child of threads may only make safe calls.
+                constexpr std::size_t kBytes = std::size_t{400} << 20;
+                void* memory = mmap(nullptr, kBytes, PROT_READ | PROT_WRITE,
+                                    MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+                if (memory != MAP_FAILED) std::memset(memory, 1, kBytes);
+                for (;;) pause();
+            }
+            _exit(0);
+        }
+        waitpid(child, nullptr, 0);
+        return waitForTermination(ptc);
+    }
+};
+
+// A chain of three daemons, each in a session of its own and the parent of the next, that
+// sleep forever; then behaves as Sleepy.
+class DaemonsPlanner : public ob::Planner {
+  public:
+    explicit DaemonsPlanner(const ob::SpaceInformationPtr& si) : ob::Planner(si, "Daemons") {}
+    ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
+        for (int depth = 0; depth < 3; ++depth)
+            if (forkIntoNewSession("fault_daemon") != 0) {
+                if (depth > 0)
+                    for (;;) pause();
+                break;
+            }
+        return waitForTermination(ptc);
+    }
+};
+
+// Leaves the run's process group (a spinning child in a group of its own, and the run itself
+// in its helper's), then spins forever, never polling the termination condition.
+class LeavesGroupPlanner : public ob::Planner {
+  public:
+    explicit LeavesGroupPlanner(const ob::SpaceInformationPtr& si)
+        : ob::Planner(si, "LeavesGroup") {}
+    ob::PlannerStatus solve(const ob::PlannerTerminationCondition&) override {
+        if (fork() == 0) {
+            setpgid(0, 0);
+            nameThisProcess("fault_spinner");
+            spinForever();
+        }
+        setpgid(0, getpgid(getppid()));
+        spinForever();
+    }
+};
+
+// Reserves 8 GB (malloc) without touching it, then behaves as Sleepy: resident memory is what
+// a run uses, not what it reserves.
+class UntouchedPlanner : public ob::Planner {
+  public:
+    explicit UntouchedPlanner(const ob::SpaceInformationPtr& si) : ob::Planner(si, "Untouched") {}
+    ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
+        void* volatile reserved = std::malloc(std::size_t{8} << 30);
+        if (!reserved) return ob::PlannerStatus::ABORT;  // the node refused: not this test
+        const ob::PlannerStatus status = waitForTermination(ptc);
+        std::free(reserved);
+        return status;
+    }
+};
+
+// Starts a child in a session of its own that keeps the run's descriptors (its result and
+// output pipes) open and sleeps forever; then behaves as Sleepy.
+class HoldsPipesPlanner : public ob::Planner {
+  public:
+    explicit HoldsPipesPlanner(const ob::SpaceInformationPtr& si) : ob::Planner(si, "HoldsPipes") {}
+    ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
+        if (forkIntoNewSession("fault_holder") == 0)
+            for (;;) pause();
+        return waitForTermination(ptc);
+    }
+};
+
 // The well-behaved reference: polls the termination condition every 1 ms, finds nothing.
 class SleepyPlanner : public ob::Planner {
   public:
@@ -227,4 +419,14 @@ BENCH_MPI_PLUGIN_PLANNERS({
     {"stopshelper", "fault_injection::StopsHelperPlanner", fi::allocate<fi::StopsHelperPlanner>},
     {"stopshelperonce", "fault_injection::StopsHelperOncePlanner",
      fi::allocate<fi::StopsHelperOncePlanner>},
+    {"forgeframes", "fault_injection::ForgeFramesPlanner", fi::allocate<fi::ForgeFramesPlanner>},
+    {"closefds", "fault_injection::CloseFdsPlanner", fi::allocate<fi::CloseFdsPlanner>},
+    {"killshelper", "fault_injection::KillsHelperPlanner", fi::allocate<fi::KillsHelperPlanner>},
+    {"escapingbomb", "fault_injection::EscapingBombPlanner", fi::allocate<fi::EscapingBombPlanner>},
+    {"daemons", "fault_injection::DaemonsPlanner", fi::allocate<fi::DaemonsPlanner>},
+    {"leavesgroup", "fault_injection::LeavesGroupPlanner", fi::allocate<fi::LeavesGroupPlanner>},
+    {"forgeshelperanswer", "fault_injection::ForgesHelperAnswerPlanner",
+     fi::allocate<fi::ForgesHelperAnswerPlanner>},
+    {"untouched", "fault_injection::UntouchedPlanner", fi::allocate<fi::UntouchedPlanner>},
+    {"holdspipes", "fault_injection::HoldsPipesPlanner", fi::allocate<fi::HoldsPipesPlanner>},
 })

@@ -69,7 +69,9 @@ class RunInChild : public ::testing::Test {
         return terminationNames().at(std::stoi(run.properties.at("termination ENUM")));
     }
 
-    // Once the next run has started (or the runs have ended), nothing of a run is left.
+    // Once the next run has started (or the runs have ended), nothing of a run is left: not
+    // below this process (a child subreaper, to which whatever left its parent came), and
+    // not a zombie.
     void expectNoChildLeft() {
         runs_.finish();
         const auto tasks = "/proc/" + std::to_string(getpid()) + "/task";
@@ -207,6 +209,75 @@ TEST_F(RunInChild, ProgressSamplesTakenBeforeAKillAreKept) {
     // Samples every 0.05 s for 0.5 s.
     EXPECT_GE(record.progress.size(), 8u);
     EXPECT_LE(record.progress.size(), 10u);
+}
+
+// A run's process holds its result pipe, its output pipe and /dev/null, and nothing else:
+// whatever it writes to any descriptor reaches only those, and bytes on the result pipe that
+// are no frame of its own cost that run alone.
+TEST_F(RunInChild, ForgedFramesOnEveryDescriptorAreAMalformedResult) {
+    const RunRecord record = run("forgeframes");
+    EXPECT_EQ(record.properties.at("status ENUM"), "7");
+    EXPECT_EQ(termination(record), "malformed result");
+    EXPECT_EQ(record.properties.at("task id INTEGER"), "5");
+    EXPECT_EQ(record.taskId, 5u);
+    EXPECT_EQ(record.properties.at("solved BOOLEAN"), "0");
+    // The first frame on its result pipe announced 8 EB: refused on its header.
+    EXPECT_NE(record.consoleTail.find("bench_mpi: the run's process sent a malformed result (a "
+                                      "frame of 9223372036854775808 bytes, over the limit of"),
+              std::string::npos)
+        << record.consoleTail;
+    // The same run again, behaving: the helper goes on as before.
+    EXPECT_EQ(termination(run("sleepy")), "completed");
+    expectNoChildLeft();
+}
+
+TEST_F(RunInChild, ARunThatClosesEveryDescriptorExitsWithoutResult) {
+    const RunRecord record = run("closefds");
+    EXPECT_EQ(record.properties.at("status ENUM"), "7");
+    EXPECT_EQ(termination(record), "exit without result");
+    expectNoChildLeft();
+}
+
+// A grandchild in a session of its own, orphaned, still counts against the run's cap.
+TEST_F(RunInChild, MemoryOfADaemonizedGrandchildCountsAgainstTheRunsCap) {
+    const RunRecord record = run("escapingbomb", 30, 1, 100);
+    EXPECT_EQ(record.properties.at("status ENUM"), "7");
+    EXPECT_EQ(termination(record), "memory limit");
+    expectNoChildLeft();
+}
+
+TEST_F(RunInChild, AChainOfDaemonsEndsWithTheRun) {
+    const RunRecord record = run("daemons");
+    EXPECT_EQ(termination(record), "completed");
+    EXPECT_EQ(record.properties.at("status ENUM"), "4");
+    expectNoChildLeft();
+}
+
+// Out of its process group, it is still killed at its limit, by the helper (not as a helper
+// that stopped answering).
+TEST_F(RunInChild, ARunThatLeavesItsProcessGroupIsStillKilledAtItsLimit) {
+    const RunRecord record = run("leavesgroup", 0.3, 0.2);
+    EXPECT_EQ(record.properties.at("status ENUM"), "4");
+    EXPECT_EQ(termination(record), "hard timeout");
+    EXPECT_GE(std::stod(record.properties.at("time REAL")), 0.5);
+    expectNoChildLeft();
+}
+
+TEST_F(RunInChild, MemoryReservedButNeverTouchedIsNotRefused) {
+    const RunRecord record = run("untouched", 0.3, 0.2, 100);
+    EXPECT_EQ(termination(record), "completed") << record.consoleTail;
+    EXPECT_EQ(record.properties.at("status ENUM"), "4");  // 3 (abort): malloc itself failed
+    EXPECT_LT(std::stod(record.properties.at("memory REAL")), 1024);
+    expectNoChildLeft();
+}
+
+// A process that keeps the run's pipes open and never ends does not hold the run up: it
+// completes, and the process is ended with it.
+TEST_F(RunInChild, AProcessHoldingTheRunsPipesDoesNotHoldTheRunUp) {
+    const RunRecord record = run("holdspipes");
+    EXPECT_EQ(termination(record), "completed");
+    EXPECT_EQ(record.properties.at("status ENUM"), "4");
+    expectNoChildLeft();
 }
 
 }  // namespace

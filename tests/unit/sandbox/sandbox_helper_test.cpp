@@ -2,11 +2,13 @@
 // helper stops answering.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include "bench_mpi/config.hpp"
 #include "bench_mpi/sandbox.hpp"
@@ -39,6 +41,19 @@ std::uint32_t plannerIndex(const JobSource& source, const std::string& name) {
     throw std::runtime_error("no planner " + name);
 }
 
+// Helpers started as subreapers while it lives: only then can a run signal its helper.
+class SubreaperHelpers {
+  public:
+    SubreaperHelpers() { setenv(kNoPidNamespaceVariable, "1", 1); }
+    ~SubreaperHelpers() { unsetenv(kNoPidNamespaceVariable); }
+    SubreaperHelpers(const SubreaperHelpers&) = delete;
+    SubreaperHelpers& operator=(const SubreaperHelpers&) = delete;
+};
+
+std::string terminationOf(const RunRecord& record) {
+    return terminationNames().at(std::stoi(record.properties.at("termination ENUM")));
+}
+
 double secondsSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -48,6 +63,7 @@ TEST(SandboxHelper, AHelperThatStallsOnceIsReplacedAndTheRunStartsAgainOnTheNewO
     const JobSource source = mazeJob(dir, "stopshelperonce =\n");
     const auto marker = dir.path() / "stopped-once";
     setenv("BENCH_MPI_FAULT_MARKER", marker.c_str(), 1);  // the helper inherits it
+    const SubreaperHelpers stoppable;
     Sandbox sandbox(BENCH_MPI_EXECUTABLE, source);
     unsetenv("BENCH_MPI_FAULT_MARKER");
     const auto start = std::chrono::steady_clock::now();
@@ -71,6 +87,7 @@ TEST(SandboxHelper, AHelperThatStallsOnceIsReplacedAndTheRunStartsAgainOnTheNewO
 TEST(SandboxHelper, ARunWhoseHelperStallsTwiceIsAHardTimeoutThatSaysWhy) {
     test::ScratchDir dir;
     const JobSource source = mazeJob(dir, "stopshelper =\nrrtconnect =\n");
+    const SubreaperHelpers stoppable;
     Sandbox sandbox(BENCH_MPI_EXECUTABLE, source);
     const auto start = std::chrono::steady_clock::now();
     const RunRecord wedged =
@@ -92,6 +109,70 @@ TEST(SandboxHelper, ARunWhoseHelperStallsTwiceIsAHardTimeoutThatSaysWhy) {
     EXPECT_EQ(next.properties.at("termination ENUM"),
               std::to_string(static_cast<int>(Termination::Completed)));
     EXPECT_EQ(next.properties.at("solved BOOLEAN"), "1");
+}
+
+TEST(SandboxHelper, AsRootItsHelpersArePid1OfAPidNamespace) {
+    if (getuid() != 0) GTEST_SKIP() << "PID namespaces need root (or a user namespace) here";
+    EXPECT_STREQ(isolationName(sandboxIsolation()), "pid namespace");
+    test::ScratchDir dir;
+    Sandbox sandbox(BENCH_MPI_EXECUTABLE, mazeJob(dir, "sleepy =\n"));
+    EXPECT_EQ(sandbox.isolation(), SandboxIsolation::PidNamespace);
+    const SubreaperHelpers subreapers;
+    EXPECT_STREQ(isolationName(sandboxIsolation()), "subreaper");
+}
+
+// In its helper's PID namespace a run can signal neither its helper (the namespace's init)
+// nor anything outside: it runs on as if it had not tried.
+TEST(SandboxHelper, InAPidNamespaceARunCannotKillItsHelper) {
+    test::ScratchDir dir;
+    const JobSource source = mazeJob(dir, "killshelper =\nrrtconnect =\n");
+    Sandbox sandbox(BENCH_MPI_EXECUTABLE, source);
+    if (sandbox.isolation() != SandboxIsolation::PidNamespace)
+        GTEST_SKIP() << "no PID namespace on this node";
+    const RunRecord record =
+        sandbox.run(Task{0, 0, plannerIndex(source, "killshelper"), 0, 11}, 30.0);
+    EXPECT_EQ(terminationOf(record), "completed") << record.consoleTail;
+    EXPECT_EQ(record.properties.at("status ENUM"), "4");
+    EXPECT_EQ(record.consoleTail, "");  // not started again
+}
+
+// As a subreaper its helper can be killed by a run: it is replaced, the run starts again,
+// and a run that kills the new helper too is a sandbox failure that says what happened.
+TEST(SandboxHelper, AHelperKilledTwiceIsASandboxFailureAndTheWorkerGoesOn) {
+    test::ScratchDir dir;
+    const JobSource source = mazeJob(dir, "killshelper =\nrrtconnect =\n");
+    const SubreaperHelpers killable;
+    Sandbox sandbox(BENCH_MPI_EXECUTABLE, source);
+    const RunRecord record =
+        sandbox.run(Task{0, 0, plannerIndex(source, "killshelper"), 0, 11}, 30.0);
+    EXPECT_EQ(record.taskId, 0u);
+    EXPECT_EQ(terminationOf(record), "sandbox failure");
+    EXPECT_EQ(record.properties.at("status ENUM"), "7");
+    EXPECT_EQ(record.properties.at("solved BOOLEAN"), "0");
+    EXPECT_EQ(record.properties.at("run seed INTEGER"), "11");
+    const std::string ended =
+        "the sandbox helper ended before it answered; it was killed by signal 9";
+    EXPECT_NE(record.consoleTail.find("First: " + ended), std::string::npos) << record.consoleTail;
+    EXPECT_NE(record.consoleTail.find("Then: " + ended), std::string::npos) << record.consoleTail;
+    const RunRecord next = sandbox.run(Task{1, 0, plannerIndex(source, "rrtconnect"), 0, 12}, 30.0);
+    EXPECT_EQ(terminationOf(next), "completed");
+    EXPECT_EQ(next.properties.at("solved BOOLEAN"), "1");
+}
+
+// Not even as root can a run open its helper's pipe to the worker through /proc: the helper
+// is not dumpable, and the run has no CAP_SYS_PTRACE.
+TEST(SandboxHelper, ARunCannotReachItsHelpersPipeToTheWorker) {
+    test::ScratchDir dir;
+    const JobSource source = mazeJob(dir, "forgeshelperanswer =\n");
+    for (const bool inNamespace : {true, false}) {
+        std::optional<SubreaperHelpers> subreapers;
+        if (!inNamespace) subreapers.emplace();
+        Sandbox sandbox(BENCH_MPI_EXECUTABLE, source);
+        const RunRecord record = sandbox.run(Task{0, 0, 0, 0, 11}, 30.0);
+        EXPECT_EQ(terminationOf(record), "completed")
+            << isolationName(sandbox.isolation()) << ": " << record.consoleTail;
+        EXPECT_EQ(record.consoleTail, "") << isolationName(sandbox.isolation());
+    }
 }
 
 }  // namespace
