@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# Planners that attack their sandbox (tests/data/hostile.cfg) beside normal ones, without and
+# with mpirun: exit 0, one row per task with the status and termination each attack earns,
+# the normal planners' results unchanged, and no process of the job left, however it hid.
+source "$(dirname "$0")/lib.sh"
+job="$SOURCE_DIR/tests/data/hostile.cfg"
+plugin=${FAULT_PLUGIN:?}
+runs=$((11 * 2))
+# Every process of these jobs carries this in its environment (helpers, runs and whatever
+# they start inherit it), whatever its name, group or session.
+mark="BENCH_MPI_HOSTILE_TEST=$$-$RANDOM"
+
+# Processes of the job still alive, and zombies of bench_mpi or of the planners' processes.
+left_behind() {
+    grep -lsz -F -x -- "$mark" /proc/[0-9]*/environ | cut -d/ -f3 | tr '\n' ' ' || true
+}
+zombies() { ps -eo stat=,pid=,comm= | awk '$1 ~ /^Z/ && $3 ~ /^(bench_mpi|fault_)/' || true; }
+planner_processes() { ps -eo pid=,comm= | awk '$2 ~ /^fault_(bomb|daemon|holder|spinner)$/' || true; }
+[ -z "$(planner_processes)" ] || fail "processes of fault planners alive before the test (run it alone)"
+
+# In its helper's PID namespace (as root here) a run cannot kill its helper; as a subreaper's
+# run it can, twice, and the run is a sandbox failure.
+killshelper="7 sandbox failure"
+[ "$(id -u)" -ne 0 ] || killshelper="4 completed"
+declare -A expected=(
+    [geometric_RRTConnect]="6 completed" [geometric_KPIECE1]="6 completed"
+    [geometric_ForgeFrames]="7 malformed result" [geometric_CloseFds]="7 exit without result"
+    [geometric_KillsHelper]="$killshelper" [geometric_EscapingBomb]="7 memory limit"
+    [geometric_Daemons]="4 completed" [geometric_LeavesGroup]="4 hard timeout"
+    [geometric_Untouched]="4 completed" [geometric_HoldsPipes]="4 completed"
+    [geometric_ForgesHelperAnswer]="4 completed"
+)
+
+check_database() {
+    local db=$1 label=$2
+    [ "$(sql "$db" "SELECT COUNT(*) FROM runs")" -eq $runs ] || fail "$label: not one row per task"
+    [ "$(sql "$db" "SELECT COUNT(DISTINCT task_id) FROM runs")" -eq $runs ] || fail "$label: a task twice"
+    while IFS='|' read -r name status termination; do
+        want=${expected[$name]:-}
+        [ -n "$want" ] || fail "$label: unexpected planner $name"
+        [ "$status $termination" = "$want" ] || fail "$label: $name ended '$status $termination', expected '$want'"
+    done < <(sql "$db" "SELECT p.name, r.status, e.description FROM runs r
+                        JOIN plannerConfigs p ON p.id = r.plannerid
+                        JOIN enums e ON e.name = 'termination' AND e.value = r.termination")
+    # The forged frames' runs say what was wrong with them (after the forged bytes they also
+    # wrote to stdout, NULs included: compared as bytes).
+    forged=$(sql "$db" "SELECT COUNT(*) FROM bench_console c JOIN runs r ON r.id = c.runid
+                        JOIN plannerConfigs p ON p.id = r.plannerid
+                        WHERE p.name = 'geometric_ForgeFrames'
+                        AND instr(CAST(c.output AS BLOB), CAST('sent a malformed result' AS BLOB)) > 0")
+    [ "$forged" -eq 2 ] || fail "$label: $forged of the forged frames' runs say why"
+    "${OMPL_ROUNDTRIP_CHECK:?}" "$db" "${db%.db}".*.log >/dev/null || fail "$label: round trip differs"
+    sql "$db" "SELECT r.task_id, r.status, r.graph_states, r.solution_length FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid WHERE p.name IN ('geometric_RRTConnect', 'geometric_KPIECE1') ORDER BY r.task_id" >"${db%.db}.normal"
+    [ -z "$(left_behind)" ] || fail "$label: processes of the job left behind: $(left_behind)"
+    [ -z "$(planner_processes)" ] || fail "$label: planners' processes left: $(planner_processes)"
+    [ -z "$(zombies)" ] || fail "$label: zombies: $(zombies)"
+    echo "$label: $runs rows, statuses and terminations as expected, nothing left running"
+}
+
+marked() { (export "${mark?}" && "$@"); }
+expect_exit 0 marked "$BENCH_MPI" --plugin "$plugin" --out "$SCRATCH/alone" "$job"
+check_database "$SCRATCH/alone.db" "without mpirun"
+expect_exit 0 marked run_mpi 3 "$BENCH_MPI" --plugin "$plugin" --order=ompl --out "$SCRATCH/farm" "$job"
+check_database "$SCRATCH/farm.db" "mpirun -n 3"
+diff "$SCRATCH/alone.normal" "$SCRATCH/farm.normal" || fail "normal planners' results changed"
