@@ -5,7 +5,7 @@
 // copy-on-write. The child seeds OMPL, runs the planner and streams what it learns (progress
 // samples as they are taken, the solve's properties once solve returns, then the whole
 // record) through a pipe of its own; its stdout and stderr go to another pipe, of which the
-// helper keeps the tail. The helper kills the child's whole process group at
+// helper keeps the tail. The helper kills the child and every process below it at
 // time_limit + grace or when it grows past mem_limit, reaps it with wait4, and turns what it
 // saw into exactly one RunRecord with a truthful status and termination reason. Whatever a
 // planner does costs that one run: never a forged result, a dead or hung worker, or a
