@@ -6,6 +6,7 @@
 #include <signal.h>
 #include <spawn.h>
 #include <sys/mount.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -123,6 +124,20 @@ class HelperJobFailure : public std::runtime_error {
   public:
     using std::runtime_error::runtime_error;
 };
+
+constexpr double kHelperEndSeconds = 10;
+
+// Whether the child ends (and is reaped) within `seconds`, and its wait status.
+bool endsWithin(pid_t child, double seconds, int& status) {
+    const int pidfd = static_cast<int>(syscall(SYS_pidfd_open, child, 0));
+    if (pidfd < 0) return false;
+    pollfd ended{pidfd, POLLIN, 0};
+    int ready;
+    do ready = poll(&ended, 1, static_cast<int>(seconds * 1000));
+    while (ready < 0 && errno == EINTR);
+    close(pidfd);
+    return ready > 0 && waitpid(child, &status, WNOHANG) == child;
+}
 
 std::string describeExit(int status) {
     if (WIFSIGNALED(status)) return "was killed by signal " + std::to_string(WTERMSIG(status));
@@ -278,12 +293,11 @@ Sandbox::Attempt Sandbox::runOnHelper(const Task& task, double answerWithinSecon
 
 Sandbox::Attempt Sandbox::failedHelper(const std::string& what, bool hasEnded) {
     std::string told = what;
-    if (hasEnded) {
-        // Gone or going: the pipe's end, or its own last word. Its status says how it ended.
-        int status = 0;
-        kill(helper_->pid, SIGKILL);
-        if (waitpid(helper_->pid, &status, 0) == helper_->pid)
-            told += "; it " + describeExit(status);
+    // Gone or going (the pipe's end, or its own last word): its status says how it ended.
+    // Waited for a while only: a process stuck in the kernel can take long to end.
+    int status = 0;
+    if (hasEnded && endsWithin(helper_->pid, kHelperEndSeconds, status)) {
+        told += "; it " + describeExit(status);
         helper_->pid = -1;
     }
     replaceHelper();

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <set>
 
 #include "bench_mpi/config.hpp"
 #include "bench_mpi/sandbox.hpp"
@@ -173,6 +174,48 @@ TEST(SandboxHelper, ARunCannotReachItsHelpersPipeToTheWorker) {
             << isolationName(sandbox.isolation()) << ": " << record.consoleTail;
         EXPECT_EQ(record.consoleTail, "") << isolationName(sandbox.isolation());
     }
+}
+
+std::set<pid_t> childrenOfThisProcess() {
+    std::set<pid_t> children;
+    for (const auto& task : std::filesystem::directory_iterator("/proc/self/task")) {
+        std::ifstream list(task.path() / "children");
+        pid_t child = 0;
+        while (list >> child) children.insert(child);
+    }
+    return children;
+}
+
+// A helper that cannot fork (its pids cgroup allows it no more processes) says so; its worker
+// replaces it and runs the task again on the new one.
+TEST(SandboxHelper, AHelperThatCannotForkIsReplacedAndTheRunStartsAgain) {
+    const std::filesystem::path cgroup =
+        "/sys/fs/cgroup/pids/bench_mpi_sandbox_test_" + std::to_string(getpid());
+    std::error_code error;
+    if (getuid() != 0 || !std::filesystem::create_directory(cgroup, error))
+        GTEST_SKIP() << "needs root and the cgroup v1 pids controller";
+    test::ScratchDir dir;
+    const JobSource source = mazeJob(dir, "sleepy =\n");
+    const std::set<pid_t> before = childrenOfThisProcess();
+    Sandbox sandbox(BENCH_MPI_EXECUTABLE, source);
+    std::set<pid_t> started;
+    for (const pid_t child : childrenOfThisProcess())
+        if (!before.count(child)) started.insert(child);
+    ASSERT_EQ(started.size(), 1u);
+    std::ofstream(cgroup / "pids.max") << "1\n";
+    std::ofstream(cgroup / "cgroup.procs") << *started.begin() << "\n";
+    const RunRecord record = sandbox.run(Task{0, 0, 0, 0, 11}, 30.0);
+    EXPECT_EQ(terminationOf(record), "completed") << record.consoleTail;
+    EXPECT_EQ(record.properties.at("status ENUM"), "4");
+    EXPECT_EQ(record.consoleTail.rfind("bench_mpi: the sandbox helper could not run it (fork: "
+                                       "Resource temporarily unavailable); it exited with status "
+                                       "1; it was killed with this run and replaced, and the run "
+                                       "was started again\n",
+                                       0),
+              0u)
+        << record.consoleTail;
+    // The first helper was reaped when it failed: its cgroup is empty.
+    EXPECT_TRUE(std::filesystem::remove(cgroup, error)) << error.message();
 }
 
 }  // namespace
