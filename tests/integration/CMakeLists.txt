@@ -40,7 +40,9 @@ bench_mpi_script_test(fault_injection fault_injection.sh)
 # It checks that no sandbox process of any bench_mpi is left, so nothing else may run.
 set_tests_properties(integration.fault_injection PROPERTIES RUN_SERIAL TRUE)
 bench_mpi_script_test(hostile_planners hostile_planners.sh)
-set_tests_properties(integration.hostile_planners PROPERTIES RUN_SERIAL TRUE)
+bench_mpi_script_test(hostile_planners_subreaper hostile_planners.sh subreaper)
+set_tests_properties(integration.hostile_planners integration.hostile_planners_subreaper
+    PROPERTIES RUN_SERIAL TRUE)
 bench_mpi_script_test(kill_resume kill_resume.sh)
 bench_mpi_script_test(stop_and_resume stop_and_resume.sh)
 bench_mpi_script_test(worker_loss worker_loss.sh)

@@ -2,7 +2,10 @@
 # Planners that attack their sandbox (tests/data/hostile.cfg) beside normal ones, without and
 # with mpirun: exit 0, one row per task with the status and termination each attack earns,
 # the normal planners' results unchanged, and no process of the job left, however it hid.
+# With the argument "subreaper", helpers are started without a PID namespace (as on nodes
+# that allow none).
 source "$(dirname "$0")/lib.sh"
+isolation=${1:-}
 job="$SOURCE_DIR/tests/data/hostile.cfg"
 plugin=${FAULT_PLUGIN:?}
 runs=$((11 * 2))
@@ -21,7 +24,11 @@ planner_processes() { ps -eo pid=,comm= | awk '$2 ~ /^fault_(bomb|daemon|holder|
 # In its helper's PID namespace (as root here) a run cannot kill its helper; as a subreaper's
 # run it can, twice, and the run is a sandbox failure.
 killshelper="7 sandbox failure"
-[ "$(id -u)" -ne 0 ] || killshelper="4 completed"
+if [ "$isolation" = subreaper ]; then
+    export BENCH_MPI_NO_PID_NAMESPACE=1
+elif [ "$(id -u)" -eq 0 ]; then
+    killshelper="4 completed"
+fi
 declare -A expected=(
     [geometric_RRTConnect]="6 completed" [geometric_KPIECE1]="6 completed"
     [geometric_ForgeFrames]="7 malformed result" [geometric_CloseFds]="7 exit without result"
