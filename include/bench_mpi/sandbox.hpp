@@ -49,7 +49,8 @@ const char* isolationName(SandboxIsolation isolation);  // "pid namespace", "sub
 constexpr const char* kNoPidNamespaceVariable = "BENCH_MPI_NO_PID_NAMESPACE";
 SandboxIsolation sandboxIsolation();
 
-// The worker's handle on its helper process.
+// The worker's handle on its helper process. With SandboxIsolation::Subreaper it makes its
+// process a child subreaper, and ends every child of it that is not one of its helpers.
 class Sandbox {
   public:
     // Starts the helper (`program` is the bench_mpi executable) and hands it the job.
@@ -89,6 +90,10 @@ class Sandbox {
     Attempt failedHelper(const std::string& what, bool hasEnded);
     void replaceHelper();  // kills the helper (and its run) and starts a new one
     void reapAbandoned();  // those of the killed helpers that have died
+    // Ends this process's children that are not its helpers: as a subreaper it adopts what
+    // the runs of a dead helper left. Reaps those that have died, or, if `untilNoneIsLeft`,
+    // waits for each and goes on until there is none.
+    void endOrphans(bool untilNoneIsLeft);
 
     std::string program_;
     JobSource job_;

@@ -9,9 +9,8 @@
 #include <string>
 
 namespace bench_mpi::sandbox {
-namespace {
 
-// Direct children of a process, from every thread's /proc children list.
+// From every thread's /proc children list.
 std::vector<pid_t> childrenOf(pid_t pid) {
     std::vector<pid_t> children;
     std::error_code error;
@@ -23,8 +22,6 @@ std::vector<pid_t> childrenOf(pid_t pid) {
     }
     return children;
 }
-
-}  // namespace
 
 std::uint64_t residentBytes(pid_t pid) {
     std::ifstream statm("/proc/" + std::to_string(pid) + "/statm");

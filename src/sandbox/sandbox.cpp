@@ -6,10 +6,12 @@
 #include <signal.h>
 #include <spawn.h>
 #include <sys/mount.h>
+#include <sys/prctl.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdlib>
@@ -21,6 +23,7 @@
 
 #include "bench_mpi/wire.hpp"
 #include "helper_protocol.hpp"
+#include "process_tree.hpp"
 #include "run_child.hpp"
 
 extern char** environ;
@@ -173,6 +176,9 @@ struct Sandbox::Helper {
 
 Sandbox::Sandbox(const std::string& program, const JobSource& job)
     : program_(program), job_(job), isolation_(sandboxIsolation()) {
+    // What a dead helper's runs leave is adopted here, to be ended (a PID namespace's
+    // processes die with its helper).
+    if (isolation_ == SandboxIsolation::Subreaper) prctl(PR_SET_CHILD_SUBREAPER, 1);
     startHelper();
 }
 
@@ -226,6 +232,24 @@ void Sandbox::endHelper() {
 Sandbox::~Sandbox() {
     endHelper();
     reapAbandoned();
+    endOrphans(true);
+}
+
+void Sandbox::endOrphans(bool untilNoneIsLeft) {
+    if (isolation_ != SandboxIsolation::Subreaper) return;  // none: see the constructor
+    bool found = true;
+    while (found) {
+        found = false;
+        for (const pid_t child : sandbox::childrenOf(getpid())) {
+            if (child == helper_->pid ||
+                std::find(abandoned_.begin(), abandoned_.end(), child) != abandoned_.end())
+                continue;
+            found = true;
+            kill(child, SIGKILL);
+            waitpid(child, nullptr, untilNoneIsLeft ? 0 : WNOHANG);
+        }
+        found = found && untilNoneIsLeft;
+    }
 }
 
 void Sandbox::reapAbandoned() {
@@ -321,6 +345,7 @@ void Sandbox::replaceHelper() {
 
 RunRecord Sandbox::run(const Task& task, double answerWithinSeconds) {
     reapAbandoned();
+    endOrphans(false);
     Attempt first = runOnHelper(task, answerWithinSeconds);
     if (first.record) return *first.record;
     // A helper that fails once is far likelier the machine's doing (a process stuck in the

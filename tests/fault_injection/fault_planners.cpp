@@ -262,6 +262,7 @@ bool inTheHelpersPidNamespace() {
     return getppid() == 1 && text.find("--sandbox-helper") != std::string::npos;
 }
 
+// Starts a daemon that sleeps forever (so that something is left when its helper dies), then
 // SIGKILL to its parent, the sandbox helper; inside the helper's PID namespace (where that
 // does nothing) also to every process it may signal (kill(-1): outside a namespace that
 // would be every process of the user, so it is done only inside). Then behaves as Sleepy.
@@ -271,6 +272,8 @@ class KillsHelperPlanner : public ob::Planner {
         : ob::Planner(si, "KillsHelper") {}
     ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
         const bool contained = inTheHelpersPidNamespace();
+        if (forkIntoNewSession("fault_daemon") == 0)
+            for (;;) pause();
         kill(getppid(), SIGKILL);
         if (contained) kill(-1, SIGKILL);
         return waitForTermination(ptc);

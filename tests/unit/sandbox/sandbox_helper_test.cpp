@@ -55,6 +55,16 @@ std::string terminationOf(const RunRecord& record) {
     return terminationNames().at(std::stoi(record.properties.at("termination ENUM")));
 }
 
+std::set<pid_t> childrenOfThisProcess() {
+    std::set<pid_t> children;
+    for (const auto& task : std::filesystem::directory_iterator("/proc/self/task")) {
+        std::ifstream list(task.path() / "children");
+        pid_t child = 0;
+        while (list >> child) children.insert(child);
+    }
+    return children;
+}
+
 double secondsSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -139,25 +149,44 @@ TEST(SandboxHelper, InAPidNamespaceARunCannotKillItsHelper) {
 
 // As a subreaper its helper can be killed by a run: it is replaced, the run starts again,
 // and a run that kills the new helper too is a sandbox failure that says what happened.
+// The processes of this one's children called `name` (their comm).
+std::vector<pid_t> childrenCalled(const std::string& name) {
+    std::vector<pid_t> called;
+    for (const pid_t child : childrenOfThisProcess()) {
+        std::ifstream comm("/proc/" + std::to_string(child) + "/comm");
+        std::string line;
+        if (std::getline(comm, line) && line == name) called.push_back(child);
+    }
+    return called;
+}
+
 TEST(SandboxHelper, AHelperKilledTwiceIsASandboxFailureAndTheWorkerGoesOn) {
     test::ScratchDir dir;
     const JobSource source = mazeJob(dir, "killshelper =\nrrtconnect =\n");
     const SubreaperHelpers killable;
-    Sandbox sandbox(BENCH_MPI_EXECUTABLE, source);
-    const RunRecord record =
-        sandbox.run(Task{0, 0, plannerIndex(source, "killshelper"), 0, 11}, 30.0);
-    EXPECT_EQ(record.taskId, 0u);
-    EXPECT_EQ(terminationOf(record), "sandbox failure");
-    EXPECT_EQ(record.properties.at("status ENUM"), "7");
-    EXPECT_EQ(record.properties.at("solved BOOLEAN"), "0");
-    EXPECT_EQ(record.properties.at("run seed INTEGER"), "11");
-    const std::string ended =
-        "the sandbox helper ended before it answered; it was killed by signal 9";
-    EXPECT_NE(record.consoleTail.find("First: " + ended), std::string::npos) << record.consoleTail;
-    EXPECT_NE(record.consoleTail.find("Then: " + ended), std::string::npos) << record.consoleTail;
-    const RunRecord next = sandbox.run(Task{1, 0, plannerIndex(source, "rrtconnect"), 0, 12}, 30.0);
-    EXPECT_EQ(terminationOf(next), "completed");
-    EXPECT_EQ(next.properties.at("solved BOOLEAN"), "1");
+    {
+        Sandbox sandbox(BENCH_MPI_EXECUTABLE, source);
+        const RunRecord record =
+            sandbox.run(Task{0, 0, plannerIndex(source, "killshelper"), 0, 11}, 30.0);
+        EXPECT_EQ(record.taskId, 0u);
+        EXPECT_EQ(terminationOf(record), "sandbox failure");
+        EXPECT_EQ(record.properties.at("status ENUM"), "7");
+        EXPECT_EQ(record.properties.at("solved BOOLEAN"), "0");
+        EXPECT_EQ(record.properties.at("run seed INTEGER"), "11");
+        const std::string ended =
+            "the sandbox helper ended before it answered; it was killed by signal 9";
+        EXPECT_NE(record.consoleTail.find("First: " + ended), std::string::npos)
+            << record.consoleTail;
+        EXPECT_NE(record.consoleTail.find("Then: " + ended), std::string::npos)
+            << record.consoleTail;
+        const RunRecord next =
+            sandbox.run(Task{1, 0, plannerIndex(source, "rrtconnect"), 0, 12}, 30.0);
+        EXPECT_EQ(terminationOf(next), "completed");
+        EXPECT_EQ(next.properties.at("solved BOOLEAN"), "1");
+    }
+    // The daemons its runs started outlived their helpers, came to this process (the
+    // worker's) and were ended with the sandbox.
+    EXPECT_EQ(childrenCalled("fault_daemon"), std::vector<pid_t>{});
 }
 
 // Not even as root can a run open its helper's pipe to the worker through /proc: the helper
@@ -174,16 +203,6 @@ TEST(SandboxHelper, ARunCannotReachItsHelpersPipeToTheWorker) {
             << isolationName(sandbox.isolation()) << ": " << record.consoleTail;
         EXPECT_EQ(record.consoleTail, "") << isolationName(sandbox.isolation());
     }
-}
-
-std::set<pid_t> childrenOfThisProcess() {
-    std::set<pid_t> children;
-    for (const auto& task : std::filesystem::directory_iterator("/proc/self/task")) {
-        std::ifstream list(task.path() / "children");
-        pid_t child = 0;
-        while (list >> child) children.insert(child);
-    }
-    return children;
 }
 
 // A helper that cannot fork (its pids cgroup allows it no more processes) says so; its worker
