@@ -2,6 +2,7 @@
 // helper stops answering.
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -235,6 +236,33 @@ TEST(SandboxHelper, AHelperThatCannotForkIsReplacedAndTheRunStartsAgain) {
         << record.consoleTail;
     // The first helper was reaped when it failed: its cgroup is empty.
     EXPECT_TRUE(std::filesystem::remove(cgroup, error)) << error.message();
+}
+
+// A helper that died between two tasks: giving it the next one is an error (EPIPE), not the
+// worker's death by SIGPIPE, and the task runs on a new helper.
+TEST(SandboxHelper, AHelperThatDiedBeforeItsTaskIsReplacedWithoutSigpipe) {
+    test::ScratchDir dir;
+    const JobSource source = mazeJob(dir, "sleepy =\n");
+    const std::set<pid_t> before = childrenOfThisProcess();
+    Sandbox sandbox(BENCH_MPI_EXECUTABLE, source);
+    std::set<pid_t> started;
+    for (const pid_t child : childrenOfThisProcess())
+        if (!before.count(child)) started.insert(child);
+    ASSERT_EQ(started.size(), 1u);
+    const pid_t helper = *started.begin();
+    ASSERT_EQ(kill(helper, SIGKILL), 0);
+    // Dead (a zombie, whose pipes are closed), not yet reaped: the sandbox reaps it.
+    siginfo_t info{};
+    ASSERT_EQ(waitid(P_PID, helper, &info, WEXITED | WNOWAIT), 0);
+    const RunRecord record = sandbox.run(Task{0, 0, 0, 0, 11}, 30.0);
+    EXPECT_EQ(terminationOf(record), "completed") << record.consoleTail;
+    EXPECT_EQ(record.consoleTail.rfind("bench_mpi: the sandbox helper could not be given the task "
+                                       "(write to pipe: Broken pipe); it was killed by signal 9; "
+                                       "it was killed with this run and replaced, and the run was "
+                                       "started again\n",
+                                       0),
+              0u)
+        << record.consoleTail;
 }
 
 }  // namespace
