@@ -11,6 +11,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -137,6 +138,9 @@ struct MasterReport {
     int failedWorkers = 0;
     bool stopped = false;            // a stop was asked for before every task was done
     std::uint64_t runsInFlight = 0;  // handed out but not stored when the master stopped
+    // Why storing failed (the disk is full, say), if it did: the master then stopped at once.
+    // Everything stored before is kept; the job goes on with --resume once the cause is gone.
+    std::string storeFailure;
     double wallSeconds = 0;
     double threadCpuSeconds = 0;   // the master loop's own thread, user + system
     double processCpuSeconds = 0;  // its whole process (with MPI: all of rank 0)
@@ -145,7 +149,7 @@ struct MasterReport {
 struct MasterOptions {
     JobSource start;
     // Tasks stored before (a job that resumes): never handed out again.
-    std::vector<std::uint64_t> alreadyStored;
+    StoredTasks alreadyStored;
     // Polled in the master's loop; once true, no more tasks are handed out, results that
     // arrive within kStopWindow are still stored, and runMaster returns.
     std::function<bool()> stopRequested;
@@ -157,11 +161,19 @@ struct MasterOptions {
 // a second (odls_base_sigkill_timeout) after it forwards SIGTERM.
 constexpr std::chrono::milliseconds kStopWindow{200};
 
+// Every worker failed before the job was done; what() names each worker's failure.
+class FarmError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
 // Hands out every task of `matrix` not already stored and stores every result through
 // `recorder` (each committed before its task counts as done), then stops the workers (if it
 // was stopped early with runs in flight, it leaves the workers to its caller). The recorder
-// must already hold every experiment's setup. Throws std::runtime_error if every worker failed
-// before the job was done.
+// must already hold every experiment's setup. A result that cannot be decoded, or whose
+// contents the store refuses (RecordError), is rejected with a warning; a failure to store
+// (StoreError) stops the master at once (MasterReport::storeFailure). Throws FarmError if every
+// worker failed before the job was done.
 MasterReport runMaster(Transport& transport, const TaskMatrix& matrix, JobRecorder& recorder,
                        const MasterOptions& options);
 

@@ -29,10 +29,16 @@ struct OutputFiles {
 // writes one log per experiment: <name>.<experiment>.log.
 OutputFiles outputFilesFor(const Job& job, const std::optional<std::filesystem::path>& prefix);
 
+// The tasks a job's database already holds (a job that resumes).
+struct StoredTasks {
+    std::vector<bool> byId;  // one flag per task id
+    std::uint64_t count = 0;
+};
+
 struct ExperimentSummary {
     std::string name;
-    std::uint64_t runs = 0;
-    double wallSeconds = 0;     // first task handed out to last result stored
+    std::uint64_t runs = 0;     // in this session
+    double wallSeconds = 0;     // this session's first task handed out to last result stored
     double computeSeconds = 0;  // the runs' own times, summed
 };
 
@@ -43,10 +49,14 @@ class JobRecorder {
     // spent on them so far. Throws StoreError if the store's experiments are not the job's.
     JobRecorder(const Job& job, std::uint64_t jobSeed, OutputFiles files, ResultStore store);
 
-    // The tasks already stored (all of them in a job that resumes).
-    std::vector<std::uint64_t> storedTaskIds() const;
-    // "running", "stopped" or "complete", in bench_job: what a batch script resubmits on.
+    // The tasks already stored (in a job that resumes), for task ids below `taskCount`.
+    StoredTasks storedTasks(std::uint64_t taskCount) const;
+    // "running" or "complete", in bench_job's "state": what a batch script resubmits on.
     void setJobState(const std::string& state);
+    // Marks the job "stopped", with `reason` in bench_job's "stop reason", and stores the
+    // experiments' total times so far. It gives up the store's disk reserve first, so that it
+    // succeeds on a disk that just filled; throws StoreError if it cannot.
+    void markStopped(const std::string& reason);
 
     // A worker announced itself: its node gets a bench_nodes row (one per machine).
     void recordWorker(int rank, long pid, const NodeRecord& node);
@@ -55,32 +65,44 @@ class JobRecorder {
     // Marks the moment a task is handed out: an experiment's total time runs from its first
     // task handed out to its last result stored.
     void taskStarted(const Task& task);
-    // Stores the run (committed before this returns), naming the worker rank and node that ran
-    // it, and writes its path file if asked for. The experiment's "Running on" host and cpuinfo
-    // cover every node that ran one of its runs.
+    // Writes the run's path file if asked for, then stores the run (committed before this
+    // returns), naming the worker rank and node that ran it. The experiment's "Running on" host
+    // and cpuinfo cover every node that ran one of its runs. With save_paths = best, the best
+    // path of each planner instance is kept over every session of the job (bench_job holds its
+    // cost). Throws StoreError if the path or the run cannot be written.
     void recordRun(const Task& task, RunRecord run, int rank);
-    // Stores the experiments' total times and the views, and writes every log.
+    // Stores the experiments' total times (each the sum over every session of the job, from its
+    // first task handed out to its last result stored) and the views, and writes every log.
+    // Throws StoreError if one of them cannot be written.
     std::vector<ExperimentSummary> finish();
 
     const OutputFiles& files() const { return files_; }
 
   private:
+    struct BestPath {
+        double cost = 0;
+        std::uint32_t run = 0;
+    };
     struct ExperimentState {
         std::int64_t id = 0;
         ExperimentRow row;
         std::vector<std::int64_t> plannerIds;  // by planner index; empty until the setup arrives
         std::vector<std::string> plannerNames;
         std::optional<std::chrono::steady_clock::time_point> firstStart, lastEnd;
-        std::map<std::uint32_t, std::pair<double, std::filesystem::path>> bestPaths;
-        std::set<std::int64_t> nodeIds;  // that ran its runs
+        std::map<std::uint32_t, BestPath> bestPaths;  // by planner index (save_paths = best)
+        std::set<std::int64_t> nodeIds;               // that ran its runs
         std::uint64_t runs = 0;
         double computeSeconds = 0;
-        double earlierSeconds = 0;  // total time of the sessions before a resume
+        double earlierSeconds = 0;      // total time of the sessions before a resume
+        double sessionSeconds() const;  // first task handed out to last result stored, or 0
     };
     void describeNodes(ExperimentState& experiment);
     void adopt(const std::vector<StoredExperiment>& stored);
 
     void writePath(const Task& task, const RunRecord& run, ExperimentState& experiment);
+    std::filesystem::path pathFile(const ExperimentState& experiment, std::uint32_t planner,
+                                   std::uint32_t run) const;
+    void storeTotalTimes();
 
     const Job& job_;
     OutputFiles files_;

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <ostream>
@@ -20,6 +21,7 @@ struct sqlite3;
 namespace bench_mpi {
 
 namespace detail {
+class DiskReserve;
 class StoreTables;
 class WriterLock;
 }  // namespace detail
@@ -28,6 +30,13 @@ class WriterLock;
 class StoreError : public std::runtime_error {
   public:
     using std::runtime_error::runtime_error;
+};
+
+// A record the store refuses for what it holds (a property name without a type word, a progress
+// sample of the wrong size): the sender's fault, not the database's; nothing of it is stored.
+class RecordError : public StoreError {
+  public:
+    using StoreError::StoreError;
 };
 
 // A malformed OMPL log: what() is "file:line: what is wrong".
@@ -93,7 +102,9 @@ class ResultStore {
 
     // The experiments rows, in id order.
     std::vector<StoredExperiment> experiments() const;
-    // The task ids of every stored run (runs.task_id), for a job that resumes.
+    // The task ids of every stored run (runs.task_id), for a job that resumes: each passed to
+    // `visit` as it is read, or all of them at once.
+    void forEachStoredTaskId(const std::function<void(std::uint64_t)>& visit) const;
     std::vector<std::uint64_t> storedTaskIds() const;
     // The machines that ran the experiment's runs, over every session that added to it, in
     // the order of their lowest worker rank.
@@ -130,6 +141,12 @@ class ResultStore {
     // Job-level facts (job file hash, seed, versions) in the bench_job table.
     void setJobValue(const std::string& key, const std::string& value);
     std::optional<std::string> jobValue(const std::string& key) const;
+    void eraseJobValue(const std::string& key);
+
+    // Gives back the disk space the store holds in reserve while it is open (256 KB in its
+    // folder, in a file no one sees), so that a last few small writes (marking the job stopped)
+    // succeed on a disk that is full.
+    void releaseDiskReserve();
 
     const std::filesystem::path& file() const { return file_; }
 
@@ -156,6 +173,7 @@ class ResultStore {
     sqlite3* db_ = nullptr;
     std::unique_ptr<detail::StoreTables> tables_;  // columns and statements (store_tables.hpp)
     std::unique_ptr<detail::WriterLock> lock_;
+    std::unique_ptr<detail::DiskReserve> reserve_;
 };
 
 }  // namespace bench_mpi

@@ -5,6 +5,7 @@
 #include <random>
 #include <sstream>
 #include <thread>
+#include <utility>
 
 #include <ompl/util/Console.h>
 
@@ -135,9 +136,18 @@ class SandboxExecutor : public TaskExecutor {
     Sandbox sandbox_;
 };
 
+// The job file goes as an absolute path: ranks started in another working directory (PBS and
+// LSF start them in the home folder) resolve meshes and plugins beside it all the same.
 JobSource sourceOf(const Job& job, const CommandLine& commandLine) {
-    return JobSource{
-        job.file.string(), job.text, {commandLine.plugins.begin(), commandLine.plugins.end()}};
+    return JobSource{std::filesystem::absolute(job.file).string(),
+                     job.text,
+                     {commandLine.plugins.begin(), commandLine.plugins.end()}};
+}
+
+std::string resumeCommand(const CommandLine& commandLine) {
+    return "bench_mpi --resume" +
+           (commandLine.outPrefix ? " --out " + commandLine.outPrefix->string() : "") + " " +
+           commandLine.jobFile.string();
 }
 
 void printSummary(const std::vector<ExperimentSummary>& experiments, const MasterReport& report,
@@ -192,10 +202,11 @@ MasterOutcome runMasterSide(Transport& transport, const CommandLine& commandLine
     const TaskMatrix matrix(job, seed, commandLine.order);
     MasterOptions options;
     options.start = sourceOf(job, commandLine);
-    options.alreadyStored = recorder->storedTaskIds();
-    const std::uint64_t toRun = matrix.size() - options.alreadyStored.size();
-    if (!options.alreadyStored.empty())
-        std::cerr << "resuming: " << options.alreadyStored.size() << " of " << matrix.size()
+    options.alreadyStored = recorder->storedTasks(matrix.size());
+    const std::uint64_t storedBefore = options.alreadyStored.count;
+    const std::uint64_t toRun = matrix.size() - storedBefore;
+    if (storedBefore > 0)
+        std::cerr << "resuming: " << storedBefore << " of " << matrix.size()
                   << " runs are stored already\n";
     std::cerr << toRun << " runs on " << transport.workerCount() << " worker"
               << (transport.workerCount() == 1 ? "" : "s") << "\n";
@@ -206,19 +217,50 @@ MasterOutcome runMasterSide(Transport& transport, const CommandLine& commandLine
     const StopSignals stopSignals;
     options.stopRequested = [&] { return stopSignals.received(); };
     if (startLocalWorker) startLocalWorker(*prepared);
-    recorder->setJobState("running");
-    const MasterReport report = runMaster(transport, matrix, *recorder, options);
-    progress.finish();
-    recorder->setJobState(report.stopped ? "stopped" : "complete");
-    printSummary(recorder->finish(), report, ownProcess, files);
+
+    bool progressFinished = false;
+    auto finishProgress = [&] {
+        if (!std::exchange(progressFinished, true)) progress.finish();
+    };
+    MasterReport report;
+    // A failure of the job itself (the disk is full, every worker failed) stops it: what is
+    // stored stays, the job is marked stopped with the reason (if the disk still takes that),
+    // and --resume goes on once the cause is gone.
+    auto stopOnFailure = [&](const std::string& reason) -> MasterOutcome {
+        finishProgress();
+        std::cerr << "bench_mpi: " << reason << "\n";
+        try {
+            recorder->markStopped(reason);
+        } catch (const std::exception& e) {
+            std::cerr << "bench_mpi: the job could not be marked stopped either: " << e.what()
+                      << "\n";
+        }
+        std::cerr << "bench_mpi: stopped: " << storedBefore + report.runsStored << " of "
+                  << matrix.size() << " runs are stored. Once the cause is gone, go on with:\n  "
+                  << resumeCommand(commandLine) << "\n";
+        return {1, report.runsInFlight > 0};
+    };
+    std::vector<ExperimentSummary> summaries;
+    try {
+        recorder->setJobState("running");
+        report = runMaster(transport, matrix, *recorder, options);
+        finishProgress();
+        if (!report.storeFailure.empty()) return stopOnFailure(report.storeFailure);
+        if (report.stopped)
+            recorder->markStopped("stopped by signal " + std::to_string(stopSignals.signal()));
+        summaries = recorder->finish();
+        // Complete only once the logs are written: a job killed while writing them resumes.
+        if (!report.stopped) recorder->setJobState("complete");
+    } catch (const std::exception& e) {
+        return stopOnFailure(e.what());
+    }
+    printSummary(summaries, report, ownProcess, files);
     if (!report.stopped) return {0, false};
     std::cerr << "bench_mpi: stopped by signal " << stopSignals.signal() << ": "
-              << options.alreadyStored.size() + report.runsStored << " of " << matrix.size()
-              << " runs are stored (" << report.runsInFlight
-              << " in flight were dropped); the logs hold what is done. To go on:\n"
-              << "  bench_mpi --resume"
-              << (commandLine.outPrefix ? " --out " + commandLine.outPrefix->string() : "") << " "
-              << commandLine.jobFile.string() << "\n";
+              << storedBefore + report.runsStored << " of " << matrix.size() << " runs are stored ("
+              << report.runsInFlight
+              << " in flight were dropped); the logs hold what is done. To go on:\n  "
+              << resumeCommand(commandLine) << "\n";
     return {kStoppedStatus, report.runsInFlight > 0};
 }
 

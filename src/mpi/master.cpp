@@ -48,17 +48,15 @@ class Master {
           recorder_(recorder),
           options_(options),
           workers_(static_cast<std::size_t>(transport.workerCount()) + 1),
-          done_(matrix.size(), false) {}
+          done_(options.alreadyStored.byId),
+          alreadyDone_(options.alreadyStored.count) {
+        done_.resize(matrix.size(), false);
+    }
 
     MasterReport run() {
         const auto start = Clock::now();
         const double threadCpuAtStart = cpuSeconds(RUSAGE_THREAD);
         const double processCpuAtStart = cpuSeconds(RUSAGE_SELF);
-        for (std::uint64_t id : options_.alreadyStored)
-            if (id < done_.size() && !done_[id]) {
-                done_[id] = true;
-                ++alreadyDone_;
-            }
         std::optional<Clock::time_point> stopBy;
         while (report_.runsStored + alreadyDone_ < matrix_.size()) {
             if (!stopBy && options_.stopRequested && options_.stopRequested()) {
@@ -67,13 +65,18 @@ class Master {
             }
             if (stopBy && (inFlight() == 0 || Clock::now() >= *stopBy)) break;
             if (liveWorkers() == 0 && !waitingForHellos())
-                throw std::runtime_error(
-                    "every worker failed; " +
-                    std::to_string(matrix_.size() - report_.runsStored - alreadyDone_) +
-                    " runs were not done");
+                throw FarmError("every worker failed (" + failures_ + "); " +
+                                std::to_string(matrix_.size() - report_.runsStored - alreadyDone_) +
+                                " runs were not done");
             const auto wait =
                 stopBy ? std::chrono::milliseconds(10) : std::chrono::milliseconds(200);
-            if (auto envelope = transport_.receive(wait)) handle(*envelope);
+            try {
+                if (auto envelope = transport_.receive(wait)) handle(*envelope);
+            } catch (const StoreError& e) {
+                // Ours, not a worker's: no task can count as done any more.
+                report_.storeFailure = e.what();
+                break;
+            }
         }
         report_.runsInFlight = inFlight();
         if (report_.runsInFlight == 0)
@@ -103,26 +106,32 @@ class Master {
 
     void handle(const Envelope& envelope) {
         if (envelope.peer <= 0 || envelope.peer >= static_cast<int>(workers_.size())) return;
-        try {
-            switch (envelope.kind) {
-                case MessageKind::Hello:
-                    return welcome(envelope.peer, decode<WorkerHello>(envelope.payload));
-                case MessageKind::Result:
-                    return store(envelope.peer, decode<RunRecord>(envelope.payload));
-                case MessageKind::Failure:
-                    return lose(envelope.peer, decode<WorkerFailure>(envelope.payload).message);
-                default:
-                    break;
+        switch (envelope.kind) {
+            case MessageKind::Hello:
+                return welcome(envelope.peer, decode<WorkerHello>(envelope.payload));
+            case MessageKind::Result: {
+                std::optional<RunRecord> run;
+                try {
+                    run = decode<RunRecord>(envelope.payload);
+                } catch (const std::runtime_error& e) {
+                    return reject(envelope.peer,
+                                  std::string("a result that cannot be read (") + e.what() + ")");
+                }
+                return store(envelope.peer, *run);
             }
-            std::cerr << "bench_mpi: warning: rank " << envelope.peer
-                      << " sent an unexpected message (kind " << static_cast<int>(envelope.kind)
-                      << "); ignored\n";
-        } catch (const std::runtime_error& e) {
-            if (envelope.kind != MessageKind::Result) throw;
-            ++report_.rejectedResults;
-            std::cerr << "bench_mpi: warning: rank " << envelope.peer
-                      << " sent a result that cannot be read (" << e.what() << "); rejected\n";
+            case MessageKind::Failure:
+                return lose(envelope.peer, decode<WorkerFailure>(envelope.payload).message);
+            default:
+                break;
         }
+        std::cerr << "bench_mpi: warning: rank " << envelope.peer
+                  << " sent an unexpected message (kind " << static_cast<int>(envelope.kind)
+                  << "); ignored\n";
+    }
+
+    void reject(int rank, const std::string& what) {
+        ++report_.rejectedResults;
+        std::cerr << "bench_mpi: warning: rank " << rank << " sent " << what << "; rejected\n";
     }
 
     void welcome(int rank, const WorkerHello& hello) {
@@ -146,16 +155,18 @@ class Master {
         WorkerState& worker = workers_[rank];
         const auto held = std::find(worker.inFlight.begin(), worker.inFlight.end(), id);
         if (id >= matrix_.size() || done_[id] || held == worker.inFlight.end()) {
-            ++report_.rejectedResults;
-            std::cerr << "bench_mpi: warning: rank " << rank << " sent a result for task " << id
-                      << (id >= matrix_.size() ? ", which does not exist"
-                          : done_[id]          ? ", which is already stored"
-                                               : ", which it was not given")
-                      << "; rejected\n";
-            return;
+            return reject(rank, "a result for task " + std::to_string(id) +
+                                    (id >= matrix_.size() ? ", which does not exist"
+                                     : done_[id]          ? ", which is already stored"
+                                                          : ", which it was not given"));
         }
         const Task& task = matrix_.byId(id);
-        recorder_.recordRun(task, run, rank);
+        try {
+            recorder_.recordRun(task, run, rank);
+        } catch (const RecordError& e) {
+            return reject(rank, "a result for task " + std::to_string(id) +
+                                    " that cannot be stored (" + e.what() + ")");
+        }
         done_[id] = true;
         ++report_.runsStored;
         worker.inFlight.erase(held);
@@ -171,6 +182,8 @@ class Master {
     void lose(int rank, const std::string& message) {
         WorkerState& worker = workers_[rank];
         std::cerr << "bench_mpi: rank " << rank << " failed: " << message << "\n";
+        failures_ +=
+            (failures_.empty() ? "rank " : "; rank ") + std::to_string(rank) + ": " + message;
         worker.gone = true;
         ++report_.failedWorkers;
         // Its tasks go to the others.
@@ -216,9 +229,10 @@ class Master {
     const MasterOptions& options_;
     std::vector<WorkerState> workers_;  // by rank; [0] unused
     std::vector<bool> done_;            // by task id
+    std::uint64_t alreadyDone_ = 0;     // stored before this session
     std::deque<std::uint64_t> retry_;
-    std::size_t next_ = 0;           // position in matrix_.tasks()
-    std::uint64_t alreadyDone_ = 0;  // stored before this session
+    std::string failures_;  // "rank N: why", of every worker that failed
+    std::size_t next_ = 0;  // position in matrix_.tasks()
     MasterReport report_;
 };
 

@@ -1,4 +1,8 @@
+#include <cerrno>
+#include <charconv>
+#include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <fstream>
 #include <functional>
@@ -22,18 +26,36 @@ std::string localTimeNow() {
     return text.str();
 }
 
-// Writes through a temporary file and a rename, so a log is either complete or absent.
+// Writes through a temporary file and a rename, so a file is either complete or absent. A
+// failure removes the temporary file (a full disk needs its room back) and throws StoreError.
 void writeFileAtomically(const std::filesystem::path& file,
                          const std::function<void(std::ostream&)>& write) {
     const auto temporary = file.string() + ".partial";
+    auto fail = [&](const std::string& why) {
+        std::error_code ignored;
+        std::filesystem::remove(temporary, ignored);
+        throw StoreError("cannot write " + file.string() + ": " + why);
+    };
     {
         std::ofstream out(temporary);
-        if (!out) throw StoreError("cannot write " + temporary);
-        write(out);
-        out.flush();
-        if (!out) throw StoreError("cannot write " + temporary);
+        if (!out) fail(std::strerror(errno));
+        try {
+            write(out);
+        } catch (const StoreError& e) {
+            fail(e.what());
+        }
+        out.close();
+        if (!out) fail(std::strerror(errno));
     }
-    std::filesystem::rename(temporary, file);
+    std::error_code error;
+    std::filesystem::rename(temporary, file, error);
+    if (error) fail(error.message());
+}
+
+// bench_job's key for the best path of a planner instance (save_paths = best): its value is
+// "<cost> <run index>", the cost in the shortest text that reads back exactly.
+std::string bestPathKey(std::size_t experiment, std::size_t planner) {
+    return "best path " + std::to_string(experiment) + " " + std::to_string(planner);
 }
 
 }  // namespace
@@ -90,16 +112,46 @@ void JobRecorder::adopt(const std::vector<StoredExperiment>& stored) {
         ExperimentState state;
         state.id = stored[e].id;
         state.row = stored[e].row;
-        state.earlierSeconds = stored[e].row.totalTime;  // time spent before this resume
+        // Time spent before this resume; NaN where no session stored its time.
+        if (!std::isnan(stored[e].row.totalTime)) state.earlierSeconds = stored[e].row.totalTime;
         for (const ExperimentNode& node : store_.nodesOfExperiment(state.id))
             state.nodeIds.insert(node.id);
+        for (std::size_t p = 0; p < job_.experiments[e].planners.size(); ++p) {
+            const auto best = store_.jobValue(bestPathKey(e, p));
+            if (!best) continue;
+            std::istringstream text(*best);
+            BestPath path;
+            if (!(text >> path.cost >> path.run))
+                throw StoreError(store_.file().string() + ": bench_job's '" + bestPathKey(e, p) +
+                                 "' is '" + *best + "', not '<cost> <run>'");
+            state.bestPaths[static_cast<std::uint32_t>(p)] = path;
+        }
         experiments_.push_back(std::move(state));
     }
 }
 
-std::vector<std::uint64_t> JobRecorder::storedTaskIds() const { return store_.storedTaskIds(); }
+StoredTasks JobRecorder::storedTasks(std::uint64_t taskCount) const {
+    StoredTasks stored;
+    stored.byId.assign(taskCount, false);
+    store_.forEachStoredTaskId([&](std::uint64_t id) {
+        if (id >= taskCount || stored.byId[id]) return;
+        stored.byId[id] = true;
+        ++stored.count;
+    });
+    return stored;
+}
 
-void JobRecorder::setJobState(const std::string& state) { store_.setJobValue("state", state); }
+void JobRecorder::setJobState(const std::string& state) {
+    store_.setJobValue("state", state);
+    store_.eraseJobValue("stop reason");
+}
+
+void JobRecorder::markStopped(const std::string& reason) {
+    store_.releaseDiskReserve();
+    store_.setJobValue("state", "stopped");
+    store_.setJobValue("stop reason", reason);
+    storeTotalTimes();
+}
 
 void JobRecorder::recordWorker(int rank, long pid, const NodeRecord& node) {
     const std::int64_t nodeId = store_.nodeId(node);
@@ -147,6 +199,9 @@ void JobRecorder::recordRun(const Task& task, RunRecord run, int rank) {
     if (experiment.plannerIds.empty())
         throw std::logic_error("a run arrived before its experiment's setup");
     const std::int64_t nodeId = nodeIdsByRank_.at(rank);
+    // The path first: a run whose path could not be written is not stored, so a resume runs
+    // it again.
+    if (!run.pathText.empty()) writePath(task, run, experiment);
     run.properties["worker rank INTEGER"] = std::to_string(rank);
     run.properties["node id INTEGER"] = std::to_string(nodeId);
     store_.addRun(experiment.id, experiment.plannerIds.at(task.planner), run);
@@ -156,36 +211,54 @@ void JobRecorder::recordRun(const Task& task, RunRecord run, int rank) {
     const auto time = run.properties.find("time REAL");
     if (time != run.properties.end())
         experiment.computeSeconds += std::strtod(time->second.c_str(), nullptr);
-    if (!run.pathText.empty()) writePath(task, run, experiment);
+}
+
+std::filesystem::path JobRecorder::pathFile(const ExperimentState& experiment,
+                                            std::uint32_t planner, std::uint32_t run) const {
+    // OMPL.app's names: <experiment>_<planner log name>_<run>.path
+    return files_.pathsDir / (experiment.row.name + "_" + experiment.plannerNames.at(planner) +
+                              "_" + std::to_string(run) + ".path");
 }
 
 void JobRecorder::writePath(const Task& task, const RunRecord& run, ExperimentState& experiment) {
-    // OMPL.app's names: <experiment>_<planner log name>_<run>.path
-    const auto pathFile =
-        files_.pathsDir / (experiment.row.name + "_" + experiment.plannerNames.at(task.planner) +
-                           "_" + std::to_string(task.run) + ".path");
-    if (job_.experiments.at(task.experiment).benchmark.savePaths == SavePaths::Best) {
-        auto best = experiment.bestPaths.find(task.planner);
-        if (best != experiment.bestPaths.end()) {
-            if (!(run.pathCost < best->second.first)) return;
-            std::filesystem::remove(best->second.second);
-        }
-        experiment.bestPaths[task.planner] = {run.pathCost, pathFile};
+    const bool bestOnly =
+        job_.experiments.at(task.experiment).benchmark.savePaths == SavePaths::Best;
+    const auto best = experiment.bestPaths.find(task.planner);
+    const bool hadBest = best != experiment.bestPaths.end();
+    if (bestOnly && hadBest && !(run.pathCost < best->second.cost)) return;
+    writeFileAtomically(pathFile(experiment, task.planner, task.run),
+                        [&](std::ostream& out) { out << run.pathText; });
+    if (!bestOnly) return;
+    char cost[64];
+    const auto costEnd = std::to_chars(cost, cost + sizeof cost, run.pathCost).ptr;
+    store_.setJobValue(bestPathKey(task.experiment, task.planner),
+                       std::string(cost, costEnd) + " " + std::to_string(task.run));
+    // The earlier best goes once the new one is recorded (a stale file is harmless).
+    if (hadBest && best->second.run != task.run) {
+        std::error_code ignored;
+        std::filesystem::remove(pathFile(experiment, task.planner, best->second.run), ignored);
     }
-    writeFileAtomically(pathFile, [&](std::ostream& out) { out << run.pathText; });
+    experiment.bestPaths[task.planner] = {run.pathCost, task.run};
+}
+
+double JobRecorder::ExperimentState::sessionSeconds() const {
+    if (!firstStart || !lastEnd) return 0;
+    return std::chrono::duration<double>(*lastEnd - *firstStart).count();
+}
+
+void JobRecorder::storeTotalTimes() {
+    for (ExperimentState& experiment : experiments_) {
+        experiment.row.totalTime = experiment.earlierSeconds + experiment.sessionSeconds();
+        store_.updateExperiment(experiment.id, experiment.row);
+    }
 }
 
 std::vector<ExperimentSummary> JobRecorder::finish() {
+    storeTotalTimes();
     std::vector<ExperimentSummary> summaries;
-    for (ExperimentState& experiment : experiments_) {
-        if (experiment.firstStart && experiment.lastEnd) {
-            experiment.row.totalTime =
-                std::chrono::duration<double>(*experiment.lastEnd - *experiment.firstStart).count();
-        }
-        store_.updateExperiment(experiment.id, experiment.row);
-        summaries.push_back({experiment.row.name, experiment.runs, experiment.row.totalTime,
+    for (const ExperimentState& experiment : experiments_)
+        summaries.push_back({experiment.row.name, experiment.runs, experiment.sessionSeconds(),
                              experiment.computeSeconds});
-    }
     store_.rebuildViews();
     for (std::size_t e = 0; e < experiments_.size(); ++e) {
         writeFileAtomically(files_.logs.at(e),

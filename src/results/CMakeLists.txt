@@ -3,6 +3,7 @@ bench_mpi_module(results SOURCES
     store_tables.cpp
     run_rows.cpp
     writer_lock.cpp
+    disk_reserve.cpp
     log_writer.cpp
     log_import.cpp
     insert_thread.cpp

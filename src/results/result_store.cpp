@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "disk_reserve.hpp"
 #include "log_text.hpp"
 #include "property_column.hpp"
 #include "run_rows.hpp"
@@ -83,19 +84,22 @@ ResultStore::ResultStore(std::filesystem::path file, sqlite3* db,
     : file_(std::move(file)),
       db_(db),
       tables_(std::make_unique<detail::StoreTables>(db)),
-      lock_(std::move(lock)) {}
+      lock_(std::move(lock)),
+      reserve_(std::make_unique<detail::DiskReserve>(file_.parent_path())) {}
 
 ResultStore::ResultStore(ResultStore&& other) noexcept
     : file_(std::move(other.file_)),
       db_(std::exchange(other.db_, nullptr)),
       tables_(std::move(other.tables_)),
-      lock_(std::move(other.lock_)) {}
+      lock_(std::move(other.lock_)),
+      reserve_(std::move(other.reserve_)) {}
 
 ResultStore& ResultStore::operator=(ResultStore&& other) noexcept {
     std::swap(file_, other.file_);
     std::swap(db_, other.db_);
     std::swap(tables_, other.tables_);
     std::swap(lock_, other.lock_);
+    std::swap(reserve_, other.reserve_);
     return *this;
 }
 
@@ -188,13 +192,17 @@ std::vector<StoredExperiment> ResultStore::experiments() const {
     return experiments;
 }
 
-std::vector<std::uint64_t> ResultStore::storedTaskIds() const {
-    std::vector<std::uint64_t> ids;
+void ResultStore::forEachStoredTaskId(const std::function<void(std::uint64_t)>& visit) const {
     const std::string* column = tables_->findColumn("runs", "task_id");
-    if (!column) return ids;
+    if (!column) return;
     Statement select(
         db_, "SELECT " + quoted(*column) + " FROM runs WHERE " + quoted(*column) + " IS NOT NULL");
-    while (select.step()) ids.push_back(static_cast<std::uint64_t>(select.columnInt(0)));
+    while (select.step()) visit(static_cast<std::uint64_t>(select.columnInt(0)));
+}
+
+std::vector<std::uint64_t> ResultStore::storedTaskIds() const {
+    std::vector<std::uint64_t> ids;
+    forEachStoredTaskId([&](std::uint64_t id) { ids.push_back(id); });
     return ids;
 }
 
@@ -263,13 +271,13 @@ std::int64_t ResultStore::addRun(std::int64_t experimentId, std::int64_t planner
         for (const auto& entry : run.properties) runProperties.add(entry.first);
         for (const auto& name : run.progressNames) progressProperties.add(name);
     } catch (const std::invalid_argument& error) {
-        throw StoreError(file_.string() + ": " + error.what());
+        throw RecordError(file_.string() + ": " + error.what());
     }
     for (const auto& sample : run.progress)
         if (sample.size() != run.progressNames.size())
-            throw StoreError(file_.string() + ": a progress sample has " +
-                             std::to_string(sample.size()) + " values for " +
-                             std::to_string(run.progressNames.size()) + " progress properties");
+            throw RecordError(file_.string() + ": a progress sample has " +
+                              std::to_string(sample.size()) + " values for " +
+                              std::to_string(run.progressNames.size()) + " progress properties");
 
     try {
         Transaction transaction(db_);
@@ -335,6 +343,14 @@ void ResultStore::setJobValue(const std::string& key, const std::string& value) 
         .bind(1, key)
         .bind(2, value)
         .run();
+}
+
+void ResultStore::eraseJobValue(const std::string& key) {
+    tables_->statement("DELETE FROM bench_job WHERE key = ?").bind(1, key).run();
+}
+
+void ResultStore::releaseDiskReserve() {
+    if (reserve_) reserve_->release();
 }
 
 std::optional<std::string> ResultStore::jobValue(const std::string& key) const {

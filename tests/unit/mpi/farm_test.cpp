@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <set>
 #include <thread>
 
@@ -148,9 +149,84 @@ TEST(Farm, AWorkerThatCannotStartIsAFailureOfTheJob) {
                       throw std::runtime_error("mesh missing on this node");
                   });
     });
-    EXPECT_THROW(runMaster(link.master(), matrix, recording.recorder, MasterOptions{}),
-                 std::runtime_error);
+    try {
+        runMaster(link.master(), matrix, recording.recorder, MasterOptions{});
+        ADD_FAILURE() << "the master went on without workers";
+    } catch (const FarmError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "every worker failed (rank 1: mesh missing on this node); 2 runs were not done");
+    }
     worker.join();
+}
+
+// A path file that cannot be written is the master's failure, not the worker's: it stops at
+// once with the reason, handing out nothing more, and nothing of that task is stored.
+TEST(Farm, AFailureToStoreStopsTheMasterWithItsReason) {
+    const test::ScratchDir dir;
+    Job job = smallJob(dir.path(), 1, 5);
+    job.experiments[0].benchmark.savePaths = SavePaths::All;
+    OutputFiles files = outputFilesFor(job, std::nullopt);
+    files.pathsDir = dir.path() / "a file, not a folder";
+    std::ofstream(files.pathsDir) << "x";
+    JobRecorder recorder(job, 3, files, ResultStore::create(files.database));
+    ExperimentSetupRecord setup;
+    setup.planners.push_back({"geometric_P0", {}});
+    recorder.recordSetup(setup);
+    const TaskMatrix matrix(job, 3, TaskOrder::Ompl);
+    LocalLink link;
+    MasterReport report;
+    std::thread master(
+        [&] { report = runMaster(link.master(), matrix, recorder, MasterOptions{}); });
+    Transport& worker = link.worker();
+    worker.send(0, MessageKind::Hello, encode(WorkerHello{}));
+    std::optional<Envelope> tasks;
+    while (!tasks || tasks->kind != MessageKind::Tasks) {
+        tasks = worker.receive(milliseconds(5000));
+        ASSERT_TRUE(tasks) << "the master went silent";
+    }
+    const Task first = decode<TaskBatch>(tasks->payload).tasks.at(0);
+    RunRecord run = resultFor(first);
+    run.pathText = "1 2 3\n";
+    worker.send(0, MessageKind::Result, encode(run));
+    master.join();
+    EXPECT_NE(report.storeFailure.find("cannot write " + files.pathsDir.string()),
+              std::string::npos)
+        << report.storeFailure;
+    EXPECT_EQ(report.runsStored, 0u);
+    EXPECT_EQ(recorder.storedTasks(matrix.size()).count, 0u);
+    // Nothing was in flight any more, so the worker was sent home; no task came after the first.
+    for (auto envelope = worker.receive(milliseconds(0)); envelope;
+         envelope = worker.receive(milliseconds(0)))
+        EXPECT_NE(envelope->kind, MessageKind::Tasks);
+}
+
+// A result whose contents the store refuses is the worker's fault: rejected, and the job goes on.
+TEST(Farm, AResultTheStoreRefusesIsRejected) {
+    const test::ScratchDir dir;
+    const Job job = smallJob(dir.path(), 1, 1);
+    Recording recording(dir, job);
+    const TaskMatrix matrix(job, 3, TaskOrder::Ompl);
+    LocalLink link;
+    MasterReport report;
+    std::thread master(
+        [&] { report = runMaster(link.master(), matrix, recording.recorder, MasterOptions{}); });
+    Transport& worker = link.worker();
+    worker.send(0, MessageKind::Hello, encode(WorkerHello{}));
+    for (bool stopped = false; !stopped;) {
+        const auto envelope = worker.receive(milliseconds(5000));
+        ASSERT_TRUE(envelope) << "the master went silent";
+        stopped = envelope->kind == MessageKind::Stop;
+        if (envelope->kind != MessageKind::Tasks) continue;
+        const Task task = decode<TaskBatch>(envelope->payload).tasks.at(0);
+        RunRecord refused = resultFor(task);
+        refused.properties["untyped"] = "1";  // no type word
+        worker.send(0, MessageKind::Result, encode(refused));
+        worker.send(0, MessageKind::Result, encode(resultFor(task)));
+    }
+    master.join();
+    EXPECT_EQ(report.rejectedResults, 1u);
+    EXPECT_EQ(report.runsStored, 1u);
+    EXPECT_TRUE(report.storeFailure.empty()) << report.storeFailure;
 }
 
 }  // namespace

@@ -158,7 +158,9 @@ TEST(JobRecorder, AResumedExperimentNamesTheNodesOfEverySession) {
     }
     {
         JobRecorder resumed(job, 9, files, ResultStore::open(files.database));
-        EXPECT_EQ(resumed.storedTaskIds(), std::vector<std::uint64_t>{tasks[0].id});
+        const StoredTasks stored = resumed.storedTasks(matrix.size());
+        EXPECT_EQ(stored.count, 1u);
+        EXPECT_EQ(stored.byId, (std::vector<bool>{true, false, false, false}));
         resumed.recordWorker(1, 200, nodeNamed("beta"));
         resumed.recordSetup(setupOf(0));
         resumed.recordSetup(setupOf(1));
@@ -195,6 +197,93 @@ TEST(JobRecorder, BestPathKeepsOnlyTheCheapestFileNamedByItsRun) {
     std::stringstream text;
     text << best.rdbuf();
     EXPECT_EQ(text.str(), "path of run 1\n");
+}
+
+double totalTimeOf(const std::filesystem::path& db, const std::string& experiment) {
+    return std::stod(query(
+        db,
+        "SELECT printf('%!.17g', totaltime) FROM experiments WHERE name = '" + experiment + "'"));
+}
+
+// An experiment's totaltime is the sum of every session that worked on it.
+TEST(JobRecorder, TotalTimeSumsEverySessionOfAResumedJob) {
+    const test::ScratchDir dir;
+    const Job job = twoExperimentJob(dir.path());
+    const OutputFiles files = outputFilesFor(job, std::nullopt);
+    const TaskMatrix matrix(job, 9, TaskOrder::Ompl);
+    auto recordTask = [&](JobRecorder& recorder, std::uint64_t id) {
+        const Task task = matrix.byId(id);
+        recorder.taskStarted(task);
+        recorder.recordRun(task, runOf(task), 1);
+    };
+    auto startSession = [&](JobRecorder& recorder) {
+        recorder.recordWorker(1, 100, nodeNamed("alpha"));
+        recorder.recordSetup(setupOf(0));
+        recorder.recordSetup(setupOf(1));
+    };
+    double firstMaze = 0, firstForest = 0;
+    {
+        JobRecorder first(job, 9, files, ResultStore::create(files.database));
+        startSession(first);
+        recordTask(first, 0);  // maze
+        recordTask(first, 2);  // forest
+        first.finish();
+        firstMaze = totalTimeOf(files.database, "maze");
+        firstForest = totalTimeOf(files.database, "forest");
+    }
+    ASSERT_GT(firstMaze, 0);
+    JobRecorder resumed(job, 9, files, ResultStore::open(files.database));
+    startSession(resumed);
+    recordTask(resumed, 1);  // maze only: forest's time stays the first session's
+    const std::vector<ExperimentSummary> summaries = resumed.finish();
+    ASSERT_GT(summaries.at(0).wallSeconds, 0);
+    EXPECT_DOUBLE_EQ(totalTimeOf(files.database, "maze"), firstMaze + summaries[0].wallSeconds);
+    EXPECT_DOUBLE_EQ(totalTimeOf(files.database, "forest"), firstForest);
+}
+
+// save_paths = best keeps one path per planner instance over every session of the job.
+TEST(JobRecorder, BestPathIsDecidedOverEverySession) {
+    const test::ScratchDir dir;
+    Job job = twoExperimentJob(dir.path(), SavePaths::Best);
+    job.experiments.pop_back();
+    job.experiments[0].benchmark.runCount = 3;
+    const OutputFiles files = outputFilesFor(job, std::nullopt);
+    const TaskMatrix matrix(job, 9, TaskOrder::Ompl);
+    auto session = [&](ResultStore store,
+                       const std::vector<std::pair<std::uint32_t, double>>& runs) {
+        JobRecorder recorder(job, 9, files, std::move(store));
+        recorder.recordWorker(1, 1, nodeNamed("alpha"));
+        recorder.recordSetup(setupOf(0));
+        for (const auto& [run, cost] : runs) {
+            const Task task = matrix.byId(run);
+            recorder.recordRun(task, runOf(task, cost, "path of run " + std::to_string(run)), 1);
+        }
+    };
+    const auto pathOf = [&](int run) {
+        return dir.path() / ("maze_geometric_RRT_" + std::to_string(run) + ".path");
+    };
+    session(ResultStore::create(files.database), {{0, 3}});
+    session(ResultStore::open(files.database), {{1, 4}});  // worse than the first session's
+    EXPECT_TRUE(std::filesystem::exists(pathOf(0)));
+    EXPECT_FALSE(std::filesystem::exists(pathOf(1)));
+    session(ResultStore::open(files.database), {{2, 2.5}});  // better: it replaces run 0's
+    EXPECT_FALSE(std::filesystem::exists(pathOf(0)));
+    EXPECT_TRUE(std::filesystem::exists(pathOf(2)));
+}
+
+TEST(JobRecorder, AStoppedJobKeepsItsReasonUntilItRunsAgain) {
+    const test::ScratchDir dir;
+    const Job job = twoExperimentJob(dir.path());
+    const OutputFiles files = outputFilesFor(job, std::nullopt);
+    JobRecorder recorder(job, 9, files, ResultStore::create(files.database));
+    recorder.markStopped("cannot write: No space left on device");
+    EXPECT_EQ(query(files.database,
+                    "SELECT key, value FROM bench_job WHERE key LIKE 'st%' "
+                    "ORDER BY key"),
+              "state|stopped\nstop reason|cannot write: No space left on device\n");
+    recorder.setJobState("running");
+    EXPECT_EQ(query(files.database, "SELECT key, value FROM bench_job WHERE key LIKE 'st%'"),
+              "state|running\n");
 }
 
 }  // namespace
