@@ -44,6 +44,7 @@ bench_mpi_script_test(stop_and_resume stop_and_resume.sh)
 bench_mpi_script_test(worker_loss worker_loss.sh)
 bench_mpi_script_test(resume_guards resume_guards.sh)
 bench_mpi_script_test(store_failures store_failures.sh)
+bench_mpi_script_test(worker_directory worker_directory.sh)
 # They count sandbox processes and Open MPI's leftovers of the whole machine.
 set_tests_properties(integration.kill_resume integration.stop_and_resume integration.worker_loss
     integration.store_failures PROPERTIES RUN_SERIAL TRUE)
