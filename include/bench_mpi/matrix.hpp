@@ -36,19 +36,41 @@ enum class TaskOrder {
     Ompl,        // OMPL's order: experiment by experiment, planner by planner
 };
 
+// Tasks are computed from their id or hand-out position when asked for: the matrix holds a few
+// numbers per experiment, never one per task, so a job of 10^8 tasks starts at once.
 class TaskMatrix {
   public:
     TaskMatrix(const Job& job, std::uint64_t jobSeed, TaskOrder order);
 
-    // Every task once, in hand-out order.
-    const std::vector<Task>& tasks() const { return tasks_; }
+    // The task at this position (0 .. size()-1) of the hand-out order.
+    Task at(std::uint64_t position) const;
     // The task with this id (ids are 0 .. size()-1).
-    const Task& byId(std::uint64_t id) const { return tasks_[positionOfId_[id]]; }
-    std::size_t size() const { return tasks_.size(); }
+    Task byId(std::uint64_t id) const;
+    std::uint64_t size() const { return size_; }
 
   private:
-    std::vector<Task> tasks_;
-    std::vector<std::uint64_t> positionOfId_;
+    struct Experiment {
+        std::uint64_t firstId = 0;
+        std::uint32_t index = 0;  // into Job::experiments
+        std::uint32_t planners = 0;
+        std::uint32_t runs = 0;
+    };
+    // Round robin: a stretch of run indices in which the same planner instances take part (those
+    // of experiments with more runs than firstRun), each run index handing out one task of each.
+    struct RunBand {
+        std::uint64_t firstPosition = 0;
+        std::uint32_t firstRun = 0;
+        std::uint64_t instances = 0;
+        std::vector<std::uint32_t> experiments;      // into experiments_, those taking part
+        std::vector<std::uint64_t> instancesBefore;  // of each of them, within the band
+    };
+    Task taskOf(const Experiment& experiment, std::uint32_t planner, std::uint32_t run) const;
+
+    std::uint64_t jobSeed_ = 0;
+    TaskOrder order_ = TaskOrder::RoundRobin;
+    std::uint64_t size_ = 0;
+    std::vector<Experiment> experiments_;  // those with tasks, in job order
+    std::vector<RunBand> bands_;           // RoundRobin only, in hand-out order
 };
 
 }  // namespace bench_mpi

@@ -160,7 +160,7 @@ class Master {
                                      : done_[id]          ? ", which is already stored"
                                                           : ", which it was not given"));
         }
-        const Task& task = matrix_.byId(id);
+        const Task task = matrix_.byId(id);
         try {
             recorder_.recordRun(task, run, rank);
         } catch (const RecordError& e) {
@@ -193,16 +193,17 @@ class Master {
             if (workers_[other].started && !workers_[other].gone) refill(other);
     }
 
-    std::optional<std::uint64_t> nextTask() {
+    // Tasks are computed as they are handed out; the master's state per task is one bit.
+    std::optional<Task> nextTask() {
         if (report_.stopped) return {};
         if (!retry_.empty()) {
             const std::uint64_t id = retry_.front();
             retry_.pop_front();
-            return id;
+            return matrix_.byId(id);
         }
         while (next_ < matrix_.size()) {
-            const std::uint64_t id = matrix_.tasks()[next_++].id;
-            if (!done_[id]) return id;
+            const Task task = matrix_.at(next_++);
+            if (!done_[task.id]) return task;
         }
         return {};
     }
@@ -211,12 +212,11 @@ class Master {
         WorkerState& worker = workers_[rank];
         TaskBatch batch;
         while (worker.inFlight.size() < worker.depth()) {
-            const auto id = nextTask();
-            if (!id) break;
-            const Task& task = matrix_.byId(*id);
-            worker.inFlight.push_back(*id);
-            recorder_.taskStarted(task);
-            batch.tasks.push_back(task);
+            const auto task = nextTask();
+            if (!task) break;
+            worker.inFlight.push_back(task->id);
+            recorder_.taskStarted(*task);
+            batch.tasks.push_back(*task);
         }
         if (batch.tasks.empty()) return;
         if (worker.inFlight.size() == batch.tasks.size()) worker.lastActivity = Clock::now();
@@ -231,8 +231,8 @@ class Master {
     std::vector<bool> done_;            // by task id
     std::uint64_t alreadyDone_ = 0;     // stored before this session
     std::deque<std::uint64_t> retry_;
-    std::string failures_;  // "rank N: why", of every worker that failed
-    std::size_t next_ = 0;  // position in matrix_.tasks()
+    std::string failures_;    // "rank N: why", of every worker that failed
+    std::uint64_t next_ = 0;  // hand-out position in matrix_
     MasterReport report_;
 };
 

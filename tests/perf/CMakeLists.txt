@@ -18,3 +18,6 @@ target_link_libraries(perf_isolation_overhead PRIVATE bench_mpi_run bench_mpi_sa
 
 add_executable(perf_import_speed import_speed.cpp)
 target_link_libraries(perf_import_speed PRIVATE bench_mpi_results bench_mpi_warnings)
+
+add_executable(perf_master_scale master_scale.cpp)
+target_link_libraries(perf_master_scale PRIVATE bench_mpi_mpi bench_mpi_warnings)

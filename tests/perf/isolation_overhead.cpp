@@ -35,7 +35,8 @@ struct Timing {
 template <class Run>
 Timing time(const bench_mpi::TaskMatrix& matrix, Run&& run) {
     std::vector<double> seconds;
-    for (const bench_mpi::Task& task : matrix.tasks()) {
+    for (std::uint64_t position = 0; position < matrix.size(); ++position) {
+        const bench_mpi::Task task = matrix.at(position);
         const auto start = Clock::now();
         run(task);
         seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
@@ -132,8 +133,8 @@ int main(int argc, char** argv) {
     const long faultsBefore = childPageFaults();
     {
         bench_mpi::Sandbox sandbox(argv[1], source);
-        const double answerWithin = 60;  // seconds; the runs here take milliseconds
-        sandbox.run(matrix.tasks().front(), answerWithin);  // the helper loads the problem once
+        const double answerWithin = 60;           // seconds; the runs here take milliseconds
+        sandbox.run(matrix.at(0), answerWithin);  // the helper loads the problem once
         isolated =
             time(matrix, [&](const bench_mpi::Task& task) { sandbox.run(task, answerWithin); });
     }

@@ -95,7 +95,8 @@ TEST(JobRecorder, StoresRunsWithTheirWorkerAndNodeAndWritesEveryLog) {
         recorder.recordWorker(3, 300, nodeNamed("alpha"));
         recorder.recordSetup(setupOf(0));
         recorder.recordSetup(setupOf(1));
-        for (const Task& task : matrix.tasks()) {
+        for (std::uint64_t id = 0; id < matrix.size(); ++id) {
+            const Task task = matrix.byId(id);
             recorder.taskStarted(task);
             // Experiment 0 runs on alpha only (ranks 1 and 3), experiment 1 on both nodes.
             const int rank = task.experiment == 0 ? (task.run == 0 ? 1 : 3) : 1 + task.run;
@@ -129,7 +130,8 @@ TEST(JobRecorder, NamesTheNodesInTheOrderOfTheirRanks) {
     const Job job = twoExperimentJob(dir.path());
     const OutputFiles files = outputFilesFor(job, std::nullopt);
     const TaskMatrix matrix(job, 9, TaskOrder::Ompl);
-    const std::vector<Task>& tasks = matrix.tasks();
+    std::vector<Task> tasks;
+    for (std::uint64_t id = 0; id < matrix.size(); ++id) tasks.push_back(matrix.byId(id));
     JobRecorder recorder(job, 9, files, ResultStore::create(files.database));
     recorder.recordWorker(2, 200, nodeNamed("beta"));
     recorder.recordWorker(1, 100, nodeNamed("alpha"));
@@ -148,7 +150,8 @@ TEST(JobRecorder, AResumedExperimentNamesTheNodesOfEverySession) {
     const Job job = twoExperimentJob(dir.path());
     const OutputFiles files = outputFilesFor(job, std::nullopt);
     const TaskMatrix matrix(job, 9, TaskOrder::Ompl);
-    const std::vector<Task>& tasks = matrix.tasks();
+    std::vector<Task> tasks;
+    for (std::uint64_t id = 0; id < matrix.size(); ++id) tasks.push_back(matrix.byId(id));
     {
         JobRecorder first(job, 9, files, ResultStore::create(files.database));
         first.recordWorker(1, 100, nodeNamed("alpha"));
@@ -187,10 +190,12 @@ TEST(JobRecorder, BestPathKeepsOnlyTheCheapestFileNamedByItsRun) {
     recorder.recordWorker(1, 1, nodeNamed("alpha"));
     recorder.recordSetup(setupOf(0));
     const double costs[] = {5, 3, 4};
-    for (const Task& task : matrix.tasks())
+    for (std::uint64_t id = 0; id < matrix.size(); ++id) {
+        const Task task = matrix.byId(id);
         recorder.recordRun(
             task, runOf(task, costs[task.run], "path of run " + std::to_string(task.run) + "\n"),
             1);
+    }
     EXPECT_FALSE(std::filesystem::exists(dir.path() / "maze_geometric_RRT_0.path"));
     EXPECT_FALSE(std::filesystem::exists(dir.path() / "maze_geometric_RRT_2.path"));
     std::ifstream best(dir.path() / "maze_geometric_RRT_1.path");
