@@ -4,8 +4,12 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <map>
+#include <memory>
 #include <stdexcept>
+#include <string_view>
+#include <type_traits>
 
 #include "bench_mpi/results.hpp"
 #include "log_text.hpp"
@@ -40,47 +44,169 @@ std::string preambleNumber(const Statement& row, int column) {
     }
 }
 
-// Formats a stored value so that the reader, binding the text into a column of the same type,
-// stores the same value: integers in decimal, text verbatim, NULL as nothing, reals as the
-// shortest text that SQLite converts back to the same double. SQLite 3.40's text-to-real
-// conversion is not correctly rounded, so for about one double in 10^4 with 16-17 significant
-// digits the shortest form reads back one ulp off; 17 digits then always reads back exactly
-// (checked on three million random doubles above 1e-280).
-class StoredValueText {
+// The log's text, gathered in a buffer and written in large pieces. Stored values are written
+// so that the reader, binding the text into a column of the same type, stores the same value:
+// integers in decimal, text verbatim, NULL as nothing, reals as the shortest text that SQLite
+// converts back to the same double. SQLite 3.40's text-to-real conversion is not correctly
+// rounded, so for about one double in 10^4 with 16-17 significant digits the shortest form
+// reads back one ulp off; 17 digits then always reads back exactly (checked on three million
+// random doubles above 1e-280). SQLite itself says how it reads each text back, for up to
+// kCheckBatch texts in one statement (one statement per value made the writer slower than the
+// reader), before the text is written.
+class LogOutput {
   public:
-    explicit StoredValueText(sqlite3* db) : readReal_(db, "SELECT CAST(? AS REAL)") {}
+    LogOutput(sqlite3* db, std::ostream& out) : db_(db), out_(out) {}
 
-    std::string operator()(const Statement& row, int column) {
+    LogOutput& operator<<(std::string_view text) {
+        buffer_.append(text);
+        return *this;
+    }
+    LogOutput& operator<<(char c) {
+        buffer_.push_back(c);
+        return *this;
+    }
+    template <class Integer, std::enable_if_t<std::is_integral_v<Integer>, int> = 0>
+    LogOutput& operator<<(Integer value) {
+        char text[24];
+        buffer_.append(text, std::to_chars(text, text + sizeof text, value).ptr);
+        return *this;
+    }
+
+    // Column `column` of `row`, as the reader stores it back.
+    void value(const Statement& row, int column) {
         switch (row.columnType(column)) {
             case SQLITE_NULL:
-                return {};
+                break;
             case SQLITE_INTEGER:
-                return std::to_string(row.columnInt(column));
+                *this << row.columnInt(column);
+                break;
             case SQLITE_FLOAT:
-                return real(row.columnDouble(column));
+                real(row.columnDouble(column));
+                break;
             default:
-                return row.columnText(column);
+                buffer_.append(row.columnView(column));
         }
+        if (!holding_ && buffer_.size() >= kFlushBytes) flush();
+    }
+
+    // The text value() writes, for a caller that looks at it before it writes it.
+    std::string valueText(const Statement& row, int column) {
+        flush();
+        value(row, column);
+        return settle();
+    }
+
+    // While a mark is held, nothing is checked or written, so that undo() can take back what
+    // was appended after it.
+    struct Mark {
+        std::size_t bytes = 0;
+        std::size_t reals = 0;
+    };
+    Mark mark() {
+        holding_ = true;
+        return {buffer_.size(), pending_.size()};
+    }
+    void undo(const Mark& mark) {
+        buffer_.resize(mark.bytes);
+        pending_.resize(mark.reals);
+    }
+    void release() {
+        holding_ = false;
+        if (pending_.size() - checked_ >= kCheckBatch) check();
+        if (buffer_.size() >= kFlushBytes) flush();
+    }
+
+    // Writes everything appended so far.
+    void flush() {
+        const std::string text = settle();
+        out_.write(text.data(), static_cast<std::streamsize>(text.size()));
     }
 
   private:
-    std::string real(double value) {
+    static constexpr std::size_t kCheckBatch = 64;
+    static constexpr std::size_t kFlushBytes = 1 << 20;
+
+    struct PendingReal {
+        std::size_t offset = 0;  // in buffer_
+        std::size_t length = 0;
+        double value = 0;
+    };
+
+    void real(double value) {
         // "inf" reads back as NULL; an overflowing literal reads back as infinity.
-        if (std::isinf(value)) return value > 0 ? "1e999" : "-1e999";
-        auto text = shortestReal(value);
-        readReal_.reset().bind(1, text);
-        readReal_.step();
-        const bool exact = readReal_.columnDouble(0) == value;
-        readReal_.reset();
-        if (exact) return text;
-        char buffer[64];
-        const auto end =
-            std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::scientific, 16)
-                .ptr;
-        return std::string(buffer, end);
+        if (std::isinf(value)) {
+            buffer_.append(value > 0 ? "1e999" : "-1e999");
+            return;
+        }
+        char text[32];
+        const auto end = std::to_chars(text, text + sizeof text, value).ptr;
+        pending_.push_back({buffer_.size(), static_cast<std::size_t>(end - text), value});
+        buffer_.append(text, end);
+        if (!holding_ && pending_.size() - checked_ == kCheckBatch) check();
     }
 
-    Statement readReal_;
+    // Asks SQLite how it reads back the texts of the reals not checked yet; those it would not
+    // read back exactly get 17 significant digits.
+    void check() {
+        const std::size_t count = pending_.size() - checked_;
+        if (count == 0) return;
+        if (readBack_.size() < count) readBack_.resize(count);
+        auto& statement = readBack_[count - 1];
+        if (!statement) {
+            std::string sql = "SELECT CAST(?1 AS REAL)";
+            for (std::size_t i = 2; i <= count; ++i)
+                sql += ", CAST(?" + std::to_string(i) + " AS REAL)";
+            statement = std::make_unique<Statement>(db_, sql);
+        }
+        statement->rewind();
+        for (std::size_t i = 0; i < count; ++i) {
+            const PendingReal& real = pending_[checked_ + i];
+            statement->bindView(static_cast<int>(i) + 1,
+                                std::string_view(buffer_.data() + real.offset, real.length));
+        }
+        statement->step();
+        for (std::size_t i = 0; i < count; ++i) {
+            const PendingReal& real = pending_[checked_ + i];
+            if (statement->columnDouble(static_cast<int>(i)) == real.value) continue;
+            char text[32];
+            const auto end = std::to_chars(text, text + sizeof text, real.value,
+                                           std::chars_format::scientific, 16)
+                                 .ptr;
+            corrections_.push_back({real, std::string(text, end)});
+        }
+        statement->rewind();
+        checked_ = pending_.size();
+    }
+
+    // The buffer's text with every real checked and corrected; the buffer starts over.
+    std::string settle() {
+        check();
+        std::string text;
+        if (corrections_.empty()) {
+            text.swap(buffer_);
+        } else {
+            std::size_t copied = 0;
+            for (const auto& [real, corrected] : corrections_) {
+                text.append(buffer_, copied, real.offset - copied).append(corrected);
+                copied = real.offset + real.length;
+            }
+            text.append(buffer_, copied, std::string::npos);
+            buffer_.clear();
+        }
+        pending_.clear();
+        corrections_.clear();
+        checked_ = 0;
+        return text;
+    }
+
+    sqlite3* db_;
+    std::ostream& out_;
+    std::string buffer_;
+    std::vector<PendingReal> pending_;  // the reals in buffer_, in order
+    std::size_t checked_ = 0;           // of pending_
+    bool holding_ = false;
+    std::vector<std::pair<PendingReal, std::string>> corrections_;
+    std::vector<std::unique_ptr<Statement>> readBack_;  // [n - 1] reads n texts as reals
 };
 
 // One property column of a planner block: the name the header lists and the table column.
@@ -133,7 +259,7 @@ std::string selectColumns(const std::vector<LogColumn>& columns) {
     return list;
 }
 
-void writeHeader(std::ostream& out, const std::vector<LogColumn>& columns) {
+void writeHeader(LogOutput& out, const std::vector<LogColumn>& columns) {
     for (const auto& column : columns) out << column.header << '\n';
 }
 
@@ -142,8 +268,7 @@ void writeHeader(std::ostream& out, const std::vector<LogColumn>& columns) {
 // OMPL writes them. A column the reader would not map back to itself (a space or '-' in its
 // name, no plain type word) is left out, as is a value the line cannot carry (NULL, or empty:
 // the reader strips the line).
-void writeExperimentProperties(sqlite3* db, std::int64_t experimentId, StoredValueText& text,
-                               std::ostream& out) {
+void writeExperimentProperties(sqlite3* db, std::int64_t experimentId, LogOutput& out) {
     std::map<std::string, std::string> typeByName;
     const auto& fixed = detail::experimentValueColumns();
     for (auto& column : detail::tableColumns(db, "experiments")) {
@@ -158,14 +283,14 @@ void writeExperimentProperties(sqlite3* db, std::int64_t experimentId, StoredVal
     for (const auto& [name, type] : typeByName) {
         Statement value(db, "SELECT " + quoted(name) + " FROM experiments WHERE id = ?");
         value.bind(1, experimentId).step();
-        const auto valueText = detail::oneLineField(text(value, 0));
+        const auto valueText = detail::oneLineField(out.valueText(value, 0));
         if (!valueText.empty()) lines.push_back(name + " " + type + " = " + valueText);
     }
     out << lines.size() << " experiment properties\n";
     for (const auto& line : lines) out << line << '\n';
 }
 
-void writeEnums(sqlite3* db, std::ostream& out) {
+void writeEnums(sqlite3* db, LogOutput& out) {
     Statement names(db, "SELECT DISTINCT name FROM enums ORDER BY name <> 'status', name");
     std::vector<std::string> enumNames;
     while (names.step()) enumNames.push_back(names.columnText(0));
@@ -174,13 +299,13 @@ void writeEnums(sqlite3* db, std::ostream& out) {
     for (const auto& name : enumNames) {
         out << name;
         values.reset().bind(1, name);
-        while (values.step()) out << '|' << values.columnText(0);
+        while (values.step()) out << '|' << values.columnView(0);
         out << '\n';
     }
 }
 
 // The settings text is each "key = value\n" followed by ';' (PlannerRecord::settings()).
-void writeCommonProperties(const std::string& settings, std::ostream& out) {
+void writeCommonProperties(const std::string& settings, LogOutput& out) {
     std::vector<std::string> lines;
     std::size_t start = 0;
     for (auto end = settings.find("\n;"); end != std::string::npos;
@@ -191,61 +316,102 @@ void writeCommonProperties(const std::string& settings, std::ostream& out) {
     for (const auto& line : lines) out << line << '\n';
 }
 
-void writePlannerBlock(sqlite3* db, std::int64_t experimentId, std::int64_t plannerId,
-                       const std::string& runOrder, StoredValueText& text, std::ostream& out) {
+// The runs of one planner configuration in an experiment.
+struct PlannerRuns {
+    std::int64_t plannerId = 0;
+    std::int64_t count = 0;
+    std::int64_t firstRunId = 0, lastRunId = 0;  // bounds of their runs.id
+};
+
+void writeSample(const Statement& sample, std::size_t columns, LogOutput& out) {
+    for (std::size_t i = 1; i <= columns; ++i) {
+        out.value(sample, static_cast<int>(i));
+        out << ',';
+    }
+    out << ';';
+}
+
+// Each run's samples in the order they were stored (rowid). They are read through the progress
+// table's index, in time order, which is nearly always the same; SQLite would otherwise sort
+// each run's few rows in a temporary b-tree. A run whose samples are not stored in time order
+// is written again in rowid order.
+void writeProgress(sqlite3* db, const std::vector<std::int64_t>& runIds,
+                   const std::vector<LogColumn>& columns, LogOutput& out) {
+    const auto list = selectColumns(columns);
+    Statement inTimeOrder(db, "SELECT rowid" + list + " FROM progress WHERE runid = ?");
+    Statement inRowidOrder(db,
+                           "SELECT rowid" + list + " FROM progress WHERE runid = ? ORDER BY rowid");
+    for (auto runId : runIds) {
+        inTimeOrder.rewind().bind(1, runId);
+        const auto start = out.mark();
+        std::int64_t previous = std::numeric_limits<std::int64_t>::min();
+        bool stored = true;  // in time order
+        while (stored && inTimeOrder.step()) {
+            stored = inTimeOrder.columnInt(0) > previous;
+            previous = inTimeOrder.columnInt(0);
+            if (stored) writeSample(inTimeOrder, columns.size(), out);
+        }
+        if (!stored) {
+            out.undo(start);
+            inRowidOrder.reset().bind(1, runId);
+            while (inRowidOrder.step()) writeSample(inRowidOrder, columns.size(), out);
+        }
+        out.release();
+        out << '\n';
+    }
+}
+
+void writePlannerBlock(sqlite3* db, std::int64_t experimentId, const PlannerRuns& planner,
+                       const std::string& runOrder, LogOutput& out) {
     Statement config(db, "SELECT name, settings FROM plannerConfigs WHERE id = ?");
-    config.bind(1, plannerId);
+    config.bind(1, planner.plannerId);
     if (!config.step())
-        detail::throwStoreError(db, "no planner config " + std::to_string(plannerId));
+        detail::throwStoreError(db, "no planner config " + std::to_string(planner.plannerId));
     out << config.columnText(0) << '\n';
     writeCommonProperties(config.columnText(1), out);
     config.reset();
 
-    const auto runColumns = plannerColumns(db, experimentId, plannerId, "run", "runs");
+    const auto runColumns = plannerColumns(db, experimentId, planner.plannerId, "run", "runs");
     out << runColumns.size() << " properties for each run\n";
     writeHeader(out, runColumns);
-    Statement count(db, "SELECT COUNT(*) FROM runs WHERE experimentid = ? AND plannerid = ?");
-    count.bind(1, experimentId).bind(2, plannerId).step();
-    out << count.columnInt(0) << " runs\n";
-    count.reset();
+    out << planner.count << " runs\n";
 
+    // The id bounds let SQLite read only the rows between them (all of them, if the planners'
+    // runs are interleaved).
     Statement runs(db, "SELECT id" + selectColumns(runColumns) +
-                           " FROM runs WHERE experimentid = ? AND plannerid = ? ORDER BY " +
+                           " FROM runs WHERE experimentid = ? AND plannerid = ? AND id BETWEEN ? "
+                           "AND ? ORDER BY " +
                            runOrder);
-    runs.bind(1, experimentId).bind(2, plannerId);
+    runs.bind(1, experimentId)
+        .bind(2, planner.plannerId)
+        .bind(3, planner.firstRunId)
+        .bind(4, planner.lastRunId);
     std::vector<std::int64_t> runIds;
     while (runs.step()) {
         runIds.push_back(runs.columnInt(0));
-        for (std::size_t i = 0; i < runColumns.size(); ++i)
-            out << text(runs, static_cast<int>(i) + 1) << "; ";
+        for (std::size_t i = 0; i < runColumns.size(); ++i) {
+            out.value(runs, static_cast<int>(i) + 1);
+            out << "; ";
+        }
         out << '\n';
     }
 
     const auto progressColumns =
-        plannerColumns(db, experimentId, plannerId, "progress", "progress");
+        plannerColumns(db, experimentId, planner.plannerId, "progress", "progress");
     if (!progressColumns.empty()) {
         out << progressColumns.size() << " progress properties for each run\n";
         writeHeader(out, progressColumns);
         out << runIds.size() << " runs\n";
-        auto list = selectColumns(progressColumns);
-        list.erase(0, 2);  // no id column to follow
-        Statement samples(db, "SELECT " + list + " FROM progress WHERE runid = ? ORDER BY rowid");
-        for (auto runId : runIds) {
-            samples.reset().bind(1, runId);
-            while (samples.step()) {
-                for (std::size_t i = 0; i < progressColumns.size(); ++i)
-                    out << text(samples, static_cast<int>(i)) << ',';
-                out << ';';
-            }
-            out << '\n';
-        }
+        writeProgress(db, runIds, progressColumns, out);
     }
     out << ".\n";
 }
 
 }  // namespace
 
-void ResultStore::writeLog(std::int64_t experimentId, std::ostream& out) const {
+void ResultStore::writeLog(std::int64_t experimentId, std::ostream& stream) const {
+    const detail::ReadTransaction transaction(db_);
+    LogOutput out(db_, stream);
     Statement experiment(db_,
                          "SELECT name, totaltime, timelimit, memorylimit, runcount, version, "
                          "hostname, cpuinfo, date, seed, setup FROM experiments WHERE id = ?");
@@ -253,20 +419,19 @@ void ResultStore::writeLog(std::int64_t experimentId, std::ostream& out) const {
     if (!experiment.step())
         throw StoreError(file_.string() + ": no experiment with id " +
                          std::to_string(experimentId));
-    StoredValueText text(db_);
 
     // The store keeps these fields as the log needs them (see storedExperiment), and the
     // version as "OMPL <v>", which the reader rebuilds from "OMPL version <v>".
-    auto version = experiment.columnText(5);
-    if (version.rfind("OMPL ", 0) == 0) version.erase(0, 5);
+    auto version = experiment.columnView(5);
+    if (version.substr(0, 5) == "OMPL ") version.remove_prefix(5);
     out << "OMPL version " << version << '\n';
-    out << "Experiment " << experiment.columnText(0) << '\n';
-    writeExperimentProperties(db_, experimentId, text, out);
-    out << "Running on " << experiment.columnText(6) << '\n';
-    out << "Starting at " << text(experiment, 8) << '\n';
-    out << "<<<|\n" << experiment.columnText(10) << "|>>>\n";
-    out << "<<<|\n" << experiment.columnText(7) << "|>>>\n";
-    out << experiment.columnText(9) << " is the random seed\n";
+    out << "Experiment " << experiment.columnView(0) << '\n';
+    writeExperimentProperties(db_, experimentId, out);
+    out << "Running on " << experiment.columnView(6) << "\nStarting at ";
+    out.value(experiment, 8);
+    out << "\n<<<|\n" << experiment.columnView(10) << "|>>>\n";
+    out << "<<<|\n" << experiment.columnView(7) << "|>>>\n";
+    out << experiment.columnView(9) << " is the random seed\n";
     out << preambleNumber(experiment, 2) << " seconds per run\n";
     out << preambleNumber(experiment, 3) << " MB per run\n";
     out << experiment.columnInt(4) << " runs per planner\n";
@@ -279,16 +444,20 @@ void ResultStore::writeLog(std::int64_t experimentId, std::ostream& out) const {
     for (const auto& column : detail::tableColumns(db_, "runs"))
         if (detail::columnKey(column.name) == "task_id") runOrder = quoted(column.name) + ", id";
 
-    Statement planners(
-        db_, "SELECT DISTINCT plannerid FROM runs WHERE experimentid = ? ORDER BY plannerid");
+    // Every planner's count and id bounds in one pass over the runs.
+    Statement planners(db_,
+                       "SELECT plannerid, COUNT(*), MIN(id), MAX(id) FROM runs WHERE experimentid "
+                       "= ? GROUP BY plannerid ORDER BY plannerid");
     planners.bind(1, experimentId);
-    std::vector<std::int64_t> plannerIds;
-    while (planners.step()) plannerIds.push_back(planners.columnInt(0));
-    out << plannerIds.size() << " planners\n";
-    for (auto plannerId : plannerIds)
-        writePlannerBlock(db_, experimentId, plannerId, runOrder, text, out);
-
-    if (!out)
+    std::vector<PlannerRuns> plannerRuns;
+    while (planners.step())
+        plannerRuns.push_back({planners.columnInt(0), planners.columnInt(1), planners.columnInt(2),
+                               planners.columnInt(3)});
+    out << plannerRuns.size() << " planners\n";
+    for (const PlannerRuns& planner : plannerRuns)
+        writePlannerBlock(db_, experimentId, planner, runOrder, out);
+    out.flush();
+    if (!stream)
         throw StoreError(file_.string() + ": cannot write the log of experiment " +
                          std::to_string(experimentId));
 }

@@ -110,11 +110,14 @@ double Statement::columnDouble(int index) const {
     return sqlite3_column_double(statement_.get(), index);
 }
 
-std::string Statement::columnText(int index) const {
+std::string Statement::columnText(int index) const { return std::string(columnView(index)); }
+
+std::string_view Statement::columnView(int index) const {
     const auto* text = sqlite3_column_text(statement_.get(), index);
     if (!text) return {};
-    return std::string(reinterpret_cast<const char*>(text),
-                       static_cast<std::size_t>(sqlite3_column_bytes(statement_.get(), index)));
+    return std::string_view(
+        reinterpret_cast<const char*>(text),
+        static_cast<std::size_t>(sqlite3_column_bytes(statement_.get(), index)));
 }
 
 sqlite3_value* Statement::columnValue(int index) const {
@@ -150,6 +153,10 @@ RollbackJournal::~RollbackJournal() {
     sqlite3_exec(db_, "PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL", nullptr, nullptr,
                  nullptr);
 }
+
+ReadTransaction::ReadTransaction(sqlite3* db) : db_(db) { execute(db, "BEGIN"); }
+
+ReadTransaction::~ReadTransaction() { sqlite3_exec(db_, "COMMIT", nullptr, nullptr, nullptr); }
 
 Transaction::Transaction(sqlite3* db) : db_(db) { execute(db, "BEGIN IMMEDIATE"); }
 

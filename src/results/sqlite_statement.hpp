@@ -48,6 +48,8 @@ class Statement {
     std::int64_t columnInt(int index) const;
     double columnDouble(int index) const;
     std::string columnText(int index) const;  // "" for NULL
+    // The same without a copy, valid until the statement steps or resets.
+    std::string_view columnView(int index) const;
     // The value itself, valid until the statement steps or resets.
     sqlite3_value* columnValue(int index) const;
     int columnCount() const;
@@ -81,6 +83,19 @@ class RollbackJournal {
   private:
     sqlite3* db_;
     bool switched_ = false;
+};
+
+// One read transaction for many statements (BEGIN on construction, ended when it goes): each
+// statement on its own would take and drop SQLite's read lock and check the WAL again.
+class ReadTransaction {
+  public:
+    explicit ReadTransaction(sqlite3* db);
+    ReadTransaction(const ReadTransaction&) = delete;
+    ReadTransaction& operator=(const ReadTransaction&) = delete;
+    ~ReadTransaction();
+
+  private:
+    sqlite3* db_;
 };
 
 // BEGIN IMMEDIATE on construction; rolls back unless commit() succeeded.
