@@ -111,7 +111,7 @@ TEST(DatabaseMerge, TwoArrayTasksOfAStudyBecomeOneDatabase) {
               (Rows{{"geometric_RRTConnect", "range = 0.5\n;"},
                     {"geometric_RRTstar", "range = 0.25\n;"},
                     {"geometric_RRTstar", "range = 0.75\n;"}}));
-    EXPECT_EQ(queryValue(merged, "SELECT COUNT(*) FROM enums WHERE name = 'termination'"), "6");
+    EXPECT_EQ(queryValue(merged, "SELECT COUNT(*) FROM enums WHERE name = 'termination'"), "9");
     // Each database's job rows, under its path.
     EXPECT_EQ(queryRows(merged, "SELECT source, key, value FROM bench_merged_jobs ORDER BY rowid"),
               (Rows{{first.string(), "array task", "node1"},

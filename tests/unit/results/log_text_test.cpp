@@ -66,7 +66,7 @@ Architecture: x86_64
 1.5 seconds spent to collect the data
 2 enum type
 status|Unknown status|Invalid start|Invalid goal|Unrecognized goal type|Timeout|Approximate solution|Exact solution|Crash|Unknown status
-termination|completed|hard timeout|memory limit|signal|exception|exit without result
+termination|completed|hard timeout|memory limit|signal|exception|exit without result|measurement timeout|malformed result|sandbox failure
 2 planners
 geometric_RRTConnect
 1 common properties

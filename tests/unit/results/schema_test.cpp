@@ -63,7 +63,10 @@ TEST(ResultStoreSchema, FixedTablesHaveTheScriptsColumnsKeysAndForeignKeys) {
                     {"2", "memory limit"},
                     {"3", "signal"},
                     {"4", "exception"},
-                    {"5", "exit without result"}}));
+                    {"5", "exit without result"},
+                    {"6", "measurement timeout"},
+                    {"7", "malformed result"},
+                    {"8", "sandbox failure"}}));
 }
 
 TEST(ResultStoreSchema, BenchTablesOnlyAdd) {
