@@ -75,10 +75,14 @@ struct NodeRecord {
     std::string omplVersion;
     std::string benchMpiVersion;
     std::string schedulerJobId;  // SLURM_JOB_ID, PBS_JOBID or LSB_JOBID; empty outside a batch job
+    // How its runs are kept apart: "pid namespace", "subreaper" (the sandbox's), or
+    // "in process" (--in-process: no sandbox).
+    std::string isolation;
 
     template <class Archive>
     void serialize(Archive& ar, unsigned /*version*/) {
-        ar& hostname& cpuInfo& cores& memoryBytes& os& omplVersion& benchMpiVersion& schedulerJobId;
+        ar& hostname& cpuInfo& cores& memoryBytes& os& omplVersion& benchMpiVersion& schedulerJobId&
+            isolation;
     }
 };
 

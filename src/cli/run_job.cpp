@@ -269,8 +269,10 @@ MasterOutcome runMasterSide(Transport& transport, const CommandLine& commandLine
 }  // namespace
 
 int runJob(const CommandLine& commandLine) {
-    // Before MPI_Init: it runs lscpu through popen, and Open MPI warns about fork after init.
-    const NodeRecord node = describeLocalNode();
+    // Before MPI_Init: it runs lscpu through popen, the isolation probe starts a process, and
+    // Open MPI warns about fork after init.
+    NodeRecord node = describeLocalNode();
+    node.isolation = commandLine.inProcess ? "in process" : isolationName(sandboxIsolation());
     // Planners' own messages would drown the progress line.
     if (!commandLine.verbose) ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
 

@@ -109,9 +109,15 @@ class DatabaseMerge {
 
     void copyNodes() {
         if (!sourceHas("bench_nodes")) return;
+        // Databases of bench_mpi 0.1.0 before the isolation column have none.
+        Statement hasIsolation(source_,
+                               "SELECT COUNT(*) FROM pragma_table_info('bench_nodes') WHERE name "
+                               "= 'isolation'");
+        const bool isolationKnown = hasIsolation.step() && hasIsolation.columnInt(0) > 0;
         Statement nodes(source_,
-                        "SELECT id, hostname, cpuinfo, cores, memory_bytes, os, ompl_version, "
-                        "bench_mpi_version, scheduler_job_id FROM bench_nodes");
+                        std::string("SELECT id, hostname, cpuinfo, cores, memory_bytes, os, "
+                                    "ompl_version, bench_mpi_version, scheduler_job_id, ") +
+                            (isolationKnown ? "isolation" : "NULL") + " FROM bench_nodes");
         while (nodes.step()) {
             NodeRecord node;
             node.hostname = nodes.columnText(1);
@@ -122,6 +128,7 @@ class DatabaseMerge {
             node.omplVersion = nodes.columnText(6);
             node.benchMpiVersion = nodes.columnText(7);
             node.schedulerJobId = nodes.columnText(8);
+            node.isolation = nodes.columnText(9);
             nodes_[nodes.columnInt(0)] = tables_.node(node);
         }
         if (!sourceHas("bench_workers")) return;

@@ -39,7 +39,7 @@ const char* const benchTables =
 CREATE TABLE IF NOT EXISTS bench_nodes
         (id INTEGER PRIMARY KEY AUTOINCREMENT, hostname TEXT, cpuinfo TEXT, cores INTEGER,
         memory_bytes INTEGER, os TEXT, ompl_version TEXT, bench_mpi_version TEXT,
-        scheduler_job_id TEXT);
+        scheduler_job_id TEXT, isolation TEXT);
 CREATE TABLE IF NOT EXISTS bench_console
         (runid INTEGER PRIMARY KEY, output TEXT,
         FOREIGN KEY (runid) REFERENCES runs(id) ON DELETE CASCADE);

@@ -96,7 +96,7 @@ std::int64_t StoreTables::node(const NodeRecord& node) {
     }
     statement(
         "INSERT INTO bench_nodes (hostname, cpuinfo, cores, memory_bytes, os, ompl_version, "
-        "bench_mpi_version, scheduler_job_id) VALUES (?, ?, ?, ?, ?, ?, ?, ?)")
+        "bench_mpi_version, scheduler_job_id, isolation) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)")
         .bind(1, node.hostname)
         .bind(2, node.cpuInfo)
         .bind(3, static_cast<std::int64_t>(node.cores))
@@ -105,6 +105,7 @@ std::int64_t StoreTables::node(const NodeRecord& node) {
         .bind(6, node.omplVersion)
         .bind(7, node.benchMpiVersion)
         .bind(8, node.schedulerJobId)
+        .bind(9, node.isolation)
         .run();
     return sqlite3_last_insert_rowid(db_);
 }

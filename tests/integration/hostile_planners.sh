@@ -8,7 +8,7 @@ source "$(dirname "$0")/lib.sh"
 isolation=${1:-}
 job="$SOURCE_DIR/tests/data/hostile.cfg"
 plugin=${FAULT_PLUGIN:?}
-runs=$((11 * 2))
+runs=$((15 * 2))
 # Every process of these jobs carries this in its environment (helpers, runs and whatever
 # they start inherit it), whatever its name, group or session.
 mark="BENCH_MPI_HOSTILE_TEST=$$-$RANDOM"
@@ -24,10 +24,12 @@ planner_processes() { ps -eo pid=,comm= | awk '$2 ~ /^fault_(bomb|daemon|holder|
 # In its helper's PID namespace (as root here) a run cannot kill its helper; as a subreaper's
 # run it can, twice, and the run is a sandbox failure.
 killshelper="7 sandbox failure"
+node_isolation=subreaper
 if [ "$isolation" = subreaper ]; then
     export BENCH_MPI_NO_PID_NAMESPACE=1
 elif [ "$(id -u)" -eq 0 ]; then
     killshelper="4 completed"
+    node_isolation="pid namespace"
 fi
 declare -A expected=(
     [geometric_RRTConnect]="6 completed" [geometric_KPIECE1]="6 completed"
@@ -36,6 +38,8 @@ declare -A expected=(
     [geometric_Daemons]="4 completed" [geometric_LeavesGroup]="4 hard timeout"
     [geometric_Untouched]="4 completed" [geometric_HoldsPipes]="4 completed"
     [geometric_ForgesHelperAnswer]="4 completed"
+    [geometric_SlowData]="6 completed" [geometric_CrashData]="6 signal"
+    [geometric_ClashingData]="6 completed" [geometric_HangData]="6 measurement timeout"
 )
 
 check_database() {
@@ -56,6 +60,19 @@ check_database() {
                         WHERE p.name = 'geometric_ForgeFrames'
                         AND instr(CAST(c.output AS BLOB), CAST('sent a malformed result' AS BLOB)) > 0")
     [ "$forged" -eq 2 ] || fail "$label: $forged of the forged frames' runs say why"
+    # What was measured before a crash or an overrun while measuring is kept.
+    kept=$(sql "$db" "SELECT COUNT(*) FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid
+                      WHERE p.name IN ('geometric_CrashData', 'geometric_HangData')
+                      AND r.solved = 1 AND r.correct_solution IS NOT NULL
+                      AND r.simplified_solution_length IS NOT NULL AND r.graph_states IS NULL")
+    [ "$kept" -eq 4 ] || fail "$label: $kept of 4 runs that failed while measuring kept their solution"
+    # A planner's property never replaces a measured one: it is stored beside it.
+    clashing=$(sql "$db" "SELECT COUNT(*) FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid
+                          WHERE p.name = 'geometric_ClashingData' AND r.planner_time = 0.001
+                          AND r.time <> 0.001 AND r.best_cost IS NULL AND r.iterations = 42")
+    [ "$clashing" -eq 2 ] || fail "$label: $clashing of 2 clashing runs stored as measured"
+    [ "$(sql "$db" "SELECT group_concat(DISTINCT isolation) FROM bench_nodes")" = "$node_isolation" ] ||
+        fail "$label: bench_nodes isolation is '$(sql "$db" "SELECT group_concat(DISTINCT isolation) FROM bench_nodes")', expected '$node_isolation'"
     "${OMPL_ROUNDTRIP_CHECK:?}" "$db" "${db%.db}".*.log >/dev/null || fail "$label: round trip differs"
     sql "$db" "SELECT r.task_id, r.status, r.graph_states, r.solution_length FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid WHERE p.name IN ('geometric_RRTConnect', 'geometric_KPIECE1') ORDER BY r.task_id" >"${db%.db}.normal"
     [ -z "$(left_behind)" ] || fail "$label: processes of the job left behind: $(left_behind)"

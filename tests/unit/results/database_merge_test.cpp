@@ -44,8 +44,8 @@ std::filesystem::path arrayTaskDatabase(const ScratchDir& scratch, const std::st
     const auto experiment = store.addExperiment(experimentRow(host));
     const auto connect = store.plannerConfigId({"geometric_RRTConnect", {{"range", "0.5"}}});
     const auto star = store.plannerConfigId({"geometric_RRTstar", {{"range", starRange}}});
-    const auto node = store.nodeId(
-        {host, "cpu of " + host, 4, 1u << 30, "Linux", "1.5.2", "0.1.0", "job-" + host});
+    const auto node = store.nodeId({host, "cpu of " + host, 4, 1u << 30, "Linux", "1.5.2", "0.1.0",
+                                    "job-" + host, "subreaper"});
     store.addWorker(1, node, 1000 + firstTask);
     const auto task = [&](int offset) {
         return PropertyMap{{"task id INTEGER", std::to_string(firstTask + offset)},
@@ -162,8 +162,8 @@ TEST(DatabaseMerge, IntoADatabaseWithRunsTheNewRunsFollow) {
         store.mergeDatabase(second);
     }
     EXPECT_EQ(queryRows(first, runsByTask), concatenated(before, queryRows(second, runsByTask)));
-    EXPECT_EQ(queryRows(first, "SELECT hostname FROM bench_nodes ORDER BY id"),
-              (Rows{{"node1"}, {"node2"}}));
+    EXPECT_EQ(queryRows(first, "SELECT hostname, isolation FROM bench_nodes ORDER BY id"),
+              (Rows{{"node1", "subreaper"}, {"node2", "subreaper"}}));
 }
 
 TEST(DatabaseMerge, DatabasesTheScriptMadeMergeIntoWhatTheScriptMakesOfAllTheirLogs) {
