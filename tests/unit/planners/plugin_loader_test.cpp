@@ -121,14 +121,34 @@ TEST(MakePlanner, UnknownPlannerSaysHowToLoadAPlugin) {
 TEST(FaultPlugin, RegistersOnePlannerPerMisbehaviour) {
     PlannerRegistry registry = PlannerRegistry::builtin();
     loadPlugin(registry, BENCH_MPI_FAULT_PLUGIN);
-    EXPECT_EQ(
-        addedNames(registry),
-        (std::set<std::string>{
-            "segfault",    "abort",     "throws",           "terminate",         "exit0",
-            "exit3",       "spin",      "spinblocksigterm", "membomb",           "threads",
-            "children",    "flood",     "sleepy",           "stopshelper",       "stopshelperonce",
-            "forgeframes", "closefds",  "killshelper",      "escapingbomb",      "daemons",
-            "leavesgroup", "untouched", "holdspipes",       "forgeshelperanswer"}));
+    EXPECT_EQ(addedNames(registry), (std::set<std::string>{"segfault",
+                                                           "abort",
+                                                           "throws",
+                                                           "terminate",
+                                                           "exit0",
+                                                           "exit3",
+                                                           "spin",
+                                                           "spinblocksigterm",
+                                                           "membomb",
+                                                           "threads",
+                                                           "children",
+                                                           "flood",
+                                                           "sleepy",
+                                                           "stopshelper",
+                                                           "stopshelperonce",
+                                                           "forgeframes",
+                                                           "closefds",
+                                                           "killshelper",
+                                                           "escapingbomb",
+                                                           "daemons",
+                                                           "leavesgroup",
+                                                           "untouched",
+                                                           "holdspipes",
+                                                           "forgeshelperanswer",
+                                                           "slowdata",
+                                                           "hangdata",
+                                                           "crashdata",
+                                                           "clashingdata"}));
     EXPECT_EQ(registry.find("membomb", PlannerKind::Geometric)->className,
               "fault_injection::MemBombPlanner");
 }
@@ -179,7 +199,7 @@ TEST(PlannerRegistryFor, AddsTheJobsPluginsThenTheExtraOnes) {
     job.plugins.push_back({BENCH_MPI_EXAMPLE_PLUGIN, "libexample.so", {"job.cfg", 4}});
     const PlannerRegistry registry = plannerRegistryFor(job, {BENCH_MPI_FAULT_PLUGIN});
     // The example plugin's one planner and the fault plugin's 24.
-    EXPECT_EQ(addedNames(registry).size(), 25u);
+    EXPECT_EQ(addedNames(registry).size(), 29u);
     EXPECT_NE(registry.find("straightline", PlannerKind::Geometric), nullptr);
     EXPECT_NE(registry.find("sleepy", PlannerKind::Geometric), nullptr);
 }
