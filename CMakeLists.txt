@@ -22,6 +22,7 @@ find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(SQLite3 REQUIRED)
 find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
 find_package(Threads REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
 
 # omplConfig.cmake only sets variables; wrap them in a target. SYSTEM keeps OMPL's own
 # warnings out of -Werror builds.

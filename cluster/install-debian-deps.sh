@@ -9,6 +9,7 @@ packages=(
     # libraries bench_mpi links
     libompl-dev libfcl-dev libassimp-dev libeigen3-dev libopenmpi-dev openmpi-bin
     libsqlite3-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+    libcli11-dev
     # OMPL's reference log reader (ompl_benchmark_statistics), the sqlite3 shell, lscpu
     ompl-demos sqlite3 util-linux procps
     # network namespaces and ss for the cluster tests (Slurm itself: install-slurm-for-tests.sh)
