@@ -33,6 +33,8 @@ struct CommandLine {
     // import DB LOG... and merge DB OTHER.db...: the database and what goes into it.
     std::filesystem::path database;
     std::vector<std::filesystem::path> inputs;
+    // Help: the help of the command asked about (bench_mpi --help, bench_mpi check --help, ...).
+    std::string helpText;
 };
 
 constexpr int kStoppedStatus = 3;
@@ -40,10 +42,17 @@ constexpr int kStoppedStatus = 3;
 // A bad flag or argument; the message names it.
 class UsageError : public std::runtime_error {
   public:
-    using std::runtime_error::runtime_error;
+    UsageError(const std::string& message, std::string usage);
+    // The usage line of the command concerned, and where its help is.
+    const std::string& usage() const { return usage_; }
+
+  private:
+    std::string usage_;
 };
 
+// The arguments after the program name; throws UsageError.
 CommandLine parseCommandLine(const std::vector<std::string>& arguments);
+// bench_mpi --help: the commands and the top-level options.
 std::string usageText();
 
 // Runs the command; returns the process exit status. Prints errors itself.

@@ -1,6 +1,10 @@
+#include <CLI/CLI.hpp>
+#include <array>
 #include <csignal>
 #include <filesystem>
 #include <iostream>
+#include <map>
+#include <memory>
 
 #include "bench_mpi/cli.hpp"
 #include "bench_mpi/config.hpp"
@@ -8,102 +12,274 @@
 #include "bench_mpi/version.hpp"
 
 namespace bench_mpi {
+namespace {
+
+constexpr const char* kProgram = "bench_mpi";
+
+// CLI11's help, with each command's usage written out: CLI11 2.1 would show every positional
+// that it does not require itself as optional, and the run's other forms not at all.
+class HelpFormatter : public CLI::Formatter {
+  public:
+    HelpFormatter() { column_width(27); }
+    void setUsage(const CLI::App* command, std::string usage) { usages_[command] = usage; }
+    std::string make_usage(const CLI::App* command, std::string) const override {
+        return usages_.at(command);
+    }
+
+  private:
+    std::map<const CLI::App*, std::string> usages_;
+};
+
+// bench_mpi's command tree, each option bound to its field of one CommandLine. The top-level
+// command is the run (with --dry-run, --list-planners and --version as its other modes);
+// check, import and merge are subcommands.
+class CommandParser {
+  public:
+    explicit CommandParser(CommandLine& commandLine);
+
+    // Parses the arguments into the CommandLine; throws UsageError.
+    void parse(const std::vector<std::string>& arguments);
+
+    // bench_mpi --help: the top-level command, its options and the subcommands.
+    std::string topLevelHelp() const { return app_.help(); }
+
+  private:
+    std::array<const CLI::App*, 4> allCommands() const { return {&app_, check_, import_, merge_}; }
+    // The subcommand given, else the top-level command.
+    const CLI::App& commandGiven() const;
+    std::string commandName(const CLI::App& command) const;
+    UsageError usageError(const CLI::App& command, const std::string& message) const;
+    void rejectLeftovers(const CLI::App& command) const;
+    void rejectTopLevelArguments(const CLI::App& subcommand) const;
+    void chooseCommand();
+
+    CommandLine& commandLine_;
+    std::shared_ptr<HelpFormatter> formatter_ = std::make_shared<HelpFormatter>();
+    CLI::App app_{"Benchmarks OMPL planners, alone or over MPI (mpirun -n N bench_mpi ...).",
+                  kProgram};
+    CLI::App* check_ = nullptr;
+    CLI::App* import_ = nullptr;
+    CLI::App* merge_ = nullptr;
+    CLI::Option* jobOfRun_ = nullptr;
+    CLI::Option* dryRun_ = nullptr;
+    CLI::Option* listPlanners_ = nullptr;
+    CLI::Option* version_ = nullptr;
+};
+
+// --order's values; the message names the value given.
+const CLI::Validator kTaskOrderName(
+    [](std::string& order) -> std::string {
+        if (order == "roundrobin" || order == "ompl") return "";
+        return "must be 'roundrobin' or 'ompl', not '" + order + "'";
+    },
+    "");
+
+CommandParser::CommandParser(CommandLine& commandLine) : commandLine_(commandLine) {
+    // The subcommands take the formatter (and allow_extras) from app_ when they are added.
+    app_.formatter(formatter_);
+    // Unknown arguments are reported by rejectLeftovers, which names the command they miss.
+    app_.allow_extras();
+    // --verbose=false would otherwise be taken as --verbose.
+    app_.option_defaults()->disable_flag_override();
+    auto setJob = [this](const std::string& job) { commandLine_.jobFile = job; };
+    auto setVerbose = [this](std::int64_t) { commandLine_.verbose = true; };
+
+    formatter_->setUsage(
+        &app_,
+        "Usage: bench_mpi [OPTIONS] JOB.cfg\n"
+        "       bench_mpi --dry-run [--plugin LIB.so]... JOB.cfg\n"
+        "       bench_mpi --list-planners [--plugin LIB.so]...\n"
+        "       bench_mpi check|import|merge ...  (see bench_mpi SUBCOMMAND --help)\n");
+    app_.footer(
+        "Exit status: 0 done; 1 the run failed at run time (the message says why; the\n"
+        "database keeps every run stored before); 2 a usage or job error (nothing written);\n"
+        "3 stopped by a signal before the job was done (go on with --resume).");
+    jobOfRun_ =
+        app_.add_option_function<std::string>("JOB.cfg", setJob, "the job to run")->type_name("");
+    app_.add_option_function<std::string>(
+            "--out", [this](const std::string& prefix) { commandLine_.outPrefix = prefix; },
+            "write PREFIX.db and PREFIX.log instead of next to the job")
+        ->type_name("PREFIX")
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+    app_.add_option_function<std::string>(
+            "--order",
+            [this](const std::string& order) {
+                commandLine_.order = order == "ompl" ? TaskOrder::Ompl : TaskOrder::RoundRobin;
+            },
+            "roundrobin: run 0 of every planner, then run 1, ... (the default)\n"
+            "ompl: OMPL's order, planner by planner")
+        ->type_name("roundrobin|ompl")
+        ->check(kTaskOrderName)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+    app_.add_option_function<std::vector<std::string>>(
+            "--plugin",
+            [this](const std::vector<std::string>& libraries) {
+                for (const std::string& library : libraries) {
+                    if (library.empty())
+                        throw CLI::ValidationError("--plugin", "needs the path of a library");
+                    // Absolute, so that it means the same on every rank.
+                    commandLine_.plugins.push_back(std::filesystem::absolute(library));
+                }
+            },
+            "load the planners of a plugin library (repeatable)")
+        ->type_name("LIB.so")
+        // One library per --plugin: the word after it is the job, not another library.
+        ->allow_extra_args(false);
+    app_.add_flag_function("--verbose", setVerbose, "show OMPL's own messages");
+    app_.add_flag_function(
+        "--resume", [this](std::int64_t) { commandLine_.resume = true; },
+        "go on with a stopped job: run the tasks its database lacks");
+    app_.add_flag_function(
+        "--in-process", [this](std::int64_t) { commandLine_.inProcess = true; },
+        "run planners in the worker process, without the per-run sandbox\n"
+        "and its hard limits (for debugging a planner)");
+    dryRun_ =
+        app_.add_flag("--dry-run", "print the experiment x planner x run matrix, run nothing");
+    listPlanners_ = app_.add_flag("--list-planners", "print the planner names a job can use");
+    version_ = app_.add_flag("--version", "print the versions of bench_mpi and OMPL");
+
+    check_ = app_.add_subcommand("check", "check the problem of a job (and a .path file)");
+    formatter_->setUsage(check_, "Usage: bench_mpi check JOB.cfg [--path FILE] [--verbose]\n");
+    check_->footer("Exit status: 0 valid; 1 invalid states or motions; 2 a usage or job error.");
+    check_->add_option_function<std::string>("JOB.cfg", setJob, "the job to check")->type_name("");
+    check_
+        ->add_option_function<std::string>(
+            "--path", [this](const std::string& path) { commandLine_.pathFile = path; },
+            "also check every state and motion of an OMPL.app .path file")
+        ->type_name("FILE")
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+    check_->add_flag_function("--verbose", setVerbose, "show OMPL's own messages");
+
+    auto setDatabase = [this](const std::string& database) { commandLine_.database = database; };
+    auto setInputs = [this](const std::vector<std::string>& inputs) {
+        commandLine_.inputs.assign(inputs.begin(), inputs.end());
+    };
+    import_ = app_.add_subcommand("import", "add OMPL benchmark logs to a database");
+    formatter_->setUsage(import_, "Usage: bench_mpi import DB LOG...\n");
+    import_->footer(
+        "Exit status: 0 done; 1 the database could not be written; 2 a usage error or a\n"
+        "malformed log (the logs before it are kept).");
+    import_->add_option_function<std::string>("DB", setDatabase, "the database, created if missing")
+        ->type_name("");
+    import_->add_option_function<std::vector<std::string>>("LOG", setInputs, "the logs to add")
+        ->type_name("");
+    merge_ = app_.add_subcommand("merge", "add bench_mpi databases to a database");
+    formatter_->setUsage(merge_, "Usage: bench_mpi merge DB OTHER.db...\n");
+    merge_->footer(
+        "Exit status: 0 done; 1 a database could not be read or written; 2 a usage error.");
+    merge_->add_option_function<std::string>("DB", setDatabase, "the database, created if missing")
+        ->type_name("");
+    merge_
+        ->add_option_function<std::vector<std::string>>("OTHER.db", setInputs,
+                                                        "the databases to add")
+        ->type_name("");
+    app_.require_subcommand(0, 1);
+}
+
+void CommandParser::parse(const std::vector<std::string>& arguments) {
+    try {
+        // CLI11 takes the arguments in reverse order.
+        std::vector<std::string> reversed(arguments.rbegin(), arguments.rend());
+        app_.parse(reversed);
+    } catch (const CLI::CallForHelp&) {
+        commandLine_.command = Command::Help;
+        commandLine_.helpText = app_.help();  // that of the subcommand given, if any
+        return;
+    } catch (const CLI::ParseError& e) {
+        throw usageError(commandGiven(), e.what());
+    }
+    const CLI::App& command = commandGiven();
+    rejectLeftovers(command);
+    if (&command != &app_) rejectTopLevelArguments(command);
+    chooseCommand();
+}
+
+const CLI::App& CommandParser::commandGiven() const {
+    for (const CLI::App* subcommand : {check_, import_, merge_})
+        if (subcommand->parsed()) return *subcommand;
+    return app_;
+}
+
+std::string CommandParser::commandName(const CLI::App& command) const {
+    return &command == &app_ ? kProgram : std::string(kProgram) + " " + command.get_name();
+}
+
+UsageError CommandParser::usageError(const CLI::App& command, const std::string& message) const {
+    const std::string name = commandName(command);
+    return UsageError(
+        message, formatter_->make_usage(&command, name) + "Run '" + name + " --help' for more.\n");
+}
+
+// What CLI11 left over: an option of another command, an unknown option, or one argument more.
+void CommandParser::rejectLeftovers(const CLI::App& command) const {
+    for (const std::string& leftover : command.remaining()) {
+        if (leftover.size() < 2 || leftover[0] != '-') continue;
+        const std::string option = leftover.substr(0, leftover.find('='));
+        for (const CLI::App* other : allCommands())
+            if (other != &command && other->get_option_no_throw(option) != nullptr)
+                throw usageError(command, option + " is an option of '" + commandName(*other) +
+                                              "', not of '" + commandName(command) + "'");
+        throw usageError(command, "unknown option '" + option + "'");
+    }
+    if (!command.remaining().empty())
+        throw usageError(command, "unexpected argument '" + command.remaining().front() + "'");
+}
+
+// The arguments before a subcommand are the top-level command's; the subcommand takes only the
+// options it has too (bench_mpi --verbose check JOB.cfg).
+void CommandParser::rejectTopLevelArguments(const CLI::App& subcommand) const {
+    for (const CLI::Option* option : app_.get_options()) {
+        if (option->count() == 0) continue;
+        if (option->get_positional())
+            throw usageError(subcommand, "unexpected argument '" + option->results().front() + "'");
+        if (subcommand.get_option_no_throw(option->get_name()) == nullptr)
+            throw usageError(subcommand, option->get_name() + " is an option of '" +
+                                             commandName(app_) + "', not of '" +
+                                             commandName(subcommand) + "'");
+    }
+}
+
+void CommandParser::chooseCommand() {
+    const CLI::App& command = commandGiven();
+    if (&command == import_ || &command == merge_) {
+        commandLine_.command = &command == import_ ? Command::Import : Command::Merge;
+        if (commandLine_.database.empty() || commandLine_.inputs.empty())
+            throw usageError(
+                command, "'" + command.get_name() + "' needs a database and " +
+                             (&command == import_ ? "the logs to add" : "the databases to add"));
+        return;
+    }
+    if (dryRun_->count() + listPlanners_->count() + version_->count() > 1)
+        throw usageError(command, "--dry-run, --list-planners and --version exclude each other");
+    if (&command == check_)
+        commandLine_.command = Command::Check;
+    else if (*dryRun_)
+        commandLine_.command = Command::DryRun;
+    else if (*listPlanners_)
+        commandLine_.command = Command::ListPlanners;
+    else if (*version_)
+        commandLine_.command = Command::Version;
+    const bool needsJob = commandLine_.command == Command::Run ||
+                          commandLine_.command == Command::DryRun ||
+                          commandLine_.command == Command::Check;
+    if (needsJob && commandLine_.jobFile.empty()) throw usageError(command, "no job file given");
+    if (!needsJob && *jobOfRun_)
+        throw usageError(command, "unexpected argument '" + jobOfRun_->results().front() + "'");
+}
+
+}  // namespace
+
+UsageError::UsageError(const std::string& message, std::string usage)
+    : std::runtime_error(message), usage_(std::move(usage)) {}
 
 std::string usageText() {
-    return "usage:\n"
-           "  bench_mpi [options] JOB.cfg             run the job\n"
-           "  bench_mpi --dry-run JOB.cfg             print the experiment x planner x run matrix\n"
-           "  bench_mpi check JOB.cfg [--path FILE]   check the problem (and a .path file)\n"
-           "  bench_mpi --list-planners               the planner names a job can use\n"
-           "  bench_mpi import DB LOG...              add OMPL logs to DB (created if missing)\n"
-           "  bench_mpi merge DB OTHER.db...          add the databases to DB (the same)\n"
-           "options:\n"
-           "  --out PREFIX        write PREFIX.db and PREFIX.log instead of next to the job\n"
-           "  --order=roundrobin  hand out run 0 of every planner, then run 1, ... (default)\n"
-           "  --order=ompl        OMPL's order: planner by planner\n"
-           "  --plugin LIB.so     load the planners of a plugin library (repeatable)\n"
-           "  --verbose           show OMPL's own messages\n"
-           "  --resume            go on with a stopped job: run the tasks its database lacks\n"
-           "  --in-process        run planners in the worker process, without the per-run\n"
-           "                      sandbox and its hard limits (for debugging a planner)\n"
-           "  --help, --version\n";
+    CommandLine unused;
+    return CommandParser(unused).topLevelHelp();
 }
 
 CommandLine parseCommandLine(const std::vector<std::string>& arguments) {
     CommandLine commandLine;
-    std::vector<std::string> positional;
-    for (std::size_t i = 0; i < arguments.size(); ++i) {
-        const std::string& argument = arguments[i];
-        auto value = [&](const std::string& flag) {
-            if (i + 1 >= arguments.size()) throw UsageError(flag + " needs a value");
-            return arguments[++i];
-        };
-        if (argument == "--help" || argument == "-h") {
-            commandLine.command = Command::Help;
-        } else if (argument == "--version") {
-            commandLine.command = Command::Version;
-        } else if (argument == "--dry-run") {
-            commandLine.command = Command::DryRun;
-        } else if (argument == "--list-planners") {
-            commandLine.command = Command::ListPlanners;
-        } else if (argument == "--verbose") {
-            commandLine.verbose = true;
-        } else if (argument == "--resume") {
-            commandLine.resume = true;
-        } else if (argument == "--in-process") {
-            commandLine.inProcess = true;
-        } else if (argument == "--out") {
-            commandLine.outPrefix = value(argument);
-        } else if (argument == "--plugin") {
-            const std::string library = value(argument);
-            if (library.empty()) throw UsageError("--plugin needs the path of a library");
-            commandLine.plugins.push_back(std::filesystem::absolute(library));
-        } else if (argument == "--path") {
-            commandLine.pathFile = value(argument);
-        } else if (argument.rfind("--order=", 0) == 0) {
-            const std::string order = argument.substr(8);
-            if (order == "ompl")
-                commandLine.order = TaskOrder::Ompl;
-            else if (order == "roundrobin")
-                commandLine.order = TaskOrder::RoundRobin;
-            else
-                throw UsageError("--order must be 'roundrobin' or 'ompl', not '" + order + "'");
-        } else if (argument.size() > 1 && argument[0] == '-') {
-            throw UsageError("unknown option '" + argument + "'");
-        } else {
-            positional.push_back(argument);
-        }
-    }
-    if (!positional.empty() && positional.front() == "check") {
-        if (commandLine.command != Command::Run)
-            throw UsageError("'check' cannot be combined with --dry-run or --list-planners");
-        commandLine.command = Command::Check;
-        positional.erase(positional.begin());
-    }
-    if (commandLine.pathFile && commandLine.command != Command::Check)
-        throw UsageError("--path is an option of 'bench_mpi check'");
-    if (!positional.empty() && (positional.front() == "import" || positional.front() == "merge")) {
-        const std::string verb = positional.front();
-        if (commandLine.command != Command::Run)
-            throw UsageError("'" + verb + "' cannot be combined with --dry-run or --list-planners");
-        if (positional.size() < 3)
-            throw UsageError("'" + verb + "' needs a database and " +
-                             (verb == "import" ? "the logs to add" : "the databases to add"));
-        commandLine.command = verb == "import" ? Command::Import : Command::Merge;
-        commandLine.database = positional[1];
-        commandLine.inputs.assign(positional.begin() + 2, positional.end());
-        return commandLine;
-    }
-    const bool needsJob = commandLine.command == Command::Run ||
-                          commandLine.command == Command::DryRun ||
-                          commandLine.command == Command::Check;
-    if (needsJob) {
-        if (positional.empty()) throw UsageError("no job file given");
-        if (positional.size() > 1) throw UsageError("unexpected argument '" + positional[1] + "'");
-        commandLine.jobFile = positional.front();
-    } else if (!positional.empty()) {
-        throw UsageError("unexpected argument '" + positional.front() + "'");
-    }
+    CommandParser(commandLine).parse(arguments);
     return commandLine;
 }
 
@@ -112,9 +288,16 @@ int benchMpiMain(int argc, char** argv) {
     std::signal(SIGPIPE, SIG_IGN);
     if (argc == 2 && std::string(argv[1]) == kSandboxHelperArgument) return runSandboxHelper();
     try {
-        return runCommand(parseCommandLine(std::vector<std::string>(argv + 1, argv + argc)));
+        const CommandLine commandLine =
+            parseCommandLine(std::vector<std::string>(argv + 1, argv + argc));
+        // runCommand knows only the top-level help; a subcommand's is in the parse result.
+        if (commandLine.command == Command::Help) {
+            std::cout << commandLine.helpText;
+            return 0;
+        }
+        return runCommand(commandLine);
     } catch (const UsageError& e) {
-        std::cerr << "bench_mpi: " << e.what() << "\n" << usageText();
+        std::cerr << "bench_mpi: " << e.what() << "\n" << e.usage();
         return 2;
     }
 }
