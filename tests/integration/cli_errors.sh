@@ -22,9 +22,24 @@ no_output_written() {
 expect_exit 2 "$BENCH_MPI" --frobnicate "$good"
 expect_output "unknown option '--frobnicate'"
 expect_exit 2 "$BENCH_MPI" --order=random "$good"
-expect_output "--order must be"
+expect_output "--order: must be 'roundrobin' or 'ompl', not 'random'"
 expect_exit 2 "$BENCH_MPI"
 expect_output "no job file given"
+expect_output "Usage: bench_mpi [OPTIONS] JOB.cfg"
+# An option of another command names both, with the usage of the command given.
+expect_exit 2 "$BENCH_MPI" --path "$SCRATCH/x.path" "$good"
+expect_output "--path is an option of 'bench_mpi check', not of 'bench_mpi'"
+expect_exit 2 "$BENCH_MPI" --dry-run check "$good"
+expect_output "--dry-run is an option of 'bench_mpi', not of 'bench_mpi check'"
+expect_output "Usage: bench_mpi check JOB.cfg"
+expect_exit 2 "$BENCH_MPI" merge "$SCRATCH/a.db" "$SCRATCH/b.db" --out "$SCRATCH/x"
+expect_output "--out is an option of 'bench_mpi', not of 'bench_mpi merge'"
+# Each subcommand's help lists its own options only.
+expect_exit 0 "$BENCH_MPI" check --help
+expect_output "--path FILE"
+! grep -qF -- "--out" "$SCRATCH/out" || fail "check --help lists --out"
+expect_exit 0 "$BENCH_MPI" --help
+expect_output "Subcommands:"
 expect_exit 2 "$BENCH_MPI" "$SCRATCH/job/missing.cfg"
 expect_output "missing.cfg: cannot read job file"
 
