@@ -249,7 +249,10 @@ void CommandParser::chooseCommand() {
                              (&command == import_ ? "the logs to add" : "the databases to add"));
         return;
     }
-    if (dryRun_->count() + listPlanners_->count() + version_->count() > 1)
+    // Each mode counts once, however often it was given.
+    const int modesGiven =
+        int{dryRun_->count() > 0} + int{listPlanners_->count() > 0} + int{version_->count() > 0};
+    if (modesGiven > 1)
         throw usageError(command, "--dry-run, --list-planners and --version exclude each other");
     if (&command == check_)
         commandLine_.command = Command::Check;

@@ -86,6 +86,7 @@ TEST(Run, DryRunListPlannersHelpVersion) {
     EXPECT_EQ(list.command, Command::ListPlanners);
     EXPECT_EQ(list.plugins.size(), 1u);
     EXPECT_EQ(parseCommandLine({"--version"}).command, Command::Version);
+    EXPECT_EQ(parseCommandLine({"--dry-run", "job.cfg", "--dry-run"}).command, Command::DryRun);
     for (const char* help : {"--help", "-h"}) {
         const CommandLine commandLine = parseCommandLine({help});
         EXPECT_EQ(commandLine.command, Command::Help);
