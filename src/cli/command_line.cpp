@@ -291,14 +291,7 @@ int benchMpiMain(int argc, char** argv) {
     std::signal(SIGPIPE, SIG_IGN);
     if (argc == 2 && std::string(argv[1]) == kSandboxHelperArgument) return runSandboxHelper();
     try {
-        const CommandLine commandLine =
-            parseCommandLine(std::vector<std::string>(argv + 1, argv + argc));
-        // runCommand knows only the top-level help; a subcommand's is in the parse result.
-        if (commandLine.command == Command::Help) {
-            std::cout << commandLine.helpText;
-            return 0;
-        }
-        return runCommand(commandLine);
+        return runCommand(parseCommandLine(std::vector<std::string>(argv + 1, argv + argc)));
     } catch (const UsageError& e) {
         std::cerr << "bench_mpi: " << e.what() << "\n" << e.usage();
         return 2;

@@ -14,7 +14,7 @@ int runCommand(const CommandLine& commandLine) {
     try {
         switch (commandLine.command) {
             case Command::Help:
-                std::cout << usageText();
+                std::cout << commandLine.helpText;  // the top level's or a subcommand's
                 return 0;
             case Command::Version:
                 std::cout << "bench_mpi " << BENCH_MPI_VERSION << " (OMPL "
