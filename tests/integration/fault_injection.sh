@@ -24,15 +24,7 @@ declare -A expected=(
 
 check_database() {
     local db=$1 label=$2
-    [ "$(sql "$db" "SELECT COUNT(*) FROM runs")" -eq $runs ] || fail "$label: not one row per task"
-    [ "$(sql "$db" "SELECT COUNT(DISTINCT task_id) FROM runs")" -eq $runs ] || fail "$label: a task twice"
-    while IFS='|' read -r name status termination; do
-        want=${expected[$name]:-}
-        [ -n "$want" ] || fail "$label: unexpected planner $name"
-        [ "$status $termination" = "$want" ] || fail "$label: $name ended '$status $termination', expected '$want'"
-    done < <(sql "$db" "SELECT p.name, r.status, e.description FROM runs r
-                        JOIN plannerConfigs p ON p.id = r.plannerid
-                        JOIN enums e ON e.name = 'termination' AND e.value = r.termination")
+    expect_one_row_per_task "$db" "$label" "$runs" expected
     signals=$(sql "$db" "SELECT p.name || '=' || r.termination_signal FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid WHERE r.termination_signal IS NOT NULL GROUP BY p.name ORDER BY p.name" | tr '\n' ' ')
     [ "$signals" = "geometric_Abort=6 geometric_Segfault=11 geometric_Terminate=6 " ] || fail "$label: signals $signals"
     # A hard timeout (its termination is checked above) cannot come before time_limit 0.5 +

@@ -44,15 +44,7 @@ declare -A expected=(
 
 check_database() {
     local db=$1 label=$2
-    [ "$(sql "$db" "SELECT COUNT(*) FROM runs")" -eq $runs ] || fail "$label: not one row per task"
-    [ "$(sql "$db" "SELECT COUNT(DISTINCT task_id) FROM runs")" -eq $runs ] || fail "$label: a task twice"
-    while IFS='|' read -r name status termination; do
-        want=${expected[$name]:-}
-        [ -n "$want" ] || fail "$label: unexpected planner $name"
-        [ "$status $termination" = "$want" ] || fail "$label: $name ended '$status $termination', expected '$want'"
-    done < <(sql "$db" "SELECT p.name, r.status, e.description FROM runs r
-                        JOIN plannerConfigs p ON p.id = r.plannerid
-                        JOIN enums e ON e.name = 'termination' AND e.value = r.termination")
+    expect_one_row_per_task "$db" "$label" "$runs" expected
     # The forged frames' runs say what was wrong with them (after the forged bytes they also
     # wrote to stdout, NULs included: compared as bytes).
     forged=$(sql "$db" "SELECT COUNT(*) FROM bench_console c JOIN runs r ON r.id = c.runid

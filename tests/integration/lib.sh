@@ -94,3 +94,20 @@ wait_until() {
 has_runs() {
     [ -f "$1" ] && [ "$(sql "$1" "SELECT COUNT(*) FROM runs" 2>/dev/null || echo 0)" -ge "$2" ]
 }
+
+# DB holds exactly RUNS rows, one per task, and each planner's runs end with the
+# "status termination" the associative array named EXPECTED gives for its log name.
+expect_one_row_per_task() {
+    local db=$1 label=$2 runs=$3
+    local -n outcomes=$4
+    [ "$(sql "$db" "SELECT COUNT(*) FROM runs")" -eq "$runs" ] || fail "$label: not one row per task"
+    [ "$(sql "$db" "SELECT COUNT(DISTINCT task_id) FROM runs")" -eq "$runs" ] || fail "$label: a task twice"
+    local name status termination want
+    while IFS='|' read -r name status termination; do
+        want=${outcomes[$name]:-}
+        [ -n "$want" ] || fail "$label: unexpected planner $name"
+        [ "$status $termination" = "$want" ] || fail "$label: $name ended '$status $termination', expected '$want'"
+    done < <(sql "$db" "SELECT p.name, r.status, e.description FROM runs r
+                        JOIN plannerConfigs p ON p.id = r.plannerid
+                        JOIN enums e ON e.name = 'termination' AND e.value = r.termination")
+}
