@@ -110,19 +110,21 @@ class MpiTransport : public Transport {
     std::unique_ptr<State> state_;
 };
 
-// An in-process master<->worker link: master() is rank 0, worker() rank 1.
+// An in-process link between a master and local workers: master() is rank 0, worker(r) rank r
+// (1..workers).
 class LocalLink {
   public:
-    LocalLink();
+    explicit LocalLink(int workers = 1);
     ~LocalLink();
     Transport& master();
-    Transport& worker();
+    Transport& worker(int rank = 1);
 
   private:
     struct Queues;
     class Endpoint;
     std::unique_ptr<Queues> queues_;
-    std::unique_ptr<Endpoint> master_, worker_;
+    std::unique_ptr<Endpoint> master_;
+    std::vector<std::unique_ptr<Endpoint>> workers_;
 };
 
 // The worker's OMPL side, provided by the caller.
@@ -133,8 +135,10 @@ class TaskExecutor {
 };
 
 struct MasterReport {
-    std::uint64_t runsStored = 0;       // in this session
-    std::uint64_t rejectedResults = 0;  // unknown or already finished tasks
+    std::uint64_t runsStored = 0;  // in this session
+    // Results for unknown or already finished tasks, that cannot be read, or that the store
+    // refused (each of those stored as a crash row)
+    std::uint64_t rejectedResults = 0;
     int failedWorkers = 0;
     bool stopped = false;            // a stop was asked for before every task was done
     std::uint64_t runsInFlight = 0;  // handed out but not stored when the master stopped
@@ -170,10 +174,12 @@ class FarmError : public std::runtime_error {
 // Hands out every task of `matrix` not already stored and stores every result through
 // `recorder` (each committed before its task counts as done), then stops the workers (if it
 // was stopped early with runs in flight, it leaves the workers to its caller). The recorder
-// must already hold every experiment's setup. A result that cannot be decoded, or whose
-// contents the store refuses (RecordError), is rejected with a warning; a failure to store
-// (StoreError) stops the master at once (MasterReport::storeFailure). Throws FarmError if every
-// worker failed before the job was done.
+// must already hold every experiment's setup. A message that cannot be decoded means that
+// worker's channel is broken: it counts as failed (its tasks go to the others) and is sent Stop.
+// A result whose contents the store refuses (RecordError) is stored as a minimal row for its
+// task (status Crash, termination MalformedResult, the store's reason as its console tail), so
+// the task is done. A failure to store (StoreError) stops the master at once
+// (MasterReport::storeFailure). Throws FarmError if every worker failed before the job was done.
 MasterReport runMaster(Transport& transport, const TaskMatrix& matrix, JobRecorder& recorder,
                        const MasterOptions& options);
 

@@ -32,6 +32,23 @@ struct WorkerState {
     }
 };
 
+// The row of a task whose result the store refused: status Crash, and the store's reason as
+// its console tail.
+RunRecord malformedResultRow(const Task& task, const std::string& reason) {
+    constexpr int kStatusCrash = 7;  // OMPL's PlannerStatus::CRASH
+    RunRecord row;
+    row.taskId = task.id;
+    row.properties = {
+        {"task id INTEGER", std::to_string(task.id)},
+        {"run seed INTEGER", std::to_string(task.seed)},
+        {"status ENUM", std::to_string(kStatusCrash)},
+        {"termination ENUM", std::to_string(static_cast<int>(Termination::MalformedResult))},
+        {"solved BOOLEAN", "0"},
+    };
+    row.consoleTail = "bench_mpi: the worker's result could not be stored: " + reason + "\n";
+    return row;
+}
+
 double cpuSeconds(int who) {
     rusage usage{};
     getrusage(who, &usage);
@@ -107,20 +124,33 @@ class Master {
     void handle(const Envelope& envelope) {
         if (envelope.peer <= 0 || envelope.peer >= static_cast<int>(workers_.size())) return;
         switch (envelope.kind) {
-            case MessageKind::Hello:
-                return welcome(envelope.peer, decode<WorkerHello>(envelope.payload));
+            case MessageKind::Hello: {
+                std::optional<WorkerHello> hello;
+                try {
+                    hello = decode<WorkerHello>(envelope.payload);
+                } catch (const std::runtime_error& e) {
+                    return loseBrokenChannel(envelope.peer, "a hello", e);
+                }
+                return welcome(envelope.peer, *hello);
+            }
             case MessageKind::Result: {
                 std::optional<RunRecord> run;
                 try {
                     run = decode<RunRecord>(envelope.payload);
                 } catch (const std::runtime_error& e) {
-                    return reject(envelope.peer,
-                                  std::string("a result that cannot be read (") + e.what() + ")");
+                    return loseBrokenChannel(envelope.peer, "a result", e);
                 }
                 return store(envelope.peer, *run);
             }
-            case MessageKind::Failure:
-                return lose(envelope.peer, decode<WorkerFailure>(envelope.payload).message);
+            case MessageKind::Failure: {
+                std::string message;
+                try {
+                    message = decode<WorkerFailure>(envelope.payload).message;
+                } catch (const std::runtime_error& e) {
+                    message = std::string("a failure that cannot be read (") + e.what() + ")";
+                }
+                return lose(envelope.peer, message);
+            }
             default:
                 break;
         }
@@ -132,6 +162,15 @@ class Master {
     void reject(int rank, const std::string& what) {
         ++report_.rejectedResults;
         std::cerr << "bench_mpi: warning: rank " << rank << " sent " << what << "; rejected\n";
+    }
+
+    // Bytes that are no message mean the worker's channel is broken: nothing it sends can be
+    // trusted to answer its tasks, so it is failed (its tasks go to the others) and sent home.
+    void loseBrokenChannel(int rank, const std::string& what, const std::runtime_error& why) {
+        if (workers_[rank].gone) return reject(rank, what + " after it was given up");
+        ++report_.rejectedResults;
+        lose(rank, "sent " + what + " that cannot be read (" + why.what() + ")");
+        transport_.send(rank, MessageKind::Stop, {});
     }
 
     void welcome(int rank, const WorkerHello& hello) {
@@ -158,14 +197,23 @@ class Master {
             return reject(rank, "a result for task " + std::to_string(id) +
                                     (id >= matrix_.size() ? ", which does not exist"
                                      : done_[id]          ? ", which is already stored"
+                                     : worker.gone        ? ", after it was given up"
                                                           : ", which it was not given"));
         }
         const Task task = matrix_.byId(id);
+        const RunRecord* stored = &run;
+        RunRecord malformed;
         try {
             recorder_.recordRun(task, run, rank);
         } catch (const RecordError& e) {
-            return reject(rank, "a result for task " + std::to_string(id) +
-                                    " that cannot be stored (" + e.what() + ")");
+            // The task is done all the same, as one row that says what happened: running it
+            // again would most likely give the same result.
+            ++report_.rejectedResults;
+            std::cerr << "bench_mpi: warning: rank " << rank << " sent a result for task " << id
+                      << " that cannot be stored (" << e.what() << "); stored as a crash\n";
+            malformed = malformedResultRow(task, e.what());
+            recorder_.recordRun(task, malformed, rank);
+            stored = &malformed;
         }
         done_[id] = true;
         ++report_.runsStored;
@@ -175,7 +223,7 @@ class Master {
         worker.meanRunSeconds =
             worker.meanRunSeconds < 0 ? seconds : 0.8 * worker.meanRunSeconds + 0.2 * seconds;
         worker.lastActivity = now;
-        if (options_.onRunStored) options_.onRunStored(task, run);
+        if (options_.onRunStored) options_.onRunStored(task, *stored);
         refill(rank);
     }
 

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 
 #include <fstream>
 #include <set>
@@ -53,6 +54,50 @@ class EchoExecutor : public TaskExecutor {
   public:
     RunRecord run(const Task& task) override { return resultFor(task); }
 };
+
+// The rows `sql` selects, one line each, values joined by '|'.
+std::string query(const std::filesystem::path& db, const std::string& sql) {
+    sqlite3* handle = nullptr;
+    sqlite3_open(db.c_str(), &handle);
+    std::string text;
+    sqlite3_exec(
+        handle, sql.c_str(),
+        [](void* out, int columns, char** values, char**) {
+            auto& result = *static_cast<std::string*>(out);
+            for (int i = 0; i < columns; ++i)
+                result +=
+                    std::string(values[i] ? values[i] : "NULL") + (i + 1 < columns ? "|" : "\n");
+            return 0;
+        },
+        &text, nullptr);
+    sqlite3_close(handle);
+    return text;
+}
+
+// Runs `worker` (a real one, with an EchoExecutor) on `transport` in a thread of its own.
+std::thread echoWorker(Transport& transport) {
+    return std::thread([&transport] {
+        runWorker(transport, NodeRecord{},
+                  [](const JobSource&) { return std::make_unique<EchoExecutor>(); });
+    });
+}
+
+// The first batch of tasks the master sends to `worker`.
+std::vector<Task> firstTasks(Transport& worker) {
+    while (true) {
+        const auto envelope = worker.receive(milliseconds(5000));
+        if (!envelope) throw std::runtime_error("the master went silent");
+        if (envelope->kind == MessageKind::Tasks) return decode<TaskBatch>(envelope->payload).tasks;
+    }
+}
+
+// Whether the master sends `worker` Stop (after whatever else it still sends).
+bool sentHome(Transport& worker) {
+    for (auto envelope = worker.receive(milliseconds(5000)); envelope;
+         envelope = worker.receive(milliseconds(5000)))
+        if (envelope->kind == MessageKind::Stop) return true;
+    return false;
+}
 
 TEST(Messages, RoundTripThroughTheirEncoding) {
     RunRecord run = resultFor(Task{7, 0, 1, 2, 99});
@@ -120,7 +165,6 @@ TEST(Farm, MasterRejectsUnknownDuplicateAndUnassignedResults) {
         for (const Task& task : decode<TaskBatch>(envelope->payload).tasks) {
             if (!sentBad) {
                 worker.send(0, MessageKind::Result, encode(resultFor(Task{99, 0, 0, 0, 1})));
-                worker.send(0, MessageKind::Result, "not a result");
                 const Task other = matrix.byId(task.id == 0 ? 1 : 0);
                 worker.send(0, MessageKind::Result, encode(resultFor(other)));  // not given
                 sentBad = true;
@@ -134,7 +178,7 @@ TEST(Farm, MasterRejectsUnknownDuplicateAndUnassignedResults) {
     }
     master.join();
     EXPECT_EQ(report.runsStored, 3u);
-    EXPECT_EQ(report.rejectedResults, 3u + 2u);
+    EXPECT_EQ(report.rejectedResults, 2u + 2u);
 }
 
 TEST(Farm, AWorkerThatCannotStartIsAFailureOfTheJob) {
@@ -200,10 +244,11 @@ TEST(Farm, AFailureToStoreStopsTheMasterWithItsReason) {
         EXPECT_NE(envelope->kind, MessageKind::Tasks);
 }
 
-// A result whose contents the store refuses is the worker's fault: rejected, and the job goes on.
-TEST(Farm, AResultTheStoreRefusesIsRejected) {
+// A result whose contents the store refuses costs its task one truthful row, and the job goes
+// on: the task is done, as a crash that says why.
+TEST(Farm, AResultTheStoreRefusesIsStoredAsACrash) {
     const test::ScratchDir dir;
-    const Job job = smallJob(dir.path(), 1, 1);
+    const Job job = smallJob(dir.path(), 1, 2);
     Recording recording(dir, job);
     const TaskMatrix matrix(job, 3, TaskOrder::Ompl);
     LocalLink link;
@@ -217,16 +262,78 @@ TEST(Farm, AResultTheStoreRefusesIsRejected) {
         ASSERT_TRUE(envelope) << "the master went silent";
         stopped = envelope->kind == MessageKind::Stop;
         if (envelope->kind != MessageKind::Tasks) continue;
-        const Task task = decode<TaskBatch>(envelope->payload).tasks.at(0);
-        RunRecord refused = resultFor(task);
-        refused.properties["untyped"] = "1";  // no type word
-        worker.send(0, MessageKind::Result, encode(refused));
-        worker.send(0, MessageKind::Result, encode(resultFor(task)));
+        for (const Task& task : decode<TaskBatch>(envelope->payload).tasks) {
+            RunRecord run = resultFor(task);
+            if (task.id == 0) run.properties["untyped"] = "1";  // no type word
+            worker.send(0, MessageKind::Result, encode(run));
+        }
     }
     master.join();
     EXPECT_EQ(report.rejectedResults, 1u);
-    EXPECT_EQ(report.runsStored, 1u);
+    EXPECT_EQ(report.runsStored, 2u);
     EXPECT_TRUE(report.storeFailure.empty()) << report.storeFailure;
+    EXPECT_EQ(
+        query(recording.files.database,
+              "SELECT task_id, run_seed, status, termination, solved, time FROM runs "
+              "ORDER BY task_id"),
+        "0|" + std::to_string(matrix.byId(0).seed) + "|7|7|0|NULL\n1|NULL|NULL|NULL|NULL|0.001\n");
+    const std::string console =
+        query(recording.files.database,
+              "SELECT output FROM bench_console JOIN runs ON runs.id = runid WHERE task_id = 0");
+    EXPECT_NE(console.find("could not be stored"), std::string::npos) << console;
+    EXPECT_NE(console.find("untyped"), std::string::npos) << console;
+}
+
+// Bytes that are no result mean the worker's channel is broken: it is failed and sent home, and
+// the task it held goes to another worker.
+TEST(Farm, AResultThatCannotBeReadFailsItsWorker) {
+    const test::ScratchDir dir;
+    const Job job = smallJob(dir.path(), 2, 5);
+    Recording recording(dir, job);
+    const TaskMatrix matrix(job, 3, TaskOrder::Ompl);
+    LocalLink link(2);
+    std::multiset<std::uint64_t> stored;
+    MasterOptions options;
+    options.onRunStored = [&](const Task& task, const RunRecord&) { stored.insert(task.id); };
+    MasterReport report;
+    std::thread master(
+        [&] { report = runMaster(link.master(), matrix, recording.recorder, options); });
+    Transport& broken = link.worker(1);
+    broken.send(0, MessageKind::Hello, encode(WorkerHello{}));
+    const std::vector<Task> held = firstTasks(broken);  // before rank 2 is there to take them
+    std::thread healthy = echoWorker(link.worker(2));
+    broken.send(0, MessageKind::Result, "not a result");
+    EXPECT_TRUE(sentHome(broken));
+    master.join();
+    healthy.join();
+    EXPECT_EQ(report.failedWorkers, 1);
+    EXPECT_EQ(report.rejectedResults, 1u);
+    EXPECT_EQ(report.runsStored, matrix.size());
+    EXPECT_EQ(stored.size(), matrix.size());
+    for (std::uint64_t id = 0; id < matrix.size(); ++id) EXPECT_EQ(stored.count(id), 1u) << id;
+    for (const Task& task : held)
+        EXPECT_EQ(query(recording.files.database,
+                        "SELECT worker_rank FROM runs WHERE task_id = " + std::to_string(task.id)),
+                  "2\n");
+}
+
+// A hello that cannot be read: that worker is failed and sent home, the others do the job.
+TEST(Farm, AHelloThatCannotBeReadFailsItsWorker) {
+    const test::ScratchDir dir;
+    const Job job = smallJob(dir.path(), 1, 3);
+    Recording recording(dir, job);
+    const TaskMatrix matrix(job, 3, TaskOrder::Ompl);
+    LocalLink link(2);
+    MasterReport report;
+    std::thread master(
+        [&] { report = runMaster(link.master(), matrix, recording.recorder, MasterOptions{}); });
+    link.worker(1).send(0, MessageKind::Hello, "not a hello");
+    std::thread healthy = echoWorker(link.worker(2));
+    EXPECT_TRUE(sentHome(link.worker(1)));
+    master.join();
+    healthy.join();
+    EXPECT_EQ(report.failedWorkers, 1);
+    EXPECT_EQ(report.runsStored, matrix.size());
 }
 
 }  // namespace
