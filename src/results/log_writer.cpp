@@ -12,6 +12,7 @@
 #include <type_traits>
 
 #include "bench_mpi/results.hpp"
+#include "insert_thread.hpp"
 #include "log_text.hpp"
 #include "property_column.hpp"
 #include "schema.hpp"
@@ -44,18 +45,99 @@ std::string preambleNumber(const Statement& row, int column) {
     }
 }
 
-// The log's text, gathered in a buffer and written in large pieces. Stored values are written
-// so that the reader, binding the text into a column of the same type, stores the same value:
-// integers in decimal, text verbatim, NULL as nothing, reals as the shortest text that SQLite
-// converts back to the same double. SQLite 3.40's text-to-real conversion is not correctly
-// rounded, so for about one double in 10^4 with 16-17 significant digits the shortest form
-// reads back one ulp off; 17 digits then always reads back exactly (checked on three million
-// random doubles above 1e-280). SQLite itself says how it reads each text back, for up to
-// kCheckBatch texts in one statement (one statement per value made the writer slower than the
-// reader), before the text is written.
+// A real written into a piece of log text.
+struct WrittenReal {
+    std::size_t offset = 0;  // in the text
+    std::size_t length = 0;
+    double value = 0;
+};
+
+// Stored reals are written as the shortest text that SQLite converts back to the same double.
+// SQLite 3.40's text-to-real conversion is not correctly rounded, so for about one double in
+// 10^4 with 16-17 significant digits the shortest form reads back one ulp off; 17 digits then
+// always reads back exactly (checked on three million random doubles above 1e-280). SQLite
+// itself says how it reads each text back, kBatch texts to a statement (one statement per
+// value made the writer slower than the reader).
+class RealReadBack {
+  public:
+    explicit RealReadBack(sqlite3* db) : db_(db) {}
+
+    // `text` with each of `reals` (in order) that SQLite would not read back exactly given 17
+    // significant digits.
+    std::string corrected(std::string text, const std::vector<WrittenReal>& reals) {
+        std::vector<std::pair<const WrittenReal*, std::string>> corrections;
+        for (std::size_t first = 0; first < reals.size(); first += kBatch) {
+            const std::size_t count = std::min(kBatch, reals.size() - first);
+            Statement& statement = readBack(count);
+            for (std::size_t i = 0; i < count; ++i) {
+                const WrittenReal& real = reals[first + i];
+                statement.bindView(static_cast<int>(i) + 1,
+                                   std::string_view(text.data() + real.offset, real.length));
+            }
+            statement.step();
+            for (std::size_t i = 0; i < count; ++i) {
+                const WrittenReal& real = reals[first + i];
+                if (statement.columnDouble(static_cast<int>(i)) == real.value) continue;
+                char digits[32];
+                const auto end = std::to_chars(digits, digits + sizeof digits, real.value,
+                                               std::chars_format::scientific, 16)
+                                     .ptr;
+                corrections.emplace_back(&real, std::string(digits, end));
+            }
+            statement.rewind();
+        }
+        if (corrections.empty()) return text;
+        std::string result;
+        std::size_t copied = 0;
+        for (const auto& [real, digits] : corrections) {
+            result.append(text, copied, real->offset - copied).append(digits);
+            copied = real->offset + real->length;
+        }
+        return result.append(text, copied, std::string::npos);
+    }
+
+  private:
+    static constexpr std::size_t kBatch = 64;
+
+    // The statement that reads `count` texts as reals.
+    Statement& readBack(std::size_t count) {
+        if (statements_.size() < count) statements_.resize(count);
+        auto& statement = statements_[count - 1];
+        if (!statement) {
+            std::string sql = "SELECT CAST(?1 AS REAL)";
+            for (std::size_t i = 2; i <= count; ++i)
+                sql += ", CAST(?" + std::to_string(i) + " AS REAL)";
+            statement = std::make_unique<Statement>(db_, sql);
+        }
+        return *statement;
+    }
+
+    sqlite3* db_;
+    std::vector<std::unique_ptr<Statement>> statements_;  // [n - 1] reads n texts
+};
+
+// An in-memory database of the writer's own, for a thread that only asks SQLite to convert.
+struct MemoryDatabase {
+    MemoryDatabase() {
+        if (sqlite3_open(":memory:", &db) != SQLITE_OK)
+            detail::throwStoreError(db, "cannot open an in-memory database");
+    }
+    ~MemoryDatabase() { sqlite3_close(db); }
+    MemoryDatabase(const MemoryDatabase&) = delete;
+    MemoryDatabase& operator=(const MemoryDatabase&) = delete;
+    sqlite3* db = nullptr;
+};
+
+// The log's text, gathered in a buffer, in which stored values are written so that the reader,
+// binding the text into a column of the same type, stores the same value: integers in
+// decimal, text verbatim, NULL as nothing, reals as the shortest text that reads back exactly
+// (RealReadBack). Each full buffer goes to a thread of its own, which has its reals read back
+// (on a connection of its own) and writes the text, while this one reads on: the two take two
+// cores instead of one after the other.
 class LogOutput {
   public:
-    LogOutput(sqlite3* db, std::ostream& out) : db_(db), out_(out) {}
+    LogOutput(sqlite3* db, std::ostream& out)
+        : out_(out), readBack_(db), writerReadBack_(writerDatabase_.db) {}
 
     LogOutput& operator<<(std::string_view text) {
         buffer_.append(text);
@@ -72,19 +154,25 @@ class LogOutput {
         return *this;
     }
 
-    // Column `column` of `row`, as the reader stores it back.
+    // Column `column` of `row`, as the reader stores it back. Read as one sqlite3_value: each
+    // sqlite3_column_* call takes the connection's mutex, a value's accessors do not (safe, as
+    // no other thread uses the connection meanwhile).
     void value(const Statement& row, int column) {
-        switch (row.columnType(column)) {
+        sqlite3_value* stored = row.columnValue(column);
+        switch (sqlite3_value_type(stored)) {
             case SQLITE_NULL:
                 break;
             case SQLITE_INTEGER:
-                *this << row.columnInt(column);
+                *this << sqlite3_value_int64(stored);
                 break;
             case SQLITE_FLOAT:
-                real(row.columnDouble(column));
+                real(sqlite3_value_double(stored));
                 break;
-            default:
-                buffer_.append(row.columnView(column));
+            default: {
+                const auto* text = reinterpret_cast<const char*>(sqlite3_value_text(stored));
+                if (text)
+                    buffer_.append(text, static_cast<std::size_t>(sqlite3_value_bytes(stored)));
+            }
         }
         if (!holding_ && buffer_.size() >= kFlushBytes) flush();
     }
@@ -93,44 +181,39 @@ class LogOutput {
     std::string valueText(const Statement& row, int column) {
         flush();
         value(row, column);
-        return settle();
+        std::string text = readBack_.corrected(std::move(buffer_), reals_);
+        buffer_.clear();
+        reals_.clear();
+        return text;
     }
 
-    // While a mark is held, nothing is checked or written, so that undo() can take back what
-    // was appended after it.
+    // While a mark is held, nothing is written, so that undo() can take back what was appended
+    // after it.
     struct Mark {
         std::size_t bytes = 0;
         std::size_t reals = 0;
     };
     Mark mark() {
         holding_ = true;
-        return {buffer_.size(), pending_.size()};
+        return {buffer_.size(), reals_.size()};
     }
     void undo(const Mark& mark) {
         buffer_.resize(mark.bytes);
-        pending_.resize(mark.reals);
+        reals_.resize(mark.reals);
     }
     void release() {
         holding_ = false;
-        if (pending_.size() - checked_ >= kCheckBatch) check();
         if (buffer_.size() >= kFlushBytes) flush();
     }
 
-    // Writes everything appended so far.
-    void flush() {
-        const std::string text = settle();
-        out_.write(text.data(), static_cast<std::streamsize>(text.size()));
+    // Writes everything appended so far; rethrows what the writing thread threw.
+    void finish() {
+        flush();
+        writer_.idle();
     }
 
   private:
-    static constexpr std::size_t kCheckBatch = 64;
     static constexpr std::size_t kFlushBytes = 1 << 20;
-
-    struct PendingReal {
-        std::size_t offset = 0;  // in buffer_
-        std::size_t length = 0;
-        double value = 0;
-    };
 
     void real(double value) {
         // "inf" reads back as NULL; an overflowing literal reads back as infinity.
@@ -140,73 +223,30 @@ class LogOutput {
         }
         char text[32];
         const auto end = std::to_chars(text, text + sizeof text, value).ptr;
-        pending_.push_back({buffer_.size(), static_cast<std::size_t>(end - text), value});
+        reals_.push_back({buffer_.size(), static_cast<std::size_t>(end - text), value});
         buffer_.append(text, end);
-        if (!holding_ && pending_.size() - checked_ == kCheckBatch) check();
     }
 
-    // Asks SQLite how it reads back the texts of the reals not checked yet; those it would not
-    // read back exactly get 17 significant digits.
-    void check() {
-        const std::size_t count = pending_.size() - checked_;
-        if (count == 0) return;
-        if (readBack_.size() < count) readBack_.resize(count);
-        auto& statement = readBack_[count - 1];
-        if (!statement) {
-            std::string sql = "SELECT CAST(?1 AS REAL)";
-            for (std::size_t i = 2; i <= count; ++i)
-                sql += ", CAST(?" + std::to_string(i) + " AS REAL)";
-            statement = std::make_unique<Statement>(db_, sql);
-        }
-        statement->rewind();
-        for (std::size_t i = 0; i < count; ++i) {
-            const PendingReal& real = pending_[checked_ + i];
-            statement->bindView(static_cast<int>(i) + 1,
-                                std::string_view(buffer_.data() + real.offset, real.length));
-        }
-        statement->step();
-        for (std::size_t i = 0; i < count; ++i) {
-            const PendingReal& real = pending_[checked_ + i];
-            if (statement->columnDouble(static_cast<int>(i)) == real.value) continue;
-            char text[32];
-            const auto end = std::to_chars(text, text + sizeof text, real.value,
-                                           std::chars_format::scientific, 16)
-                                 .ptr;
-            corrections_.push_back({real, std::string(text, end)});
-        }
-        statement->rewind();
-        checked_ = pending_.size();
+    // Hands the buffer to the writing thread; the buffer starts over.
+    void flush() {
+        if (buffer_.empty()) return;
+        writer_.post([this, text = std::move(buffer_), reals = std::move(reals_)]() mutable {
+            const std::string corrected = writerReadBack_.corrected(std::move(text), reals);
+            out_.write(corrected.data(), static_cast<std::streamsize>(corrected.size()));
+        });
+        buffer_ = std::string();
+        buffer_.reserve(kFlushBytes + kFlushBytes / 8);
+        reals_ = std::vector<WrittenReal>();
     }
 
-    // The buffer's text with every real checked and corrected; the buffer starts over.
-    std::string settle() {
-        check();
-        std::string text;
-        if (corrections_.empty()) {
-            text.swap(buffer_);
-        } else {
-            std::size_t copied = 0;
-            for (const auto& [real, corrected] : corrections_) {
-                text.append(buffer_, copied, real.offset - copied).append(corrected);
-                copied = real.offset + real.length;
-            }
-            text.append(buffer_, copied, std::string::npos);
-            buffer_.clear();
-        }
-        pending_.clear();
-        corrections_.clear();
-        checked_ = 0;
-        return text;
-    }
-
-    sqlite3* db_;
-    std::ostream& out_;
+    std::ostream& out_;  // written only by writer_'s thread
     std::string buffer_;
-    std::vector<PendingReal> pending_;  // the reals in buffer_, in order
-    std::size_t checked_ = 0;           // of pending_
+    std::vector<WrittenReal> reals_;  // the reals in buffer_, in order
     bool holding_ = false;
-    std::vector<std::pair<PendingReal, std::string>> corrections_;
-    std::vector<std::unique_ptr<Statement>> readBack_;  // [n - 1] reads n texts as reals
+    RealReadBack readBack_;  // this thread's, on the store's connection
+    MemoryDatabase writerDatabase_;
+    RealReadBack writerReadBack_;
+    detail::InsertThread writer_;  // last: stopped before what it uses goes
 };
 
 // One property column of a planner block: the name the header lists and the table column.
@@ -456,7 +496,7 @@ void ResultStore::writeLog(std::int64_t experimentId, std::ostream& stream) cons
     out << plannerRuns.size() << " planners\n";
     for (const PlannerRuns& planner : plannerRuns)
         writePlannerBlock(db_, experimentId, planner, runOrder, out);
-    out.flush();
+    out.finish();
     if (!stream)
         throw StoreError(file_.string() + ": cannot write the log of experiment " +
                          std::to_string(experimentId));
