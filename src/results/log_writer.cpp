@@ -45,10 +45,9 @@ std::string preambleNumber(const Statement& row, int column) {
     }
 }
 
-// A real written into a piece of log text.
-struct WrittenReal {
+// A real to be written into a piece of log text.
+struct PendingReal {
     std::size_t offset = 0;  // in the text
-    std::size_t length = 0;
     double value = 0;
 };
 
@@ -58,46 +57,50 @@ struct WrittenReal {
 // always reads back exactly (checked on three million random doubles above 1e-280). SQLite
 // itself says how it reads each text back, kBatch texts to a statement (one statement per
 // value made the writer slower than the reader).
-class RealReadBack {
+class RealTexts {
   public:
-    explicit RealReadBack(sqlite3* db) : db_(db) {}
+    explicit RealTexts(sqlite3* db) : db_(db) {}
 
-    // `text` with each of `reals` (in order) that SQLite would not read back exactly given 17
-    // significant digits.
-    std::string corrected(std::string text, const std::vector<WrittenReal>& reals) {
-        std::vector<std::pair<const WrittenReal*, std::string>> corrections;
+    // `text` with the text of each of `reals` (in order) inserted at its offset.
+    std::string insertedInto(const std::string& text, const std::vector<PendingReal>& reals) {
+        std::string result;
+        result.reserve(text.size() + reals.size() * kDigits / 2);
+        std::size_t copied = 0;
         for (std::size_t first = 0; first < reals.size(); first += kBatch) {
             const std::size_t count = std::min(kBatch, reals.size() - first);
             Statement& statement = readBack(count);
+            char shortest[kBatch][kDigits];
+            std::size_t lengths[kBatch];
             for (std::size_t i = 0; i < count; ++i) {
-                const WrittenReal& real = reals[first + i];
+                const auto end =
+                    std::to_chars(shortest[i], shortest[i] + kDigits, reals[first + i].value).ptr;
+                lengths[i] = static_cast<std::size_t>(end - shortest[i]);
                 statement.bindView(static_cast<int>(i) + 1,
-                                   std::string_view(text.data() + real.offset, real.length));
+                                   std::string_view(shortest[i], lengths[i]));
             }
             statement.step();
             for (std::size_t i = 0; i < count; ++i) {
-                const WrittenReal& real = reals[first + i];
-                if (statement.columnDouble(static_cast<int>(i)) == real.value) continue;
-                char digits[32];
-                const auto end = std::to_chars(digits, digits + sizeof digits, real.value,
+                const PendingReal& real = reals[first + i];
+                result.append(text, copied, real.offset - copied);
+                copied = real.offset;
+                if (statement.columnDouble(static_cast<int>(i)) == real.value) {
+                    result.append(shortest[i], lengths[i]);
+                    continue;
+                }
+                char exact[kDigits];
+                const auto end = std::to_chars(exact, exact + kDigits, real.value,
                                                std::chars_format::scientific, 16)
                                      .ptr;
-                corrections.emplace_back(&real, std::string(digits, end));
+                result.append(exact, end);
             }
             statement.rewind();
-        }
-        if (corrections.empty()) return text;
-        std::string result;
-        std::size_t copied = 0;
-        for (const auto& [real, digits] : corrections) {
-            result.append(text, copied, real->offset - copied).append(digits);
-            copied = real->offset + real->length;
         }
         return result.append(text, copied, std::string::npos);
     }
 
   private:
     static constexpr std::size_t kBatch = 64;
+    static constexpr std::size_t kDigits = 32;  // room for any double's text
 
     // The statement that reads `count` texts as reals.
     Statement& readBack(std::size_t count) {
@@ -131,13 +134,13 @@ struct MemoryDatabase {
 // The log's text, gathered in a buffer, in which stored values are written so that the reader,
 // binding the text into a column of the same type, stores the same value: integers in
 // decimal, text verbatim, NULL as nothing, reals as the shortest text that reads back exactly
-// (RealReadBack). Each full buffer goes to a thread of its own, which has its reals read back
-// (on a connection of its own) and writes the text, while this one reads on: the two take two
-// cores instead of one after the other.
+// (RealTexts). Each full buffer goes to a thread of its own, which writes its reals into it
+// (asking SQLite on a connection of its own) and writes the text out, while this one reads on:
+// the two take two cores instead of one after the other.
 class LogOutput {
   public:
     LogOutput(sqlite3* db, std::ostream& out)
-        : out_(out), readBack_(db), writerReadBack_(writerDatabase_.db) {}
+        : out_(out), realTexts_(db), writerRealTexts_(writerDatabase_.db) {}
 
     LogOutput& operator<<(std::string_view text) {
         buffer_.append(text);
@@ -181,7 +184,7 @@ class LogOutput {
     std::string valueText(const Statement& row, int column) {
         flush();
         value(row, column);
-        std::string text = readBack_.corrected(std::move(buffer_), reals_);
+        std::string text = realTexts_.insertedInto(buffer_, reals_);
         buffer_.clear();
         reals_.clear();
         return text;
@@ -221,31 +224,28 @@ class LogOutput {
             buffer_.append(value > 0 ? "1e999" : "-1e999");
             return;
         }
-        char text[32];
-        const auto end = std::to_chars(text, text + sizeof text, value).ptr;
-        reals_.push_back({buffer_.size(), static_cast<std::size_t>(end - text), value});
-        buffer_.append(text, end);
+        reals_.push_back({buffer_.size(), value});  // its text is the writing thread's work
     }
 
     // Hands the buffer to the writing thread; the buffer starts over.
     void flush() {
         if (buffer_.empty()) return;
-        writer_.post([this, text = std::move(buffer_), reals = std::move(reals_)]() mutable {
-            const std::string corrected = writerReadBack_.corrected(std::move(text), reals);
-            out_.write(corrected.data(), static_cast<std::streamsize>(corrected.size()));
+        writer_.post([this, text = std::move(buffer_), reals = std::move(reals_)] {
+            const std::string written = writerRealTexts_.insertedInto(text, reals);
+            out_.write(written.data(), static_cast<std::streamsize>(written.size()));
         });
         buffer_ = std::string();
         buffer_.reserve(kFlushBytes + kFlushBytes / 8);
-        reals_ = std::vector<WrittenReal>();
+        reals_ = std::vector<PendingReal>();
     }
 
     std::ostream& out_;  // written only by writer_'s thread
     std::string buffer_;
-    std::vector<WrittenReal> reals_;  // the reals in buffer_, in order
+    std::vector<PendingReal> reals_;  // the reals still to be written into buffer_, in order
     bool holding_ = false;
-    RealReadBack readBack_;  // this thread's, on the store's connection
+    RealTexts realTexts_;  // this thread's, on the store's connection
     MemoryDatabase writerDatabase_;
-    RealReadBack writerReadBack_;
+    RealTexts writerRealTexts_;
     detail::InsertThread writer_;  // last: stopped before what it uses goes
 };
 
