@@ -229,7 +229,7 @@ class LogOutput {
 
     // Hands the buffer to the writing thread; the buffer starts over.
     void flush() {
-        if (buffer_.empty()) return;
+        if (buffer_.empty() && reals_.empty()) return;
         writer_.post([this, text = std::move(buffer_), reals = std::move(reals_)] {
             const std::string written = writerRealTexts_.insertedInto(text, reals);
             out_.write(written.data(), static_cast<std::streamsize>(written.size()));
