@@ -230,6 +230,7 @@ class Master {
     void lose(int rank, const std::string& message) {
         WorkerState& worker = workers_[rank];
         std::cerr << "bench_mpi: rank " << rank << " failed: " << message << "\n";
+        if (worker.gone) return;  // given up already (its channel broke): counted then
         failures_ +=
             (failures_.empty() ? "rank " : "; rank ") + std::to_string(rank) + ": " + message;
         worker.gone = true;

@@ -284,8 +284,8 @@ TEST(Farm, AResultTheStoreRefusesIsStoredAsACrash) {
     EXPECT_NE(console.find("untyped"), std::string::npos) << console;
 }
 
-// Bytes that are no result mean the worker's channel is broken: it is failed and sent home, and
-// the task it held goes to another worker.
+// Bytes that are no result mean the worker's channel is broken: it is failed (once, whatever it
+// sends after) and sent home, and the task it held goes to another worker.
 TEST(Farm, AResultThatCannotBeReadFailsItsWorker) {
     const test::ScratchDir dir;
     const Job job = smallJob(dir.path(), 2, 5);
@@ -301,8 +301,9 @@ TEST(Farm, AResultThatCannotBeReadFailsItsWorker) {
     Transport& broken = link.worker(1);
     broken.send(0, MessageKind::Hello, encode(WorkerHello{}));
     const std::vector<Task> held = firstTasks(broken);  // before rank 2 is there to take them
-    std::thread healthy = echoWorker(link.worker(2));
     broken.send(0, MessageKind::Result, "not a result");
+    broken.send(0, MessageKind::Failure, encode(WorkerFailure{"and then it failed"}));
+    std::thread healthy = echoWorker(link.worker(2));  // its hello comes after those two
     EXPECT_TRUE(sentHome(broken));
     master.join();
     healthy.join();
