@@ -120,9 +120,13 @@ class RealTexts {
 };
 
 // An in-memory database of the writer's own, for a thread that only asks SQLite to convert.
+// Only that thread uses it, so it goes without the connection mutex that every bind and column
+// call would take.
 struct MemoryDatabase {
     MemoryDatabase() {
-        if (sqlite3_open(":memory:", &db) != SQLITE_OK)
+        if (sqlite3_open_v2(":memory:", &db,
+                            SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX,
+                            nullptr) != SQLITE_OK)
             detail::throwStoreError(db, "cannot open an in-memory database");
     }
     ~MemoryDatabase() { sqlite3_close(db); }
