@@ -165,7 +165,9 @@ TEST(ControlPlanners, SyclopPlansInThreeDimensions) {
         const ExperimentSpec experiment = test::easyControlExperiment(dir, planner, system);
         Problem problem(experiment);
         RunRequest request;
-        request.timeLimit = 0.5 * kPlanningSlowdown;
+        // Room for a loaded machine: under the sanitizers and a load of 6, 5 s once left
+        // SyclopEST a single state.
+        request.timeLimit = 2 * kPlanningSlowdown;
         const RunRecord run = runPlanner(problem, registry, experiment.planners[0], request);
         EXPECT_EQ(run.properties.count("solution difference REAL"), 1u);
         EXPECT_GT(std::stoi(run.properties.at("graph states INTEGER")), 1);

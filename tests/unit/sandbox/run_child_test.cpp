@@ -320,6 +320,7 @@ TEST_F(RunInChild, ARunThatLeavesItsProcessGroupIsStillKilledAtItsLimit) {
 }
 
 TEST_F(RunInChild, MemoryReservedButNeverTouchedIsNotRefused) {
+    if (kSanitizedBuild) GTEST_SKIP() << "AddressSanitizer's allocator writes shadow memory for it";
     const RunRecord record = run("untouched", 0.3, 0.2, 100);
     EXPECT_EQ(termination(record), "completed") << record.consoleTail;
     EXPECT_EQ(record.properties.at("status ENUM"), "4");  // 3 (abort): malloc itself failed
