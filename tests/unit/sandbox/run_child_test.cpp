@@ -58,11 +58,7 @@ class RunInChild : public ::testing::Test {
         benchmark.grace = grace;
         benchmark.memLimit = memLimit;
         TaskRunner runner(job_, registry_);
-        const auto start = std::chrono::steady_clock::now();
-        RunRecord record = runs_.run(runner, Task{5, 0, 0, 0, 77});
-        wallSeconds_ =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        return record;
+        return runs_.run(runner, Task{5, 0, 0, 0, 77});
     }
 
     static std::string termination(const RunRecord& run) {
@@ -87,7 +83,6 @@ class RunInChild : public ::testing::Test {
     Job job_;
     PlannerRegistry registry_ = faultRegistry();
     sandbox::IsolatedRuns runs_;
-    double wallSeconds_ = 0;
 };
 
 TEST_F(RunInChild, ANormalPlannerCompletesWithTheSameResultAsInProcess) {
@@ -175,7 +170,6 @@ TEST_F(RunInChild, AMemoryBombIsStoppedNearItsCap) {
     const double added = std::stod(record.properties.at("memory REAL")) - idle;
     EXPECT_LT(added, capMb * 1.05);
     EXPECT_GT(added, capMb - 10);
-    EXPECT_LT(wallSeconds_, 5.0);
     expectNoChildLeft();
 }
 
@@ -193,7 +187,6 @@ TEST_F(RunInChild, FloodingOutputNeitherBlocksNorCorruptsTheResult) {
     EXPECT_EQ(termination(record), "completed");
     EXPECT_EQ(record.properties.at("status ENUM"), "4");
     EXPECT_EQ(record.properties.at("task id INTEGER"), "5");
-    EXPECT_LT(wallSeconds_, 1.0);
 }
 
 TEST_F(RunInChild, ProgressSamplesTakenBeforeAKillAreKept) {

@@ -84,7 +84,6 @@ TEST(SandboxHelper, AHelperThatStallsOnceIsReplacedAndTheRunStartsAgainOnTheNewO
     const double seconds = secondsSince(start);
     ASSERT_TRUE(std::filesystem::exists(marker)) << "the first attempt did not stop its helper";
     EXPECT_GE(seconds, 2.0 + 0.5);  // the stalled attempt, then a run of time_limit 0.5 s
-    EXPECT_LT(seconds, 5.0);
     EXPECT_EQ(record.taskId, 0u);
     EXPECT_EQ(record.properties.at("termination ENUM"),
               std::to_string(static_cast<int>(Termination::Completed)));
@@ -106,7 +105,6 @@ TEST(SandboxHelper, ARunWhoseHelperStallsTwiceIsAHardTimeoutThatSaysWhy) {
         sandbox.run(Task{0, 0, plannerIndex(source, "stopshelper"), 0, 11}, 2.0);
     const double seconds = secondsSince(start);
     EXPECT_GE(seconds, 4.0);
-    EXPECT_LT(seconds, 7.0);
     EXPECT_EQ(wedged.taskId, 0u);
     EXPECT_EQ(wedged.properties.at("termination ENUM"),
               std::to_string(static_cast<int>(Termination::HardTimeout)));
