@@ -60,6 +60,9 @@ class FrameError : public std::runtime_error {
 constexpr std::uint64_t kResultFrameLimit = std::uint64_t{64} << 20;
 constexpr std::uint64_t kControlFrameLimit = std::uint64_t{16} << 20;
 
+// The error of a system call that failed: "<what>: <errno's text>".
+std::runtime_error systemError(const std::string& what);
+
 // Writes a whole frame, retrying interrupted and partial writes. Throws std::runtime_error
 // (with errno's text) if the descriptor is closed or broken.
 void writeFrame(int fd, int kind, const std::string& payload);

@@ -14,7 +14,6 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -51,8 +50,7 @@ double cpuSeconds(const rusage& usage) {
 
 Pipe makePipe() {
     int fds[2];
-    if (pipe2(fds, O_CLOEXEC) != 0)
-        throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+    if (pipe2(fds, O_CLOEXEC) != 0) throw systemError("pipe");
     return {fds[0], fds[1]};
 }
 
@@ -378,7 +376,7 @@ RunRecord IsolatedRuns::run(TaskRunner& runner, const Task& task) {
     std::cout.flush();
     std::fflush(nullptr);  // nothing of the helper's buffers may be printed twice
     const pid_t child = fork();
-    if (child < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+    if (child < 0) throw systemError("fork");
     if (child == 0) {
         close(result.read);
         close(output.read);

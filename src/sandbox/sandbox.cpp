@@ -15,7 +15,6 @@
 #include <cerrno>
 #include <chrono>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
@@ -30,10 +29,6 @@ extern char** environ;
 
 namespace bench_mpi {
 namespace {
-
-std::runtime_error systemError(const std::string& what) {
-    return std::runtime_error(what + ": " + std::strerror(errno));
-}
 
 // A descriptor numbered above the ones the helper's are dup2()ed to, so that dup2 always
 // makes a fresh copy (which drops close-on-exec).

@@ -17,10 +17,6 @@ struct FrameHeader {
     std::uint64_t size;
 };
 
-std::runtime_error systemError(const char* what) {
-    return std::runtime_error(std::string(what) + ": " + std::strerror(errno));
-}
-
 // The header's checks, before a byte of its payload is allocated: a size within the limit
 // (so no sum with it can wrap) and a kind that is an int.
 void checkHeader(const FrameHeader& header, std::uint64_t maxPayload) {
@@ -62,6 +58,10 @@ bool readAll(int fd, char* bytes, std::size_t size) {
 }
 
 }  // namespace
+
+std::runtime_error systemError(const std::string& what) {
+    return std::runtime_error(what + ": " + std::strerror(errno));
+}
 
 void writeFrame(int fd, int kind, const std::string& payload) {
     const FrameHeader header{kind, payload.size()};
