@@ -30,6 +30,11 @@ extern char** environ;
 namespace bench_mpi {
 namespace {
 
+// What a helper that stalled did not do.
+std::string notAnsweredWithin(double seconds) {
+    return "the sandbox helper did not answer within " + formatReal(seconds) + " s";
+}
+
 // A descriptor numbered above the ones the helper's are dup2()ed to, so that dup2 always
 // makes a fresh copy (which drops close-on-exec).
 int aboveHelperDescriptors(int fd) {
@@ -266,9 +271,7 @@ Sandbox::Attempt Sandbox::runOnHelper(const Task& task, double answerWithinSecon
     do ready = poll(&result, 1, static_cast<int>(answerWithinSeconds * 1000));
     while (ready < 0 && errno == EINTR);
     if (ready == 0) {
-        Attempt stalled = failedHelper(
-            "the sandbox helper did not answer within " + formatReal(answerWithinSeconds) + " s",
-            false);
+        Attempt stalled = failedHelper(notAnsweredWithin(answerWithinSeconds), false);
         stalled.stalled = true;
         return stalled;
     }
@@ -360,10 +363,9 @@ RunRecord Sandbox::run(const Task& task, double answerWithinSeconds) {
     if (first.stalled && second.stalled)
         return sandbox::unansweredRecord(
             task, Termination::HardTimeout, seconds,
-            "bench_mpi: the sandbox helper did not answer within " +
-                formatReal(answerWithinSeconds) +
-                " s (time_limit + grace + margin), twice: each time it was killed with this "
-                "run and replaced\n");
+            "bench_mpi: " + notAnsweredWithin(answerWithinSeconds) +
+                " (time_limit + grace + margin), twice: each time it was killed with this run "
+                "and replaced\n");
     return sandbox::unansweredRecord(task, Termination::SandboxFailure, seconds,
                                      "bench_mpi: the sandbox helper failed twice on this run, and "
                                      "each time it was replaced. First: " +
