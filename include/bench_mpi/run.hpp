@@ -3,6 +3,8 @@
 // limits and records the properties OMPL 1.5.2's Benchmark records, with the same names,
 // types and meaning (spec section 3), sampling progress properties while the planner runs.
 
+#include <sys/types.h>
+
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -45,6 +47,10 @@ void addPlannerProperties(const PropertyMap& plannerProperties, PropertyMap& pro
 
 // The names of the run properties bench_mpi itself records, from solve() to the database.
 const std::vector<std::string>& measuredPropertyNames();
+
+// The resident set of a process in bytes (/proc/<pid>/statm), 0 if it is gone: the memory
+// measure of OMPL's Benchmark, which a run's "memory REAL" and its memory limit use.
+std::uint64_t residentBytes(pid_t pid);
 
 // Runs `planner` on `problem`. OMPL's RNG is seeded with request.seed before the planner or any
 // sampler exists, so a run is reproduced by its seed. A planner that throws ends as status

@@ -40,14 +40,6 @@ void seedOmplRandomness(std::uint32_t seed) {
     ompl::msg::setLogLevel(level);
 }
 
-// Resident set size of this process, the measure OMPL's Benchmark uses.
-std::size_t residentMemoryBytes() {
-    std::ifstream statm("/proc/self/statm");
-    std::size_t pages = 0, resident = 0;
-    statm >> pages >> resident;
-    return resident * static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
-}
-
 std::string toText(bool value) { return std::to_string(static_cast<int>(value)); }
 
 // Samples a planner's progress properties every `interval` while it solves, as OMPL's
@@ -109,11 +101,11 @@ class ProgressCollector {
 // every 0.1 s from a thread, as reading /proc on every call would slow planners down).
 ompl::base::PlannerTerminationCondition limits(double timeLimit, double memoryLimitMb) {
     const std::size_t memoryCap =
-        residentMemoryBytes() + static_cast<std::size_t>(memoryLimitMb * 1024 * 1024);
+        residentBytes(getpid()) + static_cast<std::size_t>(memoryLimitMb * 1024 * 1024);
     return ompl::base::plannerOrTerminationCondition(
         ompl::base::timedPlannerTerminationCondition(timeLimit),
         ompl::base::PlannerTerminationCondition(
-            [memoryCap] { return residentMemoryBytes() >= memoryCap; }, 0.1));
+            [memoryCap] { return residentBytes(getpid()) >= memoryCap; }, 0.1));
 }
 
 // The solution properties of spec section 3.4: no smoothness, no strict check and no
@@ -293,6 +285,13 @@ void addPlannerProperties(const PropertyMap& plannerProperties, PropertyMap& pro
     }
 }
 
+std::uint64_t residentBytes(pid_t pid) {
+    std::ifstream statm("/proc/" + std::to_string(pid) + "/statm");
+    std::uint64_t pages = 0, resident = 0;
+    if (!(statm >> pages >> resident)) return 0;
+    return resident * static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
+}
+
 RunRecord runPlanner(Problem& problem, const PlannerRegistry& registry, const PlannerSpec& spec,
                      const RunRequest& request) {
     seedOmplRandomness(request.seed);
@@ -328,7 +327,7 @@ RunRecord runPlanner(Problem& problem, const PlannerRegistry& registry, const Pl
     }
     properties["termination ENUM"] = std::to_string(static_cast<int>(termination));
     properties["time REAL"] = formatReal(secondsSince(start));
-    properties["memory REAL"] = formatReal(residentMemoryBytes() / (1024.0 * 1024.0));
+    properties["memory REAL"] = formatReal(residentBytes(getpid()) / (1024.0 * 1024.0));
     properties["status ENUM"] =
         std::to_string(static_cast<ompl::base::PlannerStatus::StatusType>(status));
     properties["solved BOOLEAN"] = toText(pdef->hasExactSolution());

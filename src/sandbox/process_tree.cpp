@@ -8,6 +8,8 @@
 #include <fstream>
 #include <string>
 
+#include "bench_mpi/run.hpp"  // residentBytes
+
 namespace bench_mpi::sandbox {
 
 // From every thread's /proc children list.
@@ -21,13 +23,6 @@ std::vector<pid_t> childrenOf(pid_t pid) {
         while (list >> child) children.push_back(child);
     }
     return children;
-}
-
-std::uint64_t residentBytes(pid_t pid) {
-    std::ifstream statm("/proc/" + std::to_string(pid) + "/statm");
-    std::uint64_t pages = 0, resident = 0;
-    if (!(statm >> pages >> resident)) return 0;
-    return resident * static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
 }
 
 std::vector<pid_t> descendants() {

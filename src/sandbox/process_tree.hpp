@@ -12,9 +12,6 @@
 
 namespace bench_mpi::sandbox {
 
-// Resident set of one process (bytes); 0 if it is gone.
-std::uint64_t residentBytes(pid_t pid);
-
 // Direct children of a process, zombies included.
 std::vector<pid_t> childrenOf(pid_t pid);
 
