@@ -402,9 +402,7 @@ class LogImport {
         postBatch();
         inserts_.idle();  // for firstRunId
 
-        auto end = requiredLine("'.' ending planner " + name);
-        while (!end.empty() && detail::isLogWhitespace(end.front())) end.remove_prefix(1);
-        while (!end.empty() && detail::isLogWhitespace(end.back())) end.remove_suffix(1);
+        const auto end = detail::stripped(requiredLine("'.' ending planner " + name));
         if (end != ".") {
             detail::logWords(end, words_);
             if (words_.empty())

@@ -18,12 +18,6 @@ bool readsAsNull(std::string_view value) {
 
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
-std::string_view stripped(std::string_view text) {
-    while (!text.empty() && isLogWhitespace(text.front())) text.remove_prefix(1);
-    while (!text.empty() && isLogWhitespace(text.back())) text.remove_suffix(1);
-    return text;
-}
-
 // Python's digitpart (digits, single '_' between two digits) at text[position], appended to
 // `digits` without the '_'; returns how many characters it took.
 std::size_t digitPart(std::string_view text, std::size_t position, std::string& digits) {
@@ -53,6 +47,12 @@ bool equalsIgnoringCase(std::string_view text, std::string_view lowerCase) {
 
 bool isLogWhitespace(char c) {
     return c == ' ' || (c >= '\t' && c <= '\r') || (c >= '\x1c' && c <= '\x1f');
+}
+
+std::string_view stripped(std::string_view text) {
+    while (!text.empty() && isLogWhitespace(text.front())) text.remove_prefix(1);
+    while (!text.empty() && isLogWhitespace(text.back())) text.remove_suffix(1);
+    return text;
 }
 
 std::vector<std::string> logWords(std::string_view text) {

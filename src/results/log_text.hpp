@@ -15,6 +15,8 @@ namespace bench_mpi::detail {
 // header lines and property names with it.
 bool isLogWhitespace(char c);
 std::vector<std::string> logWords(std::string_view text);
+// Python's text.strip() (no argument): `text` without its leading and trailing whitespace.
+std::string_view stripped(std::string_view text);
 // The same into `words` (cleared first), as views of `text`: for the log reader's every line.
 void logWords(std::string_view text, std::vector<std::string_view>& words);
 

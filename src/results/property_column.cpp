@@ -81,8 +81,7 @@ void PropertyList::add(const std::string& propertyName) {
 }
 
 ExperimentProperty experimentProperty(std::string_view line) {
-    while (!line.empty() && isLogWhitespace(line.front())) line.remove_prefix(1);
-    while (!line.empty() && isLogWhitespace(line.back())) line.remove_suffix(1);
+    line = stripped(line);
     const auto equals = line.find(" = ");
     if (equals == std::string_view::npos)
         throw std::invalid_argument("an experiment property is 'name TYPE = value', not '" +
