@@ -51,7 +51,7 @@ class DatabaseMerge {
         copyExperiments(experimentColumns);
         Statement configs(source_, "SELECT id, name, settings FROM plannerConfigs");
         while (configs.step())
-            planners_[configs.columnInt(0)] = tables_.plannerConfig(
+            planners_[configs.columnInt(0)] = tables_.findOrAddPlannerConfig(
                 configs.columnText(1), configs.columnType(2) == SQLITE_NULL
                                            ? std::nullopt
                                            : std::optional<std::string>(configs.columnText(2)));
@@ -68,7 +68,8 @@ class DatabaseMerge {
         for (const auto& column : detail::tableColumns(source_, table)) {
             if (keys.count(detail::columnKey(column.name))) continue;
             columns.theirs.push_back(column.name);
-            columns.ours.push_back(tables_.column(table, column.name, column.declaredType));
+            columns.ours.push_back(
+                tables_.findOrAddColumn(table, column.name, column.declaredType));
         }
         return columns;
     }
@@ -129,7 +130,7 @@ class DatabaseMerge {
             node.benchMpiVersion = nodes.columnText(7);
             node.schedulerJobId = nodes.columnText(8);
             node.isolation = nodes.columnText(9);
-            nodes_[nodes.columnInt(0)] = tables_.node(node);
+            nodes_[nodes.columnInt(0)] = tables_.findOrAddNode(node);
         }
         if (!sourceHas("bench_workers")) return;
         Statement workers(source_, "SELECT rank, nodeid, pid, joined FROM bench_workers");

@@ -225,7 +225,7 @@ class LogImport {
         }
         // The script adds the columns in sorted order, before it reads on.
         for (auto& [column, property] : experimentProperties_)
-            property.column = tables().column("experiments", column, property.type);
+            property.column = tables().findOrAddColumn("experiments", column, property.type);
 
         preamble.hostname = requiredWords({{0, "Running"}}, "'Running on <host>'").back();
         const auto started = requiredLine("'Starting at <date>'");
@@ -359,7 +359,7 @@ class LogImport {
             settings += requiredLine("common property " + std::to_string(i + 1) + of);
             settings += ';';
         }
-        const auto plannerId = tables().plannerConfig(name, settings);
+        const auto plannerId = tables().findOrAddPlannerConfig(name, settings);
 
         const auto runProperties =
             readProperties(detail::PropertyList::forRuns(),

@@ -257,7 +257,7 @@ std::int64_t ResultStore::plannerConfigId(const PlannerRecord& planner) {
     for (const auto& [key, value] : planner.commonProperties)
         stored.commonProperties[detail::oneLineField(key)] = detail::oneLineField(value);
     Transaction transaction(db_);
-    const auto id = tables_->plannerConfig(stored.name, stored.settings());
+    const auto id = tables_->findOrAddPlannerConfig(stored.name, stored.settings());
     transaction.commit();
     return id;
 }
@@ -316,7 +316,7 @@ std::int64_t ResultStore::addRun(std::int64_t experimentId, std::int64_t planner
 
 std::int64_t ResultStore::nodeId(const NodeRecord& node) {
     Transaction transaction(db_);
-    const auto id = tables_->node(node);
+    const auto id = tables_->findOrAddNode(node);
     transaction.commit();
     return id;
 }

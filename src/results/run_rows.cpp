@@ -17,7 +17,7 @@ std::vector<std::string> insertColumns(StoreTables& tables, const std::string& t
                                        const PropertyList& properties) {
     for (std::size_t i = 0; i < properties.size(); ++i) {
         const auto& property = properties.columns()[i];
-        keys.push_back(tables.column(table, property.column, property.type));
+        keys.push_back(tables.findOrAddColumn(table, property.column, property.type));
         tables.recordPlannerProperty(experimentId, plannerId, kind, properties.names()[i]);
     }
     return keys;

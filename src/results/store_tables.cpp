@@ -28,8 +28,8 @@ const std::string* StoreTables::findColumn(const std::string& table, const std::
     return found == known.end() ? nullptr : &found->second.name;
 }
 
-const std::string& StoreTables::column(const std::string& table, const std::string& column,
-                                       const std::string& type) {
+const std::string& StoreTables::findOrAddColumn(const std::string& table, const std::string& column,
+                                                const std::string& type) {
     auto& known = columns(table);
     const auto key = columnKey(column);
     auto found = known.find(key);
@@ -50,8 +50,8 @@ const std::string& StoreTables::declaredType(const std::string& table, const std
     return columns(table).at(columnKey(column)).declaredType;
 }
 
-std::int64_t StoreTables::plannerConfig(const std::string& name,
-                                        const std::optional<std::string>& settings) {
+std::int64_t StoreTables::findOrAddPlannerConfig(const std::string& name,
+                                                 const std::optional<std::string>& settings) {
     auto& find = statement("SELECT id FROM plannerConfigs WHERE name = ? AND settings IS ?");
     find.bind(1, name).bind(2, settings);
     if (find.step()) {
@@ -85,7 +85,7 @@ void StoreTables::addEnum(const std::string& name, const std::vector<std::string
             .run();
 }
 
-std::int64_t StoreTables::node(const NodeRecord& node) {
+std::int64_t StoreTables::findOrAddNode(const NodeRecord& node) {
     auto& find = statement(
         "SELECT id FROM bench_nodes WHERE hostname = ? AND cpuinfo = ? AND scheduler_job_id = ?");
     find.bind(1, node.hostname).bind(2, node.cpuInfo).bind(3, node.schedulerJobId);

@@ -36,28 +36,30 @@ class StoreTables {
     const std::string* findColumn(const std::string& table, const std::string& column);
     // The same, adding the column with declared type `type` if the table lacks it. Throws
     // StoreError for a type that is not empty or a column type (property_column.hpp).
-    const std::string& column(const std::string& table, const std::string& column,
-                              const std::string& type);
+    const std::string& findOrAddColumn(const std::string& table, const std::string& column,
+                                       const std::string& type);
 
-    // The plannerConfigs id of this name and settings text: a row with both equal is reused,
-    // as ompl_benchmark_statistics does (settings NULL only in databases others made).
-    std::int64_t plannerConfig(const std::string& name, const std::optional<std::string>& settings);
+    // The plannerConfigs id of this name and settings text, inserting the row if there is none:
+    // a row with both equal is reused, as ompl_benchmark_statistics does (settings NULL only in
+    // databases others made).
+    std::int64_t findOrAddPlannerConfig(const std::string& name,
+                                        const std::optional<std::string>& settings);
 
     // Adds the rows of an enum (values 0, 1, ... in order) unless the database has an enum of
     // that name already, as ompl_benchmark_statistics adds a log's enum lines.
     void addEnum(const std::string& name, const std::vector<std::string>& descriptions);
     bool hasEnum(const std::string& name);
 
-    // The bench_nodes id of this machine: a row with the same hostname, cpuinfo and scheduler
-    // job id is reused.
-    std::int64_t node(const NodeRecord& node);
+    // The bench_nodes id of this machine, inserting the row if there is none: a row with the
+    // same hostname, cpuinfo and scheduler job id is reused.
+    std::int64_t findOrAddNode(const NodeRecord& node);
 
     // Records in bench_planner_properties that a planner configuration used this run or
     // progress property (`kind` "run" or "progress") in an experiment.
     void recordPlannerProperty(std::int64_t experimentId, std::int64_t plannerId,
                                const std::string& kind, const std::string& name);
 
-    // The declared type of a column column() or findColumn() found.
+    // The declared type of a column findOrAddColumn() or findColumn() found.
     const std::string& declaredType(const std::string& table, const std::string& column);
 
     void forget();
