@@ -27,12 +27,13 @@ double readSeconds(const Setting& setting, LowEnd lowEnd) {
 unsigned readRunCount(const Setting& setting) {
     const auto count = decimalDigits(setting);
     if (count == 0u) {
-        throw JobError(setting.where, quoted(setting) +
+        throw JobError(setting.where, quotedSetting(setting) +
                                           ": OMPL's \"as many runs as fit in time_limit\" mode is "
                                           "not supported; give the number of runs (1 or more)");
     }
     if (!count || *count > kMaxRunCount) {
-        throw JobError(setting.where, quoted(setting) + " must be a number of runs from 1 to " +
+        throw JobError(setting.where, quotedSetting(setting) +
+                                          " must be a number of runs from 1 to " +
                                           std::to_string(kMaxRunCount) +
                                           ", in decimal digits (each run of a planner gets a "
                                           "seed of its own)");
@@ -44,7 +45,7 @@ SavePaths readSavePaths(const Setting& setting) {
     if (valueStartsWith(setting, "all")) return SavePaths::All;
     if (valueStartsWith(setting, "shortest") || valueStartsWith(setting, "best"))
         return SavePaths::Best;
-    throw JobError(setting.where, quoted(setting) +
+    throw JobError(setting.where, quotedSetting(setting) +
                                       " must start with all (save every solution path), or "
                                       "shortest or best (save each planner's best path)");
 }
@@ -55,7 +56,7 @@ bool readSimplify(const Setting& setting) {
     const bool valid = !text.empty() && text.find_first_not_of('0') >= text.size() - 1 &&
                        (text.back() == '0' || text.back() == '1');
     if (!valid) {
-        throw JobError(setting.where, quoted(setting) +
+        throw JobError(setting.where, quotedSetting(setting) +
                                           " must be 0 (keep the path as found) or 1 (simplify "
                                           "it)");
     }
@@ -66,7 +67,8 @@ std::uint64_t readSeed(const Setting& setting) {
     constexpr auto kMaxSeed = static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max());
     const auto seed = decimalDigits(setting);
     if (!seed || *seed == 0 || *seed > kMaxSeed) {
-        throw JobError(setting.where, quoted(setting) + " must be a whole number from 1 to " +
+        throw JobError(setting.where, quotedSetting(setting) +
+                                          " must be a whole number from 1 to " +
                                           std::to_string(kMaxSeed) + ", in decimal digits");
     }
     return *seed;

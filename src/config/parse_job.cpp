@@ -132,7 +132,7 @@ void checkExperimentNames(const std::vector<ExperimentSettings>& settings,
         }
         for (std::size_t j = 0; j < i; ++j) {
             if (experiments[j].problem.name == name->value) {
-                throw JobError(name->where, quoted(*name) +
+                throw JobError(name->where, quotedSetting(*name) +
                                                 " is already the name of the experiment at line " +
                                                 std::to_string(experiments[j].where.line) +
                                                 "; experiment names must be unique within a job");
@@ -153,11 +153,11 @@ void checkTaskCount(const std::vector<ExperimentSettings>& settings,
         const std::uint64_t runs = experiments[i].benchmark.runCount;
         if (planners > (kMaxTasks - tasks) / runs) {
             const Setting& runCount = *findSetting(settings[i].benchmark, "run_count");
-            throw JobError(runCount.where, quoted(runCount) + " for " + std::to_string(planners) +
-                                               " planner instances: the job would have more "
-                                               "than " +
-                                               std::to_string(kMaxTasks) +
-                                               " tasks, more than task ids can number");
+            throw JobError(runCount.where,
+                           quotedSetting(runCount) + " for " + std::to_string(planners) +
+                               " planner instances: the job would have more "
+                               "than " +
+                               std::to_string(kMaxTasks) + " tasks, more than task ids can number");
         }
         tasks += planners * runs;
     }

@@ -30,7 +30,7 @@ class PlannerSection {
         const auto dot = setting.key.find('.');
         if (dot == std::string::npos) {
             if (!setting.value.empty()) {
-                throw JobError(setting.where, quoted(setting) +
+                throw JobError(setting.where, quotedSetting(setting) +
                                                   ": an instance line takes no value; write '" +
                                                   setting.key + " =' and set parameters as '" +
                                                   setting.key + ".param = value'");
@@ -103,7 +103,7 @@ class PlannerSection {
             return c == '/' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
         });
         if (bad != param.value.end()) {
-            throw JobError(param.where, spec.shortName + "." + quoted(param) +
+            throw JobError(param.where, spec.shortName + "." + quotedSetting(param) +
                                             " contains a '/' or a control character; the name "
                                             "becomes part of path file names");
         }

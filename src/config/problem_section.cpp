@@ -89,10 +89,10 @@ std::string readName(const std::vector<Setting>& settings) {
     const auto bad = std::find_if_not(value.begin(), value.end(), isNameCharacter);
     if (bad != value.end())
         throw JobError(name->where,
-                       quoted(*name) + " contains " + described(*bad) + std::string(kRule));
+                       quotedSetting(*name) + " contains " + described(*bad) + std::string(kRule));
     if (std::string_view("-.+").find(value.front()) != std::string_view::npos)
-        throw JobError(name->where, quoted(*name) + " starts with " + described(value.front()) +
-                                        std::string(kRule));
+        throw JobError(name->where, quotedSetting(*name) + " starts with " +
+                                        described(value.front()) + std::string(kRule));
     if (value.size() > kMaxExperimentNameLength) {
         throw JobError(name->where, "name is " + std::to_string(value.size()) +
                                         " characters long; experiment names become file names, "
@@ -195,8 +195,9 @@ std::optional<Box> readVolume(const std::vector<Setting>& settings, ProblemKind 
         box.low.push_back(numberValue(min));
         box.high.push_back(numberValue(max));
         if (!(box.low.back() < box.high.back())) {
-            throw JobError(min.where, quoted(min) + " must be less than " + quoted(max) +
-                                          " (line " + std::to_string(max.where.line) + ")");
+            throw JobError(min.where, quotedSetting(min) + " must be less than " +
+                                          quotedSetting(max) + " (line " +
+                                          std::to_string(max.where.line) + ")");
         }
     }
     return box;
@@ -205,12 +206,12 @@ std::optional<Box> readVolume(const std::vector<Setting>& settings, ProblemKind 
 StateSpaceKind stateSpaceKind(const Setting& setting, ProblemKind kind) {
     if (kind != ProblemKind::SE2) {
         throw JobError(setting.where,
-                       quoted(setting) + ": statespace applies to SE2 problems only");
+                       quotedSetting(setting) + ": statespace applies to SE2 problems only");
     }
     if (setting.value == "dubins") return StateSpaceKind::Dubins;
     if (setting.value == "dubinssymmetric") return StateSpaceKind::DubinsSymmetric;
     if (setting.value == "reedsshepp") return StateSpaceKind::ReedsShepp;
-    throw JobError(setting.where, quoted(setting) +
+    throw JobError(setting.where, quotedSetting(setting) +
                                       " is not a state space; use dubins, dubinssymmetric or "
                                       "reedsshepp (or leave it out for plain SE2)");
 }
@@ -238,12 +239,12 @@ ControlSystem controlSystem(const Setting& setting, ProblemKind kind) {
     for (const ControlSystemName& entry : kControlSystems) {
         if (setting.value != entry.name) continue;
         if (entry.kind == kind) return entry.system;
-        throw JobError(setting.where, quoted(setting) + " moves in " +
+        throw JobError(setting.where, quotedSetting(setting) + " moves in " +
                                           (entry.kind == ProblemKind::SE2 ? "SE2" : "SE3") +
                                           " problems, but this is an " + kindName +
                                           " problem; use " + joinedList(fitting));
     }
-    throw JobError(setting.where, quoted(setting) + " is not a system for an " + kindName +
+    throw JobError(setting.where, quotedSetting(setting) + " is not a system for an " + kindName +
                                       " problem; use " + joinedList(fitting) +
                                       " (or leave it out for geometric planning)");
 }
@@ -262,7 +263,7 @@ ObjectiveKind objectiveKind(const Setting& setting) {
     if (valueStartsWith(setting, "length")) return ObjectiveKind::PathLength;
     if (valueStartsWith(setting, "max_min_clearance")) return ObjectiveKind::MaxMinClearance;
     if (valueStartsWith(setting, "mechanical_work")) return ObjectiveKind::MechanicalWork;
-    throw JobError(setting.where, quoted(setting) + " is not an objective; use " +
+    throw JobError(setting.where, quotedSetting(setting) + " is not an objective; use " +
                                       std::string(kObjectiveNames) +
                                       " (OMPL.app matches the start of the value)");
 }
@@ -298,10 +299,11 @@ ProblemSpec readProblem(const std::vector<Setting>& settings, const SourceLocati
     if (control) problem.control = controlSystem(*control, problem.kind);
     const Setting* stateSpace = findSetting(settings, "statespace");
     if (stateSpace && control) {
-        throw JobError(stateSpace->where,
-                       quoted(*stateSpace) + " does not apply to a control problem (" +
-                           quoted(*control) + ", line " + std::to_string(control->where.line) +
-                           "): the system defines its own state space");
+        throw JobError(stateSpace->where, quotedSetting(*stateSpace) +
+                                              " does not apply to a control problem (" +
+                                              quotedSetting(*control) + ", line " +
+                                              std::to_string(control->where.line) +
+                                              "): the system defines its own state space");
     }
     if (stateSpace) problem.stateSpace = stateSpaceKind(*stateSpace, problem.kind);
     if (const Setting* radius = findSetting(settings, "turningradius")) {

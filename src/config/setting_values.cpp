@@ -7,7 +7,7 @@
 
 namespace bench_mpi {
 
-std::string quoted(const Setting& setting) {
+std::string quotedSetting(const Setting& setting) {
     std::string value;
     for (const char c : setting.value) {
         const auto byte = static_cast<unsigned char>(c);
@@ -34,20 +34,21 @@ double numberValue(const Setting& setting) {
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (text.empty() || error != std::errc() || end != text.data() + text.size() ||
         !std::isfinite(value)) {
-        throw JobError(setting.where, quoted(setting) + " is not a number");
+        throw JobError(setting.where, quotedSetting(setting) + " is not a number");
     }
     return value + 0.0;  // -0 is 0: no negative zero reaches a sign test or a log
 }
 
 double positiveNumber(const Setting& setting) {
     const double value = numberValue(setting);
-    if (!(value > 0)) throw JobError(setting.where, quoted(setting) + " must be greater than 0");
+    if (!(value > 0))
+        throw JobError(setting.where, quotedSetting(setting) + " must be greater than 0");
     return value;
 }
 
 double nonNegativeNumber(const Setting& setting) {
     const double value = numberValue(setting);
-    if (value < 0) throw JobError(setting.where, quoted(setting) + " must be 0 or more");
+    if (value < 0) throw JobError(setting.where, quotedSetting(setting) + " must be 0 or more");
     return value;
 }
 
@@ -60,7 +61,7 @@ double numberWithin(const Setting& setting, double low, LowEnd lowEnd, double hi
         range.precision(15);
         range << (lowEnd == LowEnd::Included ? " must be from " : " must be greater than ") << low
               << (lowEnd == LowEnd::Included ? " to " : " and at most ") << high << ' ' << unit;
-        throw JobError(setting.where, quoted(setting) + range.str());
+        throw JobError(setting.where, quotedSetting(setting) + range.str());
     }
     return value;
 }

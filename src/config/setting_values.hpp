@@ -38,6 +38,6 @@ bool valueStartsWith(const Setting& setting, std::string_view prefix);
 
 // "key = 'value'": how messages quote a setting (control characters as \xNN, so that a
 // message stays one printable line).
-std::string quoted(const Setting& setting);
+std::string quotedSetting(const Setting& setting);
 
 }  // namespace bench_mpi
