@@ -26,14 +26,15 @@ namespace bench_mpi {
 // Bumped whenever a message's layout changes; a worker of another version is refused.
 constexpr std::uint32_t kProtocolVersion = 1;
 
+// The MPI tag of each message. 4 stays unused: it named an experiment setup from a worker,
+// never sent (the master describes every experiment itself).
 enum class MessageKind : int {
-    Hello = 1,  // worker -> master: WorkerHello
-    Start,      // master -> worker: JobSource
-    Tasks,      // master -> worker: TaskBatch
-    Setup,      // worker -> master: ExperimentSetupRecord (before its first result of it)
-    Result,     // worker -> master: RunRecord
-    Stop,       // master -> worker: no more tasks; finish and exit
-    Failure,    // worker -> master: WorkerFailure (the worker cannot go on)
+    Hello = 1,    // worker -> master: WorkerHello
+    Start = 2,    // master -> worker: JobSource
+    Tasks = 3,    // master -> worker: TaskBatch
+    Result = 5,   // worker -> master: RunRecord
+    Stop = 6,     // master -> worker: no more tasks; finish and exit
+    Failure = 7,  // worker -> master: WorkerFailure (the worker cannot go on)
 };
 
 struct WorkerHello {

@@ -124,8 +124,6 @@ sqlite3_value* Statement::columnValue(int index) const {
     return sqlite3_column_value(statement_.get(), index);
 }
 
-int Statement::columnCount() const { return sqlite3_column_count(statement_.get()); }
-
 namespace {
 
 // Sets the journal mode; returns the mode the connection has after it (the old one if the

@@ -52,7 +52,6 @@ class Statement {
     std::string_view columnView(int index) const;
     // The value itself, valid until the statement steps or resets.
     sqlite3_value* columnValue(int index) const;
-    int columnCount() const;
 
   private:
     struct Finalize {
