@@ -67,8 +67,8 @@ class Sandbox {
     // replaced, and the run starts again on the new helper, with its seed. If that one fails
     // too, the run is recorded as a hard timeout (neither answered in time) or a sandbox
     // failure, whose console tail says what happened both times. Throws std::runtime_error
-    // for a job error the helper met (a mesh missing on this node), or if no helper can be
-    // started: the worker's failures, which no planner can cause.
+    // for a job error the helper met (a mesh missing on this node, a planner plugin that does
+    // not load there), or if no helper can be started: failures of the worker, not of a run.
     RunRecord run(const Task& task, double answerWithinSeconds);
 
     // The isolation of its helpers: sandboxIsolation() when it was made, unless the kernel

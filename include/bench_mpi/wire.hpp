@@ -18,7 +18,8 @@
 
 namespace bench_mpi {
 
-// Our own protocol versions (kProtocolVersion, the sandbox's) replace Boost's archive header.
+// Without Boost's archive header. Versions are checked once, not per message: a worker's hello
+// carries kProtocolVersion (mpi.hpp); a sandbox helper is the worker's own executable.
 template <class T>
 std::string encode(const T& body) {
     std::ostringstream out;
