@@ -18,7 +18,8 @@
 
 namespace bench_mpi {
 
-// Our own protocol versions (kProtocolVersion, the sandbox's) replace Boost's archive header.
+// Without Boost's archive header. Versions are checked once, not per message: a worker's hello
+// carries kProtocolVersion (mpi.hpp); a sandbox helper is the worker's own executable.
 template <class T>
 std::string encode(const T& body) {
     std::ostringstream out;
@@ -59,6 +60,9 @@ class FrameError : public std::runtime_error {
 // record (with its path and console tail), and the control messages (a job, a task).
 constexpr std::uint64_t kResultFrameLimit = std::uint64_t{64} << 20;
 constexpr std::uint64_t kControlFrameLimit = std::uint64_t{16} << 20;
+
+// The error of a system call that failed: "<what>: <errno's text>".
+std::runtime_error systemError(const std::string& what);
 
 // Writes a whole frame, retrying interrupted and partial writes. Throws std::runtime_error
 // (with errno's text) if the descriptor is closed or broken.
