@@ -49,6 +49,7 @@ function(bench_mpi_unit_test module)
 endfunction()
 
 bench_mpi_unit_test(records)
+bench_mpi_unit_test(sqlite)
 bench_mpi_unit_test(config)
 bench_mpi_unit_test(matrix)
 bench_mpi_unit_test(geometry)

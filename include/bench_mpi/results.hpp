@@ -10,11 +10,11 @@
 #include <memory>
 #include <optional>
 #include <ostream>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "bench_mpi/records.hpp"
+#include "bench_mpi/sqlite.hpp"  // StoreError, Database
 
 struct sqlite3;
 
@@ -25,12 +25,6 @@ class DiskReserve;
 class StoreTables;
 class WriterLock;
 }  // namespace detail
-
-// A database that cannot be created, opened or written.
-class StoreError : public std::runtime_error {
-  public:
-    using std::runtime_error::runtime_error;
-};
 
 // A record the store refuses for what it holds (a property name without a type word, a progress
 // sample of the wrong size): the sender's fault, not the database's; nothing of it is stored.
@@ -168,12 +162,17 @@ class ResultStore {
     MergedDatabase mergeDatabase(const std::filesystem::path& other);
 
   private:
-    ResultStore(std::filesystem::path file, sqlite3* db, std::unique_ptr<detail::WriterLock> lock);
+    ResultStore(std::filesystem::path file, sqlite::Database database,
+                std::unique_ptr<detail::WriterLock> lock);
+    sqlite3* db() const { return database_.handle(); }
+
     std::filesystem::path file_;
-    sqlite3* db_ = nullptr;
-    std::unique_ptr<detail::StoreTables> tables_;  // columns and statements (store_tables.hpp)
+    // Destroyed in reverse order: the statements before the connection, the lock last (the
+    // next writer may start once the connection is closed).
     std::unique_ptr<detail::WriterLock> lock_;
     std::unique_ptr<detail::DiskReserve> reserve_;
+    sqlite::Database database_;
+    std::unique_ptr<detail::StoreTables> tables_;  // columns and statements (store_tables.hpp)
 };
 
 }  // namespace bench_mpi

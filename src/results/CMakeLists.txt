@@ -12,6 +12,5 @@ bench_mpi_module(results SOURCES
     log_text.cpp
     property_column.cpp
     schema.cpp
-    sqlite_statement.cpp
-    DEPENDS bench_mpi_records)
+    DEPENDS bench_mpi_records bench_mpi_sqlite)
 target_link_libraries(bench_mpi_results PRIVATE SQLite::SQLite3 Threads::Threads)

@@ -8,21 +8,17 @@
 #include <map>
 #include <memory>
 
+#include <sqlite3.h>
+
 #include "bench_mpi/results.hpp"
+#include "bench_mpi/sqlite.hpp"
 #include "property_column.hpp"
 #include "schema.hpp"
-#include "sqlite_statement.hpp"
 #include "store_tables.hpp"
 
 namespace bench_mpi {
 
 namespace {
-
-using detail::Statement;
-
-struct CloseConnection {
-    void operator()(sqlite3* db) const { sqlite3_close_v2(db); }
-};
 
 // The columns of a table copied from the other database: their names there and here.
 struct CopiedColumns {
@@ -31,7 +27,7 @@ struct CopiedColumns {
 
     std::string theirList() const {
         std::string list;
-        for (const auto& column : theirs) list += ", " + detail::quoted(column);
+        for (const auto& column : theirs) list += ", " + sqlite::quotedIdentifier(column);
         return list;
     }
 };
@@ -49,7 +45,7 @@ class DatabaseMerge {
 
         copyEnums();
         copyExperiments(experimentColumns);
-        Statement configs(source_, "SELECT id, name, settings FROM plannerConfigs");
+        sqlite::Statement configs(source_, "SELECT id, name, settings FROM plannerConfigs");
         while (configs.step())
             planners_[configs.columnInt(0)] = tables_.findOrAddPlannerConfig(
                 configs.columnText(1), configs.columnType(2) == SQLITE_NULL
@@ -79,7 +75,8 @@ class DatabaseMerge {
     // As the script does with a log's enum lines: an enum's rows are added only if this
     // database has no enum of that name.
     void copyEnums() {
-        Statement enums(source_, "SELECT name, value, description FROM enums ORDER BY rowid");
+        sqlite::Statement enums(source_,
+                                "SELECT name, value, description FROM enums ORDER BY rowid");
         std::map<std::string, bool> known;  // by name: whether this database had it before
         while (enums.step()) {
             const auto name = enums.columnText(0);
@@ -95,11 +92,11 @@ class DatabaseMerge {
     }
 
     void copyExperiments(const CopiedColumns& columns) {
-        Statement select(source_,
-                         "SELECT id" + columns.theirList() + " FROM experiments ORDER BY id");
+        sqlite::Statement select(
+            source_, "SELECT id" + columns.theirList() + " FROM experiments ORDER BY id");
         auto& insert = tables_.statement(detail::insertSql("INSERT", "experiments", columns.ours));
         while (select.step()) {
-            insert.reset();
+            insert.restartUnbound();
             for (std::size_t i = 0; i < columns.ours.size(); ++i)
                 insert.bind(static_cast<int>(i) + 1, select.columnValue(static_cast<int>(i) + 1));
             insert.run();
@@ -111,14 +108,15 @@ class DatabaseMerge {
     void copyNodes() {
         if (!sourceHas("bench_nodes")) return;
         // Databases of bench_mpi 0.1.0 before the isolation column have none.
-        Statement hasIsolation(source_,
-                               "SELECT COUNT(*) FROM pragma_table_info('bench_nodes') WHERE name "
-                               "= 'isolation'");
+        sqlite::Statement hasIsolation(
+            source_,
+            "SELECT COUNT(*) FROM pragma_table_info('bench_nodes') WHERE name "
+            "= 'isolation'");
         const bool isolationKnown = hasIsolation.step() && hasIsolation.columnInt(0) > 0;
-        Statement nodes(source_,
-                        std::string("SELECT id, hostname, cpuinfo, cores, memory_bytes, os, "
-                                    "ompl_version, bench_mpi_version, scheduler_job_id, ") +
-                            (isolationKnown ? "isolation" : "NULL") + " FROM bench_nodes");
+        sqlite::Statement nodes(
+            source_, std::string("SELECT id, hostname, cpuinfo, cores, memory_bytes, os, "
+                                 "ompl_version, bench_mpi_version, scheduler_job_id, ") +
+                         (isolationKnown ? "isolation" : "NULL") + " FROM bench_nodes");
         while (nodes.step()) {
             NodeRecord node;
             node.hostname = nodes.columnText(1);
@@ -133,7 +131,7 @@ class DatabaseMerge {
             nodes_[nodes.columnInt(0)] = tables_.findOrAddNode(node);
         }
         if (!sourceHas("bench_workers")) return;
-        Statement workers(source_, "SELECT rank, nodeid, pid, joined FROM bench_workers");
+        sqlite::Statement workers(source_, "SELECT rank, nodeid, pid, joined FROM bench_workers");
         while (workers.step())
             bindMapped(tables_.statement("INSERT INTO bench_workers VALUES (?, ?, ?, ?)")
                            .bind(1, workers.columnValue(0)),
@@ -144,9 +142,10 @@ class DatabaseMerge {
     }
 
     // Binds the id here of the id in `row`'s column `column` (NULL stays NULL).
-    Statement& bindMapped(Statement& statement, int index, const Statement& row, int column,
-                          const std::map<std::int64_t, std::int64_t>& ids,
-                          const std::string& table) {
+    sqlite::Statement& bindMapped(sqlite::Statement& statement, int index,
+                                  const sqlite::Statement& row, int column,
+                                  const std::map<std::int64_t, std::int64_t>& ids,
+                                  const std::string& table) {
         if (row.columnType(column) == SQLITE_NULL)
             return statement.bind(index, std::optional<std::string>());
         const auto found = ids.find(row.columnInt(column));
@@ -158,19 +157,20 @@ class DatabaseMerge {
     }
 
     std::int64_t nextRunId() {
-        Statement next(tables_.db(),
-                       "SELECT max(COALESCE((SELECT seq FROM sqlite_sequence WHERE name = 'runs'), "
-                       "0), COALESCE((SELECT max(id) FROM runs), 0)) + 1");
+        sqlite::Statement next(
+            tables_.db(),
+            "SELECT max(COALESCE((SELECT seq FROM sqlite_sequence WHERE name = 'runs'), "
+            "0), COALESCE((SELECT max(id) FROM runs), 0)) + 1");
         next.step();
         return next.columnInt(0);
     }
 
     void copyRuns(const CopiedColumns& columns) {
-        Statement first(source_, "SELECT min(id) FROM runs");
+        sqlite::Statement first(source_, "SELECT min(id) FROM runs");
         first.step();
         if (first.columnType(0) == SQLITE_NULL) return;
         runIdOffset_ = nextRunId() - first.columnInt(0);
-        first.reset();
+        first.restartUnbound();
 
         // A run's node_id names a bench_nodes row, which has a new id here (NULL if the other
         // database has no such row: nothing here could say which machine it was).
@@ -181,10 +181,10 @@ class DatabaseMerge {
         auto ours = columns.ours;
         ours.insert(ours.begin(), {"id", "experimentid", "plannerid"});
         auto& insert = tables_.statement(detail::insertSql("INSERT", "runs", ours));
-        Statement runs(source_, "SELECT id, experimentid, plannerid" + columns.theirList() +
-                                    " FROM runs ORDER BY id");
+        sqlite::Statement runs(source_, "SELECT id, experimentid, plannerid" + columns.theirList() +
+                                            " FROM runs ORDER BY id");
         while (runs.step()) {
-            insert.reset().bind(1, runs.columnInt(0) + runIdOffset_);
+            insert.restartUnbound().bind(1, runs.columnInt(0) + runIdOffset_);
             bindMapped(insert, 2, runs, 1, experiments_, "experiments");
             bindMapped(insert, 3, runs, 2, planners_, "plannerConfigs");
             for (int i = 0; i < static_cast<int>(columns.theirs.size()); ++i) {
@@ -201,7 +201,8 @@ class DatabaseMerge {
     }
 
     // A run id of the other database, here.
-    Statement& bindRunId(Statement& statement, int index, const Statement& row, int column) {
+    sqlite::Statement& bindRunId(sqlite::Statement& statement, int index,
+                                 const sqlite::Statement& row, int column) {
         if (row.columnType(column) == SQLITE_NULL)
             return statement.bind(index, std::optional<std::string>());
         return statement.bind(index, row.columnInt(column) + runIdOffset_);
@@ -211,10 +212,10 @@ class DatabaseMerge {
         auto ours = columns.ours;
         ours.insert(ours.begin(), "runid");
         auto& insert = tables_.statement(detail::insertSql("INSERT", "progress", ours));
-        Statement samples(source_,
-                          "SELECT runid" + columns.theirList() + " FROM progress ORDER BY rowid");
+        sqlite::Statement samples(
+            source_, "SELECT runid" + columns.theirList() + " FROM progress ORDER BY rowid");
         while (samples.step()) {
-            bindRunId(insert.reset(), 1, samples, 0);
+            bindRunId(insert.restartUnbound(), 1, samples, 0);
             for (int i = 0; i < static_cast<int>(columns.theirs.size()); ++i)
                 insert.bind(i + 2, samples.columnValue(i + 1));
             insert.run();
@@ -224,7 +225,7 @@ class DatabaseMerge {
 
     void copyBenchRows() {
         if (sourceHas("bench_console")) {
-            Statement console(source_, "SELECT runid, output FROM bench_console");
+            sqlite::Statement console(source_, "SELECT runid, output FROM bench_console");
             while (console.step())
                 bindRunId(tables_.statement("INSERT INTO bench_console VALUES (?, ?)"), 1, console,
                           0)
@@ -232,7 +233,7 @@ class DatabaseMerge {
                     .run();
         }
         if (sourceHas("bench_planner_properties")) {
-            Statement properties(
+            sqlite::Statement properties(
                 source_,
                 "SELECT experimentid, plannerid, kind, name FROM bench_planner_properties");
             while (properties.step()) {
@@ -248,25 +249,25 @@ class DatabaseMerge {
         // itself merged others passes their rows on as they are.
         const bool hasJob = sourceHas("bench_job"), hasMerged = sourceHas("bench_merged_jobs");
         if (!hasJob && !hasMerged) return;
-        detail::execute(tables_.db(),
+        sqlite::execute(tables_.db(),
                         "CREATE TABLE IF NOT EXISTS bench_merged_jobs "
                         "(source TEXT, key TEXT, value TEXT)");
         auto& insert = tables_.statement("INSERT INTO bench_merged_jobs VALUES (?, ?, ?)");
         if (hasJob) {
-            Statement job(source_, "SELECT ?, key, value FROM bench_job ORDER BY key");
+            sqlite::Statement job(source_, "SELECT ?, key, value FROM bench_job ORDER BY key");
             job.bind(1, sourceName_);
             while (job.step())
-                insert.reset()
+                insert.restartUnbound()
                     .bind(1, job.columnValue(0))
                     .bind(2, job.columnValue(1))
                     .bind(3, job.columnValue(2))
                     .run();
         }
         if (hasMerged) {
-            Statement earlier(source_,
-                              "SELECT source, key, value FROM bench_merged_jobs ORDER BY rowid");
+            sqlite::Statement earlier(
+                source_, "SELECT source, key, value FROM bench_merged_jobs ORDER BY rowid");
             while (earlier.step())
-                insert.reset()
+                insert.restartUnbound()
                     .bind(1, earlier.columnValue(0))
                     .bind(2, earlier.columnValue(1))
                     .bind(3, earlier.columnValue(2))
@@ -290,30 +291,25 @@ MergedDatabase ResultStore::mergeDatabase(const std::filesystem::path& other) {
         throw StoreError("database " + other.string() + " does not exist");
     if (std::filesystem::equivalent(other, file_, error))
         throw StoreError("cannot merge database " + other.string() + " into itself");
-    sqlite3* opened = nullptr;
-    const int rc = sqlite3_open_v2(other.c_str(), &opened, SQLITE_OPEN_READONLY, nullptr);
-    std::unique_ptr<sqlite3, CloseConnection> source(opened);
-    if (rc != SQLITE_OK)
-        throw StoreError("cannot open database " + other.string() + ": " +
-                         (opened ? sqlite3_errmsg(opened) : sqlite3_errstr(rc)));
-    sqlite3_busy_timeout(source.get(), 10000);
+    const auto database = sqlite::Database::open(other, sqlite::Database::Access::ReadOnly);
+    sqlite3* source = database.handle();
     try {
-        if (!detail::hasTable(source.get(), "experiments"))
+        if (!detail::hasTable(source, "experiments"))
             throw StoreError("database " + other.string() +
                              " is not one of OMPL's benchmark schema: it has no experiments table");
     } catch (const StoreError&) {
-        if (sqlite3_errcode(source.get()) == SQLITE_NOTADB)
+        if (database.lastErrorCode() == SQLITE_NOTADB)
             throw StoreError("database " + other.string() + " is not an SQLite database");
         throw;
     }
 
-    const detail::RollbackJournal journal(db_);
+    const sqlite::RollbackJournal journal(db());
     try {
-        detail::Transaction transaction(db_);
-        detail::execute(source.get(), "BEGIN");  // one snapshot of the other, if it is written
+        sqlite::Transaction transaction(db());
+        sqlite::execute(source, "BEGIN");  // one snapshot of the other, if it is written
         const auto merged =
-            DatabaseMerge(*tables_, source.get(), std::filesystem::absolute(other).string()).run();
-        detail::rebuildOmplViews(db_);
+            DatabaseMerge(*tables_, source, std::filesystem::absolute(other).string()).run();
+        detail::rebuildOmplViews(db());
         transaction.commit();
         return merged;
     } catch (...) {

@@ -10,19 +10,21 @@
 // negative, an experiment property "id" is refused, and MoveIt's preamble is recognised by
 // itself.
 
+#include <sqlite3.h>
+
 #include <algorithm>
 #include <map>
 #include <memory>
 #include <optional>
 
 #include "bench_mpi/results.hpp"
+#include "bench_mpi/sqlite.hpp"
 #include "insert_thread.hpp"
 #include "log_lines.hpp"
 #include "log_text.hpp"
 #include "property_column.hpp"
 #include "run_rows.hpp"
 #include "schema.hpp"
-#include "sqlite_statement.hpp"
 #include "store_tables.hpp"
 
 namespace bench_mpi {
@@ -496,7 +498,7 @@ namespace {
 class ForeignKeysOff {
   public:
     explicit ForeignKeysOff(sqlite3* db) : db_(db) {
-        detail::execute(db, "PRAGMA foreign_keys=OFF");
+        sqlite::execute(db, "PRAGMA foreign_keys=OFF");
     }
     ForeignKeysOff(const ForeignKeysOff&) = delete;
     ForeignKeysOff& operator=(const ForeignKeysOff&) = delete;
@@ -510,12 +512,12 @@ class ForeignKeysOff {
 
 ImportedLog ResultStore::importLog(const std::filesystem::path& log) {
     detail::LogLines lines(log);
-    const ForeignKeysOff foreignKeysOff(db_);
-    const detail::RollbackJournal journal(db_);
+    const ForeignKeysOff foreignKeysOff(db());
+    const sqlite::RollbackJournal journal(db());
     try {
-        detail::Transaction transaction(db_);
+        sqlite::Transaction transaction(db());
         const auto imported = LogImport(*tables_, lines).read();
-        detail::rebuildOmplViews(db_);
+        detail::rebuildOmplViews(db());
         transaction.commit();
         return imported;
     } catch (...) {

@@ -1,6 +1,8 @@
 // ResultStore::writeLog: one experiment as an OMPL 1.5.2 log (spec 1.2), written so that
 // ompl_benchmark_statistics reads back exactly the rows of this database.
 
+#include <sqlite3.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -12,16 +14,13 @@
 #include <type_traits>
 
 #include "bench_mpi/results.hpp"
+#include "bench_mpi/sqlite.hpp"
 #include "insert_thread.hpp"
 #include "log_text.hpp"
 #include "property_column.hpp"
 #include "schema.hpp"
-#include "sqlite_statement.hpp"
 
 namespace bench_mpi {
-
-using detail::quoted;
-using detail::Statement;
 
 namespace {
 
@@ -34,7 +33,7 @@ std::string shortestReal(double value) {
 // A number the reader parses with Python's float() (time limit, memory limit, total time).
 // float() rounds correctly and accepts "inf" and "nan", so the shortest form is exact; NULL is
 // a NaN the database could not hold.
-std::string preambleNumber(const Statement& row, int column) {
+std::string preambleNumber(const sqlite::Statement& row, int column) {
     switch (row.columnType(column)) {
         case SQLITE_NULL:
             return "nan";
@@ -68,7 +67,7 @@ class RealTexts {
         std::size_t copied = 0;
         for (std::size_t first = 0; first < reals.size(); first += kBatch) {
             const std::size_t count = std::min(kBatch, reals.size() - first);
-            Statement& statement = readBack(count);
+            sqlite::Statement& statement = readBack(count);
             char shortest[kBatch][kDigits];
             std::size_t lengths[kBatch];
             for (std::size_t i = 0; i < count; ++i) {
@@ -93,7 +92,7 @@ class RealTexts {
                                      .ptr;
                 result.append(exact, end);
             }
-            statement.rewind();
+            statement.restart();
         }
         return result.append(text, copied, std::string::npos);
     }
@@ -103,36 +102,20 @@ class RealTexts {
     static constexpr std::size_t kDigits = 32;  // room for any double's text
 
     // The statement that reads `count` texts as reals.
-    Statement& readBack(std::size_t count) {
+    sqlite::Statement& readBack(std::size_t count) {
         if (statements_.size() < count) statements_.resize(count);
         auto& statement = statements_[count - 1];
         if (!statement) {
             std::string sql = "SELECT CAST(?1 AS REAL)";
             for (std::size_t i = 2; i <= count; ++i)
                 sql += ", CAST(?" + std::to_string(i) + " AS REAL)";
-            statement = std::make_unique<Statement>(db_, sql);
+            statement = std::make_unique<sqlite::Statement>(db_, sql);
         }
         return *statement;
     }
 
     sqlite3* db_;
-    std::vector<std::unique_ptr<Statement>> statements_;  // [n - 1] reads n texts
-};
-
-// An in-memory database of the writer's own, for a thread that only asks SQLite to convert.
-// Only that thread uses it, so it goes without the connection mutex that every bind and column
-// call would take.
-struct MemoryDatabase {
-    MemoryDatabase() {
-        if (sqlite3_open_v2(":memory:", &db,
-                            SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX,
-                            nullptr) != SQLITE_OK)
-            detail::throwStoreError(db, "cannot open an in-memory database");
-    }
-    ~MemoryDatabase() { sqlite3_close(db); }
-    MemoryDatabase(const MemoryDatabase&) = delete;
-    MemoryDatabase& operator=(const MemoryDatabase&) = delete;
-    sqlite3* db = nullptr;
+    std::vector<std::unique_ptr<sqlite::Statement>> statements_;  // [n - 1] reads n texts
 };
 
 // The log's text, gathered in a buffer, in which stored values are written so that the reader,
@@ -144,7 +127,7 @@ struct MemoryDatabase {
 class LogOutput {
   public:
     LogOutput(sqlite3* db, std::ostream& out)
-        : out_(out), realTexts_(db), writerRealTexts_(writerDatabase_.db) {}
+        : out_(out), realTexts_(db), writerRealTexts_(writerDatabase_.handle()) {}
 
     LogOutput& operator<<(std::string_view text) {
         buffer_.append(text);
@@ -164,7 +147,7 @@ class LogOutput {
     // Column `column` of `row`, as the reader stores it back. Read as one sqlite3_value: each
     // sqlite3_column_* call takes the connection's mutex, a value's accessors do not (safe, as
     // no other thread uses the connection meanwhile).
-    void value(const Statement& row, int column) {
+    void value(const sqlite::Statement& row, int column) {
         sqlite3_value* stored = row.columnValue(column);
         switch (sqlite3_value_type(stored)) {
             case SQLITE_NULL:
@@ -185,7 +168,7 @@ class LogOutput {
     }
 
     // The text value() writes, for a caller that looks at it before it writes it.
-    std::string valueText(const Statement& row, int column) {
+    std::string valueText(const sqlite::Statement& row, int column) {
         flush();
         value(row, column);
         std::string text = realTexts_.insertedInto(buffer_, reals_);
@@ -248,7 +231,9 @@ class LogOutput {
     std::vector<PendingReal> reals_;  // the reals still to be written into buffer_, in order
     bool holding_ = false;
     RealTexts realTexts_;  // this thread's, on the store's connection
-    MemoryDatabase writerDatabase_;
+    // An in-memory database of the writer's own, for a thread that only asks SQLite to
+    // convert: only that thread uses it (no connection mutex on every bind and column call).
+    sqlite::Database writerDatabase_ = sqlite::Database::inMemory();
     RealTexts writerRealTexts_;
     detail::InsertThread writer_;  // last: stopped before what it uses goes
 };
@@ -269,9 +254,9 @@ std::vector<LogColumn> plannerColumns(sqlite3* db, std::int64_t experimentId,
     for (auto& column : detail::tableColumns(db, table))
         tableByKey.emplace(detail::columnKey(column.name), column);
 
-    Statement names(db,
-                    "SELECT name FROM bench_planner_properties WHERE experimentid = ? AND "
-                    "plannerid = ? AND kind = ? ORDER BY name");
+    sqlite::Statement names(db,
+                            "SELECT name FROM bench_planner_properties WHERE experimentid = ? AND "
+                            "plannerid = ? AND kind = ? ORDER BY name");
     names.bind(1, experimentId).bind(2, plannerId).bind(3, kind);
     std::map<std::string, LogColumn> byKey;
     while (names.step()) {
@@ -299,7 +284,7 @@ std::vector<LogColumn> plannerColumns(sqlite3* db, std::int64_t experimentId,
 
 std::string selectColumns(const std::vector<LogColumn>& columns) {
     std::string list;
-    for (const auto& column : columns) list += ", " + quoted(column.tableColumn);
+    for (const auto& column : columns) list += ", " + sqlite::quotedIdentifier(column.tableColumn);
     return list;
 }
 
@@ -325,7 +310,8 @@ void writeExperimentProperties(sqlite3* db, std::int64_t experimentId, LogOutput
     }
     std::vector<std::string> lines;
     for (const auto& [name, type] : typeByName) {
-        Statement value(db, "SELECT " + quoted(name) + " FROM experiments WHERE id = ?");
+        sqlite::Statement value(
+            db, "SELECT " + sqlite::quotedIdentifier(name) + " FROM experiments WHERE id = ?");
         value.bind(1, experimentId).step();
         const auto valueText = detail::oneLineField(out.valueText(value, 0));
         if (!valueText.empty()) lines.push_back(name + " " + type + " = " + valueText);
@@ -335,14 +321,14 @@ void writeExperimentProperties(sqlite3* db, std::int64_t experimentId, LogOutput
 }
 
 void writeEnums(sqlite3* db, LogOutput& out) {
-    Statement names(db, "SELECT DISTINCT name FROM enums ORDER BY name <> 'status', name");
+    sqlite::Statement names(db, "SELECT DISTINCT name FROM enums ORDER BY name <> 'status', name");
     std::vector<std::string> enumNames;
     while (names.step()) enumNames.push_back(names.columnText(0));
     out << enumNames.size() << " enum type\n";
-    Statement values(db, "SELECT description FROM enums WHERE name = ? ORDER BY value");
+    sqlite::Statement values(db, "SELECT description FROM enums WHERE name = ? ORDER BY value");
     for (const auto& name : enumNames) {
         out << name;
-        values.reset().bind(1, name);
+        values.restartUnbound().bind(1, name);
         while (values.step()) out << '|' << values.columnView(0);
         out << '\n';
     }
@@ -367,7 +353,7 @@ struct PlannerRuns {
     std::int64_t firstRunId = 0, lastRunId = 0;  // bounds of their runs.id
 };
 
-void writeSample(const Statement& sample, std::size_t columns, LogOutput& out) {
+void writeSample(const sqlite::Statement& sample, std::size_t columns, LogOutput& out) {
     for (std::size_t i = 1; i <= columns; ++i) {
         out.value(sample, static_cast<int>(i));
         out << ',';
@@ -382,11 +368,11 @@ void writeSample(const Statement& sample, std::size_t columns, LogOutput& out) {
 void writeProgress(sqlite3* db, const std::vector<std::int64_t>& runIds,
                    const std::vector<LogColumn>& columns, LogOutput& out) {
     const auto list = selectColumns(columns);
-    Statement inTimeOrder(db, "SELECT rowid" + list + " FROM progress WHERE runid = ?");
-    Statement inRowidOrder(db,
-                           "SELECT rowid" + list + " FROM progress WHERE runid = ? ORDER BY rowid");
+    sqlite::Statement inTimeOrder(db, "SELECT rowid" + list + " FROM progress WHERE runid = ?");
+    sqlite::Statement inRowidOrder(
+        db, "SELECT rowid" + list + " FROM progress WHERE runid = ? ORDER BY rowid");
     for (auto runId : runIds) {
-        inTimeOrder.rewind().bind(1, runId);
+        inTimeOrder.restart().bind(1, runId);
         const auto start = out.mark();
         std::int64_t previous = std::numeric_limits<std::int64_t>::min();
         bool stored = true;  // in time order
@@ -397,7 +383,7 @@ void writeProgress(sqlite3* db, const std::vector<std::int64_t>& runIds,
         }
         if (!stored) {
             out.undo(start);
-            inRowidOrder.reset().bind(1, runId);
+            inRowidOrder.restartUnbound().bind(1, runId);
             while (inRowidOrder.step()) writeSample(inRowidOrder, columns.size(), out);
         }
         out.release();
@@ -407,13 +393,13 @@ void writeProgress(sqlite3* db, const std::vector<std::int64_t>& runIds,
 
 void writePlannerBlock(sqlite3* db, std::int64_t experimentId, const PlannerRuns& planner,
                        const std::string& runOrder, LogOutput& out) {
-    Statement config(db, "SELECT name, settings FROM plannerConfigs WHERE id = ?");
+    sqlite::Statement config(db, "SELECT name, settings FROM plannerConfigs WHERE id = ?");
     config.bind(1, planner.plannerId);
     if (!config.step())
-        detail::throwStoreError(db, "no planner config " + std::to_string(planner.plannerId));
+        sqlite::throwStoreError(db, "no planner config " + std::to_string(planner.plannerId));
     out << config.columnText(0) << '\n';
     writeCommonProperties(config.columnText(1), out);
-    config.reset();
+    config.restartUnbound();
 
     const auto runColumns = plannerColumns(db, experimentId, planner.plannerId, "run", "runs");
     out << runColumns.size() << " properties for each run\n";
@@ -422,10 +408,11 @@ void writePlannerBlock(sqlite3* db, std::int64_t experimentId, const PlannerRuns
 
     // The id bounds let SQLite read only the rows between them (all of them, if the planners'
     // runs are interleaved).
-    Statement runs(db, "SELECT id" + selectColumns(runColumns) +
-                           " FROM runs WHERE experimentid = ? AND plannerid = ? AND id BETWEEN ? "
-                           "AND ? ORDER BY " +
-                           runOrder);
+    sqlite::Statement runs(
+        db, "SELECT id" + selectColumns(runColumns) +
+                " FROM runs WHERE experimentid = ? AND plannerid = ? AND id BETWEEN ? "
+                "AND ? ORDER BY " +
+                runOrder);
     runs.bind(1, experimentId)
         .bind(2, planner.plannerId)
         .bind(3, planner.firstRunId)
@@ -454,11 +441,12 @@ void writePlannerBlock(sqlite3* db, std::int64_t experimentId, const PlannerRuns
 }  // namespace
 
 void ResultStore::writeLog(std::int64_t experimentId, std::ostream& stream) const {
-    const detail::ReadTransaction transaction(db_);
-    LogOutput out(db_, stream);
-    Statement experiment(db_,
-                         "SELECT name, totaltime, timelimit, memorylimit, runcount, version, "
-                         "hostname, cpuinfo, date, seed, setup FROM experiments WHERE id = ?");
+    const sqlite::ReadTransaction transaction(db());
+    LogOutput out(db(), stream);
+    sqlite::Statement experiment(
+        db(),
+        "SELECT name, totaltime, timelimit, memorylimit, runcount, version, "
+        "hostname, cpuinfo, date, seed, setup FROM experiments WHERE id = ?");
     experiment.bind(1, experimentId);
     if (!experiment.step())
         throw StoreError(file_.string() + ": no experiment with id " +
@@ -470,7 +458,7 @@ void ResultStore::writeLog(std::int64_t experimentId, std::ostream& stream) cons
     if (version.substr(0, 5) == "OMPL ") version.remove_prefix(5);
     out << "OMPL version " << version << '\n';
     out << "Experiment " << experiment.columnView(0) << '\n';
-    writeExperimentProperties(db_, experimentId, out);
+    writeExperimentProperties(db(), experimentId, out);
     out << "Running on " << experiment.columnView(6) << "\nStarting at ";
     out.value(experiment, 8);
     out << "\n<<<|\n" << experiment.columnView(10) << "|>>>\n";
@@ -480,18 +468,20 @@ void ResultStore::writeLog(std::int64_t experimentId, std::ostream& stream) cons
     out << preambleNumber(experiment, 3) << " MB per run\n";
     out << experiment.columnInt(4) << " runs per planner\n";
     out << preambleNumber(experiment, 1) << " seconds spent to collect the data\n";
-    experiment.reset();
-    writeEnums(db_, out);
+    experiment.restartUnbound();
+    writeEnums(db(), out);
 
     // Runs in task order when bench_mpi recorded task ids, else in the order they arrived.
     std::string runOrder = "id";
-    for (const auto& column : detail::tableColumns(db_, "runs"))
-        if (detail::columnKey(column.name) == "task_id") runOrder = quoted(column.name) + ", id";
+    for (const auto& column : detail::tableColumns(db(), "runs"))
+        if (detail::columnKey(column.name) == "task_id")
+            runOrder = sqlite::quotedIdentifier(column.name) + ", id";
 
     // Every planner's count and id bounds in one pass over the runs.
-    Statement planners(db_,
-                       "SELECT plannerid, COUNT(*), MIN(id), MAX(id) FROM runs WHERE experimentid "
-                       "= ? GROUP BY plannerid ORDER BY plannerid");
+    sqlite::Statement planners(
+        db(),
+        "SELECT plannerid, COUNT(*), MIN(id), MAX(id) FROM runs WHERE experimentid "
+        "= ? GROUP BY plannerid ORDER BY plannerid");
     planners.bind(1, experimentId);
     std::vector<PlannerRuns> plannerRuns;
     while (planners.step())
@@ -499,7 +489,7 @@ void ResultStore::writeLog(std::int64_t experimentId, std::ostream& stream) cons
                                planners.columnInt(3)});
     out << plannerRuns.size() << " planners\n";
     for (const PlannerRuns& planner : plannerRuns)
-        writePlannerBlock(db_, experimentId, planner, runOrder, out);
+        writePlannerBlock(db(), experimentId, planner, runOrder, out);
     out.finish();
     if (!stream)
         throw StoreError(file_.string() + ": cannot write the log of experiment " +

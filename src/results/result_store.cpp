@@ -1,5 +1,7 @@
 #include "bench_mpi/results.hpp"
 
+#include <sqlite3.h>
+
 #include <limits>
 #include <stdexcept>
 #include <utility>
@@ -9,15 +11,10 @@
 #include "property_column.hpp"
 #include "run_rows.hpp"
 #include "schema.hpp"
-#include "sqlite_statement.hpp"
 #include "store_tables.hpp"
 #include "writer_lock.hpp"
 
 namespace bench_mpi {
-
-using detail::quoted;
-using detail::Statement;
-using detail::Transaction;
 
 namespace {
 
@@ -38,7 +35,7 @@ ExperimentRow storedExperiment(const ExperimentRow& row) {
     return stored;
 }
 
-void bindExperiment(Statement& statement, const ExperimentRow& row) {
+void bindExperiment(sqlite::Statement& statement, const ExperimentRow& row) {
     statement.bind(1, row.name)
         .bind(2, row.totalTime)
         .bind(3, row.timeLimit)
@@ -54,93 +51,63 @@ void bindExperiment(Statement& statement, const ExperimentRow& row) {
 
 // SQLite's connection settings of every store.
 void setConnectionOptions(sqlite3* db) {
-    sqlite3_busy_timeout(db, 10000);
-    detail::useWriteAheadLog(db);
-    detail::execute(db, "PRAGMA foreign_keys=ON");
+    sqlite::useWriteAheadLog(db);
+    sqlite::execute(db, "PRAGMA foreign_keys=ON");
 }
 
-// NOMUTEX: a store is used by one thread at a time (it was never safe otherwise), so SQLite's
-// locking of the connection on every call is cost without use.
-sqlite3* openConnection(const std::filesystem::path& file, int flags, const std::string& verb) {
-    sqlite3* db = nullptr;
-    const int rc = sqlite3_open_v2(file.c_str(), &db, flags | SQLITE_OPEN_NOMUTEX, nullptr);
-    if (rc != SQLITE_OK) {
-        const std::string message = db ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
-        sqlite3_close_v2(db);
-        throw StoreError("cannot " + verb + " database " + file.string() + ": " + message);
-    }
-    return db;
-}
-
-double realOrNan(const Statement& row, int column) {
+double realOrNan(const sqlite::Statement& row, int column) {
     return row.columnType(column) == SQLITE_NULL ? std::numeric_limits<double>::quiet_NaN()
                                                  : row.columnDouble(column);
 }
 
 }  // namespace
 
-ResultStore::ResultStore(std::filesystem::path file, sqlite3* db,
+ResultStore::ResultStore(std::filesystem::path file, sqlite::Database database,
                          std::unique_ptr<detail::WriterLock> lock)
     : file_(std::move(file)),
-      db_(db),
-      tables_(std::make_unique<detail::StoreTables>(db)),
       lock_(std::move(lock)),
-      reserve_(std::make_unique<detail::DiskReserve>(file_.parent_path())) {}
+      reserve_(std::make_unique<detail::DiskReserve>(file_.parent_path())),
+      database_(std::move(database)),
+      tables_(std::make_unique<detail::StoreTables>(db())) {}
 
-ResultStore::ResultStore(ResultStore&& other) noexcept
-    : file_(std::move(other.file_)),
-      db_(std::exchange(other.db_, nullptr)),
-      tables_(std::move(other.tables_)),
-      lock_(std::move(other.lock_)),
-      reserve_(std::move(other.reserve_)) {}
+ResultStore::ResultStore(ResultStore&&) noexcept = default;
 
 ResultStore& ResultStore::operator=(ResultStore&& other) noexcept {
     std::swap(file_, other.file_);
-    std::swap(db_, other.db_);
-    std::swap(tables_, other.tables_);
     std::swap(lock_, other.lock_);
     std::swap(reserve_, other.reserve_);
+    std::swap(database_, other.database_);
+    std::swap(tables_, other.tables_);
     return *this;
 }
 
-ResultStore::~ResultStore() {
-    tables_.reset();  // its statements must be finalized before the connection closes
-    if (db_) sqlite3_close_v2(db_);
-    // lock_ goes last: the next writer may start once the connection is closed.
-}
+ResultStore::~ResultStore() = default;
 
 ResultStore ResultStore::create(const std::filesystem::path& file) {
     std::error_code ignored;
     if (std::filesystem::exists(file, ignored))
         throw StoreError("database " + file.string() +
                          " already exists; bench_mpi never overwrites a database");
-    sqlite3* db = openConnection(file, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, "create");
-    std::unique_ptr<detail::WriterLock> lock;
-    try {
-        lock = std::make_unique<detail::WriterLock>(file);
-    } catch (const StoreError&) {
-        sqlite3_close_v2(db);  // the file is the lock holder's
-        throw;
-    }
+    auto database = sqlite::Database::open(file, sqlite::Database::Access::Create);
+    // Should the lock be another's, the file is the lock holder's: only our connection closes.
+    auto lock = std::make_unique<detail::WriterLock>(file);
     // Another create() may have made and filled the file between our check and our lock.
-    if (std::filesystem::file_size(file, ignored) != 0) {
-        sqlite3_close_v2(db);
+    if (std::filesystem::file_size(file, ignored) != 0)
         throw StoreError("database " + file.string() +
                          " already exists; bench_mpi never overwrites a database");
-    }
     try {
-        setConnectionOptions(db);
-        Transaction transaction(db);
-        detail::createMissingTables(db);
+        setConnectionOptions(database.handle());
+        sqlite::Transaction transaction(database.handle());
+        detail::createMissingTables(database.handle());
         transaction.commit();
     } catch (const StoreError&) {
         // A half-made database would make the next attempt fail with "already exists".
-        sqlite3_close_v2(db);
+        { const sqlite::Database closing = std::move(database); }  // the connection first
         for (const char* suffix : {"", "-wal", "-shm"})
             std::filesystem::remove(file.string() + suffix, ignored);
         throw;
     }
-    return ResultStore(file, db, std::move(lock));
+    return ResultStore(file, std::move(database), std::move(lock));
 }
 
 ResultStore ResultStore::open(const std::filesystem::path& file) {
@@ -149,30 +116,29 @@ ResultStore ResultStore::open(const std::filesystem::path& file) {
         throw StoreError("database " + file.string() + " does not exist" +
                          (std::filesystem::exists(file, error) ? " (not a regular file)" : ""));
     auto lock = std::make_unique<detail::WriterLock>(file);
-    sqlite3* db = openConnection(file, SQLITE_OPEN_READWRITE, "open");
+    auto database = sqlite::Database::open(file, sqlite::Database::Access::ReadWrite);
     try {
         // The first read is where SQLite learns whether the file is a database at all.
-        if (!detail::hasTable(db, "experiments"))
+        if (!detail::hasTable(database.handle(), "experiments"))
             throw StoreError("database " + file.string() +
                              " is not one of OMPL's benchmark schema: it has no experiments table");
-        setConnectionOptions(db);
-        Transaction transaction(db);
-        detail::createMissingTables(db);
+        setConnectionOptions(database.handle());
+        sqlite::Transaction transaction(database.handle());
+        detail::createMissingTables(database.handle());
         transaction.commit();
     } catch (const StoreError&) {
-        const bool notDatabase = sqlite3_errcode(db) == SQLITE_NOTADB;
-        sqlite3_close_v2(db);
-        if (notDatabase)
+        if (database.lastErrorCode() == SQLITE_NOTADB)
             throw StoreError("database " + file.string() + " is not an SQLite database");
         throw;
     }
-    return ResultStore(file, db, std::move(lock));
+    return ResultStore(file, std::move(database), std::move(lock));
 }
 
 std::vector<StoredExperiment> ResultStore::experiments() const {
-    Statement select(db_,
-                     "SELECT id, name, totaltime, timelimit, memorylimit, runcount, version, "
-                     "hostname, cpuinfo, date, seed, setup FROM experiments ORDER BY id");
+    sqlite::Statement select(
+        db(),
+        "SELECT id, name, totaltime, timelimit, memorylimit, runcount, version, "
+        "hostname, cpuinfo, date, seed, setup FROM experiments ORDER BY id");
     std::vector<StoredExperiment> experiments;
     while (select.step()) {
         StoredExperiment& stored = experiments.emplace_back();
@@ -195,8 +161,9 @@ std::vector<StoredExperiment> ResultStore::experiments() const {
 void ResultStore::forEachStoredTaskId(const std::function<void(std::uint64_t)>& visit) const {
     const std::string* column = tables_->findColumn("runs", "task_id");
     if (!column) return;
-    Statement select(
-        db_, "SELECT " + quoted(*column) + " FROM runs WHERE " + quoted(*column) + " IS NOT NULL");
+    sqlite::Statement select(db(), "SELECT " + sqlite::quotedIdentifier(*column) +
+                                       " FROM runs WHERE " + sqlite::quotedIdentifier(*column) +
+                                       " IS NOT NULL");
     while (select.step()) visit(static_cast<std::uint64_t>(select.columnInt(0)));
 }
 
@@ -212,10 +179,11 @@ std::vector<ExperimentNode> ResultStore::nodesOfExperiment(std::int64_t experime
     if (!column) return nodes;
     // In the order of their lowest worker rank (the order mpirun places ranks on hosts), not
     // of their ids, which follow the order in which the workers happened to announce.
-    Statement select(db_, "SELECT id, hostname, cpuinfo FROM bench_nodes n WHERE id IN (SELECT " +
-                              quoted(*column) +
-                              " FROM runs WHERE experimentid = ?) ORDER BY (SELECT MIN(rank) "
-                              "FROM bench_workers w WHERE w.nodeid = n.id), id");
+    sqlite::Statement select(
+        db(), "SELECT id, hostname, cpuinfo FROM bench_nodes n WHERE id IN (SELECT " +
+                  sqlite::quotedIdentifier(*column) +
+                  " FROM runs WHERE experimentid = ?) ORDER BY (SELECT MIN(rank) "
+                  "FROM bench_workers w WHERE w.nodeid = n.id), id");
     select.bind(1, experimentId);
     while (select.step())
         nodes.push_back({select.columnInt(0), select.columnText(1), select.columnText(2)});
@@ -223,7 +191,7 @@ std::vector<ExperimentNode> ResultStore::nodesOfExperiment(std::int64_t experime
 }
 
 std::int64_t ResultStore::addExperiment(const ExperimentRow& row) {
-    Transaction transaction(db_);
+    sqlite::Transaction transaction(db());
     // The enums of the runs bench_mpi records: OMPL's status and the termination reason.
     // Added with the first experiment rather than with the database, so that a database made
     // only to import logs holds exactly the enums of its logs.
@@ -234,7 +202,7 @@ std::int64_t ResultStore::addExperiment(const ExperimentRow& row) {
         "hostname, cpuinfo, date, seed, setup) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
     bindExperiment(insert, storedExperiment(row));
     insert.run();
-    const auto id = sqlite3_last_insert_rowid(db_);
+    const auto id = sqlite3_last_insert_rowid(db());
     transaction.commit();
     return id;
 }
@@ -246,7 +214,7 @@ void ResultStore::updateExperiment(std::int64_t experimentId, const ExperimentRo
         "WHERE id = ?");
     bindExperiment(update, storedExperiment(row));
     update.bind(12, experimentId).run();
-    if (sqlite3_changes(db_) == 0)
+    if (sqlite3_changes(db()) == 0)
         throw StoreError(file_.string() + ": no experiment with id " +
                          std::to_string(experimentId));
 }
@@ -256,7 +224,7 @@ std::int64_t ResultStore::plannerConfigId(const PlannerRecord& planner) {
     PlannerRecord stored{detail::oneLineField(planner.name), {}};
     for (const auto& [key, value] : planner.commonProperties)
         stored.commonProperties[detail::oneLineField(key)] = detail::oneLineField(value);
-    Transaction transaction(db_);
+    sqlite::Transaction transaction(db());
     const auto id = tables_->findOrAddPlannerConfig(stored.name, stored.settings());
     transaction.commit();
     return id;
@@ -280,7 +248,7 @@ std::int64_t ResultStore::addRun(std::int64_t experimentId, std::int64_t planner
                               std::to_string(run.progressNames.size()) + " progress properties");
 
     try {
-        Transaction transaction(db_);
+        sqlite::Transaction transaction(db());
         // Each value's text, where one must change (see storedRunValue); sized once, so that
         // the prepared values' views stay valid.
         std::vector<std::string> rewritten(run.properties.size());
@@ -315,7 +283,7 @@ std::int64_t ResultStore::addRun(std::int64_t experimentId, std::int64_t planner
 }
 
 std::int64_t ResultStore::nodeId(const NodeRecord& node) {
-    Transaction transaction(db_);
+    sqlite::Transaction transaction(db());
     const auto id = tables_->findOrAddNode(node);
     transaction.commit();
     return id;
@@ -333,8 +301,8 @@ void ResultStore::addWorker(int rank, std::int64_t nodeId, long pid) {
 }
 
 void ResultStore::rebuildViews() {
-    Transaction transaction(db_);
-    detail::rebuildOmplViews(db_);
+    sqlite::Transaction transaction(db());
+    detail::rebuildOmplViews(db());
     transaction.commit();
 }
 
@@ -354,7 +322,7 @@ void ResultStore::releaseDiskReserve() {
 }
 
 std::optional<std::string> ResultStore::jobValue(const std::string& key) const {
-    Statement find(db_, "SELECT value FROM bench_job WHERE key = ?");
+    sqlite::Statement find(db(), "SELECT value FROM bench_job WHERE key = ?");
     find.bind(1, key);
     if (!find.step()) return std::nullopt;
     return find.columnText(0);

@@ -1,5 +1,7 @@
 #include "run_rows.hpp"
 
+#include <sqlite3.h>
+
 #include <algorithm>
 #include <cctype>
 
@@ -61,7 +63,7 @@ MultiRowInsert::MultiRowInsert(StoreTables& tables, std::string verb, std::strin
         integersAsNumbers_.push_back(!hasBlobAffinity(tables_.declaredType(table_, column)));
 }
 
-Statement& MultiRowInsert::statement(std::size_t rows) {
+sqlite::Statement& MultiRowInsert::statement(std::size_t rows) {
     if (!byRows_[rows]) {
         // Rows of one VALUES list are inserted in order, each on its own.
         std::string sql = insertSql(verb_, table_, columns_);
@@ -69,7 +71,7 @@ Statement& MultiRowInsert::statement(std::size_t rows) {
         for (std::size_t i = 1; i < rows; ++i) sql += "," + row;
         byRows_[rows] = &tables_.statement(sql);
     }
-    return byRows_[rows]->rewind();
+    return byRows_[rows]->restart();
 }
 
 BoundValue MultiRowInsert::prepare(std::size_t column,

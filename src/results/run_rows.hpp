@@ -38,13 +38,13 @@ class MultiRowInsert {
     void insert(std::size_t rows, const std::vector<std::int64_t>& keys, const BoundValue* values);
 
   private:
-    Statement& statement(std::size_t rows);  // reset, for `rows` rows
+    sqlite::Statement& statement(std::size_t rows);  // restarted, for `rows` rows
 
     StoreTables& tables_;
     std::string verb_, table_;
     std::vector<std::string> columns_;
     std::vector<bool> integersAsNumbers_;  // per column: its affinity is not BLOB
-    std::vector<Statement*> byRows_;
+    std::vector<sqlite::Statement*> byRows_;
     std::vector<BoundValue> statementValues_;  // one statement's, keys included
 };
 

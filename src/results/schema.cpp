@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "sqlite_statement.hpp"
+#include "bench_mpi/sqlite.hpp"
 
 namespace bench_mpi::detail {
 
@@ -87,8 +87,8 @@ std::string overallView(const std::string& runs) {
 }  // namespace
 
 void createMissingTables(sqlite3* db) {
-    execute(db, omplTables);
-    execute(db, benchTables);
+    sqlite::execute(db, omplTables);
+    sqlite::execute(db, benchTables);
 }
 
 void rebuildOmplViews(sqlite3* db) {
@@ -103,11 +103,11 @@ void rebuildOmplViews(sqlite3* db) {
         runsWithTotalTime(has("simplification_time") ? "time + simplification_time AS total_time"
                           : has("time") || !has("total_time") ? "time AS total_time"
                                                               : "total_time");
-    execute(db, "DROP VIEW IF EXISTS bestPlannerConfigsPerExperiment");
-    execute(db, "CREATE VIEW IF NOT EXISTS bestPlannerConfigsPerExperiment AS " +
-                    perExperimentView(runs));
-    execute(db, "DROP VIEW IF EXISTS bestPlannerConfigs");
-    execute(db, "CREATE VIEW IF NOT EXISTS bestPlannerConfigs AS " + overallView(runs));
+    sqlite::execute(db, "DROP VIEW IF EXISTS bestPlannerConfigsPerExperiment");
+    sqlite::execute(db, "CREATE VIEW IF NOT EXISTS bestPlannerConfigsPerExperiment AS " +
+                            perExperimentView(runs));
+    sqlite::execute(db, "DROP VIEW IF EXISTS bestPlannerConfigs");
+    sqlite::execute(db, "CREATE VIEW IF NOT EXISTS bestPlannerConfigs AS " + overallView(runs));
 }
 
 const std::vector<std::string>& experimentValueColumns() {
@@ -118,15 +118,15 @@ const std::vector<std::string>& experimentValueColumns() {
 }
 
 bool hasTable(sqlite3* db, const std::string& table) {
-    Statement find(db, "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = ?");
+    sqlite::Statement find(db, "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = ?");
     find.bind(1, table);
     const bool found = find.step();
-    find.reset();
+    find.restartUnbound();
     return found;
 }
 
 std::vector<TableColumn> tableColumns(sqlite3* db, const std::string& table) {
-    Statement info(db, "PRAGMA table_info(" + quoted(table) + ")");
+    sqlite::Statement info(db, "PRAGMA table_info(" + sqlite::quotedIdentifier(table) + ")");
     std::vector<TableColumn> columns;
     while (info.step()) columns.push_back({info.columnText(1), info.columnText(2)});
     return columns;

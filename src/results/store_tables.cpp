@@ -1,15 +1,18 @@
 #include "store_tables.hpp"
 
+#include <sqlite3.h>
+
 #include "bench_mpi/results.hpp"
 #include "property_column.hpp"
 #include "schema.hpp"
 
 namespace bench_mpi::detail {
 
-Statement& StoreTables::statement(const std::string& sql) {
+sqlite::Statement& StoreTables::statement(const std::string& sql) {
     auto found = statements_.find(sql);
-    if (found == statements_.end()) found = statements_.emplace(sql, Statement(db_, sql)).first;
-    return found->second.reset();
+    if (found == statements_.end())
+        found = statements_.emplace(sql, sqlite::Statement(db_, sql)).first;
+    return found->second.restartUnbound();
 }
 
 std::map<std::string, TableColumn>& StoreTables::columns(const std::string& table) {
@@ -39,8 +42,9 @@ const std::string& StoreTables::findOrAddColumn(const std::string& table, const 
             throw StoreError(std::string(sqlite3_db_filename(db_, "main")) +
                              ": cannot add column " + column + " to " + table + ": type '" + type +
                              "' is not one plain word that is not an SQL keyword");
-        execute(db_, "ALTER TABLE " + quoted(table) + " ADD COLUMN " + quoted(column) +
-                         (type.empty() ? "" : " " + type));
+        sqlite::execute(db_, "ALTER TABLE " + sqlite::quotedIdentifier(table) + " ADD COLUMN " +
+                                 sqlite::quotedIdentifier(column) +
+                                 (type.empty() ? "" : " " + type));
         found = known.emplace(key, TableColumn{column, type}).first;
     }
     return found->second.name;
@@ -56,7 +60,7 @@ std::int64_t StoreTables::findOrAddPlannerConfig(const std::string& name,
     find.bind(1, name).bind(2, settings);
     if (find.step()) {
         const auto id = find.columnInt(0);
-        find.reset();
+        find.restartUnbound();
         return id;
     }
     statement("INSERT INTO plannerConfigs (name, settings) VALUES (?, ?)")
@@ -70,7 +74,7 @@ bool StoreTables::hasEnum(const std::string& name) {
     auto& find = statement("SELECT 1 FROM enums WHERE name = ?");
     find.bind(1, name);
     const bool found = find.step();
-    find.reset();
+    find.restartUnbound();
     return found;
 }
 
@@ -78,7 +82,7 @@ void StoreTables::addEnum(const std::string& name, const std::vector<std::string
     if (hasEnum(name)) return;
     auto& insert = statement("INSERT INTO enums VALUES (?, ?, ?)");
     for (std::size_t value = 0; value < descriptions.size(); ++value)
-        insert.reset()
+        insert.restartUnbound()
             .bind(1, name)
             .bind(2, static_cast<std::int64_t>(value))
             .bind(3, descriptions[value])
@@ -91,7 +95,7 @@ std::int64_t StoreTables::findOrAddNode(const NodeRecord& node) {
     find.bind(1, node.hostname).bind(2, node.cpuInfo).bind(3, node.schedulerJobId);
     if (find.step()) {
         const auto id = find.columnInt(0);
-        find.reset();
+        find.restartUnbound();
         return id;
     }
     statement(
@@ -132,10 +136,11 @@ std::string insertSql(const std::string& verb, const std::string& table,
                       const std::vector<std::string>& columns) {
     std::string names, placeholders;
     for (const auto& column : columns) {
-        names += (names.empty() ? "" : ", ") + quoted(column);
+        names += (names.empty() ? "" : ", ") + sqlite::quotedIdentifier(column);
         placeholders += placeholders.empty() ? "?" : ", ?";
     }
-    return verb + " INTO " + quoted(table) + " (" + names + ") VALUES (" + placeholders + ")";
+    return verb + " INTO " + sqlite::quotedIdentifier(table) + " (" + names + ") VALUES (" +
+           placeholders + ")";
 }
 
 }  // namespace bench_mpi::detail

@@ -17,8 +17,8 @@
 #include <vector>
 
 #include "bench_mpi/records.hpp"
+#include "bench_mpi/sqlite.hpp"
 #include "schema.hpp"
-#include "sqlite_statement.hpp"
 
 namespace bench_mpi::detail {
 
@@ -28,8 +28,8 @@ class StoreTables {
 
     sqlite3* db() const { return db_; }
 
-    // A statement prepared once per SQL text and kept for the store's life, reset.
-    Statement& statement(const std::string& sql);
+    // A statement prepared once per SQL text and kept for the store's life, restarted and unbound.
+    sqlite::Statement& statement(const std::string& sql);
 
     // The column of `table` that `column` names, as the table spells it (SQLite compares names
     // without regard to ASCII case), or nullptr.
@@ -68,7 +68,7 @@ class StoreTables {
     std::map<std::string, TableColumn>& columns(const std::string& table);
 
     sqlite3* db_;
-    std::unordered_map<std::string, Statement> statements_;
+    std::unordered_map<std::string, sqlite::Statement> statements_;
     // By table, then by columnKey: the column as the table spells it, and its declared type.
     // Loaded when first used.
     std::map<std::string, std::map<std::string, TableColumn>> columnsByTable_;

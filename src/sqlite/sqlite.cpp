@@ -1,8 +1,10 @@
-#include "sqlite_statement.hpp"
+#include "bench_mpi/sqlite.hpp"
 
-#include "bench_mpi/results.hpp"
+#include <sqlite3.h>
 
-namespace bench_mpi::detail {
+#include <utility>
+
+namespace bench_mpi::sqlite {
 
 void throwStoreError(sqlite3* db, const std::string& what) {
     const char* file = sqlite3_db_filename(db, "main");
@@ -10,7 +12,7 @@ void throwStoreError(sqlite3* db, const std::string& what) {
                      sqlite3_errmsg(db));
 }
 
-std::string quoted(const std::string& identifier) {
+std::string quotedIdentifier(const std::string& identifier) {
     std::string text = "\"";
     for (char c : identifier) {
         if (c == '"') text += '"';
@@ -24,6 +26,45 @@ void execute(sqlite3* db, const std::string& sql) {
         throwStoreError(db, "cannot execute " + sql);
 }
 
+Database Database::open(const std::filesystem::path& file, Access access) {
+    const int flags = access == Access::ReadOnly    ? SQLITE_OPEN_READONLY
+                      : access == Access::ReadWrite ? SQLITE_OPEN_READWRITE
+                                                    : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+    sqlite3* db = nullptr;
+    const int rc = sqlite3_open_v2(file.c_str(), &db, flags | SQLITE_OPEN_NOMUTEX, nullptr);
+    Database opened(db);
+    if (rc != SQLITE_OK)
+        throw StoreError(std::string(access == Access::Create ? "cannot create" : "cannot open") +
+                         " database " + file.string() + ": " +
+                         (db ? sqlite3_errmsg(db) : sqlite3_errstr(rc)));
+    sqlite3_busy_timeout(db, 10000);
+    return opened;
+}
+
+Database Database::inMemory() {
+    sqlite3* db = nullptr;
+    const int rc = sqlite3_open_v2(
+        ":memory:", &db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX, nullptr);
+    Database opened(db);
+    if (rc != SQLITE_OK)
+        throw StoreError(std::string("cannot open an in-memory database: ") +
+                         (db ? sqlite3_errmsg(db) : sqlite3_errstr(rc)));
+    return opened;
+}
+
+Database::Database(Database&& other) noexcept : db_(std::exchange(other.db_, nullptr)) {}
+
+Database& Database::operator=(Database&& other) noexcept {
+    std::swap(db_, other.db_);
+    return *this;
+}
+
+Database::~Database() { sqlite3_close_v2(db_); }
+
+int Database::lastErrorCode() const { return sqlite3_errcode(db_); }
+
+void Statement::Finalize::operator()(sqlite3_stmt* statement) const { sqlite3_finalize(statement); }
+
 Statement::Statement(sqlite3* db, const std::string& sql) : db_(db) {
     sqlite3_stmt* statement = nullptr;
     if (sqlite3_prepare_v2(db, sql.c_str(), static_cast<int>(sql.size()), &statement, nullptr) !=
@@ -32,13 +73,13 @@ Statement::Statement(sqlite3* db, const std::string& sql) : db_(db) {
     statement_.reset(statement);
 }
 
-Statement& Statement::reset() {
+Statement& Statement::restartUnbound() {
     sqlite3_reset(statement_.get());
     sqlite3_clear_bindings(statement_.get());
     return *this;
 }
 
-Statement& Statement::rewind() {
+Statement& Statement::restart() {
     sqlite3_reset(statement_.get());
     return *this;
 }
@@ -100,7 +141,16 @@ void Statement::run() {
     }
 }
 
+int Statement::columnCount() const { return sqlite3_column_count(statement_.get()); }
+
+std::string Statement::columnName(int index) const {
+    const char* name = sqlite3_column_name(statement_.get(), index);
+    return name ? name : "";
+}
+
 int Statement::columnType(int index) const { return sqlite3_column_type(statement_.get(), index); }
+
+bool Statement::isNull(int index) const { return columnType(index) == SQLITE_NULL; }
 
 std::int64_t Statement::columnInt(int index) const {
     return sqlite3_column_int64(statement_.get(), index);
@@ -167,4 +217,4 @@ void Transaction::commit() {
     open_ = false;
 }
 
-}  // namespace bench_mpi::detail
+}  // namespace bench_mpi::sqlite

@@ -1,35 +1,75 @@
 #pragma once
-// Thin RAII over the SQLite C API for the result store. Every failure becomes a StoreError
-// that names the database file and carries SQLite's own message.
-
-#include <sqlite3.h>
+// SQLite as bench_mpi uses it: a connection that closes itself, statements, transactions and
+// the journal settings of every result database. Every failure is a StoreError naming the
+// database file and carrying SQLite's own message. The result store (results.hpp) is built on
+// it; so is any tool that only reads a database.
 
 #include <cstdint>
+#include <filesystem>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
-namespace bench_mpi::detail {
+struct sqlite3;
+struct sqlite3_stmt;
+struct sqlite3_value;
+
+namespace bench_mpi {
+
+// A database that cannot be created, opened, read or written.
+class StoreError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+namespace sqlite {
 
 // Throws StoreError("<file>: <what>: <sqlite message>").
 [[noreturn]] void throwStoreError(sqlite3* db, const std::string& what);
 
 // An SQL identifier in double quotes, inner quotes doubled: property names come from planners.
-std::string quoted(const std::string& identifier);
+std::string quotedIdentifier(const std::string& identifier);
 
 // Runs SQL that returns no rows (one or more statements).
 void execute(sqlite3* db, const std::string& sql);
+
+// One connection, closed when it goes. Used by one thread at a time (SQLite's own locking of
+// the connection on every call is left out).
+class Database {
+  public:
+    enum class Access { ReadOnly, ReadWrite, Create };
+
+    // Throws StoreError("cannot open database <file>: <why>"), "cannot create ..." for Create.
+    // Opening does not read the file: the first statement finds out whether it is a database.
+    // A statement waits up to 10 s for another connection's lock before it fails.
+    static Database open(const std::filesystem::path& file, Access access);
+    // A private database in memory.
+    static Database inMemory();
+
+    Database(Database&& other) noexcept;
+    Database& operator=(Database&& other) noexcept;
+    ~Database();
+
+    sqlite3* handle() const { return db_; }
+    // SQLite's code of the last failure (SQLITE_NOTADB: the file is not a database).
+    int lastErrorCode() const;
+
+  private:
+    explicit Database(sqlite3* db) : db_(db) {}
+    sqlite3* db_ = nullptr;
+};
 
 class Statement {
   public:
     Statement(sqlite3* db, const std::string& sql);
 
-    // Binding starts over: the previous run's state and bindings are dropped.
-    Statement& reset();
-    // The previous run's state is dropped, its bindings kept: for a caller that binds every
+    // Ready to run again from the start, every parameter unbound (NULL).
+    Statement& restartUnbound();
+    // Ready to run again from the start, the parameters kept: for a caller that binds every
     // parameter again.
-    Statement& rewind();
+    Statement& restart();
     Statement& bind(int index, const std::string& text);                 // 1-based, bound as TEXT
     Statement& bind(int index, const std::optional<std::string>& text);  // nullopt: NULL
     // Not copied: the text must stay as it is until the statement has run. nullopt: NULL.
@@ -44,18 +84,23 @@ class Statement {
     // Steps to completion (for statements that return no rows).
     void run();
 
+    // The columns of the rows it returns: how many, and their names (0-based).
+    int columnCount() const;
+    std::string columnName(int index) const;
+
     int columnType(int index) const;  // SQLITE_INTEGER, SQLITE_FLOAT, SQLITE_TEXT, SQLITE_NULL
+    bool isNull(int index) const;
     std::int64_t columnInt(int index) const;
     double columnDouble(int index) const;
     std::string columnText(int index) const;  // "" for NULL
-    // The same without a copy, valid until the statement steps or resets.
+    // The same without a copy, valid until the statement steps or restarts.
     std::string_view columnView(int index) const;
-    // The value itself, valid until the statement steps or resets.
+    // The value itself, valid until the statement steps or restarts.
     sqlite3_value* columnValue(int index) const;
 
   private:
     struct Finalize {
-        void operator()(sqlite3_stmt* statement) const { sqlite3_finalize(statement); }
+        void operator()(sqlite3_stmt* statement) const;
     };
     sqlite3* db_;
     std::unique_ptr<sqlite3_stmt, Finalize> statement_;
@@ -111,4 +156,5 @@ class Transaction {
     bool open_ = true;
 };
 
-}  // namespace bench_mpi::detail
+}  // namespace sqlite
+}  // namespace bench_mpi

@@ -1,0 +1,1 @@
+bench_mpi_module(sqlite SOURCES sqlite.cpp DEPENDS SQLite::SQLite3)
