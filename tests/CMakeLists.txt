@@ -22,6 +22,10 @@ target_compile_definitions(bench_mpi_test_support PRIVATE
     BENCH_MPI_SOURCE_DIR_DEFAULT="${PROJECT_SOURCE_DIR}"
     BENCH_MPI_OMPLAPP_PROBLEMS_DEFAULT="${BENCH_MPI_OMPLAPP_PROBLEMS}")
 
+# Reads a result database without the code under test.
+add_library(bench_mpi_test_database STATIC support/database_query.cpp)
+target_link_libraries(bench_mpi_test_database PUBLIC bench_mpi_test_support PRIVATE SQLite::SQLite3)
+
 add_library(bench_mpi_test_problems STATIC support/easy_problems.cpp)
 target_link_libraries(bench_mpi_test_problems PUBLIC bench_mpi_test_support bench_mpi_config)
 
@@ -56,8 +60,8 @@ bench_mpi_unit_test(geometry)
 bench_mpi_unit_test(problem)
 bench_mpi_unit_test(planners bench_mpi_problem bench_mpi_run bench_mpi_test_problems)
 bench_mpi_unit_test(run SERIAL bench_mpi_test_problems)
-bench_mpi_unit_test(results SQLite::SQLite3)
-bench_mpi_unit_test(recorder SQLite::SQLite3)
+bench_mpi_unit_test(results SQLite::SQLite3 bench_mpi_ompl_log bench_mpi_merge)
+bench_mpi_unit_test(recorder bench_mpi_test_database)
 bench_mpi_unit_test(mpi)
 bench_mpi_unit_test(cli)
 bench_mpi_unit_test(sandbox SERIAL bench_mpi_run bench_mpi_test_problems)

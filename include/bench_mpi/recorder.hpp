@@ -44,7 +44,7 @@ struct ExperimentSummary {
 
 class JobRecorder {
   public:
-    // Creates the experiments rows (their setup text arrives later, from a worker); or, when
+    // Creates the experiments rows (their setup text and planners come with recordSetup); or, when
     // the store already holds the job's (a job that resumes), takes them over, with the time
     // spent on them so far. Throws StoreError if the store's experiments are not the job's.
     JobRecorder(const Job& job, std::uint64_t jobSeed, OutputFiles files, ResultStore store);
@@ -60,8 +60,9 @@ class JobRecorder {
 
     // A worker announced itself: its node gets a bench_nodes row (one per machine).
     void recordWorker(int rank, long pid, const NodeRecord& node);
+    // An experiment's setup text and planner configurations, before its first run; recorded
+    // once (a second setup of the same experiment changes nothing).
     void recordSetup(const ExperimentSetupRecord& setup);
-    bool hasSetup(std::uint32_t experiment) const;
     // Marks the moment a task is handed out: an experiment's total time runs from its first
     // task handed out to its last result stored.
     void taskStarted(const Task& task);

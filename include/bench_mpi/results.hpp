@@ -1,15 +1,17 @@
 #pragma once
-// The result database and the OMPL log written from it. The database has exactly the tables
-// and views ompl_benchmark_statistics 1.5.2 creates (spec section 2); bench_mpi's additions
-// only add (tables prefixed bench_, extra run properties). Every run is committed the moment
-// it is stored. SQL identifiers are always quoted: property names come from planners.
+// The live result database: the store a job writes as its runs arrive, and reads back when it
+// resumes. The database has exactly the tables and views ompl_benchmark_statistics 1.5.2
+// creates (spec section 2); bench_mpi's additions only add (tables prefixed bench_, extra run
+// properties). Every run is committed the moment it is stored. SQL identifiers are always
+// quoted: property names come from planners. OMPL logs written from a store and read into one
+// are ompl_log.hpp; another database added to one is merge.hpp.
 
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <iosfwd>
 #include <memory>
 #include <optional>
-#include <ostream>
 #include <string>
 #include <vector>
 
@@ -33,12 +35,6 @@ class RecordError : public StoreError {
     using StoreError::StoreError;
 };
 
-// A malformed OMPL log: what() is "file:line: what is wrong".
-class LogError : public StoreError {
-  public:
-    using StoreError::StoreError;
-};
-
 // The fixed columns of one experiments row (spec section 2.2), in table order.
 struct ExperimentRow {
     std::string name;
@@ -54,7 +50,6 @@ struct ExperimentRow {
     std::string setup;  // ends with '\n'
 };
 
-// An experiments row as stored, for a job that resumes.
 // A machine that ran runs of an experiment (bench_nodes).
 struct ExperimentNode {
     std::int64_t id = 0;
@@ -62,24 +57,14 @@ struct ExperimentNode {
     std::string cpuInfo;
 };
 
+// An experiments row as stored, for a job that resumes.
 struct StoredExperiment {
     std::int64_t id = 0;
     ExperimentRow row;
 };
 
-// What importLog added.
-struct ImportedLog {
-    std::int64_t experimentId = 0;
-    std::string experimentName;
-    std::uint64_t runs = 0;
-};
-
-// What mergeDatabase added.
-struct MergedDatabase {
-    std::uint64_t experiments = 0;
-    std::uint64_t runs = 0;
-    std::uint64_t progressRows = 0;
-};
+struct ImportedLog;
+struct MergedDatabase;
 
 class ResultStore {
   public:
@@ -128,10 +113,6 @@ class ResultStore {
     // Rebuilds the two views of ompl_benchmark_statistics.
     void rebuildViews();
 
-    // Writes the experiment as one OMPL 1.5.2 log: planner blocks in plannerConfigs order,
-    // runs in task order, the real OMPL version on the first line.
-    void writeLog(std::int64_t experimentId, std::ostream& out) const;
-
     // Job-level facts (job file hash, seed, versions) in the bench_job table.
     void setJobValue(const std::string& key, const std::string& value);
     std::optional<std::string> jobValue(const std::string& key) const;
@@ -144,24 +125,13 @@ class ResultStore {
 
     const std::filesystem::path& file() const { return file_; }
 
-    // --- Logs from anywhere, and other databases ---
-
-    // Adds one OMPL-format log (OMPL's Benchmark, OMPL.app, MoveIt's variant of the
-    // preamble) in one transaction: the rows ompl_benchmark_statistics 1.5.2 would make of
-    // it, experiment properties included, then rebuilds the views. A malformed log throws
-    // LogError naming the file and line, and nothing of it is stored. Memory does not grow
-    // with the log's size. MoveIt's preamble ("Goal name" where OMPL's setup block is) is
-    // recognised by itself, without the script's --moveit.
-    ImportedLog importLog(const std::filesystem::path& log);
-
-    // Adds every experiment, planner configuration, run and progress row of another
-    // bench_mpi (or ompl_benchmark_statistics) database, with bench_mpi's own tables, in one
-    // transaction, then rebuilds the views; planner configurations are shared as the script
-    // shares them. Throws StoreError if `other` is missing, not a database of OMPL's schema,
-    // or this database itself.
-    MergedDatabase mergeDatabase(const std::filesystem::path& other);
-
   private:
+    // The log's writer and reader (ompl_log.hpp) and the merge (merge.hpp) add rows through the
+    // store's own tables, in its transactions.
+    friend void writeLog(const ResultStore& store, std::int64_t experimentId, std::ostream& out);
+    friend ImportedLog importLog(ResultStore& store, const std::filesystem::path& log);
+    friend MergedDatabase mergeDatabase(ResultStore& store, const std::filesystem::path& other);
+
     ResultStore(std::filesystem::path file, sqlite::Database database,
                 std::unique_ptr<detail::WriterLock> lock);
     sqlite3* db() const { return database_.handle(); }

@@ -1,5 +1,6 @@
 #include <iostream>
 
+#include "bench_mpi/ompl_log.hpp"
 #include "commands.hpp"
 
 namespace bench_mpi {
@@ -13,7 +14,7 @@ int importLogs(const CommandLine& commandLine) {
     ResultStore store = openOrCreateStore(commandLine.database);
     for (const auto& log : commandLine.inputs) {
         try {
-            const ImportedLog imported = store.importLog(log);
+            const ImportedLog imported = importLog(store, log);
             std::cout << log.string() << ": experiment " << imported.experimentName << ", "
                       << imported.runs << " runs\n";
         } catch (const LogError& e) {

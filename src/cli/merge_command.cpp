@@ -1,5 +1,6 @@
 #include <iostream>
 
+#include "bench_mpi/merge.hpp"
 #include "commands.hpp"
 
 namespace bench_mpi {
@@ -7,7 +8,7 @@ namespace bench_mpi {
 int mergeDatabases(const CommandLine& commandLine) {
     ResultStore store = openOrCreateStore(commandLine.database);
     for (const auto& other : commandLine.inputs) {
-        const MergedDatabase merged = store.mergeDatabase(other);
+        const MergedDatabase merged = mergeDatabase(store, other);
         std::cout << other.string() << ": " << merged.experiments << " experiments, " << merged.runs
                   << " runs, " << merged.progressRows << " progress rows\n";
     }

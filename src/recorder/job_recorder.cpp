@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "bench_mpi/ompl_log.hpp"
 #include "bench_mpi/recorder.hpp"
 #include "bench_mpi/version.hpp"
 
@@ -176,17 +177,13 @@ void JobRecorder::describeNodes(ExperimentState& experiment) {
 
 void JobRecorder::recordSetup(const ExperimentSetupRecord& setup) {
     ExperimentState& experiment = experiments_.at(setup.experiment);
-    if (!experiment.plannerIds.empty()) return;  // every worker describes; the first one counts
+    if (!experiment.plannerIds.empty()) return;  // recorded already
     experiment.row.setup = setup.setupText;
     store_.updateExperiment(experiment.id, experiment.row);
     for (const PlannerRecord& planner : setup.planners) {
         experiment.plannerIds.push_back(store_.plannerConfigId(planner));
         experiment.plannerNames.push_back(planner.name);
     }
-}
-
-bool JobRecorder::hasSetup(std::uint32_t experiment) const {
-    return !experiments_.at(experiment).plannerIds.empty();
 }
 
 void JobRecorder::taskStarted(const Task& task) {
@@ -262,7 +259,7 @@ std::vector<ExperimentSummary> JobRecorder::finish() {
     store_.rebuildViews();
     for (std::size_t e = 0; e < experiments_.size(); ++e) {
         writeFileAtomically(files_.logs.at(e),
-                            [&](std::ostream& out) { store_.writeLog(experiments_[e].id, out); });
+                            [&](std::ostream& out) { writeLog(store_, experiments_[e].id, out); });
     }
     return summaries;
 }

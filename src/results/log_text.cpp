@@ -9,13 +9,6 @@ namespace bench_mpi::detail {
 
 namespace {
 
-bool isLineBreak(char c) { return c == '\n' || c == '\r'; }
-
-// The reader's NULL rule, for runs and progress alike.
-bool readsAsNull(std::string_view value) {
-    return value.empty() || value == "nan" || value == "inf";
-}
-
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
 // Python's digitpart (digits, single '_' between two digits) at text[position], appended to
@@ -144,65 +137,6 @@ std::optional<double> pythonFloat(std::string_view text) {
     // program's, and out-of-range values become infinity or zero as Python makes them.
     static const locale_t cLocale = newlocale(LC_ALL_MASK, "C", locale_t{});
     return strtod_l(number.c_str(), nullptr, cLocale);
-}
-
-std::optional<std::string_view> storedRunValue(std::string_view value, std::string& rewritten) {
-    if (readsAsNull(value)) return std::nullopt;
-    bool unchanged = true;  // as every value read from a log is: it was split on these
-    for (std::size_t i = 0; i < value.size() && unchanged; ++i)
-        unchanged = !isLineBreak(value[i]) &&
-                    !(value[i] == ';' && i + 1 < value.size() && value[i + 1] == ' ');
-    if (unchanged) return value;
-    rewritten = oneLineField(value);
-    for (std::size_t i = 0; i + 1 < rewritten.size(); ++i)
-        if (rewritten[i] == ';' && rewritten[i + 1] == ' ') rewritten[i] = ',';
-    return std::string_view(rewritten);
-}
-
-std::optional<std::string_view> storedProgressValue(std::string_view value,
-                                                    std::string& rewritten) {
-    if (readsAsNull(value)) return std::nullopt;
-    const auto separates = [](char c) { return c == ',' || c == ';' || isLineBreak(c); };
-    if (std::none_of(value.begin(), value.end(), separates)) return value;
-    rewritten.assign(value);
-    std::replace_if(rewritten.begin(), rewritten.end(), separates, ' ');
-    return std::string_view(rewritten);
-}
-
-std::string oneWordField(const std::string& text, const std::string& placeholder) {
-    std::string word;
-    for (const auto& part : logWords(text)) word += (word.empty() ? "" : "_") + part;
-    return word.empty() ? placeholder : word;
-}
-
-std::string oneLineField(std::string_view text) {
-    std::string line(text);
-    for (char& c : line)
-        if (isLineBreak(c)) c = ' ';
-    return line;
-}
-
-std::string dateField(const std::string& text) {
-    std::string date;
-    for (const auto& word : logWords(text)) date += (date.empty() ? "" : " ") + word;
-    return date;
-}
-
-std::string blockField(const std::string& text) {
-    std::string block;
-    bool lineStart = true;
-    for (std::size_t i = 0; i < text.size(); ++i) {
-        char c = text[i];
-        if (c == '\r') {
-            if (i + 1 < text.size() && text[i + 1] == '\n') continue;
-            c = '\n';
-        }
-        if (lineStart && text.compare(i, 4, "|>>>") == 0) block += ' ';
-        block += c;
-        lineStart = c == '\n';
-    }
-    if (!block.empty() && block.back() != '\n') block += '\n';
-    return block;
 }
 
 }  // namespace bench_mpi::detail

@@ -1,7 +1,7 @@
 #pragma once
-// The text rules of the OMPL 1.5.2 log, as ompl_benchmark_statistics reads it (spec 1.2, 1.7).
-// The store applies them when it stores a value, so that the database already holds exactly
-// what a log written from it will read back as: the log never has to alter a value.
+// Python's text rules as ompl_benchmark_statistics 1.5.2 applies them to the log's lines (spec
+// 1.2, 1.7): whitespace, words, strip, split, int() and float(). The log reader reads with them;
+// the store maps property names and stores values with them (stored_values.hpp).
 
 #include <cstdint>
 #include <optional>
@@ -30,30 +30,5 @@ void splitFields(std::string_view text, std::string_view separator,
 // nan in any case). std::nullopt where Python raises ValueError, or for an int beyond 64 bits.
 std::optional<std::int64_t> pythonInt(std::string_view text);
 std::optional<double> pythonFloat(std::string_view text);
-
-// A run value as stored: std::nullopt for what the reader turns into NULL ("", "nan", "inf").
-// Run values are separated by "; ", so a ';' before a space becomes ','; line breaks become
-// spaces. The result is `value` itself, or (only if it had to change) a view of `rewritten`.
-std::optional<std::string_view> storedRunValue(std::string_view value, std::string& rewritten);
-
-// A progress value as stored: NULL as for runs; ',' and ';' separate progress values and
-// samples, so they become spaces, as do line breaks. The result as for storedRunValue.
-std::optional<std::string_view> storedProgressValue(std::string_view value, std::string& rewritten);
-
-// A field the reader takes as the last word of its line (experiment name, hostname) or the first
-// (seed): each run of whitespace becomes one '_', and an empty field becomes `placeholder`.
-std::string oneWordField(const std::string& text, const std::string& placeholder);
-
-// A field the reader takes as a whole line (planner name, common property keys and values):
-// line breaks become spaces.
-std::string oneLineField(std::string_view text);
-
-// The date of "Starting at <date>": the reader joins its words with single spaces.
-std::string dateField(const std::string& text);
-
-// The text of a <<<| ... |>>> block (setup, cpuinfo): CR and CRLF become LF (Python reads the
-// log in text mode), a line starting with "|>>>" gets a leading space (it would end the block),
-// and non-empty text ends with a newline (else "|>>>" would not start a line).
-std::string blockField(const std::string& text);
 
 }  // namespace bench_mpi::detail

@@ -80,33 +80,4 @@ void PropertyList::add(const std::string& propertyName) {
     columns_.push_back(std::move(property));
 }
 
-ExperimentProperty experimentProperty(std::string_view line) {
-    line = stripped(line);
-    const auto equals = line.find(" = ");
-    if (equals == std::string_view::npos)
-        throw std::invalid_argument("an experiment property is 'name TYPE = value', not '" +
-                                    std::string(line) + "'");
-    ExperimentProperty property;
-    auto value = line.substr(equals + 3);
-    property.value = value.substr(0, value.find(" = "));
-
-    const auto nameAndType = line.substr(0, equals);
-    const auto typeStart = nameAndType.rfind(' ');
-    if (typeStart == std::string_view::npos)
-        throw std::invalid_argument("experiment property '" + std::string(line) +
-                                    "' needs a name before its type");
-    property.type = nameAndType.substr(typeStart + 1);
-    for (char c : nameAndType.substr(0, typeStart))
-        if (c != ' ') property.column += c == '-' ? '_' : c;
-    if (property.column.empty())
-        throw std::invalid_argument("experiment property '" + std::string(line) +
-                                    "' needs a name before its type");
-    if (!isColumnType(property.type))
-        throw std::invalid_argument("experiment property '" + std::string(line) +
-                                    "' has type word '" + property.type +
-                                    "'; a type is one word of letters, digits and '_' that is "
-                                    "not an SQL keyword (REAL, INTEGER, STRING, ...)");
-    return property;
-}
-
 }  // namespace bench_mpi::detail

@@ -58,15 +58,4 @@ class PropertyList {
     std::map<std::string, std::size_t> indexByKey_;
 };
 
-// An experiment property line as the script reads it: split at the first " = " (the value ends
-// at a second one), the left part split on single spaces, its last word the type and the others
-// concatenated without separator, every '-' then made '_'. Throws std::invalid_argument for a
-// line without " = ", without a name, or whose type is not a column type.
-struct ExperimentProperty {
-    std::string column;
-    std::string type;
-    std::string value;
-};
-ExperimentProperty experimentProperty(std::string_view line);
-
 }  // namespace bench_mpi::detail

@@ -7,33 +7,16 @@
 #include <utility>
 
 #include "disk_reserve.hpp"
-#include "log_text.hpp"
 #include "property_column.hpp"
 #include "run_rows.hpp"
 #include "schema.hpp"
 #include "store_tables.hpp"
+#include "stored_values.hpp"
 #include "writer_lock.hpp"
 
 namespace bench_mpi {
 
 namespace {
-
-// What the log makes of the experiment's fields (see log_text.hpp); the store keeps exactly
-// that, so that the database and its log agree.
-ExperimentRow storedExperiment(const ExperimentRow& row) {
-    ExperimentRow stored = row;
-    stored.name = detail::oneWordField(row.name, "NO_NAME");  // OMPL's name for an unnamed one
-    std::string version = row.version;
-    if (version.rfind("OMPL ", 0) == 0) version.erase(0, 5);
-    // The log's first line is "OMPL version <v>"; the reader stores "OMPL " + its last word.
-    stored.version = "OMPL " + detail::oneWordField(version, "version");
-    stored.hostname = detail::oneWordField(row.hostname, "UNKNOWN");
-    stored.cpuInfo = detail::blockField(row.cpuInfo);
-    stored.date = detail::dateField(row.date);
-    stored.seed = detail::oneWordField(row.seed, "0");
-    stored.setup = detail::blockField(row.setup);
-    return stored;
-}
 
 void bindExperiment(sqlite::Statement& statement, const ExperimentRow& row) {
     statement.bind(1, row.name)
@@ -200,7 +183,7 @@ std::int64_t ResultStore::addExperiment(const ExperimentRow& row) {
     auto& insert = tables_->statement(
         "INSERT INTO experiments (name, totaltime, timelimit, memorylimit, runcount, version, "
         "hostname, cpuinfo, date, seed, setup) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
-    bindExperiment(insert, storedExperiment(row));
+    bindExperiment(insert, detail::storedExperiment(row));
     insert.run();
     const auto id = sqlite3_last_insert_rowid(db());
     transaction.commit();
@@ -212,7 +195,7 @@ void ResultStore::updateExperiment(std::int64_t experimentId, const ExperimentRo
         "UPDATE experiments SET name = ?, totaltime = ?, timelimit = ?, memorylimit = ?, "
         "runcount = ?, version = ?, hostname = ?, cpuinfo = ?, date = ?, seed = ?, setup = ? "
         "WHERE id = ?");
-    bindExperiment(update, storedExperiment(row));
+    bindExperiment(update, detail::storedExperiment(row));
     update.bind(12, experimentId).run();
     if (sqlite3_changes(db()) == 0)
         throw StoreError(file_.string() + ": no experiment with id " +
@@ -220,10 +203,7 @@ void ResultStore::updateExperiment(std::int64_t experimentId, const ExperimentRo
 }
 
 std::int64_t ResultStore::plannerConfigId(const PlannerRecord& planner) {
-    // A line break would split the name or a common property across log lines.
-    PlannerRecord stored{detail::oneLineField(planner.name), {}};
-    for (const auto& [key, value] : planner.commonProperties)
-        stored.commonProperties[detail::oneLineField(key)] = detail::oneLineField(value);
+    const PlannerRecord stored = detail::storedPlanner(planner);
     sqlite::Transaction transaction(db());
     const auto id = tables_->findOrAddPlannerConfig(stored.name, stored.settings());
     transaction.commit();

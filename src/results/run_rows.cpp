@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cctype>
 
-#include "log_text.hpp"
+#include "stored_values.hpp"
 
 namespace bench_mpi::detail {
 

@@ -75,6 +75,24 @@ class StoreTables {
     std::set<std::tuple<std::int64_t, std::int64_t, std::string, std::string>> recordedNames_;
 };
 
+// One large addition (a log, another database): `add()` in one transaction with the rollback
+// journal (sqlite::RollbackJournal), the views rebuilt before it commits. Returns what add()
+// returns. After a failure the cache is forgotten: the rollback undid columns it holds.
+template <class Add>
+auto addInBulk(StoreTables& tables, Add add) {
+    const sqlite::RollbackJournal journal(tables.db());
+    try {
+        sqlite::Transaction transaction(tables.db());
+        auto added = add();
+        rebuildOmplViews(tables.db());
+        transaction.commit();
+        return added;
+    } catch (...) {
+        tables.forget();
+        throw;
+    }
+}
+
 // "<verb> INTO table (c1, c2) VALUES (?, ?)" with every identifier quoted.
 std::string insertSql(const std::string& verb, const std::string& table,
                       const std::vector<std::string>& columns);

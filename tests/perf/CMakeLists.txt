@@ -20,11 +20,11 @@ add_library(bench_mpi_generated_log STATIC generated_log.cpp)
 target_link_libraries(bench_mpi_generated_log PUBLIC bench_mpi_records bench_mpi_warnings)
 
 add_executable(perf_import_speed import_speed.cpp)
-target_link_libraries(perf_import_speed PRIVATE bench_mpi_results bench_mpi_generated_log
+target_link_libraries(perf_import_speed PRIVATE bench_mpi_ompl_log bench_mpi_generated_log
     bench_mpi_warnings)
 
 add_executable(perf_log_write_speed log_write_speed.cpp)
-target_link_libraries(perf_log_write_speed PRIVATE bench_mpi_results bench_mpi_generated_log
+target_link_libraries(perf_log_write_speed PRIVATE bench_mpi_ompl_log bench_mpi_generated_log
     bench_mpi_warnings)
 
 add_executable(perf_master_scale master_scale.cpp)

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_mpi/ompl_log.hpp"
 #include "bench_mpi/results.hpp"
 #include "generated_log.hpp"
 
@@ -84,7 +85,7 @@ long peakResidentKilobytes() {
 int importInChild(const std::filesystem::path& database, const std::filesystem::path& log) {
     const long before = peakResidentKilobytes();
     auto store = bench_mpi::ResultStore::create(database);
-    const auto imported = store.importLog(log);
+    const auto imported = importLog(store, log);
     std::cout << imported.runs << " " << (peakResidentKilobytes() - before) << "\n";
     return 0;
 }

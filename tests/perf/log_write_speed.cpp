@@ -18,6 +18,7 @@
 #include <functional>
 #include <string>
 
+#include "bench_mpi/ompl_log.hpp"
 #include "bench_mpi/results.hpp"
 #include "generated_log.hpp"
 
@@ -68,14 +69,16 @@ int main(int argc, char** argv) {
 
     auto store = bench_mpi::ResultStore::create(database);
     bench_mpi::ImportedLog imported;
-    const Timing import = timed([&] { imported = store.importLog(generated); });
+    const Timing import = timed([&] { imported = importLog(store, generated); });
     const Timing write = timed([&] {
         std::ofstream out(written);
-        store.writeLog(imported.experimentId, out);
+        writeLog(store, imported.experimentId, out);
     });
     bench_mpi::ImportedLog back;
-    const Timing importWritten =
-        timed([&] { back = bench_mpi::ResultStore::create(again).importLog(written); });
+    const Timing importWritten = timed([&] {
+        auto reimported = bench_mpi::ResultStore::create(again);
+        back = importLog(reimported, written);
+    });
     if (back.runs != runs || imported.runs != runs) {
         std::fprintf(stderr, "runs: %zu generated, %llu imported, %llu read back\n", runs,
                      static_cast<unsigned long long>(imported.runs),

@@ -1,14 +1,16 @@
 #include <gtest/gtest.h>
-#include <sqlite3.h>
 
 #include <fstream>
 #include <sstream>
 
 #include "bench_mpi/recorder.hpp"
+#include "database_query.hpp"
 #include "test_support.hpp"
 
 namespace bench_mpi {
 namespace {
+
+using test::query;
 
 Job twoExperimentJob(const std::filesystem::path& folder, SavePaths savePaths = SavePaths::None) {
     Job job;
@@ -49,24 +51,6 @@ NodeRecord nodeNamed(const std::string& hostname) {
     node.hostname = hostname;
     node.cpuInfo = "Model name: " + hostname + " cpu\n";
     return node;
-}
-
-std::string query(const std::filesystem::path& db, const std::string& sql) {
-    sqlite3* handle = nullptr;
-    sqlite3_open(db.c_str(), &handle);
-    std::string text;
-    sqlite3_exec(
-        handle, sql.c_str(),
-        [](void* out, int columns, char** values, char**) {
-            auto& result = *static_cast<std::string*>(out);
-            for (int i = 0; i < columns; ++i)
-                result +=
-                    std::string(values[i] ? values[i] : "NULL") + (i + 1 < columns ? "|" : "\n");
-            return 0;
-        },
-        &text, nullptr);
-    sqlite3_close(handle);
-    return text;
 }
 
 TEST(OutputFiles, FollowOmplAppNamesOrThePrefix) {

@@ -5,6 +5,8 @@
 
 #include <fstream>
 
+#include "bench_mpi/merge.hpp"
+#include "bench_mpi/ompl_log.hpp"
 #include "bench_mpi/results.hpp"
 #include "results_test_tools.hpp"
 
@@ -93,11 +95,11 @@ TEST(DatabaseMerge, TwoArrayTasksOfAStudyBecomeOneDatabase) {
     const auto merged = scratch.path() / "merged.db";
     {
         auto store = ResultStore::create(merged);
-        const auto fromFirst = store.mergeDatabase(first);
+        const auto fromFirst = mergeDatabase(store, first);
         EXPECT_EQ(fromFirst.experiments, 1u);
         EXPECT_EQ(fromFirst.runs, 3u);
         EXPECT_EQ(fromFirst.progressRows, 2u);
-        store.mergeDatabase(second);
+        mergeDatabase(store, second);
     }
     for (const auto& query : {runsByTask, progressByTask, consoleByTask, workers})
         EXPECT_EQ(queryRows(merged, query),
@@ -128,14 +130,14 @@ TEST(DatabaseMerge, TheMergedDatabaseReadsAsTheScriptReadsItsLogs) {
     ScratchDir scratch;
     const auto merged = scratch.path() / "merged.db";
     auto store = ResultStore::create(merged);
-    store.mergeDatabase(arrayTaskDatabase(scratch, "node1", 0, "0.25"));
-    store.mergeDatabase(arrayTaskDatabase(scratch, "node2", 3, "0.75"));
+    mergeDatabase(store, arrayTaskDatabase(scratch, "node1", 0, "0.25"));
+    mergeDatabase(store, arrayTaskDatabase(scratch, "node2", 3, "0.75"));
     // bench_planner_properties came along: each experiment's log lists its properties.
     std::vector<std::filesystem::path> logs;
     for (const auto& experiment : store.experiments()) {
         logs.push_back(scratch.path() / ("experiment" + std::to_string(experiment.id) + ".log"));
         std::ofstream out(logs.back());
-        store.writeLog(experiment.id, out);
+        writeLog(store, experiment.id, out);
     }
     const auto check = test::runRoundTripCheck(merged, logs, scratch);
     EXPECT_EQ(check.exitStatus, 0) << check.output;
@@ -159,7 +161,7 @@ TEST(DatabaseMerge, IntoADatabaseWithRunsTheNewRunsFollow) {
     const auto before = queryRows(first, runsByTask);
     {
         auto store = ResultStore::open(first);
-        store.mergeDatabase(second);
+        mergeDatabase(store, second);
     }
     EXPECT_EQ(queryRows(first, runsByTask), concatenated(before, queryRows(second, runsByTask)));
     EXPECT_EQ(queryRows(first, "SELECT hostname, isolation FROM bench_nodes ORDER BY id"),
@@ -176,8 +178,8 @@ TEST(DatabaseMerge, DatabasesTheScriptMadeMergeIntoWhatTheScriptMakesOfAllTheirL
     const auto merged = scratch.path() / "merged.db";
     {
         auto store = ResultStore::create(merged);
-        store.mergeDatabase(first);
-        store.mergeDatabase(second);
+        mergeDatabase(store, first);
+        mergeDatabase(store, second);
     }
     // Experiment-property columns of both (num_obstacles, numobstacles), their types, the
     // first status enum kept: everything as the script makes it of the two logs at once.
@@ -189,7 +191,7 @@ TEST(DatabaseMerge, AFailedMergeLeavesTheDatabaseAsItWas) {
     ScratchDir scratch;
     const auto merged = scratch.path() / "merged.db";
     auto store = ResultStore::create(merged);
-    store.mergeDatabase(arrayTaskDatabase(scratch, "node1", 0, "0.25"));
+    mergeDatabase(store, arrayTaskDatabase(scratch, "node1", 0, "0.25"));
     const auto before = test::databaseDump(merged);
 
     // A database whose run names an experiment it does not have (and a column ours lacks).
@@ -197,7 +199,7 @@ TEST(DatabaseMerge, AFailedMergeLeavesTheDatabaseAsItWas) {
     queryRows(broken, "ALTER TABLE runs ADD COLUMN \"new column\" REAL");
     queryRows(broken, "UPDATE runs SET experimentid = 99 WHERE id = 3");
     try {
-        store.mergeDatabase(broken);
+        mergeDatabase(store, broken);
         FAIL() << "merged";
     } catch (const StoreError& error) {
         EXPECT_EQ(
@@ -213,7 +215,7 @@ TEST(DatabaseMerge, RefusesWhatIsNotAnotherDatabase) {
     auto store = ResultStore::create(file);
     const auto message = [&](const std::filesystem::path& other) {
         try {
-            store.mergeDatabase(other);
+            mergeDatabase(store, other);
         } catch (const StoreError& error) {
             return std::string(error.what());
         }

@@ -9,6 +9,7 @@
 #include <memory>
 #include <sstream>
 
+#include "bench_mpi/ompl_log.hpp"
 #include "bench_mpi/results.hpp"
 #include "results_test_tools.hpp"
 
@@ -27,7 +28,7 @@ std::filesystem::path importInto(const std::string& name, const Paths& logs,
                                  const ScratchDir& scratch) {
     const auto database = scratch.path() / name;
     auto store = ResultStore::create(database);
-    for (const auto& log : logs) store.importLog(log);
+    for (const auto& log : logs) importLog(store, log);
     return database;
 }
 
@@ -78,7 +79,7 @@ TEST(LogImport, TheSpecExampleGivesTheScriptsRows) {
 TEST(LogImport, SaysWhatItImported) {
     ScratchDir scratch;
     auto store = ResultStore::create(scratch.path() / "ours.db");
-    const auto imported = store.importLog(testData("maze_se2_example.log"));
+    const auto imported = importLog(store, testData("maze_se2_example.log"));
     EXPECT_EQ(imported.experimentName, "maze_se2");
     EXPECT_EQ(imported.runs, 4u);
     EXPECT_EQ(queryValue(store.file(), "SELECT id FROM experiments"),
@@ -130,11 +131,11 @@ TEST_F(OmplBenchmarkLogs, AnImportedExperimentIsWrittenBackAsTheSameRows) {
     ScratchDir scratch;
     const auto ours = scratch.path() / "ours.db";
     auto store = ResultStore::create(ours);
-    const auto imported = store.importLog(logWithProperties());
+    const auto imported = importLog(store, logWithProperties());
     const auto written = scratch.path() / "written.log";
     {
         std::ofstream out(written);
-        store.writeLog(imported.experimentId, out);
+        writeLog(store, imported.experimentId, out);
     }
     EXPECT_NE(test::readFile(written).find("\n3 experiment properties\nnumobstacles INTEGER = 1\n"
                                            "obstacle_radius REAL = 0.3\nworld STRING = disc\n"),
@@ -211,7 +212,7 @@ TEST(LogImport, AMissingLogIsALogError) {
     auto store = ResultStore::create(scratch.path() / "ours.db");
     const auto log = scratch.path() / "missing.log";
     try {
-        store.importLog(log);
+        importLog(store, log);
         FAIL() << "a missing log was imported";
     } catch (const LogError& error) {
         EXPECT_EQ(std::string(error.what()),
@@ -310,13 +311,13 @@ TEST(LogImport, AMalformedLogNamesItsLineAndStoresNothing) {
     ScratchDir scratch;
     const auto database = scratch.path() / "ours.db";
     auto store = ResultStore::create(database);
-    store.importLog(testData("maze_se2_example.log"));
+    importLog(store, testData("maze_se2_example.log"));
     const auto before = test::databaseDump(database);
     for (const auto& malformed : cases) {
         SCOPED_TRACE(malformed.what);
         const auto log = scratch.write("malformed.log", malformedText(malformed));
         try {
-            store.importLog(log);
+            importLog(store, log);
             ADD_FAILURE() << "imported";
         } catch (const LogError& error) {
             const std::string message = error.what();
@@ -330,7 +331,7 @@ TEST(LogImport, AMalformedLogNamesItsLineAndStoresNothing) {
     auto fresh = test::readFile(testData("maze_se2_example.log"));
     fresh.replace(fresh.find("valid segment fraction REAL\n2 runs\n0; 2.35"), 27,
                   "fresh column REAL");
-    store.importLog(scratch.write("fresh.log", fresh));
+    importLog(store, scratch.write("fresh.log", fresh));
     EXPECT_EQ(queryValue(database, "SELECT COUNT(fresh_column) FROM runs"), "2");
 }
 
@@ -350,11 +351,11 @@ TEST(LogImport, ABadLineAfterThousandsOfRunsStoresNothingEither) {
     ScratchDir scratch;
     const auto database = scratch.path() / "ours.db";
     auto store = ResultStore::create(database);
-    store.importLog(testData("maze_se2_example.log"));
+    importLog(store, testData("maze_se2_example.log"));
     const auto before = test::databaseDump(database);
     const auto log = scratch.write("long.log", text);
     try {
-        store.importLog(log);
+        importLog(store, log);
         ADD_FAILURE() << "imported";
     } catch (const LogError& error) {
         EXPECT_EQ(std::string(error.what()),
@@ -365,7 +366,7 @@ TEST(LogImport, ABadLineAfterThousandsOfRunsStoresNothingEither) {
     EXPECT_EQ(test::databaseDump(database), before);
     // Without the bad line, all 6000 are there (next to the 2 + 2 runs of each other import).
     text.replace(text.find("\n0; \n") + 1, 3, lines[59]);
-    store.importLog(scratch.write("good.log", text));
+    importLog(store, scratch.write("good.log", text));
     EXPECT_EQ(queryValue(database, "SELECT COUNT(*) FROM runs"), std::to_string(4 + 6000 + 2));
 }
 

@@ -4,6 +4,7 @@
 
 #include <sstream>
 
+#include "bench_mpi/ompl_log.hpp"
 #include "bench_mpi/results.hpp"
 #include "results_test_tools.hpp"
 
@@ -47,7 +48,7 @@ TEST(ResultStoreLog, WritesTheOmplLogTextExactly) {
                  makeRun({{"task id INTEGER", "0"}, {"time REAL", "0.01"}, {"status ENUM", "6"}}));
 
     std::ostringstream log;
-    store.writeLog(experiment, log);
+    writeLog(store, experiment, log);
     EXPECT_EQ(log.str(), R"(OMPL version 1.5.2
 Experiment tiny
 0 experiment properties

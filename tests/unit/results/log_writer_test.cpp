@@ -10,6 +10,7 @@
 #include <random>
 #include <sstream>
 
+#include "bench_mpi/ompl_log.hpp"
 #include "bench_mpi/results.hpp"
 #include "results_test_tools.hpp"
 
@@ -29,7 +30,7 @@ struct OneExperiment {
     }
     std::string log() {
         std::ostringstream text;
-        store.writeLog(experiment, text);
+        writeLog(store, experiment, text);
         return text.str();
     }
     ResultStore store;

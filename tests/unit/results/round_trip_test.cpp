@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "bench_mpi/ompl_log.hpp"
 #include "bench_mpi/results.hpp"
 #include "results_test_tools.hpp"
 
@@ -121,7 +122,7 @@ std::vector<std::filesystem::path> writeLogs(const ResultStore& store, const Stu
     for (auto experiment : study.experiments) {
         logs.push_back(scratch.path() / ("experiment" + std::to_string(experiment) + ".log"));
         std::ofstream out(logs.back());
-        store.writeLog(experiment, out);
+        writeLog(store, experiment, out);
     }
     return logs;
 }

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "bench_mpi/ompl_log.hpp"
 #include "bench_mpi/results.hpp"
 #include "results_test_tools.hpp"
 
@@ -141,7 +142,7 @@ TEST(ResultStoreRuns, QuotesPropertyNamesThatAreSqlKeywords) {
               (std::vector<std::vector<std::string>>{{"3", "1.5", "2.0"}}));
     EXPECT_EQ(queryValue(file, "SELECT \"group\" FROM progress"), "7");
     std::ostringstream log;
-    store.writeLog(experiment, log);
+    writeLog(store, experiment, log);
     EXPECT_NE(log.str().find("\norder INTEGER\n"), std::string::npos) << log.str();
     EXPECT_NE(log.str().find("\nselect REAL\n"), std::string::npos) << log.str();
 }
@@ -156,7 +157,7 @@ TEST(ResultStoreRuns, ColumnsAreMatchedWithoutRegardToCase) {
     store.addRun(experiment, planner, makeRun({{"path length REAL", "2"}}));
     EXPECT_EQ(queryValue(file, "SELECT group_concat(Path_Length, ' ') FROM runs"), "1.0 2.0");
     std::ostringstream log;
-    store.writeLog(experiment, log);
+    writeLog(store, experiment, log);
     // One header line, spelled as the column is: the reader compares names case-sensitively.
     EXPECT_NE(log.str().find("\n1 properties for each run\nPath Length REAL\n2 runs\n"),
               std::string::npos)
@@ -273,9 +274,9 @@ TEST(ResultStoreLog, WritesAValidLogForAnExperimentWithoutRuns) {
     auto store = ResultStore::create(scratch.path() / "results.db");
     const auto id = store.addExperiment(experimentRow("empty"));
     std::ostringstream log;
-    store.writeLog(id, log);
+    writeLog(store, id, log);
     EXPECT_NE(log.str().find("\n0 planners\n"), std::string::npos) << log.str();
-    EXPECT_THROW(store.writeLog(id + 1, log), StoreError);
+    EXPECT_THROW(writeLog(store, id + 1, log), StoreError);
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// ResultStore::importLog: an OMPL log read line by line as readBenchmarkLog() of
+// importLog: an OMPL log read line by line as readBenchmarkLog() of
 // ompl_benchmark_statistics 1.5.2 reads it (spec 1.2-1.7), quirks included: optional lines that
 // are put back when their words do not match, the experiment name and hostname as the last
 // word of their lines, settings texts with their line breaks, run values split on "; " and the
@@ -17,15 +17,15 @@
 #include <memory>
 #include <optional>
 
-#include "bench_mpi/results.hpp"
-#include "bench_mpi/sqlite.hpp"
+#include "bench_mpi/ompl_log.hpp"
 #include "insert_thread.hpp"
+#include "log_grammar.hpp"
 #include "log_lines.hpp"
-#include "log_text.hpp"
-#include "property_column.hpp"
-#include "run_rows.hpp"
-#include "schema.hpp"
-#include "store_tables.hpp"
+#include "results/log_text.hpp"
+#include "results/property_column.hpp"
+#include "results/run_rows.hpp"
+#include "results/schema.hpp"
+#include "results/store_tables.hpp"
 
 namespace bench_mpi {
 
@@ -33,25 +33,28 @@ namespace {
 
 using detail::LogLines;
 
-// A word position as Python indexes a list: from the end if negative.
-struct ExpectedWord {
-    int index;
-    std::string_view word;
-};
+namespace line = detail::line;
 
-std::string shown(std::string_view line) {
-    if (!line.empty() && line.back() == '\n') line.remove_suffix(1);
+// The script's line[:-1] for a line it knows to end in a line break (the last may not).
+std::string_view withoutLineBreak(std::string_view text) {
+    if (!text.empty() && text.back() == '\n') text.remove_suffix(1);
+    return text;
+}
+
+// A line as a message quotes it.
+std::string shown(std::string_view text) {
+    text = withoutLineBreak(text);
     constexpr std::size_t longest = 80;
-    return line.size() > longest ? std::string(line.substr(0, longest)) + "..." : std::string(line);
+    return text.size() > longest ? std::string(text.substr(0, longest)) + "..." : std::string(text);
 }
 
 bool startsWith(std::string_view text, std::string_view prefix) {
     return text.substr(0, prefix.size()) == prefix;
 }
 
-std::string_view withoutLineBreak(std::string_view line) {
-    if (!line.empty() && line.back() == '\n') line.remove_suffix(1);
-    return line;
+// What a message calls a line of the planner block `of` names, or of its progress.
+std::string shownOf(const detail::LogLine& expected, const std::string& of) {
+    return std::string(expected.shown) + of;
 }
 
 // The fields of the experiments row, as the script computes them.
@@ -108,19 +111,16 @@ class LogImport {
         Preamble preamble;
         readExperimentHeader(preamble);
         readSetup(preamble);
-        if (auto runCount = optionalWords({{-3, "runs"}, {-2, "per"}, {-1, "planner"}},
-                                          "'<n> runs per planner' or the total time"))
+        if (auto runCount = optionalWords(line::runCount,
+                                          std::string(line::runCount.shown) + " or the total time"))
             preamble.runCount = integer((*runCount)[0], "the run count");
-        preamble.totalTime = real(requiredWords({{-3, "collect"}, {-2, "the"}, {-1, "data"}},
-                                                "'<t> seconds spent to collect the data'")[0],
-                                  "the total time");
+        preamble.totalTime = real(requiredWords(line::totalTime)[0], "the total time");
         readEnums();
         ImportedLog imported;
         imported.experimentName = preamble.name;
         imported.experimentId = insertExperiment(preamble);
 
-        const auto planners =
-            count(requiredWords({{-1, "planners"}}, "'<n> planners'")[0], "planners");
+        const auto planners = count(requiredWords(line::plannerCount)[0], "planners");
         for (std::int64_t planner = 1; planner <= planners; ++planner)
             imported.runs += readPlannerBlock(imported.experimentId, planner, planners);
         inserts_.idle();  // every row is in before the caller commits
@@ -138,15 +138,16 @@ class LogImport {
     // readLogValue() of the script: the words of the next line if those at the expected
     // positions are the expected words (checked in order); else the line is put back. A line
     // too short for a position fails, as the script fails (IndexError).
-    std::optional<std::vector<std::string_view>> optionalWords(
-        std::initializer_list<ExpectedWord> expected, const std::string& what) {
-        const auto line = requiredLine(what);
-        detail::logWords(line, words_);
+    // `what` names the line and what else may stand there.
+    std::optional<std::vector<std::string_view>> optionalWords(const detail::LogLine& expected,
+                                                               const std::string& what) {
+        const auto text = requiredLine(what);
+        detail::logWords(text, words_);
         const auto size = static_cast<int>(words_.size());
         for (const auto& [index, word] : expected) {
             const int position = index < 0 ? size + index : index;
             if (position < 0 || position >= size)
-                lines_.fail("expected " + what + ", found '" + shown(line) + "'");
+                lines_.fail("expected " + what + ", found '" + shown(text) + "'");
             if (words_[static_cast<std::size_t>(position)] != word) {
                 lines_.unread();
                 return std::nullopt;
@@ -155,13 +156,13 @@ class LogImport {
         return words_;
     }
 
-    std::vector<std::string_view> requiredWords(std::initializer_list<ExpectedWord> expected,
-                                                const std::string& what) {
+    std::vector<std::string_view> requiredWords(const detail::LogLine& expected) {
+        const std::string what(expected.shown);
         auto words = optionalWords(expected, what);
         if (!words) {
-            std::string_view line;
-            lines_.next(line);  // the line put back, to name it
-            lines_.fail("expected " + what + ", found '" + shown(line) + "'");
+            std::string_view text;
+            lines_.next(text);  // the line put back, to name it
+            lines_.fail("expected " + what + ", found '" + shown(text) + "'");
         }
         return *words;
     }
@@ -199,27 +200,28 @@ class LogImport {
     std::string blockText(std::size_t openedAt) {
         std::string text;
         for (;;) {
-            std::string_view line;
-            if (!lines_.next(line))
-                lines_.fail("no line starting with '|>>>' closes the block opened at line " +
-                            std::to_string(openedAt));
-            if (startsWith(line, "|>>>")) return text;
-            text += line;
+            std::string_view next;
+            if (!lines_.next(next))
+                lines_.fail("no line starting with '" + std::string(line::blockEnd) +
+                            "' closes the block opened at line " + std::to_string(openedAt));
+            if (startsWith(next, line::blockEnd)) return text;
+            text += next;
         }
     }
 
     void readExperimentHeader(Preamble& preamble) {
         // "OMPL version 1.5.2": the first word and the last; Debian's 1.5.2 writes no version,
         // so its logs read as "OMPL version". Without the line, "OMPL 0.0.0" (for Planner Arena).
-        if (auto words = optionalWords({{1, "version"}}, "'OMPL version <v>' or 'Experiment'"))
+        if (auto words =
+                optionalWords(line::version, std::string(line::version.shown) + " or 'Experiment'"))
             preamble.version = std::string(words->front()) + " " + std::string(words->back());
         else
             preamble.version = "OMPL 0.0.0";
-        preamble.name =
-            requiredWords({{0, "Experiment"}}, "'Experiment <name>'").back();  // the last word
+        preamble.name = requiredWords(line::experiment).back();  // the last word
 
-        if (auto words = optionalWords({{-2, "experiment"}, {-1, "properties"}},
-                                       "'<n> experiment properties' or 'Running on <host>'")) {
+        if (auto words = optionalWords(line::experimentProperties,
+                                       std::string(line::experimentProperties.shown) + " or " +
+                                           std::string(line::host.shown))) {
             const auto properties = count((*words)[0], "experiment properties");
             for (std::int64_t i = 0; i < properties; ++i)
                 addExperimentProperty(requiredLine("experiment property " + std::to_string(i + 1) +
@@ -229,10 +231,11 @@ class LogImport {
         for (auto& [column, property] : experimentProperties_)
             property.column = tables().findOrAddColumn("experiments", column, property.type);
 
-        preamble.hostname = requiredWords({{0, "Running"}}, "'Running on <host>'").back();
-        const auto started = requiredLine("'Starting at <date>'");
-        if (!startsWith(started, "Starting"))
-            lines_.fail("expected 'Starting at <date>', found '" + shown(started) + "'");
+        preamble.hostname = requiredWords(line::host).back();
+        const std::string dateShown(line::date.shown);
+        const auto started = requiredLine(dateShown);
+        if (!startsWith(started, line::datePrefix))
+            lines_.fail("expected " + dateShown + ", found '" + shown(started) + "'");
         detail::logWords(started, words_);
         for (std::size_t i = 2; i < words_.size(); ++i)
             preamble.date += (i > 2 ? " " : "") + std::string(words_[i]);
@@ -260,17 +263,16 @@ class LogImport {
 
     // OMPL's setup block, CPU block, seed and limits; or MoveIt's goal name and time limit.
     void readSetup(Preamble& preamble) {
-        const auto line = requiredLine("'<<<|' opening the setup block");
-        if (!startsWith(line, "<<<|")) {
-            detail::logWords(line, words_);
-            if (words_.empty() || words_[0] != "Goal")
-                lines_.fail(
-                    "expected '<<<|' opening the setup block (or MoveIt's 'Goal name "
-                    "<name>'), found '" +
-                    shown(line) + "'");
+        const std::string opening =
+            "'" + std::string(line::blockStart) + "' opening the setup block";
+        const auto text = requiredLine(opening);
+        if (!startsWith(text, line::blockStart)) {
+            detail::logWords(text, words_);
+            if (words_.empty() || words_[0] != line::goal.expected[0].word)
+                lines_.fail("expected " + opening + " (or " + std::string(line::goal.shown) +
+                            "), found '" + shown(text) + "'");
             lines_.unread();
-            preamble.setup =
-                requiredWords({{0, "Goal"}, {1, "name"}}, "MoveIt's 'Goal name <name>'").back();
+            preamble.setup = requiredWords(line::goal).back();
             preamble.seed = "0";
             preamble.timeLimit = timeLimit();
             return;  // MoveIt records no CPU and no memory limit: NULL and 0, as the script
@@ -278,33 +280,29 @@ class LogImport {
         preamble.setup = blockText(lines_.lineNumber());
         std::string_view cpuLine;
         if (lines_.next(cpuLine)) {
-            if (startsWith(cpuLine, "<<<|"))
+            if (startsWith(cpuLine, line::blockStart))
                 preamble.cpuInfo = blockText(lines_.lineNumber());
             else
                 lines_.unread();
         }
-        preamble.seed =
-            requiredWords({{-2, "random"}, {-1, "seed"}}, "'<seed> is the random seed'").front();
+        preamble.seed = requiredWords(line::seed).front();
         preamble.timeLimit = timeLimit();
-        preamble.memoryLimit =
-            real(requiredWords({{-3, "MB"}, {-2, "per"}, {-1, "run"}}, "'<m> MB per run'")[0],
-                 "the memory limit");
+        preamble.memoryLimit = real(requiredWords(line::memoryLimit)[0], "the memory limit");
     }
 
-    double timeLimit() {
-        return real(
-            requiredWords({{-3, "seconds"}, {-2, "per"}, {-1, "run"}}, "'<t> seconds per run'")[0],
-            "the time limit");
-    }
+    double timeLimit() { return real(requiredWords(line::timeLimit)[0], "the time limit"); }
 
     // Each enum's rows are inserted only if the database has no enum of that name yet.
     void readEnums() {
-        const auto words = optionalWords({{-2, "enum"}}, "'<n> enum type' or '<n> planners'");
+        const auto words =
+            optionalWords(line::enumCount, std::string(line::enumCount.shown) + " or " +
+                                               std::string(line::plannerCount.shown));
         if (!words) return;
         const auto enums = count((*words)[0], "enum types");
         for (std::int64_t i = 0; i < enums; ++i) {
             detail::splitFields(
-                withoutLineBreak(requiredLine("enum line " + std::to_string(i + 1))), "|", fields_);
+                withoutLineBreak(requiredLine("enum line " + std::to_string(i + 1))),
+                line::enumSeparator, fields_);
             tables().addEnum(std::string(fields_[0]),
                              std::vector<std::string>(fields_.begin() + 1, fields_.end()));
         }
@@ -355,22 +353,35 @@ class LogImport {
         const std::string name(withoutLineBreak(requiredLine(
             "the name of planner " + std::to_string(planner) + " of " + std::to_string(planners))));
         const auto of = " of planner " + name;
-        const auto commonProperties = countLine("'<n> common properties'" + of);
+        const auto plannerId = tables().findOrAddPlannerConfig(name, readCommonProperties(of));
+        const auto runProperties =
+            readProperties(detail::PropertyList::forRuns(),
+                           countLine(shownOf(line::runProperties, of)), "run property");
+        const auto runs = countLine(shownOf(line::runs, of));
+        const auto firstRunId = readRuns(experimentId, plannerId, runProperties, runs, of);
+        readPlannerEnd(experimentId, plannerId, name, firstRunId, runs);
+        return static_cast<std::uint64_t>(runs);
+    }
+
+    // The settings text: each common property line, line break included, then ';'.
+    std::string readCommonProperties(const std::string& of) {
+        const auto commonProperties = countLine(shownOf(line::commonProperties, of));
         std::string settings;
         for (std::int64_t i = 0; i < commonProperties; ++i) {
             settings += requiredLine("common property " + std::to_string(i + 1) + of);
             settings += ';';
         }
-        const auto plannerId = tables().findOrAddPlannerConfig(name, settings);
+        return settings;
+    }
 
-        const auto runProperties =
-            readProperties(detail::PropertyList::forRuns(),
-                           countLine("'<n> properties for each run'" + of), "run property");
-        const auto runs = countLine("'<n> runs'" + of);
+    // The block's run lines; returns the runs.id of the first (0 if there is none).
+    std::int64_t readRuns(std::int64_t experimentId, std::int64_t plannerId,
+                          const detail::PropertyList& properties, std::int64_t runs,
+                          const std::string& of) {
         // The inserts run on inserts_'s thread, which may still hold these when a bad line
         // ends the import.
         const auto runRows =
-            std::make_shared<detail::RunRows>(tables(), experimentId, plannerId, runProperties);
+            std::make_shared<detail::RunRows>(tables(), experimentId, plannerId, properties);
         // Runs inserted one after another in one transaction get consecutive ids
         // (AUTOINCREMENT): run j of the block is firstRunId + j.
         const auto firstRunId = std::make_shared<std::int64_t>(0);
@@ -386,43 +397,49 @@ class LogImport {
             batch = ValueBatch();
         };
         for (std::int64_t run = 0; run < runs; ++run) {
-            std::string_view line;  // (not requiredLine: no message to build for every run)
-            if (!lines_.next(line))
+            std::string_view text;  // (not requiredLine: no message to build for every run)
+            if (!lines_.next(text))
                 lines_.fail("the log ends where it should have run " + std::to_string(run + 1) +
                             " of " + std::to_string(runs) + of);
-            detail::splitFields(line, "; ", fields_);
+            detail::splitFields(text, line::runValueEnd, fields_);
             fields_.pop_back();
-            if (fields_.size() != runProperties.size())
+            if (fields_.size() != properties.size())
                 lines_.fail("run " + std::to_string(run + 1) + of + " has " +
                             std::to_string(fields_.size()) + " values for its " +
-                            std::to_string(runProperties.size()) +
-                            " properties (each value ends with '; ')");
+                            std::to_string(properties.size()) +
+                            " properties (each value ends with '" + std::string(line::runValueEnd) +
+                            "')");
             for (std::size_t i = 0; i < fields_.size(); ++i)
                 batch.add(runRows->prepare(i, fields_[i], rewritten_));
             if (++batch.rows == rowsPerPost) postBatch();
         }
         postBatch();
         inserts_.idle();  // for firstRunId
+        return *firstRunId;
+    }
 
-        const auto end = detail::stripped(requiredLine("'.' ending planner " + name));
-        if (end != ".") {
-            detail::logWords(end, words_);
-            if (words_.empty())
-                lines_.fail("expected '.' ending planner " + name +
-                            " or its '<n> progress properties for each run', found an empty line");
-            const auto progressProperties =
-                readProperties(detail::PropertyList::forProgress(),
-                               count(words_[0], "progress properties" + of), "progress property");
-            readProgress(experimentId, plannerId, progressProperties, *firstRunId, runs, of);
-            requiredLine("'.' ending planner " + name);  // unchecked, as the script takes it
-        }
-        return static_cast<std::uint64_t>(runs);
+    // The '.' that ends the block, or the block's progress section and then the '.'.
+    void readPlannerEnd(std::int64_t experimentId, std::int64_t plannerId, const std::string& name,
+                        std::int64_t firstRunId, std::int64_t runs) {
+        const auto ending = "'" + std::string(line::plannerEnd) + "' ending planner " + name;
+        const auto end = detail::stripped(requiredLine(ending));
+        if (end == line::plannerEnd) return;
+        const auto of = " of planner " + name;
+        detail::logWords(end, words_);
+        if (words_.empty())
+            lines_.fail("expected " + ending + " or its " +
+                        std::string(line::progressProperties.shown) + ", found an empty line");
+        const auto progressProperties =
+            readProperties(detail::PropertyList::forProgress(),
+                           count(words_[0], "progress properties" + of), "progress property");
+        readProgress(experimentId, plannerId, progressProperties, firstRunId, runs, of);
+        requiredLine(ending);  // unchecked, as the script takes it
     }
 
     void readProgress(std::int64_t experimentId, std::int64_t plannerId,
                       const detail::PropertyList& properties, std::int64_t firstRunId,
                       std::int64_t runs, const std::string& of) {
-        const auto lines = countLine("'<n> runs' of the progress" + of);
+        const auto lines = countLine(std::string(line::runs.shown) + " of the progress" + of);
         const auto samples =
             std::make_shared<detail::ProgressRows>(tables(), experimentId, plannerId, properties);
         // Lines read but not yet posted: their values, and each line's run id and samples.
@@ -447,20 +464,21 @@ class LogImport {
             if (!lines_.next(text))
                 lines_.fail("the log ends where it should have progress line " +
                             std::to_string(line + 1) + " of " + std::to_string(lines) + of);
-            detail::splitFields(text, ";", samples_);
+            detail::splitFields(text, line::progressSampleEnd, samples_);
             samples_.pop_back();
             // The script looks run j up only for a line with samples.
             if (!samples_.empty() && line >= runs)
                 lines_.fail("progress line " + std::to_string(line + 1) + of +
                             " has no run: the planner has " + std::to_string(runs) + " runs");
             for (const auto sample : samples_) {
-                detail::splitFields(sample, ",", fields_);
+                detail::splitFields(sample, line::progressValueEnd, fields_);
                 fields_.pop_back();
                 if (fields_.size() != properties.size())
                     lines_.fail("a progress sample" + of + " has " +
                                 std::to_string(fields_.size()) + " values for its " +
                                 std::to_string(properties.size()) +
-                                " progress properties (each value ends with ',')");
+                                " progress properties (each value ends with '" +
+                                std::string(line::progressValueEnd) + "')");
                 for (std::size_t i = 0; i < fields_.size(); ++i)
                     batch.add(samples->prepare(i, fields_[i], rewritten_));
             }
@@ -510,20 +528,11 @@ class ForeignKeysOff {
 
 }  // namespace
 
-ImportedLog ResultStore::importLog(const std::filesystem::path& log) {
+ImportedLog importLog(ResultStore& store, const std::filesystem::path& log) {
     detail::LogLines lines(log);
-    const ForeignKeysOff foreignKeysOff(db());
-    const sqlite::RollbackJournal journal(db());
-    try {
-        sqlite::Transaction transaction(db());
-        const auto imported = LogImport(*tables_, lines).read();
-        detail::rebuildOmplViews(db());
-        transaction.commit();
-        return imported;
-    } catch (...) {
-        tables_->forget();  // the rollback undid columns the cache holds
-        throw;
-    }
+    const ForeignKeysOff foreignKeysOff(store.db());
+    return detail::addInBulk(*store.tables_,
+                             [&] { return LogImport(*store.tables_, lines).read(); });
 }
 
 }  // namespace bench_mpi

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <cstring>
 
-#include "bench_mpi/results.hpp"
+#include "bench_mpi/ompl_log.hpp"
 
 namespace bench_mpi::detail {
 

@@ -1,4 +1,4 @@
-// ResultStore::writeLog: one experiment as an OMPL 1.5.2 log (spec 1.2), written so that
+// writeLog: one experiment as an OMPL 1.5.2 log (spec 1.2), written so that
 // ompl_benchmark_statistics reads back exactly the rows of this database.
 
 #include <sqlite3.h>
@@ -13,16 +13,19 @@
 #include <string_view>
 #include <type_traits>
 
-#include "bench_mpi/results.hpp"
-#include "bench_mpi/sqlite.hpp"
+#include "bench_mpi/ompl_log.hpp"
 #include "insert_thread.hpp"
-#include "log_text.hpp"
-#include "property_column.hpp"
-#include "schema.hpp"
+#include "log_grammar.hpp"
+#include "results/log_text.hpp"
+#include "results/property_column.hpp"
+#include "results/schema.hpp"
+#include "results/stored_values.hpp"
 
 namespace bench_mpi {
 
 namespace {
+
+namespace line = detail::line;
 
 std::string shortestReal(double value) {
     char buffer[64];
@@ -142,6 +145,12 @@ class LogOutput {
         char text[24];
         buffer_.append(text, std::to_chars(text, text + sizeof text, value).ptr);
         return *this;
+    }
+
+    // A line of the log's grammar with its value.
+    template <class Value>
+    void write(const detail::LogLine& line, const Value& value) {
+        *this << line.before << value << line.after << '\n';
     }
 
     // Column `column` of `row`, as the reader stores it back. Read as one sqlite3_value: each
@@ -314,9 +323,10 @@ void writeExperimentProperties(sqlite3* db, std::int64_t experimentId, LogOutput
             db, "SELECT " + sqlite::quotedIdentifier(name) + " FROM experiments WHERE id = ?");
         value.bind(1, experimentId).step();
         const auto valueText = detail::oneLineField(out.valueText(value, 0));
-        if (!valueText.empty()) lines.push_back(name + " " + type + " = " + valueText);
+        if (!valueText.empty())
+            lines.push_back(detail::experimentPropertyLine(name, type, valueText));
     }
-    out << lines.size() << " experiment properties\n";
+    out.write(line::experimentProperties, lines.size());
     for (const auto& line : lines) out << line << '\n';
 }
 
@@ -324,12 +334,12 @@ void writeEnums(sqlite3* db, LogOutput& out) {
     sqlite::Statement names(db, "SELECT DISTINCT name FROM enums ORDER BY name <> 'status', name");
     std::vector<std::string> enumNames;
     while (names.step()) enumNames.push_back(names.columnText(0));
-    out << enumNames.size() << " enum type\n";
+    out.write(line::enumCount, enumNames.size());
     sqlite::Statement values(db, "SELECT description FROM enums WHERE name = ? ORDER BY value");
     for (const auto& name : enumNames) {
         out << name;
         values.restartUnbound().bind(1, name);
-        while (values.step()) out << '|' << values.columnView(0);
+        while (values.step()) out << line::enumSeparator << values.columnView(0);
         out << '\n';
     }
 }
@@ -342,7 +352,7 @@ void writeCommonProperties(const std::string& settings, LogOutput& out) {
          start = end + 2, end = settings.find("\n;", start))
         lines.push_back(settings.substr(start, end - start));
     if (start < settings.size()) lines.push_back(settings.substr(start));
-    out << lines.size() << " common properties\n";
+    out.write(line::commonProperties, lines.size());
     for (const auto& line : lines) out << line << '\n';
 }
 
@@ -356,9 +366,9 @@ struct PlannerRuns {
 void writeSample(const sqlite::Statement& sample, std::size_t columns, LogOutput& out) {
     for (std::size_t i = 1; i <= columns; ++i) {
         out.value(sample, static_cast<int>(i));
-        out << ',';
+        out << line::progressValueEnd;
     }
-    out << ';';
+    out << line::progressSampleEnd;
 }
 
 // Each run's samples in the order they were stored (rowid). They are read through the progress
@@ -402,9 +412,9 @@ void writePlannerBlock(sqlite3* db, std::int64_t experimentId, const PlannerRuns
     config.restartUnbound();
 
     const auto runColumns = plannerColumns(db, experimentId, planner.plannerId, "run", "runs");
-    out << runColumns.size() << " properties for each run\n";
+    out.write(line::runProperties, runColumns.size());
     writeHeader(out, runColumns);
-    out << planner.count << " runs\n";
+    out.write(line::runs, planner.count);
 
     // The id bounds let SQLite read only the rows between them (all of them, if the planners'
     // runs are interleaved).
@@ -422,7 +432,7 @@ void writePlannerBlock(sqlite3* db, std::int64_t experimentId, const PlannerRuns
         runIds.push_back(runs.columnInt(0));
         for (std::size_t i = 0; i < runColumns.size(); ++i) {
             out.value(runs, static_cast<int>(i) + 1);
-            out << "; ";
+            out << line::runValueEnd;
         }
         out << '\n';
     }
@@ -430,56 +440,58 @@ void writePlannerBlock(sqlite3* db, std::int64_t experimentId, const PlannerRuns
     const auto progressColumns =
         plannerColumns(db, experimentId, planner.plannerId, "progress", "progress");
     if (!progressColumns.empty()) {
-        out << progressColumns.size() << " progress properties for each run\n";
+        out.write(line::progressProperties, progressColumns.size());
         writeHeader(out, progressColumns);
-        out << runIds.size() << " runs\n";
+        out.write(line::runs, runIds.size());
         writeProgress(db, runIds, progressColumns, out);
     }
-    out << ".\n";
+    out << line::plannerEnd << '\n';
 }
 
 }  // namespace
 
-void ResultStore::writeLog(std::int64_t experimentId, std::ostream& stream) const {
-    const sqlite::ReadTransaction transaction(db());
-    LogOutput out(db(), stream);
+void writeLog(const ResultStore& store, std::int64_t experimentId, std::ostream& stream) {
+    const sqlite::ReadTransaction transaction(store.db());
+    LogOutput out(store.db(), stream);
     sqlite::Statement experiment(
-        db(),
+        store.db(),
         "SELECT name, totaltime, timelimit, memorylimit, runcount, version, "
         "hostname, cpuinfo, date, seed, setup FROM experiments WHERE id = ?");
     experiment.bind(1, experimentId);
     if (!experiment.step())
-        throw StoreError(file_.string() + ": no experiment with id " +
+        throw StoreError(store.file_.string() + ": no experiment with id " +
                          std::to_string(experimentId));
 
     // The store keeps these fields as the log needs them (see storedExperiment), and the
     // version as "OMPL <v>", which the reader rebuilds from "OMPL version <v>".
     auto version = experiment.columnView(5);
     if (version.substr(0, 5) == "OMPL ") version.remove_prefix(5);
-    out << "OMPL version " << version << '\n';
-    out << "Experiment " << experiment.columnView(0) << '\n';
-    writeExperimentProperties(db(), experimentId, out);
-    out << "Running on " << experiment.columnView(6) << "\nStarting at ";
+    out.write(line::version, version);
+    out.write(line::experiment, experiment.columnView(0));
+    writeExperimentProperties(store.db(), experimentId, out);
+    out.write(line::host, experiment.columnView(6));
+    out << line::date.before;
     out.value(experiment, 8);
-    out << "\n<<<|\n" << experiment.columnView(10) << "|>>>\n";
-    out << "<<<|\n" << experiment.columnView(7) << "|>>>\n";
-    out << experiment.columnView(9) << " is the random seed\n";
-    out << preambleNumber(experiment, 2) << " seconds per run\n";
-    out << preambleNumber(experiment, 3) << " MB per run\n";
-    out << experiment.columnInt(4) << " runs per planner\n";
-    out << preambleNumber(experiment, 1) << " seconds spent to collect the data\n";
+    out << line::date.after << '\n';
+    for (const int block : {10, 7})  // setup, then CPU
+        out << line::blockStart << '\n' << experiment.columnView(block) << line::blockEnd << '\n';
+    out.write(line::seed, experiment.columnView(9));
+    out.write(line::timeLimit, preambleNumber(experiment, 2));
+    out.write(line::memoryLimit, preambleNumber(experiment, 3));
+    out.write(line::runCount, experiment.columnInt(4));
+    out.write(line::totalTime, preambleNumber(experiment, 1));
     experiment.restartUnbound();
-    writeEnums(db(), out);
+    writeEnums(store.db(), out);
 
     // Runs in task order when bench_mpi recorded task ids, else in the order they arrived.
     std::string runOrder = "id";
-    for (const auto& column : detail::tableColumns(db(), "runs"))
+    for (const auto& column : detail::tableColumns(store.db(), "runs"))
         if (detail::columnKey(column.name) == "task_id")
             runOrder = sqlite::quotedIdentifier(column.name) + ", id";
 
     // Every planner's count and id bounds in one pass over the runs.
     sqlite::Statement planners(
-        db(),
+        store.db(),
         "SELECT plannerid, COUNT(*), MIN(id), MAX(id) FROM runs WHERE experimentid "
         "= ? GROUP BY plannerid ORDER BY plannerid");
     planners.bind(1, experimentId);
@@ -487,12 +499,12 @@ void ResultStore::writeLog(std::int64_t experimentId, std::ostream& stream) cons
     while (planners.step())
         plannerRuns.push_back({planners.columnInt(0), planners.columnInt(1), planners.columnInt(2),
                                planners.columnInt(3)});
-    out << plannerRuns.size() << " planners\n";
+    out.write(line::plannerCount, plannerRuns.size());
     for (const PlannerRuns& planner : plannerRuns)
-        writePlannerBlock(db(), experimentId, planner, runOrder, out);
+        writePlannerBlock(store.db(), experimentId, planner, runOrder, out);
     out.finish();
     if (!stream)
-        throw StoreError(file_.string() + ": cannot write the log of experiment " +
+        throw StoreError(store.file_.string() + ": cannot write the log of experiment " +
                          std::to_string(experimentId));
 }
 

@@ -1,20 +1,21 @@
-// ResultStore::mergeDatabase: every row of another database of OMPL's schema added to this
-// one, with new ids. Experiments, runs and progress rows keep every column (the columns this
-// database lacks are added with their declared types); planner configurations are shared by
-// name and settings, and machines (bench_nodes) as nodeId() shares them; runs get ids after
-// this database's, shifted by one offset, so that progress, console and planner-property rows
-// follow them without a table of ids.
+// mergeDatabase: every row of another database of OMPL's schema added to a store, with new
+// ids. Experiments, runs and progress rows keep every column (the columns this database lacks
+// are added with their declared types); run and progress values are stored as a run's are
+// (stored_values.hpp); planner configurations are shared by name and settings, and machines
+// (bench_nodes) as nodeId() shares them; runs get ids after this database's, shifted by one
+// offset, so that progress, console and planner-property rows follow them without a table of
+// ids.
 
 #include <map>
 #include <memory>
 
 #include <sqlite3.h>
 
-#include "bench_mpi/results.hpp"
-#include "bench_mpi/sqlite.hpp"
-#include "property_column.hpp"
-#include "schema.hpp"
-#include "store_tables.hpp"
+#include "bench_mpi/merge.hpp"
+#include "results/property_column.hpp"
+#include "results/schema.hpp"
+#include "results/store_tables.hpp"
+#include "results/stored_values.hpp"
 
 namespace bench_mpi {
 
@@ -189,7 +190,7 @@ class DatabaseMerge {
             bindMapped(insert, 3, runs, 2, planners_, "plannerConfigs");
             for (int i = 0; i < static_cast<int>(columns.theirs.size()); ++i) {
                 if (i != nodeColumn) {
-                    insert.bind(i + 4, runs.columnValue(i + 3));
+                    detail::bindStored(insert, i + 4, runs, i + 3, detail::storedRunValue);
                 } else if (runs.columnType(i + 3) != SQLITE_NULL) {
                     const auto node = nodes_.find(runs.columnInt(i + 3));
                     if (node != nodes_.end()) insert.bind(i + 4, node->second);
@@ -217,7 +218,7 @@ class DatabaseMerge {
         while (samples.step()) {
             bindRunId(insert.restartUnbound(), 1, samples, 0);
             for (int i = 0; i < static_cast<int>(columns.theirs.size()); ++i)
-                insert.bind(i + 2, samples.columnValue(i + 1));
+                detail::bindStored(insert, i + 2, samples, i + 1, detail::storedProgressValue);
             insert.run();
             ++merged_.progressRows;
         }
@@ -285,11 +286,11 @@ class DatabaseMerge {
 
 }  // namespace
 
-MergedDatabase ResultStore::mergeDatabase(const std::filesystem::path& other) {
+MergedDatabase mergeDatabase(ResultStore& store, const std::filesystem::path& other) {
     std::error_code error;
     if (!std::filesystem::is_regular_file(other, error))
         throw StoreError("database " + other.string() + " does not exist");
-    if (std::filesystem::equivalent(other, file_, error))
+    if (std::filesystem::equivalent(other, store.file_, error))
         throw StoreError("cannot merge database " + other.string() + " into itself");
     const auto database = sqlite::Database::open(other, sqlite::Database::Access::ReadOnly);
     sqlite3* source = database.handle();
@@ -303,19 +304,11 @@ MergedDatabase ResultStore::mergeDatabase(const std::filesystem::path& other) {
         throw;
     }
 
-    const sqlite::RollbackJournal journal(db());
-    try {
-        sqlite::Transaction transaction(db());
+    return detail::addInBulk(*store.tables_, [&] {
         sqlite::execute(source, "BEGIN");  // one snapshot of the other, if it is written
-        const auto merged =
-            DatabaseMerge(*tables_, source, std::filesystem::absolute(other).string()).run();
-        detail::rebuildOmplViews(db());
-        transaction.commit();
-        return merged;
-    } catch (...) {
-        tables_->forget();  // the rollback undid columns the cache holds
-        throw;
-    }
+        return DatabaseMerge(*store.tables_, source, std::filesystem::absolute(other).string())
+            .run();
+    });
 }
 
 }  // namespace bench_mpi
