@@ -1,4 +1,4 @@
-// ResultStore::mergeDatabase: the databases of separate jobs (one per Slurm array task, say)
+// mergeDatabase: the databases of separate jobs (one per Slurm array task, say)
 // become one, which ompl_benchmark_statistics and Planner Arena read.
 
 #include <gtest/gtest.h>
@@ -18,6 +18,7 @@ using test::queryRows;
 using test::queryValue;
 using test::ScratchDir;
 using test::testData;
+using test::typedRows;
 using Rows = std::vector<std::vector<std::string>>;
 
 ExperimentRow experimentRow(const std::string& host) {
@@ -185,6 +186,27 @@ TEST(DatabaseMerge, DatabasesTheScriptMadeMergeIntoWhatTheScriptMakesOfAllTheirL
     // first status enum kept: everything as the script makes it of the two logs at once.
     EXPECT_EQ(test::differencesFrom(merged, test::scriptDatabase("both.db", logs, scratch)),
               std::vector<std::string>{});
+}
+
+// Values another program wrote, which no run a worker sends and no log can hold, are stored
+// as a run's values are: line breaks become spaces, "; " in a run value ", ", ',' and ';' in
+// a progress value spaces, and '' NULL.
+TEST(DatabaseMerge, ValuesAreStoredAsARunsValuesAre) {
+    ScratchDir scratch;
+    const auto other = arrayTaskDatabase(scratch, "node1", 0, "0.25");
+    queryRows(other,
+              "UPDATE runs SET simplification_time = 'a; b' || char(10) || 'c' WHERE task_id = 0");
+    queryRows(other, "UPDATE runs SET simplification_time = '' WHERE task_id = 1");
+    queryRows(other, "UPDATE progress SET best_cost = '1,5;2' WHERE best_cost IS NULL");
+    const auto merged = scratch.path() / "merged.db";
+    {
+        auto store = ResultStore::create(merged);
+        mergeDatabase(store, other);
+    }
+    EXPECT_EQ(typedRows(merged, "SELECT simplification_time FROM runs ORDER BY task_id"),
+              (Rows{{"t:'a, b c'"}, {"NULL"}, {"r:0.001"}}));
+    EXPECT_EQ(typedRows(merged, "SELECT best_cost FROM progress ORDER BY time"),
+              (Rows{{"t:'1 5 2'"}, {"r:0.5"}}));
 }
 
 TEST(DatabaseMerge, AFailedMergeLeavesTheDatabaseAsItWas) {
