@@ -6,9 +6,12 @@ set -euo pipefail
 packages=(
     # build and test tools
     cmake g++ make pkg-config libgtest-dev libgmock-dev libbenchmark-dev clang-format python3
+    # the statistics tests' oracle (/usr/bin/python3 with scipy and numpy)
+    python3-scipy
     # libraries bench_mpi links
     libompl-dev libfcl-dev libassimp-dev libeigen3-dev libopenmpi-dev openmpi-bin
     libsqlite3-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+    libboost-dev  # Boost.Math's distributions (header-only) for the statistics
     libcli11-dev
     # OMPL's reference log reader (ompl_benchmark_statistics), the sqlite3 shell, lscpu
     ompl-demos sqlite3 util-linux procps

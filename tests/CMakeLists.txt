@@ -28,7 +28,7 @@ target_link_libraries(bench_mpi_test_problems PUBLIC bench_mpi_test_support benc
 # One test program per module: tests/unit/<module>/*.cpp, labelled "unit" (the sanitizer
 # build runs exactly these). SERIAL: its tests time things and run alone.
 function(bench_mpi_unit_test module)
-    cmake_parse_arguments(T "SERIAL" "" "" ${ARGN})
+    cmake_parse_arguments(T "SERIAL" "" "PROPERTIES" ${ARGN})
     file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${module}/*.cpp)
     if(NOT sources)
         return()
@@ -44,11 +44,21 @@ function(bench_mpi_unit_test module)
     target_link_libraries(${module}_test PRIVATE bench_mpi_${module} bench_mpi_test_support
         GTest::gtest_main bench_mpi_warnings ${T_UNPARSED_ARGUMENTS})
     gtest_discover_tests(${module}_test TEST_PREFIX "${module}."
-        PROPERTIES LABELS unit RUN_SERIAL ${T_SERIAL}
+        PROPERTIES LABELS unit RUN_SERIAL ${T_SERIAL} ${T_PROPERTIES}
         DISCOVERY_TIMEOUT 60)
 endfunction()
 
 bench_mpi_unit_test(records)
+# The statistics' oracle: Debian's python3-scipy (not a python3 that PATH may find first)
+# writes its cases once for all the statistics tests.
+set(BENCH_MPI_SCIPY_CASES_FILE ${CMAKE_CURRENT_BINARY_DIR}/statistics_scipy_cases.tsv)
+add_test(NAME statistics.scipy_cases COMMAND /usr/bin/python3
+    ${CMAKE_CURRENT_SOURCE_DIR}/unit/statistics/scipy_cases.py ${BENCH_MPI_SCIPY_CASES_FILE})
+set_tests_properties(statistics.scipy_cases PROPERTIES LABELS unit
+    FIXTURES_SETUP statistics_scipy_cases)
+bench_mpi_unit_test(statistics PROPERTIES FIXTURES_REQUIRED statistics_scipy_cases)
+target_compile_definitions(statistics_test PRIVATE
+    BENCH_MPI_SCIPY_CASES_FILE="${BENCH_MPI_SCIPY_CASES_FILE}")
 bench_mpi_unit_test(config)
 bench_mpi_unit_test(matrix)
 bench_mpi_unit_test(geometry)

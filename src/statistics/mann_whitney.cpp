@@ -115,7 +115,8 @@ double varghaDelaneyA12(const std::vector<double>& x, const std::vector<double>&
 }
 
 EffectSize effectSizeOfA12(double a12) {
-    const double distance = std::abs(a12 - 0.5);
+    // A12 is a ratio of integers: 71/100 is large although 0.71 - 0.5 < 0.21 in doubles.
+    const double distance = std::abs(a12 - 0.5) + 1e-12;
     if (distance >= 0.21) {
         return EffectSize::Large;
     }

@@ -1,0 +1,147 @@
+#!/usr/bin/python3
+"""Data sets and scipy's statistics of them, for statistics_test's oracle test.
+
+Usage: /usr/bin/python3 scipy_cases.py OUTPUT (Debian's python3-scipy and numpy). CTest runs it
+before the statistics tests. Writes one case a line, tab-separated:
+the kind, its inputs, then scipy's results; a list of numbers is comma-separated ("-" when
+empty), "none" stands for no value. Numbers are repr()s, so they read back exactly.
+The data are random (a fixed seed) and include small
+samples, ties, all-equal samples, k = 0, k = n, n = 0 and empty samples.
+"""
+
+import math
+import random
+import sys
+
+import numpy
+import scipy.stats
+from scipy.stats import _mannwhitneyu
+
+
+def numbers(values):
+    return ",".join(repr(float(v)) for v in values) if len(values) else "-"
+
+
+def emit(*fields):
+    OUTPUT.write("\t".join(str(f) for f in fields) + "\n")
+
+
+def sample(rng, size):
+    """Run times: continuous, rounded (ties), from a few values, or all equal."""
+    shape = rng.choice(["continuous", "rounded", "few", "equal"])
+    if shape == "continuous":
+        return [rng.lognormvariate(0, 1) for _ in range(size)]
+    if shape == "rounded":
+        return [round(rng.lognormvariate(0, 1), 1) for _ in range(size)]
+    if shape == "few":
+        return [float(rng.randint(1, 4)) for _ in range(size)]
+    return [2.5] * size
+
+
+def size(rng):
+    return rng.choice([rng.randint(0, 10), rng.randint(1, 30), rng.randint(1, 300)])
+
+
+def wilson_cases(rng):
+    for _ in range(300):
+        n = size(rng)
+        k = rng.choice([0, n, rng.randint(0, n)])
+        if n == 0:
+            emit("wilson", k, n, "none", "none")
+            continue
+        interval = scipy.stats.binomtest(k, n).proportion_ci(method="wilson")
+        emit("wilson", k, n, repr(interval.low), repr(interval.high))
+
+
+def median_cases(rng):
+    for _ in range(300):
+        values = sample(rng, size(rng))
+        if not values:
+            emit("median", "-", "none", "none", "none")
+            continue
+        m = len(values)
+        # The largest j with P(B <= j-1) <= 0.025, B ~ Binomial(m, 1/2), counted up.
+        j = 0
+        while j + 1 <= m and scipy.stats.binom.cdf(j, m, 0.5) <= 0.025:
+            j += 1
+        ordered = sorted(values)
+        low, high = (repr(ordered[j - 1]), repr(ordered[m - j])) if j >= 1 else ("none", "none")
+        emit("median", numbers(values), repr(float(numpy.median(values))), low, high)
+
+
+def mean_cases(rng):
+    for _ in range(300):
+        values = sample(rng, size(rng))
+        if not values:
+            emit("mean", "-", "none", "none", "none")
+            continue
+        mean = float(numpy.mean(values))
+        if len(values) < 2:
+            emit("mean", numbers(values), repr(mean), "none", "none")
+            continue
+        sem = scipy.stats.sem(values)
+        if sem == 0:
+            low, high = mean, mean
+        else:
+            low, high = scipy.stats.t.interval(0.95, len(values) - 1, loc=mean, scale=sem)
+        emit("mean", numbers(values), repr(mean), repr(float(low)), repr(float(high)))
+
+
+def box_cases(rng):
+    for _ in range(300):
+        values = sample(rng, size(rng))
+        if rng.random() < 0.3 and values:
+            values[rng.randrange(len(values))] *= 20  # an outlier
+        if not values:
+            emit("box", "-", "none")
+            continue
+        q1, median, q3 = numpy.percentile(values, [25, 50, 75])
+        reach = 1.5 * (q3 - q1)
+        inside = [v for v in values if q1 - reach <= v <= q3 + reach]
+        outliers = sorted(v for v in values if v < q1 - reach or v > q3 + reach)
+        emit("box", numbers(values), numbers([min(min(inside), q1), q1, median, q3,
+                                              max(max(inside), q3)]), numbers(outliers))
+
+
+def mann_whitney_cases(rng):
+    for _ in range(400):
+        x = sample(rng, max(1, size(rng)))
+        y = sample(rng, max(1, size(rng)))
+        if rng.random() < 0.5:
+            y = [v * rng.choice([0.5, 1.0, 1.5]) for v in y]  # a shift, or none
+        result = scipy.stats.mannwhitneyu(x, y, alternative="two-sided", method="auto")
+        xy = numpy.concatenate([x, y])
+        method = _mannwhitneyu._mwu_choose_method(len(x), len(y), xy, "auto")
+        emit("mannwhitney", numbers(x), numbers(y), repr(float(result.statistic)),
+             repr(float(result.pvalue)), method)
+
+
+def fisher_cases(rng):
+    for _ in range(400):
+        limit = rng.choice([3, 10, 60, 1000])
+        a, b, c, d = (rng.choice([0, rng.randint(0, limit)]) for _ in range(4))
+        pvalue = scipy.stats.fisher_exact([[a, b], [c, d]]).pvalue
+        emit("fisher", a, b, c, d, repr(float(pvalue)))
+
+
+def holm_cases(rng):
+    for _ in range(100):
+        m = rng.randint(0, 12)
+        pvalues = [rng.choice([rng.random(), rng.random() * 0.01, 1.0, 0.04]) for _ in range(m)]
+        order = sorted(range(m), key=lambda i: pvalues[i])
+        adjusted = [0.0] * m
+        # The definition as written: adjusted p(i) = max over j <= i of min(1, (m-j+1) p(j)).
+        for i in range(m):
+            adjusted[order[i]] = max(min(1.0, (m - j) * pvalues[order[j]]) for j in range(i + 1))
+        emit("holm", numbers(pvalues), numbers(adjusted))
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit("usage: scipy_cases.py OUTPUT")
+    RNG = random.Random(20261217)
+    with open(sys.argv[1], "w", encoding="utf-8") as OUTPUT:
+        emit("scipy", scipy.__version__)
+        for cases in (wilson_cases, median_cases, mean_cases, box_cases, mann_whitney_cases,
+                      fisher_cases, holm_cases):
+            cases(RNG)
