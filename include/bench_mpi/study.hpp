@@ -16,6 +16,10 @@
 
 namespace bench_mpi {
 
+namespace detail {
+struct StudyData;
+}
+
 // A database that is missing, unreadable or not of the schema: what() is "<file>: <what>".
 class StudyError : public std::runtime_error {
   public:
@@ -84,8 +88,8 @@ struct Node {
 
 // How many runs had one value of a boolean or enum attribute (or one way of ending).
 struct ValueCount {
-    std::optional<std::int64_t> value;  // nullopt: NULL
-    std::string label;                  // enum label, "true"/"false", "missing" for NULL
+    std::int64_t value = 0;  // as stored; for an ending, its index in Study::endings()
+    std::string label;       // the enum label, "false"/"true", the ending
     std::uint64_t count = 0;
 };
 
@@ -94,7 +98,7 @@ struct ValueCount {
 struct Distribution {
     std::uint64_t missing = 0;
     std::vector<double> values;      // Real, Integer (and Boolean, Enum as numbers): ascending
-    std::vector<ValueCount> counts;  // Boolean, Enum: per value present, ascending, NULL last
+    std::vector<ValueCount> counts;  // Boolean, Enum: per value present, ascending
 };
 
 // The runs of one experiment and one planner (all of that name's configurations).
@@ -166,6 +170,8 @@ class Study {
 
     // The run attribute of that column, or nullptr.
     const Attribute* runAttribute(const std::string& column) const;
+    // A run's planning time: `time`, or MoveIt's `total_time`; nullptr if there is neither.
+    const Attribute* timeAttribute() const;
     // True if runs has bench_mpi's termination column.
     bool hasTermination() const;
     // Every label RunGroup::endings can hold, in order: the termination labels, or
@@ -185,9 +191,8 @@ class Study {
     AbnormalRuns abnormalRuns(std::size_t limit) const;
 
   private:
-    struct Data;
-    explicit Study(std::unique_ptr<Data> data);
-    std::unique_ptr<Data> data_;
+    explicit Study(std::unique_ptr<detail::StudyData> data);
+    std::unique_ptr<detail::StudyData> data_;
 };
 
 // Planner Arena's display name: "geometric_RRTConnect" -> "RRTConnect".

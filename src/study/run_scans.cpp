@@ -1,0 +1,282 @@
+// The passes over runs and progress: SQL selects the columns, C++ buckets the values by
+// experiment and planner as the rows stream by, so memory holds numbers, never rows.
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
+
+#include "bench_mpi/study.hpp"
+#include "study_data.hpp"
+
+namespace bench_mpi {
+
+namespace {
+
+using detail::quoted;
+using detail::Statement;
+
+// The values of one attribute in one bucket, as they arrive.
+class Accumulator {
+  public:
+    explicit Accumulator(const Attribute& attribute) : attribute_(&attribute) {}
+
+    void add(const Statement& row, int column) {
+        const int type = row.columnType(column);
+        if (type != SQLITE_INTEGER && type != SQLITE_FLOAT) {
+            ++missing_;  // NULL, or text in a typed column (ompl_benchmark_statistics' "-inf")
+            return;
+        }
+        if (attribute_->numeric()) {
+            values_.push_back(row.columnDouble(column));
+            return;
+        }
+        if (attribute_->kind != AttributeKind::Boolean && attribute_->kind != AttributeKind::Enum) {
+            ++missing_;  // a text attribute: nothing to aggregate
+            return;
+        }
+        const double value = row.columnDouble(column);
+        if (type == SQLITE_FLOAT && value != std::floor(value)) {
+            ++missing_;
+            return;
+        }
+        ++counts_[type == SQLITE_INTEGER ? row.columnInt(column)
+                                         : static_cast<std::int64_t>(value)];
+    }
+
+    Distribution finish() {
+        Distribution distribution;
+        distribution.missing = missing_;
+        std::sort(values_.begin(), values_.end());
+        distribution.values = std::move(values_);
+        for (const auto& [value, count] : counts_)
+            distribution.counts.push_back({value, labelOf(value), count});
+        return distribution;
+    }
+
+  private:
+    std::string labelOf(std::int64_t value) const {
+        if (attribute_->kind == AttributeKind::Boolean && (value == 0 || value == 1))
+            return value ? "true" : "false";
+        const auto& labels = attribute_->enumLabels;
+        if (value >= 0 && static_cast<std::size_t>(value) < labels.size() &&
+            !labels[static_cast<std::size_t>(value)].empty())
+            return labels[static_cast<std::size_t>(value)];
+        return std::to_string(value);
+    }
+
+    const Attribute* attribute_;
+    std::uint64_t missing_ = 0;
+    std::vector<double> values_;
+    std::map<std::int64_t, std::uint64_t> counts_;
+};
+
+// Finds the (experiment, planner) of each row's ids; runs are stored in long stretches of
+// one experiment and planner, so the last answer is kept.
+class GroupFinder {
+  public:
+    explicit GroupFinder(const detail::StudyData& data) : data_(data) {}
+
+    // False for a run whose experiment or planner configuration is not in the database.
+    bool find(std::int64_t experimentId, std::int64_t plannerId) {
+        if (experimentId == lastExperimentId_ && plannerId == lastPlannerId_) return lastFound_;
+        lastExperimentId_ = experimentId;
+        lastPlannerId_ = plannerId;
+        const auto experiment = data_.experimentIndex.find(experimentId);
+        const auto planner = data_.plannerIndex.find(plannerId);
+        lastFound_ =
+            experiment != data_.experimentIndex.end() && planner != data_.plannerIndex.end();
+        if (lastFound_) group_ = {experiment->second, planner->second};
+        return lastFound_;
+    }
+    std::size_t experiment() const { return group_.first; }
+    std::size_t planner() const { return group_.second; }
+
+  private:
+    const detail::StudyData& data_;
+    std::int64_t lastExperimentId_ = 0, lastPlannerId_ = 0;
+    bool lastFound_ = false;
+    std::pair<std::size_t, std::size_t> group_;
+};
+
+const Attribute& runAttributeOrThrow(const detail::StudyData& data, const std::string& column) {
+    const Attribute* attribute = data.runAttribute(column);
+    if (!attribute)
+        throw StudyError(data.file.string() + ": runs has no column \"" + column + "\"");
+    return *attribute;
+}
+
+// The select-list entry of an optional runs column.
+std::string columnOrNull(const Attribute* attribute) {
+    return attribute ? quoted(attribute->column) : "NULL";
+}
+
+struct GroupAccumulators {
+    std::uint64_t runs = 0;
+    std::vector<std::uint64_t> endings;
+    std::vector<Accumulator> attributes;
+};
+
+}  // namespace
+
+std::vector<RunGroup> Study::runGroups(const std::vector<std::string>& attributeColumns) const {
+    const detail::StudyData& data = *data_;
+    std::vector<const Attribute*> attributes;
+    std::string sql = "SELECT experimentid, plannerid, " + columnOrNull(data.termination) + ", " +
+                      columnOrNull(data.status);
+    for (const std::string& column : attributeColumns) {
+        attributes.push_back(&runAttributeOrThrow(data, column));
+        sql += ", " + quoted(column);
+    }
+    Statement rows(data.connection(), sql + " FROM runs");
+
+    std::map<std::pair<std::size_t, std::size_t>, GroupAccumulators> groups;
+    GroupFinder finder(data);
+    GroupAccumulators* group = nullptr;
+    std::pair<std::size_t, std::size_t> groupKey{SIZE_MAX, SIZE_MAX};
+    while (rows.step()) {
+        if (!finder.find(rows.columnInt(0), rows.columnInt(1))) continue;
+        const std::pair key{finder.experiment(), finder.planner()};
+        if (key != groupKey) {
+            groupKey = key;
+            auto [entry, added] = groups.try_emplace(key);
+            group = &entry->second;
+            if (added) {
+                group->endings.assign(data.endings.size(), 0);
+                for (const Attribute* attribute : attributes)
+                    group->attributes.emplace_back(*attribute);
+            }
+        }
+        ++group->runs;
+        ++group->endings[data.endingOf(data.termination ? rows.columnValue(2) : nullptr,
+                                       data.status ? rows.columnValue(3) : nullptr)];
+        for (std::size_t i = 0; i < attributes.size(); ++i)
+            group->attributes[i].add(rows, static_cast<int>(4 + i));
+    }
+
+    std::vector<RunGroup> result;
+    for (auto& [key, accumulated] : groups) {
+        RunGroup runGroup;
+        runGroup.experiment = key.first;
+        runGroup.planner = key.second;
+        runGroup.runs = accumulated.runs;
+        for (std::size_t i = 0; i < data.endings.size(); ++i)
+            if (accumulated.endings[i] > 0)
+                runGroup.endings.push_back(
+                    {static_cast<std::int64_t>(i), data.endings[i], accumulated.endings[i]});
+        for (Accumulator& attribute : accumulated.attributes)
+            runGroup.attributes.push_back(attribute.finish());
+        result.push_back(std::move(runGroup));
+    }
+    return result;
+}
+
+std::vector<NodeDistribution> Study::byNode(const std::string& attributeColumn) const {
+    const detail::StudyData& data = *data_;
+    const Attribute& attribute = runAttributeOrThrow(data, attributeColumn);
+    const Attribute* node = data.runAttribute("node_id");
+    Statement rows(data.connection(), "SELECT experimentid, plannerid, " + columnOrNull(node) +
+                                          ", " + quoted(attributeColumn) + " FROM runs");
+    // Key: experiment, planner, whether there is a node, its id.
+    std::map<std::tuple<std::size_t, std::size_t, bool, std::int64_t>, Accumulator> buckets;
+    GroupFinder finder(data);
+    while (rows.step()) {
+        if (!finder.find(rows.columnInt(0), rows.columnInt(1))) continue;
+        const bool hasNode = rows.columnType(2) == SQLITE_INTEGER;
+        const auto key = std::tuple{finder.experiment(), finder.planner(), hasNode,
+                                    hasNode ? rows.columnInt(2) : 0};
+        buckets.try_emplace(key, attribute).first->second.add(rows, 3);
+    }
+    std::vector<NodeDistribution> result;
+    for (auto& [key, bucket] : buckets) {
+        const auto& [experiment, planner, hasNode, nodeId] = key;
+        result.push_back(
+            {experiment, planner, hasNode ? std::optional(nodeId) : std::nullopt, bucket.finish()});
+    }
+    return result;
+}
+
+void Study::forEachProgressSample(const std::string& attributeColumn,
+                                  const std::function<void(const ProgressSample&)>& visit) const {
+    const detail::StudyData& data = *data_;
+    const bool known = std::any_of(
+        data.progressAttributes.begin(), data.progressAttributes.end(),
+        [&](const Attribute& attribute) { return attribute.column == attributeColumn; });
+    if (!known)
+        throw StudyError(data.file.string() + ": progress has no column \"" + attributeColumn +
+                         "\"");
+    // progress's primary key (runid, time) gives the order; each run is found by its rowid.
+    Statement rows(data.connection(),
+                   "SELECT progress.runid, progress.time, progress." + quoted(attributeColumn) +
+                       ", runs.experimentid, runs.plannerid FROM progress JOIN runs ON runs.id = "
+                       "progress.runid ORDER BY progress.runid, progress.time");
+    GroupFinder finder(data);
+    ProgressSample sample;
+    while (rows.step()) {
+        if (!finder.find(rows.columnInt(3), rows.columnInt(4))) continue;
+        sample.experiment = finder.experiment();
+        sample.planner = finder.planner();
+        sample.runId = rows.columnInt(0);
+        sample.time = rows.columnDouble(1);
+        const int type = rows.columnType(2);
+        sample.value = type == SQLITE_INTEGER || type == SQLITE_FLOAT
+                           ? std::optional(rows.columnDouble(2))
+                           : std::nullopt;
+        visit(sample);
+    }
+}
+
+AbnormalRuns Study::abnormalRuns(std::size_t limit) const {
+    const detail::StudyData& data = *data_;
+    AbnormalRuns result;
+    if (!data.termination && !data.status) return result;
+    const Attribute* node = data.runAttribute("node_id");
+    const bool hasConsole = [&] {
+        Statement find(
+            data.connection(),
+            "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'bench_console'");
+        return find.step();
+    }();
+    // SQL picks the candidates (anything not completed), endingOf decides as runGroups does.
+    std::vector<std::string> conditions;
+    if (data.termination)
+        conditions.push_back("(termination IS NOT NULL AND termination IS NOT " +
+                             std::to_string(data.completedEnding) + ")");
+    if (data.status && data.crashStatus)
+        conditions.push_back("(" + std::string(data.termination ? "termination IS NULL AND " : "") +
+                             "status = " + std::to_string(*data.crashStatus) + ")");
+    std::string sql =
+        "SELECT runs.id, experimentid, plannerid, " + columnOrNull(data.termination) + ", " +
+        columnOrNull(data.status) + ", " + columnOrNull(node) + ", " +
+        (hasConsole ? "bench_console.output" : "NULL") + " FROM runs" +
+        (hasConsole ? " LEFT JOIN bench_console ON bench_console.runid = runs.id" : "") + " WHERE ";
+    for (std::size_t i = 0; i < conditions.size(); ++i) sql += (i ? " OR " : "") + conditions[i];
+    Statement rows(data.connection(), sql + " ORDER BY runs.id");
+    GroupFinder finder(data);
+    while (rows.step()) {
+        if (!finder.find(rows.columnInt(1), rows.columnInt(2))) continue;
+        const std::size_t ending = data.endingOf(data.termination ? rows.columnValue(3) : nullptr,
+                                                 data.status ? rows.columnValue(4) : nullptr);
+        if (ending == data.completedEnding || ending == data.missingEnding) continue;
+        ++result.total;
+        if (result.first.size() >= limit) continue;
+        AbnormalRun run;
+        run.runId = rows.columnInt(0);
+        run.experiment = finder.experiment();
+        run.planner = finder.planner();
+        run.ending = data.endings[ending];
+        if (rows.columnType(4) == SQLITE_INTEGER) {
+            const std::int64_t status = rows.columnInt(4);
+            const auto& labels = data.status->enumLabels;
+            run.status = status >= 0 && static_cast<std::size_t>(status) < labels.size()
+                             ? labels[static_cast<std::size_t>(status)]
+                             : std::to_string(status);
+        }
+        if (rows.columnType(5) == SQLITE_INTEGER) run.nodeId = rows.columnInt(5);
+        run.console = rows.columnText(6);
+        result.first.push_back(std::move(run));
+    }
+    return result;
+}
+
+}  // namespace bench_mpi
