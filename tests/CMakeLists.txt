@@ -57,6 +57,15 @@ bench_mpi_unit_test(planners bench_mpi_problem bench_mpi_run bench_mpi_test_prob
 bench_mpi_unit_test(run SERIAL bench_mpi_test_problems)
 bench_mpi_unit_test(results SQLite::SQLite3)
 bench_mpi_unit_test(recorder SQLite::SQLite3)
+bench_mpi_unit_test(study SQLite::SQLite3)
+if(TARGET study_test)
+    # The study tests make their databases with the results module and its test tools.
+    target_sources(study_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/results/results_test_tools.cpp)
+    target_include_directories(study_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/results)
+    target_compile_definitions(study_test PRIVATE
+        BENCH_MPI_ROUNDTRIP_CHECK="$<TARGET_FILE:ompl_roundtrip_check>"
+        BENCH_MPI_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+endif()
 bench_mpi_unit_test(mpi)
 bench_mpi_unit_test(cli)
 bench_mpi_unit_test(sandbox SERIAL bench_mpi_run bench_mpi_test_problems)
