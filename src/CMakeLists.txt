@@ -15,6 +15,7 @@ endfunction()
 # Bottom to top: each module depends only on modules listed before it.
 add_subdirectory(records)
 add_subdirectory(statistics)
+add_subdirectory(comparison)
 add_subdirectory(wire)
 add_subdirectory(config)
 add_subdirectory(matrix)

@@ -59,6 +59,7 @@ set_tests_properties(statistics.scipy_cases PROPERTIES LABELS unit
 bench_mpi_unit_test(statistics PROPERTIES FIXTURES_REQUIRED statistics_scipy_cases)
 target_compile_definitions(statistics_test PRIVATE
     BENCH_MPI_SCIPY_CASES_FILE="${BENCH_MPI_SCIPY_CASES_FILE}")
+bench_mpi_unit_test(comparison)
 bench_mpi_unit_test(config)
 bench_mpi_unit_test(matrix)
 bench_mpi_unit_test(geometry)

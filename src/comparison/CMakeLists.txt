@@ -1,0 +1,1 @@
+bench_mpi_module(comparison SOURCES compare_planners.cpp DEPENDS bench_mpi_statistics)
