@@ -1,10 +1,11 @@
 #pragma once
 // The bench_mpi command line: `bench_mpi [options] job.cfg`, `bench_mpi --dry-run job.cfg`,
 // `bench_mpi check job.cfg [--path FILE]`, `bench_mpi import DB LOG...`, `bench_mpi merge DB
-// OTHER.db...`. Exit status: 0 success, 1 a check found invalid states, the run failed at run
-// time or a database could not be written, 2 a usage or job error (nothing was written) or a
-// malformed log (import keeps the logs before it), 3 the job was stopped by a signal before it
-// was done (run it again with --resume to go on).
+// OTHER.db...`, `bench_mpi compare BASE.db NEW.db`. Exit status: 0 success, 1 a check found
+// invalid states, the run failed at run time, a database could not be written or compare found
+// a significant regression, 2 a usage or job error (nothing was written), a malformed log
+// (import keeps the logs before it) or a database compare cannot read, 3 the job was stopped by
+// a signal before it was done (run it again with --resume to go on).
 
 #include <filesystem>
 #include <optional>
@@ -16,7 +17,7 @@
 
 namespace bench_mpi {
 
-enum class Command { Run, DryRun, Check, ListPlanners, Help, Version, Import, Merge };
+enum class Command { Run, DryRun, Check, ListPlanners, Help, Version, Import, Merge, Compare };
 
 struct CommandLine {
     Command command = Command::Run;
@@ -30,7 +31,8 @@ struct CommandLine {
     // --plugin PATH, repeatable: planner plugins on top of the job's own, in the order given.
     // Made absolute when parsed, so that they mean the same on every rank.
     std::vector<std::filesystem::path> plugins;
-    // import DB LOG... and merge DB OTHER.db...: the database and what goes into it.
+    // import DB LOG... and merge DB OTHER.db...: the database and what goes into it;
+    // compare BASE.db NEW.db: BASE.db, then NEW.db.
     std::filesystem::path database;
     std::vector<std::filesystem::path> inputs;
     // Help: the help of the command asked about (bench_mpi --help, bench_mpi check --help, ...).

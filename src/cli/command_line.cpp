@@ -32,7 +32,7 @@ class HelpFormatter : public CLI::Formatter {
 
 // bench_mpi's command tree, each option bound to its field of one CommandLine. The top-level
 // command is the run (with --dry-run, --list-planners and --version as its other modes);
-// check, import and merge are subcommands.
+// check, import, merge and compare are subcommands.
 class CommandParser {
   public:
     explicit CommandParser(CommandLine& commandLine);
@@ -44,7 +44,9 @@ class CommandParser {
     std::string topLevelHelp() const { return app_.help(); }
 
   private:
-    std::array<const CLI::App*, 4> allCommands() const { return {&app_, check_, import_, merge_}; }
+    std::array<const CLI::App*, 5> allCommands() const {
+        return {&app_, check_, import_, merge_, compare_};
+    }
     // The subcommand given, else the top-level command.
     const CLI::App& commandGiven() const;
     std::string commandName(const CLI::App& command) const;
@@ -60,6 +62,7 @@ class CommandParser {
     CLI::App* check_ = nullptr;
     CLI::App* import_ = nullptr;
     CLI::App* merge_ = nullptr;
+    CLI::App* compare_ = nullptr;
     CLI::Option* jobOfRun_ = nullptr;
     CLI::Option* dryRun_ = nullptr;
     CLI::Option* listPlanners_ = nullptr;
@@ -89,7 +92,7 @@ CommandParser::CommandParser(CommandLine& commandLine) : commandLine_(commandLin
         "Usage: bench_mpi [OPTIONS] JOB.cfg\n"
         "       bench_mpi --dry-run [--plugin LIB.so]... JOB.cfg\n"
         "       bench_mpi --list-planners [--plugin LIB.so]...\n"
-        "       bench_mpi check|import|merge ...  (see bench_mpi SUBCOMMAND --help)\n");
+        "       bench_mpi SUBCOMMAND ...  (the subcommands below; bench_mpi SUBCOMMAND --help)\n");
     app_.footer(
         "Exit status: 0 done; 1 the run failed at run time (the message says why; the\n"
         "database keeps every run stored before); 2 a usage or job error (nothing written);\n"
@@ -173,6 +176,21 @@ CommandParser::CommandParser(CommandLine& commandLine) : commandLine_(commandLin
         ->add_option_function<std::vector<std::string>>("OTHER.db", setInputs,
                                                         "the databases to add")
         ->type_name("");
+    compare_ = app_.add_subcommand("compare", "what changed significantly between two studies");
+    formatter_->setUsage(compare_, "Usage: bench_mpi compare BASE.db NEW.db\n");
+    compare_->footer(
+        "Matches experiments and planners by name; per pair: success (Fisher's exact test),\n"
+        "median time and final cost (Mann-Whitney U, Vargha-Delaney A12), Holm-corrected per\n"
+        "experiment and measure (docs/statistics.md).\n"
+        "Exit status: 0 no significant regression; 1 something got significantly worse;\n"
+        "2 a usage error, a database that cannot be read, or nothing in common.");
+    compare_->add_option_function<std::string>("BASE.db", setDatabase, "the study before")
+        ->type_name("");
+    compare_
+        ->add_option_function<std::string>(
+            "NEW.db", [this](const std::string& next) { commandLine_.inputs = {next}; },
+            "the study after")
+        ->type_name("");
     app_.require_subcommand(0, 1);
 }
 
@@ -195,7 +213,7 @@ void CommandParser::parse(const std::vector<std::string>& arguments) {
 }
 
 const CLI::App& CommandParser::commandGiven() const {
-    for (const CLI::App* subcommand : {check_, import_, merge_})
+    for (const CLI::App* subcommand : {check_, import_, merge_, compare_})
         if (subcommand->parsed()) return *subcommand;
     return app_;
 }
@@ -241,6 +259,12 @@ void CommandParser::rejectTopLevelArguments(const CLI::App& subcommand) const {
 
 void CommandParser::chooseCommand() {
     const CLI::App& command = commandGiven();
+    if (&command == compare_) {
+        commandLine_.command = Command::Compare;
+        if (commandLine_.database.empty() || commandLine_.inputs.empty())
+            throw usageError(command, "'compare' needs two databases, BASE.db and NEW.db");
+        return;
+    }
     if (&command == import_ || &command == merge_) {
         commandLine_.command = &command == import_ ? Command::Import : Command::Merge;
         if (commandLine_.database.empty() || commandLine_.inputs.empty())

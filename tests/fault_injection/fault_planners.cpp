@@ -23,6 +23,7 @@
 #include <ompl/base/Planner.h>
 #include <ompl/base/PlannerData.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/RandomNumbers.h>
 #include <bench_mpi/plugin.hpp>
 #include <bench_mpi/records.hpp>
 #include <bench_mpi/wire.hpp>
@@ -456,6 +457,37 @@ class ClashingDataPlanner : public SolvesThenMisbehaves {
     }
 };
 
+// Sleeps delay + jitter * u seconds, u uniform in [0, 1) from the run's seeded RNG, then solves
+// as RRTConnect: a planner made slower on purpose, for compare's tests. A run's time follows
+// its seed (the jitter) far more than the machine's load, so two jobs of other seeds differ
+// only as two samples of one distribution do.
+class DelayedPlanner : public ompl::geometric::RRTConnect {
+  public:
+    explicit DelayedPlanner(const ob::SpaceInformationPtr& si) : RRTConnect(si) {
+        setName("Delayed");
+        declareParam<double>("delay", this, &DelayedPlanner::setDelay, &DelayedPlanner::delay,
+                             "0.:0.01:10.");
+        declareParam<double>("jitter", this, &DelayedPlanner::setJitter, &DelayedPlanner::jitter,
+                             "0.:0.01:10.");
+    }
+    void setDelay(double seconds) { delay_ = seconds; }
+    double delay() const { return delay_; }
+    void setJitter(double seconds) { jitter_ = seconds; }
+    double jitter() const { return jitter_; }
+    ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
+        ompl::RNG rng;
+        const auto end = std::chrono::steady_clock::now() +
+                         std::chrono::duration<double>(delay_ + jitter_ * rng.uniform01());
+        while (!ptc && std::chrono::steady_clock::now() < end)
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        return RRTConnect::solve(ptc);
+    }
+
+  private:
+    double delay_ = 0;
+    double jitter_ = 0;
+};
+
 template <class P>
 ob::PlannerPtr allocate(const ob::SpaceInformationPtr& si) {
     return std::make_shared<P>(si);
@@ -498,4 +530,5 @@ BENCH_MPI_PLUGIN_PLANNERS({
     {"hangdata", "fault_injection::HangDataPlanner", fi::allocate<fi::HangDataPlanner>},
     {"crashdata", "fault_injection::CrashDataPlanner", fi::allocate<fi::CrashDataPlanner>},
     {"clashingdata", "fault_injection::ClashingDataPlanner", fi::allocate<fi::ClashingDataPlanner>},
+    {"delayed", "fault_injection::DelayedPlanner", fi::allocate<fi::DelayedPlanner>},
 })

@@ -33,6 +33,7 @@ constexpr const char* kRunUsage = "Usage: bench_mpi [OPTIONS] JOB.cfg";
 constexpr const char* kCheckUsage = "Usage: bench_mpi check JOB.cfg [--path FILE]";
 constexpr const char* kImportUsage = "Usage: bench_mpi import DB LOG...";
 constexpr const char* kMergeUsage = "Usage: bench_mpi merge DB OTHER.db...";
+constexpr const char* kCompareUsage = "Usage: bench_mpi compare BASE.db NEW.db";
 
 TEST(Run, JobAloneRunsItWithTheDefaults) {
     const CommandLine commandLine = parseCommandLine({"job.cfg"});
@@ -96,9 +97,9 @@ TEST(Run, DryRunListPlannersHelpVersion) {
 
 TEST(Run, TopLevelHelpListsTheOptionsAndTheSubcommands) {
     const std::string help = usageText();
-    for (const char* item :
-         {"--out PREFIX", "--order roundrobin|ompl", "--plugin LIB.so", "--verbose", "--resume",
-          "--in-process", "--dry-run", "--list-planners", "--version", "check", "import", "merge"})
+    for (const char* item : {"--out PREFIX", "--order roundrobin|ompl", "--plugin LIB.so",
+                             "--verbose", "--resume", "--in-process", "--dry-run",
+                             "--list-planners", "--version", "check", "import", "merge", "compare"})
         EXPECT_NE(help.find(item), std::string::npos) << item;
     EXPECT_EQ(help.find("--path"), std::string::npos);
 }
@@ -147,6 +148,28 @@ TEST(ImportMerge, HelpOfEach) {
     const CommandLine merge = parseCommandLine({"merge", "-h"});
     EXPECT_EQ(merge.command, Command::Help);
     EXPECT_NE(merge.helpText.find(kMergeUsage), std::string::npos);
+}
+
+TEST(Compare, BaseThenNew) {
+    const CommandLine compare = parseCommandLine({"compare", "base.db", "new.db"});
+    EXPECT_EQ(compare.command, Command::Compare);
+    EXPECT_EQ(compare.database, "base.db");
+    EXPECT_EQ(compare.inputs, (std::vector<std::filesystem::path>{"new.db"}));
+    const CommandLine help = parseCommandLine({"compare", "--help"});
+    EXPECT_EQ(help.command, Command::Help);
+    EXPECT_NE(help.helpText.find(kCompareUsage), std::string::npos);
+}
+
+TEST(Compare, NeedsExactlyTwoDatabases) {
+    expectUsageError({"compare"}, "'compare' needs two databases, BASE.db and NEW.db",
+                     kCompareUsage);
+    expectUsageError({"compare", "base.db"}, "'compare' needs two databases, BASE.db and NEW.db",
+                     kCompareUsage);
+    expectUsageError({"compare", "a.db", "b.db", "c.db"}, "unexpected argument 'c.db'",
+                     kCompareUsage);
+    expectUsageError({"compare", "a.db", "b.db", "--out", "x"},
+                     "--out is an option of 'bench_mpi', not of 'bench_mpi compare'",
+                     kCompareUsage);
 }
 
 TEST(Errors, UnknownOptionsAndArguments) {

@@ -1,0 +1,275 @@
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <set>
+#include <utility>
+
+#include "bench_mpi/comparison.hpp"
+#include "bench_mpi/study.hpp"
+#include "commands.hpp"
+
+namespace bench_mpi {
+namespace {
+
+// The final cost of a run: its last finite value of this progress property.
+constexpr const char* kCostColumn = "best_cost";
+
+using PlannerKey = std::pair<std::string, std::string>;  // experiment name, planner name
+
+// Every experiment and planner of a study by name (experiments of one name pooled), in the
+// order the study lists its runs.
+struct StudySamples {
+    std::vector<PlannerKey> order;
+    std::map<PlannerKey, PlannerSample> samples;
+    std::map<std::string, std::string> displayNames;  // planner name -> without geometric_
+};
+
+StudySamples readSamples(const Study& study) {
+    std::vector<std::string> columns;
+    const bool hasSolved = study.runAttribute("solved") != nullptr;
+    if (hasSolved) {
+        columns.push_back("solved");
+    }
+    const Attribute* time = study.timeAttribute();
+    if (time != nullptr) {
+        columns.push_back(time->column);
+    }
+    StudySamples read;
+    const auto sampleOf = [&](std::size_t experiment, std::size_t planner) -> PlannerSample& {
+        const Planner& p = study.planners()[planner];
+        const PlannerKey key{study.experiments()[experiment].name, p.name};
+        const auto [where, added] = read.samples.try_emplace(key);
+        if (added) {
+            read.order.push_back(key);
+            read.displayNames[p.name] = p.displayName;
+            if (hasSolved) {
+                where->second.solved = 0;
+            }
+        }
+        return where->second;
+    };
+    for (const RunGroup& group : study.runGroups(columns)) {
+        PlannerSample& sample = sampleOf(group.experiment, group.planner);
+        sample.runs += group.runs;
+        std::size_t attribute = 0;
+        if (hasSolved) {
+            for (const ValueCount& count : group.attributes[attribute].counts) {
+                *sample.solved += count.value == 1 ? count.count : 0;
+            }
+            ++attribute;
+        }
+        if (time != nullptr) {
+            const std::vector<double>& times = group.attributes[attribute].values;
+            sample.times.insert(sample.times.end(), times.begin(), times.end());
+        }
+    }
+    const auto& progress = study.progressAttributes();
+    if (std::none_of(progress.begin(), progress.end(),
+                     [](const Attribute& a) { return a.column == kCostColumn; })) {
+        return read;
+    }
+    // Samples come by run, then time: a run's final cost is known when the next run starts.
+    struct RunCost {
+        std::int64_t runId = 0;
+        std::size_t experiment = 0, planner = 0;
+        std::optional<double> cost;
+    };
+    std::optional<RunCost> run;
+    const auto finishRun = [&] {
+        if (run && run->cost) {
+            sampleOf(run->experiment, run->planner).finalCosts.push_back(*run->cost);
+        }
+    };
+    study.forEachProgressSample(kCostColumn, [&](const ProgressSample& sample) {
+        if (!run || run->runId != sample.runId) {
+            finishRun();
+            run = RunCost{sample.runId, sample.experiment, sample.planner, std::nullopt};
+        }
+        if (sample.value && std::isfinite(*sample.value)) {
+            run->cost = *sample.value;
+        }
+    });
+    finishRun();
+    return read;
+}
+
+std::string number(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.4g", value);
+    return text;
+}
+
+std::string percent(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f%%", 100 * value);
+    return text;
+}
+
+std::string pValue(double p) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", p);
+    return text;
+}
+
+std::string successText(std::uint64_t solved, std::uint64_t runs,
+                        const std::optional<Interval>& interval) {
+    std::string text = std::to_string(solved) + "/" + std::to_string(runs) + " " +
+                       percent(static_cast<double>(solved) / static_cast<double>(runs));
+    if (interval) {
+        text += " [" + percent(interval->low) + ", " + percent(interval->high) + "]";
+    }
+    return text;
+}
+
+std::string medianText(const std::optional<MedianEstimate>& median) {
+    if (!median) {
+        return "-";
+    }
+    std::string text = number(median->median);
+    if (median->interval) {
+        text += " [" + number(median->interval->low) + ", " + number(median->interval->high) + "]";
+    }
+    return text;
+}
+
+// Rows of cells printed with each column as wide as its widest cell.
+class Table {
+  public:
+    void add(std::vector<std::string> row) { rows_.push_back(std::move(row)); }
+    void print(std::ostream& out) const {
+        std::vector<std::size_t> widths;
+        for (const auto& row : rows_) {
+            widths.resize(std::max(widths.size(), row.size()));
+            for (std::size_t i = 0; i < row.size(); ++i) {
+                widths[i] = std::max(widths[i], row[i].size());
+            }
+        }
+        for (const auto& row : rows_) {
+            std::string line = " ";
+            for (std::size_t i = 0; i < row.size(); ++i) {
+                line += " " + row[i];
+                if (i + 1 < row.size()) {
+                    line += std::string(widths[i] - row[i].size() + 1, ' ');
+                }
+            }
+            while (!line.empty() && line.back() == ' ') {
+                line.pop_back();
+            }
+            out << line << "\n";
+        }
+    }
+
+  private:
+    std::vector<std::vector<std::string>> rows_;
+};
+
+void addValueRow(Table& table, const std::string& planner, const std::string& measure,
+                 const ValueChange& change) {
+    std::string ratio = "-";
+    if (change.base && change.candidate && change.base->median != 0) {
+        ratio = "x" + number(change.candidate->median / change.base->median);
+    }
+    std::string test = "-";
+    std::string p = "-";
+    std::string adjusted = "-";
+    if (change.test) {
+        test = "A12 " + number(change.a12) + " " + effectSizeName(effectSizeOfA12(change.a12)) +
+               ", U " + methodName(change.test->method);
+        p = pValue(change.test->pValue);
+        adjusted = pValue(change.adjustedPValue);
+    }
+    table.add({planner, measure, medianText(change.base), medianText(change.candidate), ratio, test,
+               p, adjusted, verdictName(change.verdict)});
+}
+
+void printChanges(const std::vector<PlannerChange>& changes,
+                  const std::map<std::string, std::string>& displayNames) {
+    std::map<std::string, Table> tables;
+    std::vector<std::string> experiments;
+    for (const PlannerChange& change : changes) {
+        auto [where, added] = tables.try_emplace(change.experiment);
+        Table& table = where->second;
+        if (added) {
+            experiments.push_back(change.experiment);
+            table.add({"planner", "measure", "base", "new", "change", "test", "p", "Holm p", ""});
+        }
+        const std::string& planner = displayNames.at(change.planner);
+        if (change.success) {
+            const SuccessChange& s = *change.success;
+            const double points =
+                100 *
+                (static_cast<double>(s.candidateSolved) / static_cast<double>(s.candidateRuns) -
+                 static_cast<double>(s.baseSolved) / static_cast<double>(s.baseRuns));
+            char delta[32];
+            std::snprintf(delta, sizeof delta, "%+.1f pt", points);
+            table.add({planner, "solved", successText(s.baseSolved, s.baseRuns, s.baseInterval),
+                       successText(s.candidateSolved, s.candidateRuns, s.candidateInterval), delta,
+                       "Fisher", pValue(s.pValue), pValue(s.adjustedPValue),
+                       verdictName(s.verdict)});
+        }
+        addValueRow(table, change.success ? "" : planner, "median time", change.time);
+        if (change.finalCost) {
+            addValueRow(table, "", "final cost", *change.finalCost);
+        }
+    }
+    for (const std::string& experiment : experiments) {
+        std::cout << "\nexperiment " << experiment << "\n";
+        tables.at(experiment).print(std::cout);
+    }
+}
+
+void printUnmatched(const std::string& file, const StudySamples& samples,
+                    const StudySamples& other) {
+    for (const PlannerKey& key : samples.order) {
+        if (other.samples.count(key) == 0) {
+            std::cout << "only in " << file << ": experiment " << key.first << ", planner "
+                      << samples.displayNames.at(key.second) << "\n";
+        }
+    }
+}
+
+}  // namespace
+
+int compareStudies(const CommandLine& commandLine) {
+    const std::filesystem::path& baseFile = commandLine.database;
+    const std::filesystem::path& newFile = commandLine.inputs.at(0);
+    StudySamples base;
+    StudySamples candidate;
+    try {
+        base = readSamples(Study::open(baseFile));
+        candidate = readSamples(Study::open(newFile));
+    } catch (const StudyError& e) {
+        std::cerr << "bench_mpi compare: " << e.what() << "\n";
+        return 2;
+    }
+    std::vector<MatchedPlanner> pairs;
+    for (const PlannerKey& key : base.order) {
+        const auto match = candidate.samples.find(key);
+        if (match != candidate.samples.end()) {
+            pairs.push_back({key.first, key.second, base.samples.at(key), match->second});
+        }
+    }
+    std::cout << "bench_mpi compare: base " << baseFile.string() << ", new " << newFile.string()
+              << "\n";
+    printUnmatched(baseFile.string(), base, candidate);
+    printUnmatched(newFile.string(), candidate, base);
+    if (pairs.empty()) {
+        std::cerr << "bench_mpi compare: no experiment and planner of the same names in both "
+                     "databases\n";
+        return 2;
+    }
+    base.displayNames.insert(candidate.displayNames.begin(), candidate.displayNames.end());
+    const std::vector<PlannerChange> changes = comparePlanners(pairs);
+    printChanges(changes, base.displayNames);
+    std::cout << "\nHolm-corrected per experiment and measure. WORSE or better: Holm p < 0.05,"
+                 " and for\ntimes and costs an effect of at least small (|A12 - 0.5| >= 0.06;"
+                 " A12 of new against base).\n";
+    const bool regression = anyRegression(changes);
+    std::cout << (regression ? "A significant regression: exit status 1.\n"
+                             : "No significant regression.\n");
+    return regression ? 1 : 0;
+}
+
+}  // namespace bench_mpi
