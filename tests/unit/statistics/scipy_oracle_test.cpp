@@ -89,13 +89,18 @@ void expectPValue(double expected, double actual, int line) {
     EXPECT_NEAR(actual, expected, pValueTolerance) << "p-value of case line " << line;
 }
 
+// The value is there exactly when scipy's is (a field other than "none"); true if both are.
+template <class T>
+bool presentAsExpected(const std::optional<T>& value, const std::string& expected, int line) {
+    EXPECT_EQ(value.has_value(), expected != "none") << "case line " << line;
+    return value.has_value() && expected != "none";
+}
+
 void expectInterval(const std::optional<Interval>& interval, const std::string& low,
                     const std::string& high, int line) {
-    if (low == "none") {
-        EXPECT_FALSE(interval.has_value()) << "case line " << line;
+    if (!presentAsExpected(interval, low, line)) {
         return;
     }
-    ASSERT_TRUE(interval.has_value()) << "case line " << line;
     expectClose(number(low), interval->low, "low end", line);
     expectClose(number(high), interval->high, "high end", line);
 }
@@ -120,11 +125,9 @@ TEST(ScipyOracle, MedianAndItsInterval) {
     for (const Case* c : cases) {
         const auto& f = c->fields;
         const auto estimate = medianWithInterval(numbers(f[1]));
-        if (f[2] == "none") {
-            EXPECT_FALSE(estimate.has_value()) << "case line " << c->line;
+        if (!presentAsExpected(estimate, f[2], c->line)) {
             continue;
         }
-        ASSERT_TRUE(estimate.has_value()) << "case line " << c->line;
         expectClose(number(f[2]), estimate->median, "median", c->line);
         expectInterval(estimate->interval, f[3], f[4], c->line);
     }
@@ -136,17 +139,13 @@ TEST(ScipyOracle, MeanAndItsInterval) {
     for (const Case* c : cases) {
         const auto& f = c->fields;
         const auto estimate = meanWithInterval(numbers(f[1]));
-        if (f[2] == "none") {
-            EXPECT_FALSE(estimate.has_value()) << "case line " << c->line;
+        if (!presentAsExpected(estimate, f[2], c->line)) {
             continue;
         }
-        ASSERT_TRUE(estimate.has_value()) << "case line " << c->line;
         expectClose(number(f[2]), estimate->mean, "mean", c->line);
-        if (f[3] == "none") {
-            EXPECT_FALSE(estimate->interval.has_value()) << "case line " << c->line;
+        if (!presentAsExpected(estimate->interval, f[3], c->line)) {
             continue;
         }
-        ASSERT_TRUE(estimate->interval.has_value()) << "case line " << c->line;
         // scipy 1.10.1's t.ppf is off by up to 4.1e-9 relative for 1..1000 degrees of freedom
         // (against mpmath at 30 digits; Boost's is within 1e-16), so the ends may differ by
         // that much of the half width.
@@ -167,11 +166,9 @@ TEST(ScipyOracle, BoxStatistics) {
         const auto& f = c->fields;
         const std::vector<double> values = numbers(f[1]);
         const auto box = boxStatistics(values);
-        if (f[2] == "none") {
-            EXPECT_FALSE(box.has_value()) << "case line " << c->line;
+        if (!presentAsExpected(box, f[2], c->line)) {
             continue;
         }
-        ASSERT_TRUE(box.has_value()) << "case line " << c->line;
         const std::vector<double> expected = numbers(f[2]);
         EXPECT_EQ(box->count, values.size());
         expectClose(expected[0], box->lowerWhisker, "lower whisker", c->line);
