@@ -2,8 +2,8 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <iterator>
 #include <map>
-#include <set>
 #include <utility>
 
 #include "bench_mpi/comparison.hpp"
@@ -13,7 +13,9 @@
 namespace bench_mpi {
 namespace {
 
-// The final cost of a run: its last finite value of this progress property.
+// A run's final cost: its run property best_cost (OMPL copies the last value of the progress
+// property into the run), or for a planner that has none (AnytimePathShortening, some imported
+// logs) the last finite value of its progress samples.
 constexpr const char* kCostColumn = "best_cost";
 
 using PlannerKey = std::pair<std::string, std::string>;  // experiment name, planner name
@@ -26,92 +28,99 @@ struct StudySamples {
     std::map<std::string, std::string> displayNames;  // planner name -> without geometric_
 };
 
-StudySamples readSamples(const Study& study) {
-    std::vector<std::string> columns;
-    const bool hasSolved = study.runAttribute("solved") != nullptr;
-    if (hasSolved) {
-        columns.push_back("solved");
-    }
-    const Attribute* time = study.timeAttribute();
-    if (time != nullptr) {
-        columns.push_back(time->column);
-    }
-    StudySamples read;
-    const auto sampleOf = [&](std::size_t experiment, std::size_t planner) -> PlannerSample& {
-        const Planner& p = study.planners()[planner];
-        const PlannerKey key{study.experiments()[experiment].name, p.name};
-        const auto [where, added] = read.samples.try_emplace(key);
-        if (added) {
-            read.order.push_back(key);
-            read.displayNames[p.name] = p.displayName;
-            if (hasSolved) {
-                where->second.solved = 0;
-            }
-        }
-        return where->second;
-    };
-    for (const RunGroup& group : study.runGroups(columns)) {
-        PlannerSample& sample = sampleOf(group.experiment, group.planner);
-        sample.runs += group.runs;
-        std::size_t attribute = 0;
-        if (hasSolved) {
-            for (const ValueCount& count : group.attributes[attribute].counts) {
-                *sample.solved += count.value == 1 ? count.count : 0;
-            }
-            ++attribute;
-        }
-        if (time != nullptr) {
-            const std::vector<double>& times = group.attributes[attribute].values;
-            sample.times.insert(sample.times.end(), times.begin(), times.end());
-        }
-    }
+void appendFinite(std::vector<double>& to, const std::vector<double>& values) {
+    std::copy_if(values.begin(), values.end(), std::back_inserter(to),
+                 [](double value) { return std::isfinite(value); });
+}
+
+// Each run's last finite progress value of kCostColumn, by experiment and planner.
+std::map<PlannerKey, std::vector<double>> progressFinalCosts(const Study& study) {
+    std::map<PlannerKey, std::vector<double>> costs;
     const auto& progress = study.progressAttributes();
     if (std::none_of(progress.begin(), progress.end(),
                      [](const Attribute& a) { return a.column == kCostColumn; })) {
-        return read;
+        return costs;
     }
     // Samples come by run, then time: a run's final cost is known when the next run starts.
-    struct RunCost {
-        std::int64_t runId = 0;
-        std::size_t experiment = 0, planner = 0;
-        std::optional<double> cost;
-    };
-    std::optional<RunCost> run;
+    std::optional<ProgressSample> last;  // the run's last sample with a finite value
     const auto finishRun = [&] {
-        if (run && run->cost) {
-            sampleOf(run->experiment, run->planner).finalCosts.push_back(*run->cost);
+        if (last) {
+            costs[{study.experiments()[last->experiment].name,
+                   study.planners()[last->planner].name}]
+                .push_back(*last->value);
         }
+        last.reset();
     };
+    std::int64_t runId = -1;
     study.forEachProgressSample(kCostColumn, [&](const ProgressSample& sample) {
-        if (!run || run->runId != sample.runId) {
+        if (sample.runId != runId) {
             finishRun();
-            run = RunCost{sample.runId, sample.experiment, sample.planner, std::nullopt};
+            runId = sample.runId;
         }
         if (sample.value && std::isfinite(*sample.value)) {
-            run->cost = *sample.value;
+            last = sample;
         }
     });
     finishRun();
+    return costs;
+}
+
+StudySamples readSamples(const Study& study) {
+    std::vector<std::string> columns;
+    const Attribute* solved = study.runAttribute("solved");
+    const Attribute* time = study.timeAttribute();
+    const Attribute* cost = study.runAttribute(kCostColumn);
+    for (const Attribute* attribute : {solved, time, cost}) {
+        if (attribute != nullptr) {
+            columns.push_back(attribute->column);
+        }
+    }
+    StudySamples read;
+    for (const RunGroup& group : study.runGroups(columns)) {
+        const Planner& planner = study.planners()[group.planner];
+        const PlannerKey key{study.experiments()[group.experiment].name, planner.name};
+        const auto [where, added] = read.samples.try_emplace(key);
+        PlannerSample& sample = where->second;
+        if (added) {
+            read.order.push_back(key);
+            read.displayNames[planner.name] = planner.displayName;
+        }
+        sample.runs += group.runs;
+        auto attribute = group.attributes.begin();
+        if (solved != nullptr) {
+            // A run without a value did not solve.
+            std::uint64_t yes = 0;
+            for (const ValueCount& count : (attribute++)->counts) {
+                yes += count.value == 1 ? count.count : 0;
+            }
+            sample.solved = sample.solved.value_or(0) + yes;
+        }
+        if (time != nullptr) {
+            const std::vector<double>& times = (attribute++)->values;
+            sample.times.insert(sample.times.end(), times.begin(), times.end());
+        }
+        if (cost != nullptr) {
+            appendFinite(sample.finalCosts, attribute->values);
+        }
+    }
+    for (auto& [key, costs] : progressFinalCosts(study)) {
+        const auto sample = read.samples.find(key);
+        if (sample != read.samples.end() && sample->second.finalCosts.empty()) {
+            sample->second.finalCosts = std::move(costs);
+        }
+    }
     return read;
 }
 
-std::string number(double value) {
+std::string formatted(const char* format, double value) {
     char text[32];
-    std::snprintf(text, sizeof text, "%.4g", value);
+    std::snprintf(text, sizeof text, format, value);
     return text;
 }
 
-std::string percent(double value) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.1f%%", 100 * value);
-    return text;
-}
-
-std::string pValue(double p) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3g", p);
-    return text;
-}
+std::string number(double value) { return formatted("%.4g", value); }
+std::string percent(double fraction) { return formatted("%.1f%%", 100 * fraction); }
+std::string pValue(double p) { return formatted("%.3g", p); }
 
 std::string successText(std::uint64_t solved, std::uint64_t runs,
                         const std::optional<Interval>& interval) {
@@ -202,12 +211,10 @@ void printChanges(const std::vector<PlannerChange>& changes,
                 100 *
                 (static_cast<double>(s.candidateSolved) / static_cast<double>(s.candidateRuns) -
                  static_cast<double>(s.baseSolved) / static_cast<double>(s.baseRuns));
-            char delta[32];
-            std::snprintf(delta, sizeof delta, "%+.1f pt", points);
             table.add({planner, "solved", successText(s.baseSolved, s.baseRuns, s.baseInterval),
-                       successText(s.candidateSolved, s.candidateRuns, s.candidateInterval), delta,
-                       "Fisher", pValue(s.pValue), pValue(s.adjustedPValue),
-                       verdictName(s.verdict)});
+                       successText(s.candidateSolved, s.candidateRuns, s.candidateInterval),
+                       formatted("%+.1f pt", points), "Fisher", pValue(s.pValue),
+                       pValue(s.adjustedPValue), verdictName(s.verdict)});
         }
         addValueRow(table, change.success ? "" : planner, "median time", change.time);
         if (change.finalCost) {

@@ -10,20 +10,28 @@ expect_row() {
     tr -s ' ' <"$SCRATCH/out" | grep -qF -- "$1" || { cat "$SCRATCH/out" >&2; fail "no row with: $1"; }
 }
 
-# planner_block NAME COSTS RUN...: one planner of an OMPL log. Each RUN is "SOLVED TIME";
-# COSTS is - or one final cost per run (the progress property best cost, sampled once at 1 s).
+# planner_block NAME COSTS RUN...: one planner of an OMPL log. Each RUN is "SOLVED TIME".
+# COSTS is -, or "progress C..." (the progress property best cost, one sample per run at 1 s,
+# as AnytimePathShortening records it), or "run C..." (the run property best cost, as OMPL
+# copies it from the progress property for RRTstar and PRM).
 planner_block() {
-    local name=$1 costs=$2 run cost
+    local name=$1 costs=($2) run i
     shift 2
-    printf '%s\n0 common properties\n2 properties for each run\nsolved BOOLEAN\ntime REAL\n' "$name"
+    printf '%s\n0 common properties\n' "$name"
+    if [ "${costs[0]}" = run ]; then
+        printf '3 properties for each run\nbest cost REAL\nsolved BOOLEAN\ntime REAL\n'
+    else
+        printf '2 properties for each run\nsolved BOOLEAN\ntime REAL\n'
+    fi
     printf '%s runs\n' "$#"
-    for run in "$@"; do
+    for ((i = 1; i <= $#; i++)); do
+        [ "${costs[0]}" = run ] && printf '%s; ' "${costs[$i]}"
         # shellcheck disable=SC2086
-        printf '%s; %s; \n' $run
+        printf '%s; %s; \n' ${!i}
     done
-    if [ "$costs" != - ]; then
+    if [ "${costs[0]}" = progress ]; then
         printf '2 progress properties for each run\nbest cost REAL\ntime REAL\n%s runs\n' "$#"
-        for cost in $costs; do printf '%s,1,;\n' "$cost"; done
+        for ((i = 1; i <= $#; i++)); do printf '%s,1,;\n' "${costs[$i]}"; done
     fi
     echo .
 }
@@ -45,34 +53,39 @@ tenths() {
     for ((i = $2; i <= $3; i++)); do printf '%s 0.%s\n' "$1" "$i"; done | sed 's/0\.10$/1.0/'
 }
 
-# Base: RRT solves 10 of 10, times 0.1 ... 1.0; RRTstar solves 10 of 10 in 0.5 s each, final
-# costs 1 ... 10. New: RRT solves 5 of 10 (same times); RRTstar the same but costs 11 ... 20;
-# EST only in the new one.
+# Base: RRT solves 10 of 10, times 0.1 ... 1.0; RRTstar and PRMstar solve 10 of 10 in 0.5 s
+# each, final costs 1 ... 10 and 2 ... 11. New: RRT solves 5 of 10 (same times); RRTstar has
+# costs 11 ... 20, PRMstar 0.1 ... 1.0; EST only in the new one.
 mapfile -t rrt_base < <(tenths 1 1 10)
 mapfile -t rrt_new < <(tenths 1 1 5; tenths 0 6 10)
 mapfile -t star < <(for i in $(seq 10); do echo "1 0.5"; done)
 {
     planner_block geometric_RRT - "${rrt_base[@]}"
-    planner_block geometric_RRTstar "$(seq -s ' ' 1 10)" "${star[@]}"
-} | hand_log "$SCRATCH/base.log" 2
+    planner_block geometric_RRTstar "progress $(seq -s ' ' 1 10)" "${star[@]}"
+    planner_block geometric_PRMstar "run $(seq -s ' ' 2 11)" "${star[@]}"
+} | hand_log "$SCRATCH/base.log" 3
 {
     planner_block geometric_RRT - "${rrt_new[@]}"
-    planner_block geometric_RRTstar "$(seq -s ' ' 11 20)" "${star[@]}"
+    planner_block geometric_RRTstar "progress $(seq -s ' ' 11 20)" "${star[@]}"
+    planner_block geometric_PRMstar "run $(tenths 1 1 10 | cut -d' ' -f2 | tr '\n' ' ')" "${star[@]}"
     planner_block geometric_EST - "1 0.2"
-} | hand_log "$SCRATCH/new.log" 3
+} | hand_log "$SCRATCH/new.log" 4
 expect_exit 0 "$BENCH_MPI" import "$SCRATCH/base.db" "$SCRATCH/base.log"
 expect_exit 0 "$BENCH_MPI" import "$SCRATCH/new.db" "$SCRATCH/new.log"
 
 expect_exit 1 "$BENCH_MPI" compare "$SCRATCH/base.db" "$SCRATCH/new.db"
 expect_output "only in $SCRATCH/new.db: experiment hand, planner EST"
 # RRT: Wilson intervals of 10/10 [72.2%, 100%] and 5/10 [23.7%, 76.3%]; Fisher on
-# [[10, 0], [5, 5]]: p = 0.0325, Holm over RRT's and RRTstar's (p = 1) success tests: 0.0650,
-# so no verdict. Median time 0.55, interval [x(2), x(9)] = [0.2, 0.9] (m = 10: j = 2).
-expect_row "RRT solved 10/10 100.0% [72.2%, 100.0%] 5/10 50.0% [23.7%, 76.3%] -50.0 pt Fisher 0.0325 0.065"
+# [[10, 0], [5, 5]]: p = 0.0325; Holm over the three success tests (the others p = 1): 3 x
+# 0.0325 = 0.0975, so no verdict. Median time 0.55, interval [x(2), x(9)] = [0.2, 0.9] (m = 10: j = 2).
+expect_row "RRT solved 10/10 100.0% [72.2%, 100.0%] 5/10 50.0% [23.7%, 76.3%] -50.0 pt Fisher 0.0325 0.0975"
 expect_row "median time 0.55 [0.2, 0.9] 0.55 [0.2, 0.9] x1 A12 0.5 negligible, U asymptotic 1 1"
-# RRTstar: final costs 11..20 against 1..10: U = 100, A12 = 1, p = 1.83e-4 (asymptotic, as
-# scipy.stats.mannwhitneyu: 0.00018267); the only cost test, so Holm leaves it: WORSE.
-expect_row "final cost 5.5 [2, 9] 15.5 [12, 19] x2.818 A12 1 large, U asymptotic 0.000183 0.000183 WORSE"
+# RRTstar (progress): final costs 11..20 against 1..10: U = 100, A12 = 1, p = 1.83e-4
+# (asymptotic, as scipy.stats.mannwhitneyu: 0.00018267). PRMstar (run property): 0.1..1.0
+# against 2..11: U = 0, A12 = 0, the same p. Holm over the two: 2 x 1.83e-4 = 3.65e-4 for both,
+# RRTstar's WORSE, PRMstar's better.
+expect_row "final cost 5.5 [2, 9] 15.5 [12, 19] x2.818 A12 1 large, U asymptotic 0.000183 0.000365 WORSE"
+expect_row "final cost 6.5 [3, 10] 0.55 [0.2, 0.9] x0.08462 A12 0 large, U asymptotic 0.000183 0.000365 better"
 expect_output "A significant regression: exit status 1."
 # The same database against itself: nothing changed.
 expect_exit 0 "$BENCH_MPI" compare "$SCRATCH/base.db" "$SCRATCH/base.db"
