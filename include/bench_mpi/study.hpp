@@ -175,7 +175,7 @@ class Study {
     // True if runs has bench_mpi's termination column.
     bool hasTermination() const;
     // Every label RunGroup::endings can hold, in order: the termination labels, or
-    // "completed", "crash", "missing" from OMPL's status.
+    // "completed", "crash", "not recorded" from OMPL's status.
     const std::vector<std::string>& endings() const;
 
     // One pass over runs: every (experiment, planner) with runs, with the distribution of each

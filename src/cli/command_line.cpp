@@ -32,7 +32,7 @@ class HelpFormatter : public CLI::Formatter {
 
 // bench_mpi's command tree, each option bound to its field of one CommandLine. The top-level
 // command is the run (with --dry-run, --list-planners and --version as its other modes);
-// check, import and merge are subcommands.
+// check, import, merge and summary are subcommands.
 class CommandParser {
   public:
     explicit CommandParser(CommandLine& commandLine);
@@ -44,7 +44,9 @@ class CommandParser {
     std::string topLevelHelp() const { return app_.help(); }
 
   private:
-    std::array<const CLI::App*, 4> allCommands() const { return {&app_, check_, import_, merge_}; }
+    std::array<const CLI::App*, 5> allCommands() const {
+        return {&app_, check_, import_, merge_, summary_};
+    }
     // The subcommand given, else the top-level command.
     const CLI::App& commandGiven() const;
     std::string commandName(const CLI::App& command) const;
@@ -60,6 +62,7 @@ class CommandParser {
     CLI::App* check_ = nullptr;
     CLI::App* import_ = nullptr;
     CLI::App* merge_ = nullptr;
+    CLI::App* summary_ = nullptr;
     CLI::Option* jobOfRun_ = nullptr;
     CLI::Option* dryRun_ = nullptr;
     CLI::Option* listPlanners_ = nullptr;
@@ -89,7 +92,7 @@ CommandParser::CommandParser(CommandLine& commandLine) : commandLine_(commandLin
         "Usage: bench_mpi [OPTIONS] JOB.cfg\n"
         "       bench_mpi --dry-run [--plugin LIB.so]... JOB.cfg\n"
         "       bench_mpi --list-planners [--plugin LIB.so]...\n"
-        "       bench_mpi check|import|merge ...  (see bench_mpi SUBCOMMAND --help)\n");
+        "       bench_mpi check|import|merge|summary ...  (see bench_mpi SUBCOMMAND --help)\n");
     app_.footer(
         "Exit status: 0 done; 1 the run failed at run time (the message says why; the\n"
         "database keeps every run stored before); 2 a usage or job error (nothing written);\n"
@@ -173,6 +176,20 @@ CommandParser::CommandParser(CommandLine& commandLine) : commandLine_(commandLin
         ->add_option_function<std::vector<std::string>>("OTHER.db", setInputs,
                                                         "the databases to add")
         ->type_name("");
+    summary_ = app_.add_subcommand(
+        "summary", "print per experiment and planner: runs, solved, median time, endings");
+    formatter_->setUsage(summary_, "Usage: bench_mpi summary DB [--experiment NAME]\n");
+    summary_->footer(
+        "Reads any database of OMPL's schema (a running job's too), read-only.\n"
+        "Exit status: 0 done; 1 the database could not be read; 2 a usage error or no\n"
+        "experiment of that name.");
+    summary_->add_option_function<std::string>("DB", setDatabase, "the database")->type_name("");
+    summary_
+        ->add_option_function<std::string>(
+            "--experiment", [this](const std::string& name) { commandLine_.experiment = name; },
+            "only the experiments of this name")
+        ->type_name("NAME")
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
     app_.require_subcommand(0, 1);
 }
 
@@ -195,7 +212,7 @@ void CommandParser::parse(const std::vector<std::string>& arguments) {
 }
 
 const CLI::App& CommandParser::commandGiven() const {
-    for (const CLI::App* subcommand : {check_, import_, merge_})
+    for (const CLI::App* subcommand : {check_, import_, merge_, summary_})
         if (subcommand->parsed()) return *subcommand;
     return app_;
 }
@@ -241,6 +258,11 @@ void CommandParser::rejectTopLevelArguments(const CLI::App& subcommand) const {
 
 void CommandParser::chooseCommand() {
     const CLI::App& command = commandGiven();
+    if (&command == summary_) {
+        commandLine_.command = Command::Summary;
+        if (commandLine_.database.empty()) throw usageError(command, "'summary' needs a database");
+        return;
+    }
     if (&command == import_ || &command == merge_) {
         commandLine_.command = &command == import_ ? Command::Import : Command::Merge;
         if (commandLine_.database.empty() || commandLine_.inputs.empty())

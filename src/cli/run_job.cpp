@@ -256,6 +256,7 @@ MasterOutcome runMasterSide(Transport& transport, const CommandLine& commandLine
     } catch (const std::exception& e) {
         return stopOnFailure(e.what());
     }
+    printJobSummary(files.database);
     printSummary(summaries, report, ownProcess, files);
     if (!report.stopped) return {0, false};
     std::cerr << "bench_mpi: stopped by signal " << stopSignals.signal() << ": "

@@ -257,7 +257,7 @@ AbnormalRuns Study::abnormalRuns(std::size_t limit) const {
         if (!finder.find(rows.columnInt(1), rows.columnInt(2))) continue;
         const std::size_t ending = data.endingOf(data.termination ? rows.columnValue(3) : nullptr,
                                                  data.status ? rows.columnValue(4) : nullptr);
-        if (ending == data.completedEnding || ending == data.missingEnding) continue;
+        if (ending == data.completedEnding || ending == data.unrecordedEnding) continue;
         ++result.total;
         if (result.first.size() >= limit) continue;
         AbnormalRun run;

@@ -44,7 +44,7 @@ struct StudyData {
     const Attribute* status = nullptr;        // runs.status, if there is one
     std::size_t completedEnding = 0;          // index of "completed" in endings
     std::size_t crashEnding = 0;              // index of "crash" in endings
-    std::size_t missingEnding = 0;            // index of "missing" in endings
+    std::size_t unrecordedEnding = 0;         // index of "not recorded" in endings
     std::optional<std::int64_t> crashStatus;  // the status value labelled Crash
 
     sqlite3* connection() const { return db.get(); }

@@ -207,8 +207,8 @@ void findEndings(detail::StudyData& data) {
     if (completed == data.endings.end()) data.endings.push_back("completed");
     data.endings.push_back("crash");
     data.crashEnding = data.endings.size() - 1;
-    data.endings.push_back("missing");
-    data.missingEnding = data.endings.size() - 1;
+    data.endings.push_back("not recorded");
+    data.unrecordedEnding = data.endings.size() - 1;
     if (!data.status) return;
     const auto& labels = data.status->enumLabels;
     const auto crash = std::find(labels.begin(), labels.end(), "Crash");
@@ -231,7 +231,7 @@ std::size_t detail::StudyData::endingOf(sqlite3_value* terminationValue,
         if (value >= 0 && static_cast<std::size_t>(value) < termination->enumLabels.size())
             return static_cast<std::size_t>(value);
     }
-    if (!statusValue || sqlite3_value_type(statusValue) != SQLITE_INTEGER) return missingEnding;
+    if (!statusValue || sqlite3_value_type(statusValue) != SQLITE_INTEGER) return unrecordedEnding;
     return sqlite3_value_int64(statusValue) == crashStatus ? crashEnding : completedEnding;
 }
 

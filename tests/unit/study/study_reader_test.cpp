@@ -197,7 +197,7 @@ void expectTheMazeExample(const Study& study) {
     EXPECT_EQ(study.experimentParameters()[0].kind, AttributeKind::Integer);
     EXPECT_EQ(experiment.parameters.at(0), "10");
     EXPECT_FALSE(study.hasTermination());
-    EXPECT_EQ(study.endings(), (std::vector<std::string>{"completed", "crash", "missing"}));
+    EXPECT_EQ(study.endings(), (std::vector<std::string>{"completed", "crash", "not recorded"}));
 
     const auto groups = study.runGroups({"time", "solved", "best_cost", "status"});
     ASSERT_EQ(groups.size(), 2u);
@@ -255,7 +255,7 @@ TEST(StudyReader, ReadsAnImportedMoveItLog) {
     EXPECT_EQ(groups[0].attributes[0].values,
               (std::vector<double>{0.088849999999999998, 0.104471, 5.0018539428710938}));
     EXPECT_EQ(countOf(groups[0].attributes[1].counts, "false"), 1u);
-    EXPECT_EQ(countOf(groups[0].endings, "missing"), 3u);  // MoveIt records no status
+    EXPECT_EQ(countOf(groups[0].endings, "not recorded"), 3u);  // MoveIt records no status
     EXPECT_EQ(groups[1].runs, 2u);
 }
 
