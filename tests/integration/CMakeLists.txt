@@ -65,6 +65,7 @@ if(TARGET results_test)
     add_dependencies(results_test ompl_benchmark_log)
 endif()
 bench_mpi_script_test(import_merge_cli import_merge_cli.sh)
+bench_mpi_script_test(summary_cli summary_cli.sh)
 set_property(TEST integration.import_merge_cli APPEND PROPERTY ENVIRONMENT
     "OMPL_BENCHMARK_LOG=$<TARGET_FILE:ompl_benchmark_log>")
 
