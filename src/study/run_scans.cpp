@@ -13,8 +13,8 @@ namespace bench_mpi {
 
 namespace {
 
-using detail::quoted;
-using detail::Statement;
+using sqlite::quotedIdentifier;
+using sqlite::Statement;
 
 // The values of one attribute in one bucket, as they arrive.
 class Accumulator {
@@ -108,7 +108,7 @@ const Attribute& runAttributeOrThrow(const detail::StudyData& data, const std::s
 
 // The select-list entry of an optional runs column.
 std::string columnOrNull(const Attribute* attribute) {
-    return attribute ? quoted(attribute->column) : "NULL";
+    return attribute ? quotedIdentifier(attribute->column) : "NULL";
 }
 
 struct GroupAccumulators {
@@ -126,7 +126,7 @@ std::vector<RunGroup> Study::runGroups(const std::vector<std::string>& attribute
                       columnOrNull(data.status);
     for (const std::string& column : attributeColumns) {
         attributes.push_back(&runAttributeOrThrow(data, column));
-        sql += ", " + quoted(column);
+        sql += ", " + quotedIdentifier(column);
     }
     Statement rows(data.connection(), sql + " FROM runs");
 
@@ -176,7 +176,7 @@ std::vector<NodeDistribution> Study::byNode(const std::string& attributeColumn) 
     const Attribute& attribute = runAttributeOrThrow(data, attributeColumn);
     const Attribute* node = data.runAttribute("node_id");
     Statement rows(data.connection(), "SELECT experimentid, plannerid, " + columnOrNull(node) +
-                                          ", " + quoted(attributeColumn) + " FROM runs");
+                                          ", " + quotedIdentifier(attributeColumn) + " FROM runs");
     // Key: experiment, planner, whether there is a node, its id.
     std::map<std::tuple<std::size_t, std::size_t, bool, std::int64_t>, Accumulator> buckets;
     GroupFinder finder(data);
@@ -207,7 +207,8 @@ void Study::forEachProgressSample(const std::string& attributeColumn,
                          "\"");
     // progress's primary key (runid, time) gives the order; each run is found by its rowid.
     Statement rows(data.connection(),
-                   "SELECT progress.runid, progress.time, progress." + quoted(attributeColumn) +
+                   "SELECT progress.runid, progress.time, progress." +
+                       quotedIdentifier(attributeColumn) +
                        ", runs.experimentid, runs.plannerid FROM progress JOIN runs ON runs.id = "
                        "progress.runid ORDER BY progress.runid, progress.time");
     GroupFinder finder(data);
@@ -231,12 +232,7 @@ AbnormalRuns Study::abnormalRuns(std::size_t limit) const {
     AbnormalRuns result;
     if (!data.termination && !data.status) return result;
     const Attribute* node = data.runAttribute("node_id");
-    const bool hasConsole = [&] {
-        Statement find(
-            data.connection(),
-            "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'bench_console'");
-        return find.step();
-    }();
+    const bool hasConsole = data.hasConsole;
     // SQL picks the candidates (anything not completed), endingOf decides as runGroups does.
     std::vector<std::string> conditions;
     if (data.termination)

@@ -10,7 +10,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "../results/sqlite_statement.hpp"
+#include "bench_mpi/sqlite.hpp"
 #include "bench_mpi/study.hpp"
 
 namespace bench_mpi {
@@ -18,14 +18,10 @@ namespace bench_mpi {
 namespace detail {
 
 struct StudyData {
-    struct Close {
-        void operator()(sqlite3* db) const { sqlite3_close_v2(db); }
-    };
-
     std::filesystem::path file;
-    std::unique_ptr<sqlite3, Close> db;
+    std::optional<sqlite::Database> db;
     // Declared after db: ended before the connection closes.
-    std::optional<detail::ReadTransaction> snapshot;
+    std::optional<sqlite::ReadTransaction> snapshot;
 
     std::vector<Experiment> experiments;
     std::vector<Attribute> experimentParameters;
@@ -34,6 +30,7 @@ struct StudyData {
     std::vector<Attribute> progressAttributes;
     std::vector<Node> nodes;
     std::vector<std::pair<std::string, std::string>> jobValues;
+    bool hasConsole = false;  // bench_console, the console tails of abnormal runs
 
     std::unordered_map<std::int64_t, std::size_t> experimentIndex;  // experiments.id -> index
     std::unordered_map<std::int64_t, std::size_t> plannerIndex;     // plannerConfigs.id -> index
@@ -47,7 +44,7 @@ struct StudyData {
     std::size_t unrecordedEnding = 0;         // index of "not recorded" in endings
     std::optional<std::int64_t> crashStatus;  // the status value labelled Crash
 
-    sqlite3* connection() const { return db.get(); }
+    sqlite3* connection() const { return db->handle(); }
     const Attribute* runAttribute(const std::string& column) const;
     // The index into `endings` of a run with these termination and status values (as read).
     std::size_t endingOf(sqlite3_value* terminationValue, sqlite3_value* statusValue) const;
