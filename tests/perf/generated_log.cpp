@@ -1,7 +1,9 @@
 #include "generated_log.hpp"
 
+#include <cstdlib>
 #include <fstream>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -142,6 +144,28 @@ void writeGeneratedLog(const std::filesystem::path& file, std::size_t runs) {
         }
         out << ".\n";
     }
+}
+
+GeneratedLogWork::GeneratedLogWork(int argc, char** argv, const std::string& name) {
+    for (int i = 1; i < argc; ++i) {
+        if (std::string(argv[i]) == "--keep" && i + 1 < argc) {
+            folder = argv[++i];
+            keep_ = true;
+        } else {
+            runs = std::stoul(argv[i]);
+        }
+    }
+    if (!keep_) {
+        std::string temporary =
+            (std::filesystem::temp_directory_path() / (name + "_XXXXXX")).string();
+        if (!mkdtemp(temporary.data())) throw std::runtime_error("cannot make " + temporary);
+        folder = temporary;
+    }
+    std::filesystem::create_directories(folder);
+}
+
+GeneratedLogWork::~GeneratedLogWork() {
+    if (!keep_) std::filesystem::remove_all(folder);
 }
 
 }  // namespace bench_mpi::perf

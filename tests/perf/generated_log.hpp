@@ -5,9 +5,26 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <string>
 
 namespace bench_mpi::perf {
 
 void writeGeneratedLog(const std::filesystem::path& file, std::size_t runs);
+
+// The command line of a program that works on a generated log: [RUNS] [--keep FOLDER]. The
+// folder is FOLDER (created if missing, kept), or a fresh temporary one (removed when this goes).
+class GeneratedLogWork {
+  public:
+    GeneratedLogWork(int argc, char** argv, const std::string& name);
+    GeneratedLogWork(const GeneratedLogWork&) = delete;
+    GeneratedLogWork& operator=(const GeneratedLogWork&) = delete;
+    ~GeneratedLogWork();
+
+    std::size_t runs = 1000000;
+    std::filesystem::path folder;
+
+  private:
+    bool keep_ = false;
+};
 
 }  // namespace bench_mpi::perf

@@ -46,20 +46,9 @@ Timing timed(const std::function<void()>& work) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::size_t runs = 1000000;
-    std::string keep;
-    for (int i = 1; i < argc; ++i) {
-        if (std::string(argv[i]) == "--keep" && i + 1 < argc)
-            keep = argv[++i];
-        else
-            runs = std::stoul(argv[i]);
-    }
-    std::string folder = keep;
-    if (folder.empty()) {
-        folder = (std::filesystem::temp_directory_path() / "perf_log_write_XXXXXX").string();
-        if (!mkdtemp(folder.data())) return 1;
-    }
-    std::filesystem::create_directories(folder);
+    const bench_mpi::perf::GeneratedLogWork work(argc, argv, "perf_log_write");
+    const std::size_t runs = work.runs;
+    const std::string folder = work.folder.string();
     const std::filesystem::path generated = folder + "/generated.log",
                                 database = folder + "/imported.db",
                                 written = folder + "/written.log", again = folder + "/again.db";
@@ -91,6 +80,5 @@ int main(int argc, char** argv) {
     std::printf("import the written log: %6.2f s wall, %6.2f s CPU\n", importWritten.seconds,
                 importWritten.cpuSeconds);
     std::printf("write / import (wall): %.2f\n", write.seconds / importWritten.seconds);
-    if (keep.empty()) std::filesystem::remove_all(folder);
     return 0;
 }

@@ -60,21 +60,10 @@ class Stopwatch {
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::size_t runs = 1000000;
-    std::string keep;
-    for (int i = 1; i < argc; ++i) {
-        if (std::string(argv[i]) == "--keep" && i + 1 < argc)
-            keep = argv[++i];
-        else
-            runs = std::stoul(argv[i]);
-    }
-    std::string folder = keep;
-    if (folder.empty()) {
-        folder = (std::filesystem::temp_directory_path() / "perf_study_read_XXXXXX").string();
-        if (!mkdtemp(folder.data())) return 1;
-    }
-    std::filesystem::create_directories(folder);
-    const std::filesystem::path log = folder + "/generated.log", database = folder + "/study.db";
+    const bench_mpi::perf::GeneratedLogWork work(argc, argv, "perf_study_read");
+    const std::size_t runs = work.runs;
+    const std::filesystem::path log = work.folder / "generated.log",
+                                database = work.folder / "study.db";
     if (!std::filesystem::exists(database)) {
         bench_mpi::perf::writeGeneratedLog(log, runs);
         bench_mpi::ResultStore::create(database).importLog(log);
@@ -103,7 +92,6 @@ int main(int argc, char** argv) {
     stopwatch.total();
     std::uint64_t counted = 0;
     for (const auto& group : all) counted += group.runs;
-    if (keep.empty()) std::filesystem::remove_all(folder);
     if (counted != runs) {
         std::fprintf(stderr, "%llu runs read, %zu generated\n",
                      static_cast<unsigned long long>(counted), runs);

@@ -18,21 +18,6 @@ using test::ScratchDir;
 using test::testData;
 using Rows = std::vector<std::vector<std::string>>;
 
-ExperimentRow experimentRow(const std::string& host) {
-    ExperimentRow row;
-    row.name = "maze";
-    row.totalTime = 3;
-    row.timeLimit = 1;
-    row.memoryLimit = 1000;
-    row.runCount = 3;
-    row.version = "OMPL 1.5.2";
-    row.hostname = host;
-    row.date = "2024-01-31 14:05:09";
-    row.seed = "11";
-    row.setup = "setup\n";
-    return row;
-}
-
 // What one array task of a study stores: tasks firstTask.. on machine `host`. RRTConnect's
 // configuration is the same in every task, RRT*'s range is the task's own.
 std::filesystem::path arrayTaskDatabase(const ScratchDir& scratch, const std::string& host,
@@ -41,7 +26,7 @@ std::filesystem::path arrayTaskDatabase(const ScratchDir& scratch, const std::st
     auto store = ResultStore::create(file);
     store.setJobValue("job file", "study.cfg");
     store.setJobValue("array task", host);
-    const auto experiment = store.addExperiment(experimentRow(host));
+    const auto experiment = store.addExperiment(test::mazeExperimentRow(host));
     const auto connect = store.plannerConfigId({"geometric_RRTConnect", {{"range", "0.5"}}});
     const auto star = store.plannerConfigId({"geometric_RRTstar", {{"range", starRange}}});
     const auto node = store.nodeId({host, "cpu of " + host, 4, 1u << 30, "Linux", "1.5.2", "0.1.0",

@@ -191,6 +191,21 @@ CommandResult runRoundTripCheck(const std::filesystem::path& database,
     return runCommand(commandLine(BENCH_MPI_ROUNDTRIP_CHECK, "", database, logs), scratch);
 }
 
+ExperimentRow mazeExperimentRow(const std::string& host) {
+    ExperimentRow row;
+    row.name = "maze";
+    row.totalTime = 3;
+    row.timeLimit = 1;
+    row.memoryLimit = 1000;
+    row.runCount = 3;
+    row.version = "OMPL 1.5.2";
+    row.hostname = host;
+    row.date = "2024-01-31 14:05:09";
+    row.seed = "11";
+    row.setup = "setup\n";
+    return row;
+}
+
 RunRecord makeRun(PropertyMap properties, std::vector<std::string> progressNames,
                   std::vector<std::vector<std::string>> progress) {
     RunRecord run;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "bench_mpi/records.hpp"
+#include "bench_mpi/results.hpp"
 #include "test_support.hpp"
 
 namespace bench_mpi::test {
@@ -58,6 +59,9 @@ std::filesystem::path scriptDatabase(const std::string& name,
 CommandResult runRoundTripCheck(const std::filesystem::path& database,
                                 const std::vector<std::filesystem::path>& logs,
                                 const ScratchDir& scratch);
+
+// An experiments row of "maze" run on `host`: 3 runs per planner, 1 s and 1000 MB per run.
+ExperimentRow mazeExperimentRow(const std::string& host);
 
 // A run with these properties and progress samples.
 RunRecord makeRun(PropertyMap properties, std::vector<std::string> progressNames = {},

@@ -19,21 +19,6 @@ using test::queryValue;
 using test::ScratchDir;
 using test::testData;
 
-ExperimentRow mazeRow() {
-    ExperimentRow row;
-    row.name = "maze";
-    row.totalTime = 3;
-    row.timeLimit = 1;
-    row.memoryLimit = 1000;
-    row.runCount = 3;
-    row.version = "OMPL 1.5.2";
-    row.hostname = "node1";
-    row.date = "2024-01-31 14:05:09";
-    row.seed = "11";
-    row.setup = "setup\n";
-    return row;
-}
-
 PropertyMap runProperties(const std::string& time, const std::string& solved,
                           const std::string& status, const std::string& termination,
                           std::int64_t node) {
@@ -50,7 +35,7 @@ std::filesystem::path benchDatabase(const ScratchDir& scratch) {
     const auto file = scratch.path() / "bench.db";
     auto store = ResultStore::create(file);
     store.setJobValue("state", "complete");
-    const auto experiment = store.addExperiment(mazeRow());
+    const auto experiment = store.addExperiment(test::mazeExperimentRow("node1"));
     const auto connect = store.plannerConfigId({"geometric_RRTConnect", {{"range", "0.5"}}});
     const auto star = store.plannerConfigId({"geometric_RRTstar", {{"range", "0.5"}}});
     const auto node1 = store.nodeId({"node1", "Architecture: x86_64\nModel name:   Test CPU 9000\n",
@@ -171,7 +156,7 @@ TEST(StudyReader, ReadsARunningJobsDatabaseWithoutBlockingItsWriter) {
     const ScratchDir scratch;
     const auto file = scratch.path() / "running.db";
     auto store = ResultStore::create(file);
-    const auto experiment = store.addExperiment(mazeRow());
+    const auto experiment = store.addExperiment(test::mazeExperimentRow("node1"));
     const auto planner = store.plannerConfigId({"geometric_RRTConnect", {}});
     store.addRun(experiment, planner, makeRun(runProperties("0.25", "1", "6", "0", 1)));
 
