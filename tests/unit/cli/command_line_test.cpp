@@ -33,6 +33,7 @@ constexpr const char* kRunUsage = "Usage: bench_mpi [OPTIONS] JOB.cfg";
 constexpr const char* kCheckUsage = "Usage: bench_mpi check JOB.cfg [--path FILE]";
 constexpr const char* kImportUsage = "Usage: bench_mpi import DB LOG...";
 constexpr const char* kMergeUsage = "Usage: bench_mpi merge DB OTHER.db...";
+constexpr const char* kSummaryUsage = "Usage: bench_mpi summary DB [--experiment NAME]";
 
 TEST(Run, JobAloneRunsItWithTheDefaults) {
     const CommandLine commandLine = parseCommandLine({"job.cfg"});
@@ -96,9 +97,9 @@ TEST(Run, DryRunListPlannersHelpVersion) {
 
 TEST(Run, TopLevelHelpListsTheOptionsAndTheSubcommands) {
     const std::string help = usageText();
-    for (const char* item :
-         {"--out PREFIX", "--order roundrobin|ompl", "--plugin LIB.so", "--verbose", "--resume",
-          "--in-process", "--dry-run", "--list-planners", "--version", "check", "import", "merge"})
+    for (const char* item : {"--out PREFIX", "--order roundrobin|ompl", "--plugin LIB.so",
+                             "--verbose", "--resume", "--in-process", "--dry-run",
+                             "--list-planners", "--version", "check", "import", "merge", "summary"})
         EXPECT_NE(help.find(item), std::string::npos) << item;
     EXPECT_EQ(help.find("--path"), std::string::npos);
 }
@@ -147,6 +148,25 @@ TEST(ImportMerge, HelpOfEach) {
     const CommandLine merge = parseCommandLine({"merge", "-h"});
     EXPECT_EQ(merge.command, Command::Help);
     EXPECT_NE(merge.helpText.find(kMergeUsage), std::string::npos);
+}
+
+TEST(Summary, DatabaseAndExperiment) {
+    const CommandLine all = parseCommandLine({"summary", "a.db"});
+    EXPECT_EQ(all.command, Command::Summary);
+    EXPECT_EQ(all.database, "a.db");
+    EXPECT_FALSE(all.experiment);
+    const CommandLine one =
+        parseCommandLine({"summary", "--experiment", "maze", "a.db", "--experiment=cubicles"});
+    EXPECT_EQ(one.database, "a.db");
+    EXPECT_EQ(one.experiment, "cubicles");  // the last one counts
+    const CommandLine help = parseCommandLine({"summary", "--help"});
+    EXPECT_EQ(help.command, Command::Help);
+    EXPECT_NE(help.helpText.find(kSummaryUsage), std::string::npos);
+    expectUsageError({"summary"}, "'summary' needs a database", kSummaryUsage);
+    expectUsageError({"summary", "a.db", "b.db"}, "unexpected argument 'b.db'", kSummaryUsage);
+    expectUsageError({"summary", "a.db", "--resume"},
+                     "--resume is an option of 'bench_mpi', not of 'bench_mpi summary'",
+                     kSummaryUsage);
 }
 
 TEST(Errors, UnknownOptionsAndArguments) {
