@@ -49,6 +49,7 @@ function(bench_mpi_unit_test module)
 endfunction()
 
 bench_mpi_unit_test(records)
+bench_mpi_unit_test(sqlite)
 # The statistics' oracle: Debian's python3-scipy (not a python3 that PATH may find first)
 # writes its cases once for all the statistics tests.
 set(BENCH_MPI_SCIPY_CASES_FILE ${CMAKE_CURRENT_BINARY_DIR}/statistics_scipy_cases.tsv)
@@ -68,7 +69,7 @@ bench_mpi_unit_test(planners bench_mpi_problem bench_mpi_run bench_mpi_test_prob
 bench_mpi_unit_test(run SERIAL bench_mpi_test_problems)
 bench_mpi_unit_test(results SQLite::SQLite3)
 bench_mpi_unit_test(recorder SQLite::SQLite3)
-bench_mpi_unit_test(study SQLite::SQLite3)
+bench_mpi_unit_test(study bench_mpi_results SQLite::SQLite3)
 if(TARGET study_test)
     # The study tests make their databases with the results module and its test tools.
     target_sources(study_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/results/results_test_tools.cpp)

@@ -12,7 +12,7 @@ namespace bench_mpi {
 
 namespace {
 
-using detail::Statement;
+using sqlite::Statement;
 
 // Planner Arena: experiments columns after the twelfth are parameters, runs columns after
 // id, experimentid, plannerid are attributes, progress columns after runid, time likewise.
@@ -26,7 +26,7 @@ struct Column {
 };
 
 std::vector<Column> columnsOf(sqlite3* db, const std::string& table) {
-    Statement info(db, "PRAGMA table_info(" + detail::quoted(table) + ")");
+    Statement info(db, "PRAGMA table_info(" + sqlite::quotedIdentifier(table) + ")");
     std::vector<Column> columns;
     while (info.step()) columns.push_back({info.columnText(1), info.columnText(2)});
     return columns;
@@ -207,8 +207,8 @@ void findEndings(detail::StudyData& data) {
     if (completed == data.endings.end()) data.endings.push_back("completed");
     data.endings.push_back("crash");
     data.crashEnding = data.endings.size() - 1;
-    data.endings.push_back("missing");
-    data.missingEnding = data.endings.size() - 1;
+    data.endings.push_back("not recorded");
+    data.unrecordedEnding = data.endings.size() - 1;
     if (!data.status) return;
     const auto& labels = data.status->enumLabels;
     const auto crash = std::find(labels.begin(), labels.end(), "Crash");
@@ -231,7 +231,7 @@ std::size_t detail::StudyData::endingOf(sqlite3_value* terminationValue,
         if (value >= 0 && static_cast<std::size_t>(value) < termination->enumLabels.size())
             return static_cast<std::size_t>(value);
     }
-    if (!statusValue || sqlite3_value_type(statusValue) != SQLITE_INTEGER) return missingEnding;
+    if (!statusValue || sqlite3_value_type(statusValue) != SQLITE_INTEGER) return unrecordedEnding;
     return sqlite3_value_int64(statusValue) == crashStatus ? crashEnding : completedEnding;
 }
 
@@ -248,14 +248,13 @@ Study Study::open(const std::filesystem::path& file) {
     if (!std::filesystem::is_regular_file(file, error)) throw StudyError(name + ": not a file");
     auto data = std::make_unique<detail::StudyData>();
     data->file = file;
-    sqlite3* db = nullptr;
-    const int rc =
-        sqlite3_open_v2(name.c_str(), &db, SQLITE_OPEN_READONLY | SQLITE_OPEN_NOMUTEX, nullptr);
-    data->db.reset(db);
-    if (rc != SQLITE_OK)
-        throw StudyError(name + ": cannot open: " + (db ? sqlite3_errmsg(db) : sqlite3_errstr(rc)));
-    // A rollback-journal database being committed to is locked for a moment; WAL never is.
-    sqlite3_busy_timeout(db, 10000);
+    try {
+        data->db.emplace(sqlite::Database::open(file, sqlite::Database::Access::ReadOnly));
+    } catch (const StoreError& e) {
+        throw StudyError(e.what());  // names the file
+    }
+    // Database waits for a rollback-journal database's writer to commit; WAL never blocks.
+    sqlite3* db = data->connection();
     try {
         data->snapshot.emplace(db);
         for (const char* table : {"experiments", "plannerConfigs", "runs"})
@@ -286,11 +285,12 @@ Study Study::open(const std::filesystem::path& file) {
         data->planners = readPlanners(db, data->plannerIndex);
         data->nodes = readNodes(db);
         data->jobValues = readJobValues(db);
+        data->hasConsole = hasTable(db, "bench_console");
         findEndings(*data);
     } catch (const StudyError&) {
         throw;
     } catch (const std::exception& e) {
-        if (sqlite3_errcode(db) == SQLITE_NOTADB)
+        if (data->db->lastErrorCode() == SQLITE_NOTADB)
             throw StudyError(name + ": not an SQLite database");
         throw StudyError(e.what());  // SQLite's message, which names the file
     }
