@@ -73,7 +73,7 @@ bench_mpi_unit_test(planners bench_mpi_problem bench_mpi_run bench_mpi_test_prob
 bench_mpi_unit_test(run SERIAL bench_mpi_test_problems)
 bench_mpi_unit_test(results SQLite::SQLite3 bench_mpi_ompl_log bench_mpi_merge)
 bench_mpi_unit_test(recorder bench_mpi_test_database)
-bench_mpi_unit_test(study bench_mpi_results SQLite::SQLite3)
+bench_mpi_unit_test(study bench_mpi_results bench_mpi_ompl_log bench_mpi_merge SQLite::SQLite3)
 if(TARGET study_test)
     # The study tests make their databases with the results module and its test tools.
     target_sources(study_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/results/results_test_tools.cpp)

@@ -31,5 +31,5 @@ add_executable(perf_master_scale master_scale.cpp)
 target_link_libraries(perf_master_scale PRIVATE bench_mpi_mpi bench_mpi_warnings)
 
 add_executable(perf_study_read_speed study_read_speed.cpp)
-target_link_libraries(perf_study_read_speed PRIVATE bench_mpi_study bench_mpi_results
+target_link_libraries(perf_study_read_speed PRIVATE bench_mpi_study bench_mpi_ompl_log
     bench_mpi_generated_log bench_mpi_warnings)

@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <string>
 
+#include "bench_mpi/ompl_log.hpp"
 #include "bench_mpi/results.hpp"
 #include "bench_mpi/study.hpp"
 #include "generated_log.hpp"
@@ -66,7 +67,10 @@ int main(int argc, char** argv) {
                                 database = work.folder / "study.db";
     if (!std::filesystem::exists(database)) {
         bench_mpi::perf::writeGeneratedLog(log, runs);
-        bench_mpi::ResultStore::create(database).importLog(log);
+        {
+            auto store = bench_mpi::ResultStore::create(database);
+            importLog(store, log);
+        }
         std::filesystem::remove(log);
     }
     std::printf("%zu runs, database %.0f MB\n", runs,

@@ -7,6 +7,8 @@
 
 #include <fstream>
 
+#include "bench_mpi/merge.hpp"
+#include "bench_mpi/ompl_log.hpp"
 #include "bench_mpi/results.hpp"
 #include "bench_mpi/study.hpp"
 #include "results_test_tools.hpp"
@@ -208,7 +210,10 @@ void expectTheMazeExample(const Study& study) {
 TEST(StudyReader, ReadsAnImportedOmplLog) {
     const ScratchDir scratch;
     const auto file = scratch.path() / "imported.db";
-    ResultStore::create(file).importLog(testData("maze_se2_example.log"));
+    {
+        auto store = ResultStore::create(file);
+        importLog(store, testData("maze_se2_example.log"));
+    }
     expectTheMazeExample(Study::open(file));
 }
 
@@ -227,7 +232,10 @@ TEST(StudyReader, ReadsTheDatabaseOfOmplBenchmarkStatistics) {
 TEST(StudyReader, ReadsAnImportedMoveItLog) {
     const ScratchDir scratch;
     const auto file = scratch.path() / "moveit.db";
-    ResultStore::create(file).importLog(testData("moveit_benchmark.log"));
+    {
+        auto store = ResultStore::create(file);
+        importLog(store, testData("moveit_benchmark.log"));
+    }
     const Study study = Study::open(file);
     ASSERT_EQ(study.experiments().size(), 1u);
     EXPECT_EQ(study.experiments()[0].name, "kitchen");
@@ -249,8 +257,8 @@ TEST(StudyReader, ReadsAMergedDatabaseOfBenchMpiRunsAndALog) {
     const auto file = scratch.path() / "merged.db";
     {
         auto merged = ResultStore::create(file);
-        merged.mergeDatabase(benchDatabase(scratch));
-        merged.importLog(testData("maze_se2_example.log"));
+        mergeDatabase(merged, benchDatabase(scratch));
+        importLog(merged, testData("maze_se2_example.log"));
     }
     const Study study = Study::open(file);
     ASSERT_EQ(study.experiments().size(), 2u);
@@ -272,7 +280,10 @@ TEST(StudyReader, ReadsAMergedDatabaseOfBenchMpiRunsAndALog) {
 TEST(StudyReader, ACrashedRunOfALogIsAnAbnormalEnding) {
     const ScratchDir scratch;
     const auto file = scratch.path() / "crash.db";
-    ResultStore::create(file).importLog(testData("maze_se2_example.log"));
+    {
+        auto store = ResultStore::create(file);
+        importLog(store, testData("maze_se2_example.log"));
+    }
     sqlite3* db = nullptr;
     ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
     ASSERT_EQ(
