@@ -39,17 +39,34 @@ struct JobSource {
 // anything outside, and when the helper dies the kernel kills every process in it.
 // Subreaper: where the kernel allows no namespace, the helper is a child subreaper, which
 // adopts whatever a run leaves, but runs can signal it and see the rest of the system.
-enum class SandboxIsolation { PidNamespace, Subreaper };
-const char* isolationName(SandboxIsolation isolation);  // "pid namespace", "subreaper"
+enum class ProcessIsolation { PidNamespace, Subreaper };
+
+// How a node caps a run's memory at mem_limit. Watchdog: the helper sums the resident memory
+// of the run's processes every 5 ms and kills them all past the cap. CgroupV1, CgroupV2: where
+// the helper may make cgroups (root, or a delegated cgroup v2 subtree), each run is in a memory
+// cgroup of its own whose limit the kernel keeps, exactly, on the memory the run touches; the
+// watchdog stays as a backstop.
+enum class MemoryCap { Watchdog, CgroupV1, CgroupV2 };
+
+struct SandboxIsolation {
+    ProcessIsolation processes = ProcessIsolation::Subreaper;
+    MemoryCap memory = MemoryCap::Watchdog;
+};
+// As bench_nodes.isolation records it: "pid namespace" or "subreaper", followed by
+// ", cgroup v1 memory" or ", cgroup v2 memory" where a cgroup caps the runs' memory.
+std::string isolationName(const SandboxIsolation& isolation);
 
 // What this node's helpers use: a PID namespace where the kernel allows one (root, or an
-// unprivileged user namespace), tried once per process; set kNoPidNamespaceVariable (to any
-// non-empty value) to have helpers started as subreapers, e.g. to let a run signal its helper
-// in a test, or to trace runs from outside.
+// unprivileged user namespace), and a memory cgroup per run where this process can make one
+// (it tries: it makes one and removes it); each tried once per process. Set
+// kNoPidNamespaceVariable (to any non-empty value) to have helpers started as subreapers, e.g.
+// to let a run signal its helper in a test, or to trace runs from outside; set
+// kNoCgroupVariable to have the watchdog alone cap memory.
 constexpr const char* kNoPidNamespaceVariable = "BENCH_MPI_NO_PID_NAMESPACE";
+constexpr const char* kNoCgroupVariable = "BENCH_MPI_NO_CGROUP";
 SandboxIsolation sandboxIsolation();
 
-// The worker's handle on its helper process. With SandboxIsolation::Subreaper it makes its
+// The worker's handle on its helper process. With ProcessIsolation::Subreaper it makes its
 // process a child subreaper, and ends every child of it that is not one of its helpers.
 class Sandbox {
   public:
@@ -72,7 +89,8 @@ class Sandbox {
     RunRecord run(const Task& task, double answerWithinSeconds);
 
     // The isolation of its helpers: sandboxIsolation() when it was made, unless the kernel
-    // then refused a namespace.
+    // then refused a namespace. (Each helper finds its memory cgroups itself, where the
+    // worker found them: in the same cgroup, with the same privileges.)
     SandboxIsolation isolation() const { return isolation_; }
 
   private:
@@ -94,10 +112,15 @@ class Sandbox {
     // the runs of a dead helper left. Reaps those that have died, or, if `untilNoneIsLeft`,
     // waits for each and goes on until there is none.
     void endOrphans(bool untilNoneIsLeft);
+    // Empties and removes the memory cgroups its helpers made, which a helper that is killed
+    // leaves behind.
+    void removeRunCgroups();
 
     std::string program_;
     JobSource job_;
     SandboxIsolation isolation_;
+    std::string cgroupTag_;     // its helpers' runs' cgroups' names begin with it
+    std::string cgroupParent_;  // where they are; empty without cgroups
     std::unique_ptr<Helper> helper_;
     std::vector<int> abandoned_;  // pids of helpers killed for not answering
 };

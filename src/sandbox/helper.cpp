@@ -2,6 +2,7 @@
 #include <sys/prctl.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <iostream>
 
 #include <ompl/util/Console.h>
@@ -49,7 +50,12 @@ int runSandboxHelper() {
         const PlannerRegistry registry =
             plannerRegistryFor(job, {source.plugins.begin(), source.plugins.end()});
         TaskRunner runner(job, registry);
-        sandbox::IsolatedRuns runs;
+        std::string cgroupTag = sandbox::newCgroupTag();
+        if (const char* tag = std::getenv(sandbox::kHelperCgroupTagVariable)) {
+            cgroupTag = std::string(tag) + "-" + cgroupTag;
+            unsetenv(sandbox::kHelperCgroupTagVariable);  // not the runs' business
+        }
+        sandbox::IsolatedRuns runs(cgroupTag);
         while (const auto frame = readFrame(taskFd, kControlFrameLimit)) {
             const Task task = decode<Task>(frame->payload);
             RunRecord record;

@@ -85,7 +85,10 @@ void dropTracingCapability() {
 }
 
 // The child: never returns.
-[[noreturn]] void runChild(TaskRunner& runner, const Task& task, int resultPipe, int outputPipe) {
+[[noreturn]] void runChild(TaskRunner& runner, const Task& task, int resultPipe, int outputPipe,
+                           const RunCgroup* cgroup) {
+    // Before anything is allocated: all of the run's memory is charged to its cgroup.
+    const int joinError = cgroup ? cgroup->join() : 0;
     setpgid(0, 0);
     prctl(PR_SET_PDEATHSIG, SIGKILL);  // a run never outlives its helper
     keepOnlyTheRunsDescriptors(resultPipe, outputPipe);
@@ -96,6 +99,10 @@ void dropTracingCapability() {
     for (int crash : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) signal(crash, SIG_DFL);
     int status = 0;
     try {
+        if (joinError != 0) {
+            errno = joinError;
+            throw systemError("the run's process cannot join its memory cgroup");
+        }
         RunRequest request = runner.request(task);
         request.onProgressSample = [resultFd](const std::vector<std::string>& names,
                                               const std::vector<std::string>& values) {
@@ -166,7 +173,8 @@ struct Observation {
     std::vector<std::vector<std::string>> progress;
     ConsoleTail console;
     std::optional<Termination> killedFor;
-    bool reaped = false;  // wait4 has the child's status and rusage
+    std::optional<std::uint64_t> cgroupPeakBytes;  // its memory cgroup's, where it had one
+    bool reaped = false;                           // wait4 has the child's status and rusage
     int waitStatus = 0;
     rusage usage{};
     double seconds = 0;  // fork to exit, as the helper saw it
@@ -216,7 +224,7 @@ bool drain(int fd, const std::function<void(const char*, std::size_t)>& sink) {
 // Watches the child until it has reported its whole record (it is then ended without waiting
 // for its exit: tearing down an address space takes milliseconds) or is gone.
 void watch(pid_t child, const ChildLimits& limits, int resultFd, int outputFd,
-           std::size_t baselineRss, Observation& seen) {
+           std::size_t baselineRss, RunCgroup* cgroup, Observation& seen) {
     const auto start = Clock::now();
     const auto after = [](Clock::time_point from, double seconds) {
         return from +
@@ -278,9 +286,20 @@ void watch(pid_t child, const ChildLimits& limits, int resultFd, int outputFd,
         lastLook = now;
         if (now >= deadline())
             stop(seen.solveReturnedAt ? Termination::MeasurementTimeout : Termination::HardTimeout);
+        if (cgroup) {
+            cgroup->sample();
+            if (cgroup->oomKilled()) stop(Termination::MemoryLimit);
+        }
+        // The backstop where a cgroup caps memory: a run as root can move its processes out.
         if (descendantsResidentBytes(baselineRss) > cap) stop(Termination::MemoryLimit);
     }
     if (seen.final) killDescendants();  // it is done; its exit is reaped later
+    if (!cgroup) return;
+    // The kernel killed a process of the run (the run's own, say) before the helper looked.
+    if (!seen.final && !seen.killedFor && cgroup->oomKilled())
+        seen.killedFor = Termination::MemoryLimit;
+    cgroup->sample();
+    seen.cgroupPeakBytes = cgroup->peakBytes();
 }
 
 // One record from what was seen, with a truthful status and termination reason.
@@ -322,6 +341,9 @@ RunRecord recordOf(const Task& task, Observation& seen) {
         properties["memory REAL"] = formatReal(seen.usage.ru_maxrss / 1024.0);
         properties["cpu time REAL"] = formatReal(cpuSeconds(seen.usage));
     }
+    // In a cgroup: the most its processes held at once, beyond what they share with the helper.
+    if (seen.cgroupPeakBytes)
+        properties["memory REAL"] = formatReal(*seen.cgroupPeakBytes / (1024.0 * 1024.0));
     if (termination != Termination::Completed) {
         record.consoleTail += seen.console.text();
         if (seen.failure) record.consoleTail += "\nbench_mpi: " + *seen.failure + "\n";
@@ -356,14 +378,18 @@ RunRecord unansweredRecord(const Task& task, Termination termination, double sec
     return record;
 }
 
-IsolatedRuns::IsolatedRuns() {
+IsolatedRuns::IsolatedRuns(const std::string& cgroupTag) {
     // Whatever a run starts stays below this process, to be counted and ended with the run.
     prctl(PR_SET_CHILD_SUBREAPER, 1);
+    if (!cgroupsDisabled()) cgroups_ = RunCgroups::find(cgroupTag);
 }
 
 IsolatedRuns::~IsolatedRuns() { finish(); }
 
-void IsolatedRuns::finish() { killAndReapDescendants(); }
+void IsolatedRuns::finish() {
+    killAndReapDescendants();
+    cgroup_.reset();  // emptied (of what a run as root moved in from elsewhere) and removed
+}
 
 RunRecord IsolatedRuns::run(TaskRunner& runner, const Task& task) {
     finish();
@@ -371,6 +397,9 @@ RunRecord IsolatedRuns::run(TaskRunner& runner, const Task& task) {
     const ChildLimits limits{benchmark.timeLimit, benchmark.grace, benchmark.measurementLimit,
                              benchmark.memLimit};
     runner.problem(task.experiment);  // built here, shared by every child
+    if (cgroups_)
+        cgroup_.emplace(
+            cgroups_->create(static_cast<std::uint64_t>(limits.memoryLimit * 1024 * 1024)));
     const Pipe result = makePipe();
     const Pipe output = makePipe();
     std::cout.flush();
@@ -380,7 +409,7 @@ RunRecord IsolatedRuns::run(TaskRunner& runner, const Task& task) {
     if (child == 0) {
         close(result.read);
         close(output.read);
-        runChild(runner, task, result.write, output.write);
+        runChild(runner, task, result.write, output.write, cgroup_ ? &*cgroup_ : nullptr);
     }
     setpgid(child, child);  // also here, so that a kill never races the child's own call
     // What the run inherited: the child's own resident set just after fork (the pages whose
@@ -392,7 +421,8 @@ RunRecord IsolatedRuns::run(TaskRunner& runner, const Task& task) {
     fcntl(result.read, F_SETFL, O_NONBLOCK);
     fcntl(output.read, F_SETFL, O_NONBLOCK);
     Observation seen;
-    watch(child, limits, result.read, output.read, inheritedRss, seen);
+    watch(child, limits, result.read, output.read, inheritedRss, cgroup_ ? &*cgroup_ : nullptr,
+          seen);
     close(result.read);
     close(output.read);
     if (seen.reaped) finish();  // else it had reported: it is reaped at the next run's start

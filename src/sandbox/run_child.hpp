@@ -6,6 +6,7 @@
 #include "bench_mpi/matrix.hpp"
 #include "bench_mpi/records.hpp"
 #include "bench_mpi/run.hpp"
+#include "memory_cgroup.hpp"
 
 namespace bench_mpi::sandbox {
 
@@ -47,9 +48,13 @@ RunRecord unansweredRecord(const Task& task, Termination termination, double sec
 
 // Runs tasks, each in a fresh child process forked from this one (so the problems already
 // built here are shared copy-on-write), and watches each until it has reported or is gone.
+// Where this process can make memory cgroups (and kNoCgroupVariable is not set), each run is
+// in one of its own, capped at mem_limit, and its peak `memory REAL` is the cgroup's.
 class IsolatedRuns {
   public:
-    IsolatedRuns();  // makes this process a child subreaper
+    // Makes this process a child subreaper, and looks for memory cgroups, whose names will
+    // begin with bench_mpi-run-<cgroupTag>-.
+    explicit IsolatedRuns(const std::string& cgroupTag = newCgroupTag());
     ~IsolatedRuns();
     IsolatedRuns(const IsolatedRuns&) = delete;
     IsolatedRuns& operator=(const IsolatedRuns&) = delete;
@@ -59,8 +64,18 @@ class IsolatedRuns {
     RunRecord run(TaskRunner& runner, const Task& task);
 
     // Ends and reaps the last run's process (sent SIGKILL once it had reported) and
-    // whatever it left behind. Each run() starts with this; the destructor ends with it.
+    // whatever it left behind, and removes its cgroup. Each run() starts with this; the
+    // destructor ends with it.
     void finish();
+
+    // Where its runs' cgroups are; nullptr: the watchdog alone caps memory.
+    const RunCgroups* cgroups() const { return cgroups_ ? &*cgroups_ : nullptr; }
+    // The last run's cgroup, until finish(); nullptr without one.
+    const RunCgroup* lastCgroup() const { return cgroup_ ? &*cgroup_ : nullptr; }
+
+  private:
+    std::optional<RunCgroups> cgroups_;
+    std::optional<RunCgroup> cgroup_;
 };
 
 }  // namespace bench_mpi::sandbox

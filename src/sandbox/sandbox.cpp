@@ -22,6 +22,7 @@
 
 #include "bench_mpi/wire.hpp"
 #include "helper_protocol.hpp"
+#include "memory_cgroup.hpp"
 #include "process_tree.hpp"
 #include "run_child.hpp"
 
@@ -149,15 +150,30 @@ std::string describeExit(int status) {
 
 }  // namespace
 
-const char* isolationName(SandboxIsolation isolation) {
-    return isolation == SandboxIsolation::PidNamespace ? "pid namespace" : "subreaper";
+std::string isolationName(const SandboxIsolation& isolation) {
+    std::string name =
+        isolation.processes == ProcessIsolation::PidNamespace ? "pid namespace" : "subreaper";
+    if (isolation.memory == MemoryCap::CgroupV1) name += ", cgroup v1 memory";
+    if (isolation.memory == MemoryCap::CgroupV2) name += ", cgroup v2 memory";
+    return name;
 }
 
 SandboxIsolation sandboxIsolation() {
-    if (const char* off = std::getenv(kNoPidNamespaceVariable); off && *off)
-        return SandboxIsolation::Subreaper;
-    static const bool namespaces = pidNamespacesWork();
-    return namespaces ? SandboxIsolation::PidNamespace : SandboxIsolation::Subreaper;
+    SandboxIsolation isolation;
+    if (const char* off = std::getenv(kNoPidNamespaceVariable); !off || !*off) {
+        static const bool namespaces = pidNamespacesWork();
+        if (namespaces) isolation.processes = ProcessIsolation::PidNamespace;
+    }
+    if (!sandbox::cgroupsDisabled()) {
+        static const std::optional<sandbox::CgroupVersion> cgroups = [] {
+            const auto found = sandbox::RunCgroups::find(sandbox::newCgroupTag());
+            return found ? std::optional(found->version()) : std::nullopt;
+        }();
+        if (cgroups)
+            isolation.memory =
+                *cgroups == sandbox::CgroupVersion::V1 ? MemoryCap::CgroupV1 : MemoryCap::CgroupV2;
+    }
+    return isolation;
 }
 
 std::string currentExecutable() {
@@ -175,11 +191,21 @@ struct Sandbox::Helper {
 };
 
 Sandbox::Sandbox(const std::string& program, const JobSource& job)
-    : program_(program), job_(job), isolation_(sandboxIsolation()) {
+    : program_(program),
+      job_(job),
+      isolation_(sandboxIsolation()),
+      cgroupTag_(sandbox::newCgroupTag()) {
     // What a dead helper's runs leave is adopted here, to be ended (a PID namespace's
     // processes die with its helper).
-    if (isolation_ == SandboxIsolation::Subreaper) prctl(PR_SET_CHILD_SUBREAPER, 1);
+    if (isolation_.processes == ProcessIsolation::Subreaper) prctl(PR_SET_CHILD_SUBREAPER, 1);
+    if (isolation_.memory != MemoryCap::Watchdog)
+        if (const auto cgroups = sandbox::RunCgroups::find(cgroupTag_))
+            cgroupParent_ = cgroups->parent().string();
     startHelper();
+}
+
+void Sandbox::removeRunCgroups() {
+    if (!cgroupParent_.empty()) sandbox::removeRunCgroups(cgroupParent_, cgroupTag_);
 }
 
 void Sandbox::startHelper() {
@@ -193,17 +219,18 @@ void Sandbox::startHelper() {
     // Every symbol bound when the helper starts: with lazy binding each run's process would
     // look up (and copy the pages of) every function it calls for the first time.
     std::string bindNow = "LD_BIND_NOW=1";
-    std::vector<char*> environment{bindNow.data()};
+    std::string cgroupTag = std::string(sandbox::kHelperCgroupTagVariable) + "=" + cgroupTag_;
+    std::vector<char*> environment{bindNow.data(), cgroupTag.data()};
     for (char** variable = environ; *variable; ++variable) environment.push_back(*variable);
     environment.push_back(nullptr);
     int failed = 0;
-    if (isolation_ == SandboxIsolation::PidNamespace) {
+    if (isolation_.processes == ProcessIsolation::PidNamespace) {
         NamespaceLaunch launch{program_.c_str(), argv, environment.data(), helperTasks,
                                helperResults};
         helper_->pid = cloneIntoNamespace(launch);
-        if (helper_->pid < 0) isolation_ = SandboxIsolation::Subreaper;
+        if (helper_->pid < 0) isolation_.processes = ProcessIsolation::Subreaper;
     }
-    if (isolation_ == SandboxIsolation::Subreaper) {
+    if (isolation_.processes == ProcessIsolation::Subreaper) {
         posix_spawn_file_actions_t actions;
         posix_spawn_file_actions_init(&actions);
         posix_spawn_file_actions_adddup2(&actions, helperTasks, sandbox::kHelperTaskFd);
@@ -233,10 +260,11 @@ Sandbox::~Sandbox() {
     endHelper();
     reapAbandoned();
     endOrphans(true);
+    removeRunCgroups();
 }
 
 void Sandbox::endOrphans(bool untilNoneIsLeft) {
-    if (isolation_ != SandboxIsolation::Subreaper) return;  // none: see the constructor
+    if (isolation_.processes != ProcessIsolation::Subreaper) return;  // none: see the constructor
     bool found = true;
     while (found) {
         found = false;
@@ -338,6 +366,9 @@ void Sandbox::replaceHelper() {
     }
     close(helper_->taskFd);
     close(helper_->resultFd);
+    // The cgroup of the run it was killed with, and what is still in it (a daemon of a run
+    // that killed its helper, say).
+    removeRunCgroups();
     startHelper();
 }
 

@@ -8,6 +8,7 @@
 #include <ompl/base/Planner.h>
 
 #include "bench_mpi/planners.hpp"
+#include "bench_mpi/sandbox.hpp"
 #include "easy_problems.hpp"
 #include "process_tree.hpp"
 #include "run_child.hpp"
@@ -47,9 +48,27 @@ PlannerRegistry faultRegistry() {
     return registry;
 }
 
-// One run of `planner` on the easy problem, in a child, with short limits.
+// While it lives, IsolatedRuns made meanwhile cap memory with the watchdog alone.
+struct WatchdogOnly {
+    explicit WatchdogOnly(bool on) : on_(on) {
+        if (on_) setenv(kNoCgroupVariable, "1", 1);
+    }
+    ~WatchdogOnly() {
+        if (on_) unsetenv(kNoCgroupVariable);
+    }
+    WatchdogOnly(const WatchdogOnly&) = delete;
+    WatchdogOnly& operator=(const WatchdogOnly&) = delete;
+
+  private:
+    bool on_;
+};
+
+// One run of `planner` on the easy problem, in a child, with short limits; each run in a
+// memory cgroup of its own where this process can make one.
 class RunInChild : public ::testing::Test {
   protected:
+    explicit RunInChild(bool watchdogOnly = false) : watchdogOnly_(watchdogOnly) {}
+
     RunRecord run(const std::string& planner, double timeLimit = 0.3, double grace = 0.2,
                   double memLimit = 300) {
         job_.experiments = {test::easySE2Experiment(dir_, planner)};
@@ -79,11 +98,32 @@ class RunInChild : public ::testing::Test {
         }
     }
 
+    // The runs' cgroups that exist: none once a run has been finished.
+    std::vector<std::filesystem::path> runCgroupsLeft() const {
+        std::vector<std::filesystem::path> left;
+        for (const auto& entry : std::filesystem::directory_iterator(runs_.cgroups()->parent()))
+            if (entry.path().filename().string().rfind("bench_mpi-run-", 0) == 0)
+                left.push_back(entry.path());
+        return left;
+    }
+
     test::ScratchDir dir_;
     Job job_;
     PlannerRegistry registry_ = faultRegistry();
+    WatchdogOnly watchdogOnly_;
     sandbox::IsolatedRuns runs_;
 };
+
+// The same with the watchdog alone (as where no cgroup can be made).
+class RunInChildWatchdog : public RunInChild {
+  protected:
+    RunInChildWatchdog() : RunInChild(true) {}
+};
+
+#define SKIP_WITHOUT_CGROUP()                                                                  \
+    if (!runs_.cgroups())                                                                      \
+    GTEST_SKIP() << "no memory cgroup can be made here (it needs root, or a delegated cgroup " \
+                    "v2 subtree with the memory controller)"
 
 TEST_F(RunInChild, ANormalPlannerCompletesWithTheSameResultAsInProcess) {
     const RunRecord child = run("rrtconnect", 5);
@@ -91,7 +131,9 @@ TEST_F(RunInChild, ANormalPlannerCompletesWithTheSameResultAsInProcess) {
     EXPECT_EQ(child.properties.at("status ENUM"), "6");
     EXPECT_EQ(child.properties.at("task id INTEGER"), "5");
     EXPECT_EQ(child.properties.at("run seed INTEGER"), "77");
-    EXPECT_GT(std::stod(child.properties.at("memory REAL")), 1.0);
+    // Its peak: in a cgroup what it added (a few hundred KB here), else its whole resident
+    // set, the problem it shares with this process included.
+    EXPECT_GT(std::stod(child.properties.at("memory REAL")), runs_.cgroups() ? 0.0 : 1.0);
     EXPECT_EQ(child.properties.count("cpu time REAL"), 1u);
     EXPECT_TRUE(child.consoleTail.empty());
     TaskRunner runner(job_, registry_);
@@ -156,8 +198,9 @@ TEST_F(RunInChild, APlannerThatNeverStopsIsKilledAtTheLimitPlusGrace) {
     expectNoChildLeft();
 }
 
-TEST_F(RunInChild, AMemoryBombIsStoppedNearItsCap) {
+TEST_F(RunInChildWatchdog, AMemoryBombIsStoppedNearItsCap) {
     if (kSanitizedBuild) GTEST_SKIP() << "AddressSanitizer's shadow memory counts as the run's";
+    ASSERT_EQ(runs_.cgroups(), nullptr);
     const double capMb = 400;
     // The peak of a run that adds almost nothing: what it inherited, plus the few MB of code
     // and data any run faults in, which count against the cap too.
@@ -170,6 +213,44 @@ TEST_F(RunInChild, AMemoryBombIsStoppedNearItsCap) {
     const double added = std::stod(record.properties.at("memory REAL")) - idle;
     EXPECT_LT(added, capMb * 1.05);
     EXPECT_GT(added, capMb - 10);
+    expectNoChildLeft();
+}
+
+// The kernel keeps the cap: the peak is the cgroup's, never above it, whatever the load.
+TEST_F(RunInChild, InACgroupAMemoryBombIsKilledAtItsCap) {
+    if (kSanitizedBuild) GTEST_SKIP() << "AddressSanitizer's shadow memory counts as the run's";
+    SKIP_WITHOUT_CGROUP();
+    const double capMb = 200;
+    const RunRecord record = run("membomb", 30, 1, capMb);
+    EXPECT_EQ(record.properties.at("status ENUM"), "7");
+    EXPECT_EQ(termination(record), "memory limit");
+    const double peak = std::stod(record.properties.at("memory REAL"));
+    EXPECT_LE(peak, capMb);
+    EXPECT_GT(peak, capMb - 10);  // the bomb adds 10 MB at a time
+    expectNoChildLeft();
+    EXPECT_EQ(runCgroupsLeft(), std::vector<std::filesystem::path>{});
+}
+
+// A chain of daemons, the last holding 400 MB (above the 100 MB cap), each in a session of its
+// own: they are in the run's cgroup all the same, the kernel kills at the cap, and when the run
+// is over no process of it is left in the cgroup, which is removed.
+TEST_F(RunInChild, InACgroupDaemonsHoldingMemoryAreCountedAndEndWithTheRun) {
+    SKIP_WITHOUT_CGROUP();
+    const RunRecord bomb = run("escapingbomb", 30, 1, 100);
+    EXPECT_EQ(bomb.properties.at("status ENUM"), "7");
+    EXPECT_EQ(termination(bomb), "memory limit");
+    EXPECT_LE(std::stod(bomb.properties.at("memory REAL")), 100);
+    expectNoChildLeft();
+    EXPECT_EQ(runCgroupsLeft(), std::vector<std::filesystem::path>{});
+    // A run that completes, its daemons still running: they are in its cgroup until it is
+    // finished.
+    const RunRecord daemons = run("daemons");
+    EXPECT_EQ(termination(daemons), "completed");
+    ASSERT_NE(runs_.lastCgroup(), nullptr);
+    const std::filesystem::path cgroup = runs_.lastCgroup()->directory();
+    EXPECT_TRUE(std::filesystem::exists(cgroup));
+    runs_.finish();
+    EXPECT_FALSE(std::filesystem::exists(cgroup));
     expectNoChildLeft();
 }
 
@@ -288,7 +369,7 @@ TEST_F(RunInChild, ARunThatClosesEveryDescriptorExitsWithoutResult) {
 }
 
 // A grandchild in a session of its own, orphaned, still counts against the run's cap.
-TEST_F(RunInChild, MemoryOfADaemonizedGrandchildCountsAgainstTheRunsCap) {
+TEST_F(RunInChildWatchdog, MemoryOfADaemonizedGrandchildCountsAgainstTheRunsCap) {
     const RunRecord record = run("escapingbomb", 30, 1, 100);
     EXPECT_EQ(record.properties.at("status ENUM"), "7");
     EXPECT_EQ(termination(record), "memory limit");
@@ -312,12 +393,24 @@ TEST_F(RunInChild, ARunThatLeavesItsProcessGroupIsStillKilledAtItsLimit) {
     expectNoChildLeft();
 }
 
-TEST_F(RunInChild, MemoryReservedButNeverTouchedIsNotRefused) {
-    if (kSanitizedBuild) GTEST_SKIP() << "AddressSanitizer's allocator writes shadow memory for it";
-    const RunRecord record = run("untouched", 0.3, 0.2, 100);
-    EXPECT_EQ(termination(record), "completed") << record.consoleTail;
+// Under a cgroup where there is one, and under the watchdog alone.
+void expectUntouchedReservationCompletes(const RunRecord& record) {
+    EXPECT_EQ(terminationNames().at(std::stoi(record.properties.at("termination ENUM"))),
+              "completed")
+        << record.consoleTail;
     EXPECT_EQ(record.properties.at("status ENUM"), "4");  // 3 (abort): malloc itself failed
     EXPECT_LT(std::stod(record.properties.at("memory REAL")), 1024);
+}
+
+TEST_F(RunInChild, MemoryReservedButNeverTouchedIsNotRefused) {
+    if (kSanitizedBuild) GTEST_SKIP() << "AddressSanitizer's allocator writes shadow memory for it";
+    expectUntouchedReservationCompletes(run("untouched", 0.3, 0.2, 100));
+    expectNoChildLeft();
+}
+
+TEST_F(RunInChildWatchdog, MemoryReservedButNeverTouchedIsNotRefused) {
+    if (kSanitizedBuild) GTEST_SKIP() << "AddressSanitizer's allocator writes shadow memory for it";
+    expectUntouchedReservationCompletes(run("untouched", 0.3, 0.2, 100));
     expectNoChildLeft();
 }
 

@@ -123,12 +123,26 @@ TEST(SandboxHelper, ARunWhoseHelperStallsTwiceIsAHardTimeoutThatSaysWhy) {
 
 TEST(SandboxHelper, AsRootItsHelpersArePid1OfAPidNamespace) {
     if (getuid() != 0) GTEST_SKIP() << "PID namespaces need root (or a user namespace) here";
-    EXPECT_STREQ(isolationName(sandboxIsolation()), "pid namespace");
+    EXPECT_EQ(sandboxIsolation().processes, ProcessIsolation::PidNamespace);
     test::ScratchDir dir;
     Sandbox sandbox(BENCH_MPI_EXECUTABLE, mazeJob(dir, "sleepy =\n"));
-    EXPECT_EQ(sandbox.isolation(), SandboxIsolation::PidNamespace);
+    EXPECT_EQ(sandbox.isolation().processes, ProcessIsolation::PidNamespace);
     const SubreaperHelpers subreapers;
-    EXPECT_STREQ(isolationName(sandboxIsolation()), "subreaper");
+    EXPECT_EQ(sandboxIsolation().processes, ProcessIsolation::Subreaper);
+}
+
+// bench_nodes.isolation: the names of bench_mpi before memory cgroups stay what they were.
+TEST(SandboxHelper, IsolationNamesSayHowProcessesAndMemoryAreKeptApart) {
+    EXPECT_EQ(isolationName({ProcessIsolation::PidNamespace, MemoryCap::Watchdog}),
+              "pid namespace");
+    EXPECT_EQ(isolationName({ProcessIsolation::Subreaper, MemoryCap::Watchdog}), "subreaper");
+    EXPECT_EQ(isolationName({ProcessIsolation::PidNamespace, MemoryCap::CgroupV1}),
+              "pid namespace, cgroup v1 memory");
+    EXPECT_EQ(isolationName({ProcessIsolation::Subreaper, MemoryCap::CgroupV2}),
+              "subreaper, cgroup v2 memory");
+    setenv(kNoCgroupVariable, "1", 1);
+    EXPECT_EQ(sandboxIsolation().memory, MemoryCap::Watchdog);
+    unsetenv(kNoCgroupVariable);
 }
 
 // In its helper's PID namespace a run can signal neither its helper (the namespace's init)
@@ -137,7 +151,7 @@ TEST(SandboxHelper, InAPidNamespaceARunCannotKillItsHelper) {
     test::ScratchDir dir;
     const JobSource source = mazeJob(dir, "killshelper =\nrrtconnect =\n");
     Sandbox sandbox(BENCH_MPI_EXECUTABLE, source);
-    if (sandbox.isolation() != SandboxIsolation::PidNamespace)
+    if (sandbox.isolation().processes != ProcessIsolation::PidNamespace)
         GTEST_SKIP() << "no PID namespace on this node";
     const RunRecord record =
         sandbox.run(Task{0, 0, plannerIndex(source, "killshelper"), 0, 11}, 30.0);
