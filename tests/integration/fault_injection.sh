@@ -42,23 +42,39 @@ check_database() {
     echo "$label: $runs rows, statuses and terminations as expected, nothing left running"
 }
 
-# Both runs of the memory bomb end at the memory limit, their peak near the 100 MB cap (a run
-# also holds what it inherited from the helper: a few MB here).
+# Both runs of the memory bomb end at the memory limit, their peak at the 100 MB cap: in a
+# memory cgroup the kernel's, never above it; under the watchdog alone (BENCH_MPI_NO_CGROUP=1)
+# a little above it, the run's whole resident set (it also holds a few MB it inherited from the
+# helper), by how late the watchdog looked.
 check_bomb() {
-    local db=$1 label=$2
+    local db=$1 label=$2 cgroup=$3
     [ "$(sql "$db" "SELECT GROUP_CONCAT(r.status || ' ' || e.description, ',') FROM runs r
                     JOIN enums e ON e.name = 'termination' AND e.value = r.termination")" = "7 memory limit,7 memory limit" ] ||
         fail "$label: the memory bomb's runs did not both end at the memory limit"
+    isolation=$(sql "$db" "SELECT group_concat(DISTINCT isolation) FROM bench_nodes")
     bomb=$(sql "$db" "SELECT MAX(memory) FROM runs")
-    awk -v m="$bomb" 'BEGIN { exit !(m > 100 && m < 100 * 1.05 + 10) }' || fail "$label: memory bomb peaked at $bomb MB"
+    if [ "$cgroup" = "?" ]; then
+        case $isolation in *cgroup*) cgroup=", ${isolation#*, }" ;; *) cgroup="" ;; esac
+    fi
+    [ "$isolation" = "pid namespace$cgroup" ] || [ "$isolation" = "subreaper$cgroup" ] ||
+        fail "$label: bench_nodes isolation is '$isolation', expected a memory cgroup '$cgroup'"
+    if [ -n "$cgroup" ]; then
+        awk -v m="$bomb" 'BEGIN { exit !(m > 90 && m <= 100) }' || fail "$label: memory bomb peaked at $bomb MB in its cgroup"
+    else
+        awk -v m="$bomb" 'BEGIN { exit !(m > 100 && m < 100 * 1.05 + 10) }' || fail "$label: memory bomb peaked at $bomb MB"
+    fi
     [ -z "$(sandbox_processes)" ] || fail "$label: sandbox processes left behind: $(sandbox_processes)"
-    echo "$label: the memory bomb ended at its cap, twice"
+    [ -z "$(run_cgroups_left)" ] || fail "$label: runs' cgroups left behind: $(run_cgroups_left)"
+    echo "$label: the memory bomb ended at its cap, twice (isolation '$isolation', peak $bomb MB)"
 }
 
+cgroup=$(expected_memory_cgroup)
 expect_exit 0 "$BENCH_MPI" --plugin "$plugin" --out "$SCRATCH/bomb_alone" "$bomb_job"
-check_bomb "$SCRATCH/bomb_alone.db" "memory bomb without mpirun"
+check_bomb "$SCRATCH/bomb_alone.db" "memory bomb without mpirun" "$cgroup"
 expect_exit 0 run_mpi 3 "$BENCH_MPI" --plugin "$plugin" --out "$SCRATCH/bomb_farm" "$bomb_job"
-check_bomb "$SCRATCH/bomb_farm.db" "memory bomb, mpirun -n 3"
+check_bomb "$SCRATCH/bomb_farm.db" "memory bomb, mpirun -n 3" "$cgroup"
+expect_exit 0 env BENCH_MPI_NO_CGROUP=1 "$BENCH_MPI" --plugin "$plugin" --out "$SCRATCH/bomb_watchdog" "$bomb_job"
+check_bomb "$SCRATCH/bomb_watchdog.db" "memory bomb, watchdog alone" ""
 expect_exit 0 "$BENCH_MPI" --plugin "$plugin" --out "$SCRATCH/alone" "$job"
 check_database "$SCRATCH/alone.db" "without mpirun"
 expect_exit 0 run_mpi 3 "$BENCH_MPI" --plugin "$plugin" --order=ompl --out "$SCRATCH/farm" "$job"

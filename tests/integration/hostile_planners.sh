@@ -3,7 +3,7 @@
 # with mpirun: exit 0, one row per task with the status and termination each attack earns,
 # the normal planners' results unchanged, and no process of the job left, however it hid.
 # With the argument "subreaper", helpers are started without a PID namespace (as on nodes
-# that allow none).
+# that allow none). Runs are in memory cgroups of their own where the machine allows them.
 source "$(dirname "$0")/lib.sh"
 isolation=${1:-}
 job="$SOURCE_DIR/tests/data/hostile.cfg"
@@ -31,6 +31,8 @@ elif [ "$(id -u)" -eq 0 ]; then
     killshelper="4 completed"
     node_isolation="pid namespace"
 fi
+# Each run in a memory cgroup where this machine lets bench_mpi make one ("?": perhaps).
+memory_cgroup=$(expected_memory_cgroup)
 declare -A expected=(
     [geometric_RRTConnect]="6 completed" [geometric_KPIECE1]="6 completed"
     [geometric_ForgeFrames]="7 malformed result" [geometric_CloseFds]="7 exit without result"
@@ -63,13 +65,16 @@ check_database() {
                           WHERE p.name = 'geometric_ClashingData' AND r.planner_time = 0.001
                           AND r.time <> 0.001 AND r.best_cost IS NULL AND r.iterations = 42")
     [ "$clashing" -eq 2 ] || fail "$label: $clashing of 2 clashing runs stored as measured"
-    [ "$(sql "$db" "SELECT group_concat(DISTINCT isolation) FROM bench_nodes")" = "$node_isolation" ] ||
-        fail "$label: bench_nodes isolation is '$(sql "$db" "SELECT group_concat(DISTINCT isolation) FROM bench_nodes")', expected '$node_isolation'"
+    isolation=$(sql "$db" "SELECT group_concat(DISTINCT isolation) FROM bench_nodes")
+    [ "$isolation" = "$node_isolation${memory_cgroup/#\?/}" ] ||
+        { [ "$memory_cgroup" = "?" ] && [ "$isolation" = "$node_isolation, cgroup v2 memory" ]; } ||
+        fail "$label: bench_nodes isolation is '$isolation', expected '$node_isolation$memory_cgroup'"
     "${OMPL_ROUNDTRIP_CHECK:?}" "$db" "${db%.db}".*.log >/dev/null || fail "$label: round trip differs"
     sql "$db" "SELECT r.task_id, r.status, r.graph_states, r.solution_length FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid WHERE p.name IN ('geometric_RRTConnect', 'geometric_KPIECE1') ORDER BY r.task_id" >"${db%.db}.normal"
     [ -z "$(left_behind)" ] || fail "$label: processes of the job left behind: $(left_behind)"
     [ -z "$(planner_processes)" ] || fail "$label: planners' processes left: $(planner_processes)"
     [ -z "$(zombies)" ] || fail "$label: zombies: $(zombies)"
+    [ -z "$(run_cgroups_left)" ] || fail "$label: runs' cgroups left behind: $(run_cgroups_left)"
     echo "$label: $runs rows, statuses and terminations as expected, nothing left running"
 }
 

@@ -111,3 +111,42 @@ expect_one_row_per_task() {
                         JOIN plannerConfigs p ON p.id = r.plannerid
                         JOIN enums e ON e.name = 'termination' AND e.value = r.termination")
 }
+
+# The cgroup v1 memory hierarchy's cgroup of this shell (where bench_mpi started from here
+# makes its runs' cgroups), if that hierarchy is mounted.
+v1_memory_cgroup() {
+    local mount path
+    mount=$(findmnt -n -t cgroup -o TARGET,OPTIONS | awk '$2 ~ /(^|,)memory(,|$)/ { print $1; exit }')
+    path=$(awk -F: '$2 ~ /(^|,)memory(,|$)/ { print $3 }' /proc/self/cgroup)
+    [ -n "$mount" ] && [ -n "$path" ] && echo "$mount$path"
+}
+
+# What bench_nodes.isolation adds for the memory cgroups bench_mpi started from here uses:
+# ", cgroup v1 memory" where this shell can make a v1 memory cgroup, "" where no hierarchy
+# with a memory controller is mounted, "?" where only cgroup v2 has it (whether bench_mpi can
+# use it depends on the processes beside it, see docs/sandbox.md).
+expected_memory_cgroup() {
+    local v1 probe
+    if [ "${BENCH_MPI_NO_CGROUP:-}" != "" ]; then echo ""; return; fi
+    v1=$(v1_memory_cgroup || true)
+    probe="$v1/bench_mpi-probe-$$"
+    if [ -n "$v1" ] && mkdir "$probe" 2>/dev/null && echo 1048576 >"$probe/memory.limit_in_bytes" 2>/dev/null; then
+        rmdir "$probe"
+        echo ", cgroup v1 memory"
+        return
+    fi
+    [ -z "$v1" ] || rmdir "$probe" 2>/dev/null || true
+    if grep -qw memory "$(findmnt -n -t cgroup2 -o TARGET | head -1)/cgroup.controllers" 2>/dev/null; then
+        echo "?"
+    else
+        echo ""
+    fi
+}
+
+# The runs' memory cgroups left behind by bench_mpi started from here (none may be).
+run_cgroups_left() {
+    local v1 v2
+    v1=$(v1_memory_cgroup || true)
+    v2=$(findmnt -n -t cgroup2 -o TARGET | head -1)$(awk -F: '$1 == "0" { print $3 }' /proc/self/cgroup)
+    find ${v1:+"$v1"} "$v2" "$(dirname "$v2")" -maxdepth 1 -name 'bench_mpi-run-*' 2>/dev/null | tr '\n' ' ' || true
+}
