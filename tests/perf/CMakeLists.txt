@@ -29,3 +29,7 @@ target_link_libraries(perf_log_write_speed PRIVATE bench_mpi_results bench_mpi_g
 
 add_executable(perf_master_scale master_scale.cpp)
 target_link_libraries(perf_master_scale PRIVATE bench_mpi_mpi bench_mpi_warnings)
+
+add_executable(perf_cgroup_overhead cgroup_overhead.cpp)
+target_include_directories(perf_cgroup_overhead PRIVATE ${PROJECT_SOURCE_DIR}/src/sandbox)
+target_link_libraries(perf_cgroup_overhead PRIVATE bench_mpi_sandbox bench_mpi_warnings)

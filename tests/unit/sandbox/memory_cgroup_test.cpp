@@ -79,14 +79,21 @@ TEST(RunCgroup, IsEmptiedOfEveryProcessAndRemoved) {
     EXPECT_TRUE(fs::exists(directory));
     int ready[2];
     ASSERT_EQ(pipe(ready), 0);
-    for (int i = 0; i < 2; ++i)
-        if (fork() == 0) {
+    pid_t parentOfDaemon = -1;
+    for (int i = 0; i < 2; ++i) {
+        const pid_t child = fork();
+        if (child == 0) {
             if (cgroup->join() != 0) _exit(1);
             if (i == 1 && fork() != 0) _exit(0);  // its child is orphaned (to init)
             if (i == 1) setsid();
             if (write(ready[1], "x", 1) != 1) _exit(1);
             for (;;) pause();
         }
+        if (i == 1) parentOfDaemon = child;
+    }
+    int status = 0;
+    ASSERT_EQ(waitpid(parentOfDaemon, &status, 0), parentOfDaemon);
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
     char byte;
     for (int i = 0; i < 2; ++i) ASSERT_EQ(read(ready[0], &byte, 1), 1);
     std::ifstream procs(directory / "cgroup.procs");
