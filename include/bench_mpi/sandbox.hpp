@@ -112,15 +112,14 @@ class Sandbox {
     // the runs of a dead helper left. Reaps those that have died, or, if `untilNoneIsLeft`,
     // waits for each and goes on until there is none.
     void endOrphans(bool untilNoneIsLeft);
-    // Empties and removes the memory cgroups its helpers made, which a helper that is killed
-    // leaves behind.
-    void removeRunCgroups();
+    // Empties and removes the runs' memory cgroups of its killed helpers (the next helper's
+    // next run does it too, for those that had died by then).
+    void removeAbandonedRunCgroups();
 
     std::string program_;
     JobSource job_;
     SandboxIsolation isolation_;
-    std::string cgroupTag_;     // its helpers' runs' cgroups' names begin with it
-    std::string cgroupParent_;  // where they are; empty without cgroups
+    std::string cgroupParent_;  // where its helpers make runs' cgroups; empty: none
     std::unique_ptr<Helper> helper_;
     std::vector<int> abandoned_;  // pids of helpers killed for not answering
 };

@@ -2,7 +2,6 @@
 #include <sys/prctl.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <iostream>
 
 #include <ompl/util/Console.h>
@@ -50,12 +49,7 @@ int runSandboxHelper() {
         const PlannerRegistry registry =
             plannerRegistryFor(job, {source.plugins.begin(), source.plugins.end()});
         TaskRunner runner(job, registry);
-        std::string cgroupTag = sandbox::newCgroupTag();
-        if (const char* tag = std::getenv(sandbox::kHelperCgroupTagVariable)) {
-            cgroupTag = std::string(tag) + "-" + cgroupTag;
-            unsetenv(sandbox::kHelperCgroupTagVariable);  // not the runs' business
-        }
-        sandbox::IsolatedRuns runs(cgroupTag);
+        sandbox::IsolatedRuns runs;
         while (const auto frame = readFrame(taskFd, kControlFrameLimit)) {
             const Task task = decode<Task>(frame->payload);
             RunRecord record;

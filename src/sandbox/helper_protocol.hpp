@@ -3,10 +3,6 @@
 
 namespace bench_mpi::sandbox {
 
-// The environment variable that gives a helper the tag its runs' cgroups' names begin with,
-// so that its worker can remove those it leaves when it dies.
-constexpr const char* kHelperCgroupTagVariable = "BENCH_MPI_CGROUP_TAG";
-
 // The descriptors a helper finds its pipes on.
 constexpr int kHelperTaskFd = 3;
 constexpr int kHelperResultFd = 4;

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/random.h>
 #include <unistd.h>
 
@@ -64,8 +65,7 @@ std::uint64_t numberIn(const fs::path& file) {
     return value;
 }
 
-}  // namespace
-
+// A random name part, to tell the cgroups one process makes from those of others.
 std::string newCgroupTag() {
     std::uint64_t bits = 0;
     if (getrandom(&bits, sizeof bits, 0) != sizeof bits)
@@ -76,8 +76,6 @@ std::string newCgroupTag() {
     std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(bits));
     return text;
 }
-
-namespace {
 
 // Whether `directory`'s children get the memory controller, enabling it if need be (which the
 // kernel refuses while the cgroup has processes, unless it is the root).
@@ -129,6 +127,40 @@ void emptyCgroup(const fs::path& directory) {
         if (std::chrono::steady_clock::now() - start > std::chrono::duration<double>(kEmptySeconds))
             return;
         std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+}
+
+// Held while a run's cgroup is made or abandoned ones are removed: no cgroup is taken for
+// abandoned between its making and its owner's lock on it.
+class ParentLock {
+  public:
+    explicit ParentLock(const fs::path& parent)
+        : fd_(open(parent.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)) {
+        if (fd_ >= 0) flock(fd_, LOCK_EX);
+    }
+    ~ParentLock() {
+        if (fd_ >= 0) close(fd_);
+    }
+    ParentLock(const ParentLock&) = delete;
+    ParentLock& operator=(const ParentLock&) = delete;
+
+  private:
+    int fd_;
+};
+
+// Empties and removes the runs' cgroups under `parent` that no RunCgroup holds locked: those
+// of helpers that died (a lock ends with its process).
+void removeUnlocked(const fs::path& parent) {
+    std::error_code error;
+    for (const auto& entry : fs::directory_iterator(parent, error)) {
+        if (entry.path().filename().string().rfind(kRunCgroupPrefix, 0) != 0) continue;
+        const int fd = open(entry.path().c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+        if (fd < 0) continue;
+        if (flock(fd, LOCK_EX | LOCK_NB) == 0) {
+            emptyCgroup(entry.path());
+            fs::remove(entry.path(), error);
+        }
+        close(fd);
     }
 }
 
@@ -222,13 +254,11 @@ std::vector<CgroupPlace> memoryCgroupsOf(const std::string& procSelfCgroup,
     return places;
 }
 
-std::optional<RunCgroups> RunCgroups::find(const std::string& tag) {
-    return findIn(memoryCgroupsOf(readText("/proc/self/cgroup"), readText("/proc/self/mountinfo")),
-                  tag);
+std::optional<RunCgroups> RunCgroups::find() {
+    return findIn(memoryCgroupsOf(readText("/proc/self/cgroup"), readText("/proc/self/mountinfo")));
 }
 
-std::optional<RunCgroups> RunCgroups::findIn(const std::vector<CgroupPlace>& places,
-                                             const std::string& tag) {
+std::optional<RunCgroups> RunCgroups::findIn(const std::vector<CgroupPlace>& places) {
     for (const CgroupPlace& place : places) {
         std::optional<Placement> placement = Placement{place.directory, place.directory};
         if (place.version == CgroupVersion::V2) {
@@ -240,7 +270,7 @@ std::optional<RunCgroups> RunCgroups::findIn(const std::vector<CgroupPlace>& pla
             placement = v2Placement(place.directory, mount);
         }
         if (!placement) continue;
-        RunCgroups cgroups(place.version, placement->parent, placement->home, tag);
+        RunCgroups cgroups(place.version, placement->parent, placement->home);
         try {
             RunCgroup probe = cgroups.create(64u << 20);
             probe.oomKilled();  // throws where the kernel does not count OOM kills (< 4.13)
@@ -252,11 +282,13 @@ std::optional<RunCgroups> RunCgroups::findIn(const std::vector<CgroupPlace>& pla
 }
 
 RunCgroups::RunCgroups(CgroupVersion version, std::filesystem::path parent,
-                       std::filesystem::path home, std::string tag)
-    : version_(version), parent_(std::move(parent)), home_(std::move(home)), tag_(std::move(tag)) {}
+                       std::filesystem::path home)
+    : version_(version), parent_(std::move(parent)), home_(std::move(home)), tag_(newCgroupTag()) {}
 
 RunCgroup RunCgroups::create(std::uint64_t limitBytes) {
     const fs::path directory = parent_ / (kRunCgroupPrefix + tag_ + "-" + std::to_string(made_++));
+    const ParentLock parent(parent_);
+    removeUnlocked(parent_);
     std::error_code error;
     if (!fs::create_directory(directory, error))
         throw std::runtime_error("cannot make the run's memory cgroup " + directory.string() +
@@ -279,6 +311,8 @@ RunCgroup RunCgroups::create(std::uint64_t limitBytes) {
 RunCgroup::RunCgroup(CgroupVersion version, std::filesystem::path directory,
                      std::filesystem::path home)
     : version_(version), directory_(std::move(directory)), home_(std::move(home)) {
+    lockFd_ = open(directory_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (lockFd_ >= 0) flock(lockFd_, LOCK_EX | LOCK_NB);
     procsFd_ = open((directory_ / "cgroup.procs").c_str(), O_WRONLY | O_CLOEXEC);
     keptPeak_ = fs::exists(
         directory_ / (version_ == CgroupVersion::V2 ? "memory.peak" : "memory.max_usage_in_bytes"));
@@ -288,19 +322,23 @@ RunCgroup::RunCgroup(RunCgroup&& other) noexcept
     : version_(other.version_),
       directory_(std::move(other.directory_)),
       home_(std::move(other.home_)),
+      lockFd_(other.lockFd_),
       procsFd_(other.procsFd_),
       sampledPeak_(other.sampledPeak_),
       keptPeak_(other.keptPeak_) {
     other.directory_.clear();
     other.procsFd_ = -1;
+    other.lockFd_ = -1;
 }
 
 RunCgroup::~RunCgroup() {
     if (procsFd_ >= 0) close(procsFd_);
-    if (directory_.empty()) return;
-    empty();
-    std::error_code error;
-    fs::remove(directory_, error);  // what cannot be removed stays, for the node's owner
+    if (!directory_.empty()) {
+        empty();
+        std::error_code error;
+        fs::remove(directory_, error);  // what cannot be removed yet is swept later
+    }
+    if (lockFd_ >= 0) close(lockFd_);
 }
 
 int RunCgroup::join() const {
@@ -335,13 +373,9 @@ void RunCgroup::empty() {
     emptyCgroup(directory_);
 }
 
-void removeRunCgroups(const std::filesystem::path& parent, const std::string& tag) {
-    std::error_code error;
-    for (const auto& entry : fs::directory_iterator(parent, error))
-        if (entry.path().filename().string().rfind(kRunCgroupPrefix + tag + "-", 0) == 0) {
-            emptyCgroup(entry.path());
-            fs::remove(entry.path(), error);
-        }
+void removeAbandonedRunCgroups(const std::filesystem::path& parent) {
+    const ParentLock locked(parent);
+    removeUnlocked(parent);
 }
 
 }  // namespace bench_mpi::sandbox

@@ -35,9 +35,6 @@ std::vector<CgroupPlace> memoryCgroupsOf(const std::string& procSelfCgroup,
 
 class RunCgroup;
 
-// A random name part, to tell the cgroups one process makes from those of others.
-std::string newCgroupTag();
-
 // Whether kNoCgroupVariable (sandbox.hpp) is set: the watchdog alone caps memory.
 bool cgroupsDisabled();
 
@@ -49,28 +46,27 @@ class RunCgroups {
     // cgroup with processes cannot give its children the memory controller: a process alone in
     // its cgroup moves itself into a leaf below it first, and a process whose own cgroup
     // cannot (the sandbox helper, in its worker's leaf) makes them beside it.
-    // Its cgroups are named bench_mpi-run-<tag>-<n>.
-    static std::optional<RunCgroups> find(const std::string& tag);
+    static std::optional<RunCgroups> find();
     // The same, from these places.
-    static std::optional<RunCgroups> findIn(const std::vector<CgroupPlace>& places,
-                                            const std::string& tag);
+    static std::optional<RunCgroups> findIn(const std::vector<CgroupPlace>& places);
 
     // Cgroups under `parent` (one whose subtree_control has the memory controller, on v2),
     // made by a process in `home`.
-    RunCgroups(CgroupVersion version, std::filesystem::path parent, std::filesystem::path home,
-               std::string tag);
+    RunCgroups(CgroupVersion version, std::filesystem::path parent, std::filesystem::path home);
 
     CgroupVersion version() const { return version_; }
     const std::filesystem::path& parent() const { return parent_; }
 
-    // A new, empty cgroup for one run: `limitBytes` of memory, no swap. Throws
+    // A new, empty cgroup for one run, bench_mpi-run-<tag>-<n>: `limitBytes` of memory, no
+    // swap. Its RunCgroup holds a lock (flock) on it while it lives; those left unlocked under
+    // the same parent (by a helper that was killed) are emptied and removed first. Throws
     // std::runtime_error if it cannot be made.
     RunCgroup create(std::uint64_t limitBytes);
 
   private:
     CgroupVersion version_;
     std::filesystem::path parent_, home_;
-    std::string tag_;  // tells this helper's cgroups from those of other helpers
+    std::string tag_;  // random: tells its cgroups from those of other helpers
     unsigned made_ = 0;
 };
 
@@ -110,14 +106,14 @@ class RunCgroup {
     CgroupVersion version_;
     std::filesystem::path directory_;  // empty once moved from
     std::filesystem::path home_;
+    int lockFd_ = -1;   // the directory, locked while this lives
     int procsFd_ = -1;  // cgroup.procs, open for join()
     std::uint64_t sampledPeak_ = 0;
     bool keptPeak_ = false;  // memory.peak or memory.max_usage_in_bytes exists
 };
 
-// Empties and removes the cgroups under `parent` that RunCgroups made with tags that begin
-// with `tag` and a dash: those of a helper that died before it could.
-void removeRunCgroups(const std::filesystem::path& parent, const std::string& tag);
+// Empties and removes the runs' cgroups under `parent` whose helper died before it could.
+void removeAbandonedRunCgroups(const std::filesystem::path& parent);
 
 // The pids listed in a cgroup.procs file's text.
 std::vector<pid_t> pidsIn(const std::string& procsText);

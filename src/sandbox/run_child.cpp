@@ -378,10 +378,10 @@ RunRecord unansweredRecord(const Task& task, Termination termination, double sec
     return record;
 }
 
-IsolatedRuns::IsolatedRuns(const std::string& cgroupTag) {
+IsolatedRuns::IsolatedRuns() {
     // Whatever a run starts stays below this process, to be counted and ended with the run.
     prctl(PR_SET_CHILD_SUBREAPER, 1);
-    if (!cgroupsDisabled()) cgroups_ = RunCgroups::find(cgroupTag);
+    if (!cgroupsDisabled()) cgroups_ = RunCgroups::find();
 }
 
 IsolatedRuns::~IsolatedRuns() { finish(); }

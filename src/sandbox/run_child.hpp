@@ -52,9 +52,7 @@ RunRecord unansweredRecord(const Task& task, Termination termination, double sec
 // in one of its own, capped at mem_limit, and its peak `memory REAL` is the cgroup's.
 class IsolatedRuns {
   public:
-    // Makes this process a child subreaper, and looks for memory cgroups, whose names will
-    // begin with bench_mpi-run-<cgroupTag>-.
-    explicit IsolatedRuns(const std::string& cgroupTag = newCgroupTag());
+    IsolatedRuns();  // makes this process a child subreaper, and looks for memory cgroups
     ~IsolatedRuns();
     IsolatedRuns(const IsolatedRuns&) = delete;
     IsolatedRuns& operator=(const IsolatedRuns&) = delete;

@@ -166,7 +166,7 @@ SandboxIsolation sandboxIsolation() {
     }
     if (!sandbox::cgroupsDisabled()) {
         static const std::optional<sandbox::CgroupVersion> cgroups = [] {
-            const auto found = sandbox::RunCgroups::find(sandbox::newCgroupTag());
+            const auto found = sandbox::RunCgroups::find();
             return found ? std::optional(found->version()) : std::nullopt;
         }();
         if (cgroups)
@@ -191,21 +191,18 @@ struct Sandbox::Helper {
 };
 
 Sandbox::Sandbox(const std::string& program, const JobSource& job)
-    : program_(program),
-      job_(job),
-      isolation_(sandboxIsolation()),
-      cgroupTag_(sandbox::newCgroupTag()) {
+    : program_(program), job_(job), isolation_(sandboxIsolation()) {
     // What a dead helper's runs leave is adopted here, to be ended (a PID namespace's
     // processes die with its helper).
     if (isolation_.processes == ProcessIsolation::Subreaper) prctl(PR_SET_CHILD_SUBREAPER, 1);
     if (isolation_.memory != MemoryCap::Watchdog)
-        if (const auto cgroups = sandbox::RunCgroups::find(cgroupTag_))
+        if (const auto cgroups = sandbox::RunCgroups::find())
             cgroupParent_ = cgroups->parent().string();
     startHelper();
 }
 
-void Sandbox::removeRunCgroups() {
-    if (!cgroupParent_.empty()) sandbox::removeRunCgroups(cgroupParent_, cgroupTag_);
+void Sandbox::removeAbandonedRunCgroups() {
+    if (!cgroupParent_.empty()) sandbox::removeAbandonedRunCgroups(cgroupParent_);
 }
 
 void Sandbox::startHelper() {
@@ -219,8 +216,7 @@ void Sandbox::startHelper() {
     // Every symbol bound when the helper starts: with lazy binding each run's process would
     // look up (and copy the pages of) every function it calls for the first time.
     std::string bindNow = "LD_BIND_NOW=1";
-    std::string cgroupTag = std::string(sandbox::kHelperCgroupTagVariable) + "=" + cgroupTag_;
-    std::vector<char*> environment{bindNow.data(), cgroupTag.data()};
+    std::vector<char*> environment{bindNow.data()};
     for (char** variable = environ; *variable; ++variable) environment.push_back(*variable);
     environment.push_back(nullptr);
     int failed = 0;
@@ -260,7 +256,7 @@ Sandbox::~Sandbox() {
     endHelper();
     reapAbandoned();
     endOrphans(true);
-    removeRunCgroups();
+    removeAbandonedRunCgroups();
 }
 
 void Sandbox::endOrphans(bool untilNoneIsLeft) {
@@ -366,9 +362,6 @@ void Sandbox::replaceHelper() {
     }
     close(helper_->taskFd);
     close(helper_->resultFd);
-    // The cgroup of the run it was killed with, and what is still in it (a daemon of a run
-    // that killed its helper, say).
-    removeRunCgroups();
     startHelper();
 }
 

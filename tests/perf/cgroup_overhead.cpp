@@ -62,7 +62,7 @@ void print(const char* what, const Timing& timing) {
 
 int main(int argc, char** argv) {
     const int runs = argc > 1 ? std::atoi(argv[1]) : 500;
-    std::optional<RunCgroups> cgroups = RunCgroups::find(bench_mpi::sandbox::newCgroupTag());
+    std::optional<RunCgroups> cgroups = RunCgroups::find();
     if (!cgroups) {
         std::fprintf(stderr, "no memory cgroup can be made here\n");
         return 1;

@@ -54,8 +54,8 @@ TEST(MemoryCgroupPlaces, NoneWithoutAMemoryHierarchy) {
         std::vector<CgroupPlace>{});
     // Directories that are no cgroups: nothing is found to work there.
     test::ScratchDir dir;
-    EXPECT_FALSE(RunCgroups::findIn({{CgroupVersion::V1, dir.path()}}, "t").has_value());
-    EXPECT_FALSE(RunCgroups::findIn({{CgroupVersion::V2, dir.path()}}, "t").has_value());
+    EXPECT_FALSE(RunCgroups::findIn({{CgroupVersion::V1, dir.path()}}).has_value());
+    EXPECT_FALSE(RunCgroups::findIn({{CgroupVersion::V2, dir.path()}}).has_value());
     EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 0);
 }
 
@@ -70,7 +70,7 @@ TEST(MemoryCgroupFiles, KeyedValuesAndPids) {
 // Processes that joined a run's cgroup, one of them in a session of its own and not this
 // process's child: the cgroup is emptied of all of them and removed.
 TEST(RunCgroup, IsEmptiedOfEveryProcessAndRemoved) {
-    std::optional<RunCgroups> cgroups = RunCgroups::find(newCgroupTag());
+    std::optional<RunCgroups> cgroups = RunCgroups::find();
     if (!cgroups)
         GTEST_SKIP() << "no memory cgroup can be made here (it needs root, or a delegated cgroup "
                         "v2 subtree with the memory controller)";
@@ -108,6 +108,36 @@ TEST(RunCgroup, IsEmptiedOfEveryProcessAndRemoved) {
     }
     close(ready[0]);
     close(ready[1]);
+}
+
+// A helper killed during a run leaves its run's cgroup: the next cgroup made there (or its
+// worker) removes it, and never one whose helper lives.
+TEST(RunCgroup, ThoseOfDeadHelpersAreRemovedAndNoOthers) {
+    std::optional<RunCgroups> cgroups = RunCgroups::find();
+    if (!cgroups)
+        GTEST_SKIP() << "no memory cgroup can be made here (it needs root, or a delegated cgroup "
+                        "v2 subtree with the memory controller)";
+    int made[2];
+    ASSERT_EQ(pipe(made), 0);
+    const pid_t helper = fork();
+    if (helper == 0) {  // makes one and dies with it, as a killed helper does
+        RunCgroup abandoned = RunCgroups::find()->create(64u << 20);  // a helper's own
+        const std::string path = abandoned.directory().string();
+        if (write(made[1], path.data(), path.size()) != static_cast<ssize_t>(path.size())) _exit(1);
+        _exit(0);
+    }
+    ASSERT_EQ(waitpid(helper, nullptr, 0), helper);
+    close(made[1]);
+    char path[4096];
+    const ssize_t size = read(made[0], path, sizeof path);
+    close(made[0]);
+    ASSERT_GT(size, 0);
+    const fs::path abandoned(std::string(path, static_cast<std::size_t>(size)));
+    ASSERT_TRUE(fs::exists(abandoned));
+    std::optional<RunCgroup> live = cgroups->create(64u << 20);
+    EXPECT_FALSE(fs::exists(abandoned));
+    removeAbandonedRunCgroups(cgroups->parent());
+    EXPECT_TRUE(fs::exists(live->directory()));
 }
 
 }  // namespace

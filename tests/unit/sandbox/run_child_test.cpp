@@ -120,10 +120,11 @@ class RunInChildWatchdog : public RunInChild {
     RunInChildWatchdog() : RunInChild(true) {}
 };
 
-#define SKIP_WITHOUT_CGROUP()                                                                  \
-    if (!runs_.cgroups())                                                                      \
-    GTEST_SKIP() << "no memory cgroup can be made here (it needs root, or a delegated cgroup " \
-                    "v2 subtree with the memory controller)"
+#define SKIP_WITHOUT_CGROUP()                                                                 \
+    if (!runs_.cgroups())                                                                     \
+    GTEST_SKIP() << "no memory cgroup: BENCH_MPI_NO_CGROUP is set, or none can be made here " \
+                    "(it needs root, or a delegated cgroup v2 subtree with the memory "       \
+                    "controller)"
 
 TEST_F(RunInChild, ANormalPlannerCompletesWithTheSameResultAsInProcess) {
     const RunRecord child = run("rrtconnect", 5);
