@@ -1,8 +1,8 @@
 // What a run's memory cgroup costs: a child forked, that exits at once, reaped, per run,
 // without a cgroup and with one made for it (limit written, joined by the child, emptied and
 // removed after), as the sandbox helper does; making and removing a cgroup alone; and joining
-// one cgroup that stays. Needs
-// a node where this process can make memory cgroups (root, or a delegated cgroup v2 subtree).
+// one cgroup that stays. Needs a node where this process can make memory cgroups (root, or a
+// delegated cgroup v2 subtree).
 //
 //   perf_cgroup_overhead [runs, default 500]
 
