@@ -30,6 +30,10 @@ target_link_libraries(perf_log_write_speed PRIVATE bench_mpi_ompl_log bench_mpi_
 add_executable(perf_master_scale master_scale.cpp)
 target_link_libraries(perf_master_scale PRIVATE bench_mpi_mpi bench_mpi_warnings)
 
+add_executable(perf_cgroup_overhead cgroup_overhead.cpp)
+target_include_directories(perf_cgroup_overhead PRIVATE ${PROJECT_SOURCE_DIR}/src/sandbox)
+target_link_libraries(perf_cgroup_overhead PRIVATE bench_mpi_sandbox bench_mpi_warnings)
+
 add_executable(perf_study_read_speed study_read_speed.cpp)
 target_link_libraries(perf_study_read_speed PRIVATE bench_mpi_study bench_mpi_ompl_log
     bench_mpi_generated_log bench_mpi_warnings)
