@@ -128,19 +128,6 @@ struct ProgressSample {
     std::optional<double> value;  // nullopt: no value yet (no solution so far)
 };
 
-// One run's time and whether it solved: for time to solve (Kaplan-Meier), where a run that did
-// not solve is censored at its time.
-struct RunOutcome {
-    double time = 0;
-    bool solved = false;
-};
-
-struct GroupOutcomes {
-    std::size_t experiment = 0;
-    std::size_t planner = 0;
-    std::vector<RunOutcome> runs;  // ascending by time
-};
-
 // A run that did not end normally: termination other than "completed", or (without bench_mpi's
 // termination column) status Crash.
 struct AbnormalRun {
@@ -200,9 +187,6 @@ class Study {
     // Every progress sample of the attribute (a progress column), by run id then time.
     void forEachProgressSample(const std::string& attributeColumn,
                                const std::function<void(const ProgressSample&)>& visit) const;
-    // One pass: each run's timeAttribute() and solved (NULL or absent: not solved), per
-    // experiment and planner; runs without a time are left out. Empty without a time column.
-    std::vector<GroupOutcomes> outcomes() const;
     // The runs that did not end normally, with their console tails: the first `limit`.
     AbnormalRuns abnormalRuns(std::size_t limit) const;
 

@@ -227,31 +227,6 @@ void Study::forEachProgressSample(const std::string& attributeColumn,
     }
 }
 
-std::vector<GroupOutcomes> Study::outcomes() const {
-    const detail::StudyData& data = *data_;
-    const Attribute* time = timeAttribute();
-    if (!time) return {};
-    Statement rows(data.connection(), "SELECT experimentid, plannerid, " +
-                                          quotedIdentifier(time->column) + ", " +
-                                          columnOrNull(data.runAttribute("solved")) + " FROM runs");
-    std::map<std::pair<std::size_t, std::size_t>, std::vector<RunOutcome>> groups;
-    GroupFinder finder(data);
-    while (rows.step()) {
-        if (!finder.find(rows.columnInt(0), rows.columnInt(1))) continue;
-        const int type = rows.columnType(2);
-        if (type != SQLITE_INTEGER && type != SQLITE_FLOAT) continue;
-        groups[{finder.experiment(), finder.planner()}].push_back(
-            {rows.columnDouble(2), rows.columnType(3) != SQLITE_NULL && rows.columnDouble(3) == 1});
-    }
-    std::vector<GroupOutcomes> result;
-    for (auto& [key, runs] : groups) {
-        std::sort(runs.begin(), runs.end(),
-                  [](const RunOutcome& a, const RunOutcome& b) { return a.time < b.time; });
-        result.push_back({key.first, key.second, std::move(runs)});
-    }
-    return result;
-}
-
 AbnormalRuns Study::abnormalRuns(std::size_t limit) const {
     const detail::StudyData& data = *data_;
     AbnormalRuns result;

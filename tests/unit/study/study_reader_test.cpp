@@ -148,13 +148,6 @@ TEST(StudyReader, ReadsBenchMpisOwnDatabase) {
     EXPECT_EQ(samples[3].value, 2.5);
     EXPECT_EQ(study.planners()[samples[3].planner].displayName, "RRTstar");
 
-    const auto outcomes = study.outcomes();
-    ASSERT_EQ(outcomes.size(), 2u);
-    ASSERT_EQ(outcomes[0].runs.size(), 3u);
-    EXPECT_EQ(outcomes[0].runs[2].time, 1.5);
-    EXPECT_FALSE(outcomes[0].runs[2].solved);  // the hard timeout
-    EXPECT_TRUE(outcomes[0].runs[0].solved);
-
     ASSERT_EQ(study.jobValues().size(), 1u);
     EXPECT_EQ(study.jobValues()[0].second, "complete");
 }
@@ -249,10 +242,6 @@ TEST(StudyReader, ReadsAnImportedMoveItLog) {
     EXPECT_EQ(countOf(groups[0].attributes[1].counts, "false"), 1u);
     EXPECT_EQ(countOf(groups[0].endings, "not recorded"), 3u);  // MoveIt records no status
     EXPECT_EQ(groups[1].runs, 2u);
-    const auto outcomes = study.outcomes();  // by total_time
-    ASSERT_EQ(outcomes.at(0).runs.size(), 3u);
-    EXPECT_EQ(outcomes[0].runs[2].time, 5.0018539428710938);
-    EXPECT_FALSE(outcomes[0].runs[2].solved);
 }
 
 TEST(StudyReader, ReadsAMergedDatabaseOfBenchMpiRunsAndALog) {
