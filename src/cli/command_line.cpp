@@ -176,8 +176,8 @@ CommandParser::CommandParser(CommandLine& commandLine) : commandLine_(commandLin
         ->add_option_function<std::vector<std::string>>("OTHER.db", setInputs,
                                                         "the databases to add")
         ->type_name("");
-    summary_ = app_.add_subcommand(
-        "summary", "print per experiment and planner: runs, solved, median time, endings");
+    summary_ = app_.add_subcommand("summary",
+                                   "print per planner: runs, solved, median time, how runs ended");
     formatter_->setUsage(summary_, "Usage: bench_mpi summary DB [--experiment NAME]\n");
     summary_->footer(
         "Reads any database of OMPL's schema (a running job's too), read-only.\n"
