@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 struct sqlite3;
 struct sqlite3_stmt;
@@ -105,6 +106,16 @@ class Statement {
     sqlite3* db_;
     std::unique_ptr<sqlite3_stmt, Finalize> statement_;
 };
+
+// True if the database has a table of that name.
+bool hasTable(sqlite3* db, const std::string& table);
+
+struct TableColumn {
+    std::string name;
+    std::string declaredType;
+};
+// PRAGMA table_info, in table order.
+std::vector<TableColumn> tableColumns(sqlite3* db, const std::string& table);
 
 // The journal of every store: WAL, so that a reader never waits and a killed writer loses no
 // committed transaction, with synchronous=NORMAL, which in WAL mode loses none when a process

@@ -61,7 +61,7 @@ class DatabaseMerge {
   private:
     CopiedColumns copiedColumns(const std::string& table, const std::set<std::string>& keys) {
         CopiedColumns columns;
-        for (const auto& column : detail::tableColumns(source_, table)) {
+        for (const auto& column : sqlite::tableColumns(source_, table)) {
             if (keys.count(detail::columnKey(column.name))) continue;
             columns.theirs.push_back(column.name);
             columns.ours.push_back(
@@ -70,7 +70,7 @@ class DatabaseMerge {
         return columns;
     }
 
-    bool sourceHas(const std::string& table) const { return detail::hasTable(source_, table); }
+    bool sourceHas(const std::string& table) const { return sqlite::hasTable(source_, table); }
 
     // As the script does with a log's enum lines: an enum's rows are added only if this
     // database has no enum of that name.
@@ -294,7 +294,7 @@ MergedDatabase ResultStore::mergeDatabase(const std::filesystem::path& other) {
     const auto database = sqlite::Database::open(other, sqlite::Database::Access::ReadOnly);
     sqlite3* source = database.handle();
     try {
-        if (!detail::hasTable(source, "experiments"))
+        if (!sqlite::hasTable(source, "experiments"))
             throw StoreError("database " + other.string() +
                              " is not one of OMPL's benchmark schema: it has no experiments table");
     } catch (const StoreError&) {

@@ -250,8 +250,8 @@ struct LogColumn {
 std::vector<LogColumn> plannerColumns(sqlite3* db, std::int64_t experimentId,
                                       std::int64_t plannerId, const std::string& kind,
                                       const std::string& table) {
-    std::map<std::string, detail::TableColumn> tableByKey;
-    for (auto& column : detail::tableColumns(db, table))
+    std::map<std::string, sqlite::TableColumn> tableByKey;
+    for (auto& column : sqlite::tableColumns(db, table))
         tableByKey.emplace(detail::columnKey(column.name), column);
 
     sqlite::Statement names(db,
@@ -300,7 +300,7 @@ void writeHeader(LogOutput& out, const std::vector<LogColumn>& columns) {
 void writeExperimentProperties(sqlite3* db, std::int64_t experimentId, LogOutput& out) {
     std::map<std::string, std::string> typeByName;
     const auto& fixed = detail::experimentValueColumns();
-    for (auto& column : detail::tableColumns(db, "experiments")) {
+    for (auto& column : sqlite::tableColumns(db, "experiments")) {
         const auto key = detail::columnKey(column.name);
         if (key == "id" || std::find(fixed.begin(), fixed.end(), key) != fixed.end() ||
             column.name.find_first_of(" -") != std::string::npos ||
@@ -473,7 +473,7 @@ void ResultStore::writeLog(std::int64_t experimentId, std::ostream& stream) cons
 
     // Runs in task order when bench_mpi recorded task ids, else in the order they arrived.
     std::string runOrder = "id";
-    for (const auto& column : detail::tableColumns(db(), "runs"))
+    for (const auto& column : sqlite::tableColumns(db(), "runs"))
         if (detail::columnKey(column.name) == "task_id")
             runOrder = sqlite::quotedIdentifier(column.name) + ", id";
 

@@ -119,7 +119,7 @@ ResultStore ResultStore::open(const std::filesystem::path& file) {
     auto database = sqlite::Database::open(file, sqlite::Database::Access::ReadWrite);
     try {
         // The first read is where SQLite learns whether the file is a database at all.
-        if (!detail::hasTable(database.handle(), "experiments"))
+        if (!sqlite::hasTable(database.handle(), "experiments"))
             throw StoreError("database " + file.string() +
                              " is not one of OMPL's benchmark schema: it has no experiments table");
         setConnectionOptions(database.handle());

@@ -92,10 +92,10 @@ void createMissingTables(sqlite3* db) {
 }
 
 void rebuildOmplViews(sqlite3* db) {
-    const auto columns = tableColumns(db, "runs");
+    const auto columns = sqlite::tableColumns(db, "runs");
     auto has = [&](const char* name) {
         return std::any_of(columns.begin(), columns.end(),
-                           [&](const TableColumn& column) { return column.name == name; });
+                           [&](const sqlite::TableColumn& column) { return column.name == name; });
     };
     // The script's --moveit views read MoveIt's total_time column; it picks them by its flag,
     // we by the columns: a database of MoveIt logs alone has total_time and no time.
@@ -114,21 +114,6 @@ const std::vector<std::string>& experimentValueColumns() {
     static const std::vector<std::string> columns = {
         "name",     "totaltime", "timelimit", "memorylimit", "runcount", "version",
         "hostname", "cpuinfo",   "date",      "seed",        "setup"};
-    return columns;
-}
-
-bool hasTable(sqlite3* db, const std::string& table) {
-    sqlite::Statement find(db, "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = ?");
-    find.bind(1, table);
-    const bool found = find.step();
-    find.restartUnbound();
-    return found;
-}
-
-std::vector<TableColumn> tableColumns(sqlite3* db, const std::string& table) {
-    sqlite::Statement info(db, "PRAGMA table_info(" + sqlite::quotedIdentifier(table) + ")");
-    std::vector<TableColumn> columns;
-    while (info.step()) columns.push_back({info.columnText(1), info.columnText(2)});
     return columns;
 }
 

@@ -22,13 +22,4 @@ void rebuildOmplViews(sqlite3* db);
 // The experiments columns after id that the log's preamble fills, in table order.
 const std::vector<std::string>& experimentValueColumns();
 
-bool hasTable(sqlite3* db, const std::string& table);
-
-struct TableColumn {
-    std::string name;
-    std::string declaredType;
-};
-// PRAGMA table_info, in table order.
-std::vector<TableColumn> tableColumns(sqlite3* db, const std::string& table);
-
 }  // namespace bench_mpi::detail

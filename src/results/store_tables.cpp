@@ -15,11 +15,11 @@ sqlite::Statement& StoreTables::statement(const std::string& sql) {
     return found->second.restartUnbound();
 }
 
-std::map<std::string, TableColumn>& StoreTables::columns(const std::string& table) {
+std::map<std::string, sqlite::TableColumn>& StoreTables::columns(const std::string& table) {
     auto found = columnsByTable_.find(table);
     if (found == columnsByTable_.end()) {
-        found = columnsByTable_.emplace(table, std::map<std::string, TableColumn>()).first;
-        for (auto& column : tableColumns(db_, table))
+        found = columnsByTable_.emplace(table, std::map<std::string, sqlite::TableColumn>()).first;
+        for (auto& column : sqlite::tableColumns(db_, table))
             found->second.emplace(columnKey(column.name), std::move(column));
     }
     return found->second;
@@ -45,7 +45,7 @@ const std::string& StoreTables::findOrAddColumn(const std::string& table, const 
         sqlite::execute(db_, "ALTER TABLE " + sqlite::quotedIdentifier(table) + " ADD COLUMN " +
                                  sqlite::quotedIdentifier(column) +
                                  (type.empty() ? "" : " " + type));
-        found = known.emplace(key, TableColumn{column, type}).first;
+        found = known.emplace(key, sqlite::TableColumn{column, type}).first;
     }
     return found->second.name;
 }

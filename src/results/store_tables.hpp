@@ -65,13 +65,13 @@ class StoreTables {
     void forget();
 
   private:
-    std::map<std::string, TableColumn>& columns(const std::string& table);
+    std::map<std::string, sqlite::TableColumn>& columns(const std::string& table);
 
     sqlite3* db_;
     std::unordered_map<std::string, sqlite::Statement> statements_;
     // By table, then by columnKey: the column as the table spells it, and its declared type.
     // Loaded when first used.
-    std::map<std::string, std::map<std::string, TableColumn>> columnsByTable_;
+    std::map<std::string, std::map<std::string, sqlite::TableColumn>> columnsByTable_;
     std::set<std::tuple<std::int64_t, std::int64_t, std::string, std::string>> recordedNames_;
 };
 

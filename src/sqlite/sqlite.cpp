@@ -185,6 +185,21 @@ std::string journalMode(sqlite3* db, const std::string& mode) {
 
 }  // namespace
 
+bool hasTable(sqlite3* db, const std::string& table) {
+    Statement find(db, "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = ?");
+    find.bind(1, table);
+    const bool found = find.step();
+    find.restartUnbound();
+    return found;
+}
+
+std::vector<TableColumn> tableColumns(sqlite3* db, const std::string& table) {
+    Statement info(db, "PRAGMA table_info(" + quotedIdentifier(table) + ")");
+    std::vector<TableColumn> columns;
+    while (info.step()) columns.push_back({info.columnText(1), info.columnText(2)});
+    return columns;
+}
+
 void useWriteAheadLog(sqlite3* db) {
     if (journalMode(db, "WAL") != "wal") throwStoreError(db, "cannot switch to WAL journaling");
     execute(db, "PRAGMA synchronous=NORMAL");

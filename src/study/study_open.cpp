@@ -20,24 +20,6 @@ constexpr std::size_t kFixedExperimentColumns = 12;
 constexpr std::size_t kFixedRunColumns = 3;
 constexpr std::size_t kFixedProgressColumns = 2;
 
-struct Column {
-    std::string name;
-    std::string declaredType;
-};
-
-std::vector<Column> columnsOf(sqlite3* db, const std::string& table) {
-    Statement info(db, "PRAGMA table_info(" + sqlite::quotedIdentifier(table) + ")");
-    std::vector<Column> columns;
-    while (info.step()) columns.push_back({info.columnText(1), info.columnText(2)});
-    return columns;
-}
-
-bool hasTable(sqlite3* db, const std::string& table) {
-    Statement find(db, "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = ?");
-    find.bind(1, table);
-    return find.step();
-}
-
 std::string upper(std::string text) {
     for (char& c : text) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
     return text;
@@ -57,7 +39,7 @@ using EnumLabels = std::vector<std::pair<std::string, std::vector<std::string>>>
 
 EnumLabels readEnums(sqlite3* db) {
     EnumLabels enums;
-    if (!hasTable(db, "enums")) return enums;
+    if (!sqlite::hasTable(db, "enums")) return enums;
     Statement rows(db, "SELECT name, value, description FROM enums ORDER BY name, value");
     while (rows.step()) {
         const std::string name = rows.columnText(0);
@@ -78,8 +60,8 @@ std::string labelOf(const std::string& column) {
     return label;
 }
 
-std::vector<Attribute> attributesOf(const std::vector<Column>& columns, std::size_t fixed,
-                                    const EnumLabels& enums) {
+std::vector<Attribute> attributesOf(const std::vector<sqlite::TableColumn>& columns,
+                                    std::size_t fixed, const EnumLabels& enums) {
     std::vector<Attribute> attributes;
     for (std::size_t i = fixed; i < columns.size(); ++i) {
         const auto labels = std::find_if(enums.begin(), enums.end(), [&](const auto& entry) {
@@ -164,7 +146,7 @@ std::string cpuModelOf(const std::string& lscpu) {
 
 std::vector<Node> readNodes(sqlite3* db) {
     std::vector<Node> nodes;
-    if (!hasTable(db, "bench_nodes")) return nodes;
+    if (!sqlite::hasTable(db, "bench_nodes")) return nodes;
     Statement rows(db,
                    "SELECT id, hostname, cpuinfo, cores, memory_bytes, os, ompl_version, "
                    "bench_mpi_version, scheduler_job_id, isolation FROM bench_nodes ORDER BY id");
@@ -188,7 +170,7 @@ std::vector<Node> readNodes(sqlite3* db) {
 
 std::vector<std::pair<std::string, std::string>> readJobValues(sqlite3* db) {
     std::vector<std::pair<std::string, std::string>> values;
-    if (!hasTable(db, "bench_job")) return values;
+    if (!sqlite::hasTable(db, "bench_job")) return values;
     Statement rows(db, "SELECT key, value FROM bench_job ORDER BY key");
     while (rows.step()) values.emplace_back(rows.columnText(0), rows.columnText(1));
     return values;
@@ -258,15 +240,15 @@ Study Study::open(const std::filesystem::path& file) {
     try {
         data->snapshot.emplace(db);
         for (const char* table : {"experiments", "plannerConfigs", "runs"})
-            if (!hasTable(db, table))
+            if (!sqlite::hasTable(db, table))
                 throw StudyError(name + ": not a database of OMPL's benchmark schema: it has no " +
                                  table + " table");
-        const auto experimentColumns = columnsOf(db, "experiments");
+        const auto experimentColumns = sqlite::tableColumns(db, "experiments");
         if (experimentColumns.size() < kFixedExperimentColumns)
             throw StudyError(name +
                              ": not a database of OMPL's benchmark schema: experiments has " +
                              std::to_string(experimentColumns.size()) + " columns, not 12");
-        const auto runColumns = columnsOf(db, "runs");
+        const auto runColumns = sqlite::tableColumns(db, "runs");
         if (runColumns.size() < kFixedRunColumns || runColumns[1].name != "experimentid" ||
             runColumns[2].name != "plannerid")
             throw StudyError(name +
@@ -276,16 +258,16 @@ Study Study::open(const std::filesystem::path& file) {
         data->experimentParameters =
             attributesOf(experimentColumns, kFixedExperimentColumns, enums);
         data->runAttributes = attributesOf(runColumns, kFixedRunColumns, enums);
-        if (hasTable(db, "progress"))
+        if (sqlite::hasTable(db, "progress"))
             data->progressAttributes =
-                attributesOf(columnsOf(db, "progress"), kFixedProgressColumns, enums);
+                attributesOf(sqlite::tableColumns(db, "progress"), kFixedProgressColumns, enums);
         data->experiments = readExperiments(db, data->experimentParameters.size());
         for (std::size_t i = 0; i < data->experiments.size(); ++i)
             data->experimentIndex[data->experiments[i].id] = i;
         data->planners = readPlanners(db, data->plannerIndex);
         data->nodes = readNodes(db);
         data->jobValues = readJobValues(db);
-        data->hasConsole = hasTable(db, "bench_console");
+        data->hasConsole = sqlite::hasTable(db, "bench_console");
         findEndings(*data);
     } catch (const StudyError&) {
         throw;

@@ -24,6 +24,18 @@ std::filesystem::path makeDatabase(const test::ScratchDir& dir) {
     return file;
 }
 
+TEST(SqliteDatabase, TablesAndTheirColumnsAsDeclared) {
+    const test::ScratchDir dir;
+    const auto database = Database::open(makeDatabase(dir), Database::Access::ReadOnly);
+    EXPECT_TRUE(sqlite::hasTable(database.handle(), "runs"));
+    EXPECT_FALSE(sqlite::hasTable(database.handle(), "progress"));
+    const auto columns = sqlite::tableColumns(database.handle(), "runs");
+    ASSERT_EQ(columns.size(), 3u);
+    EXPECT_EQ(columns[1].name, "time");
+    EXPECT_EQ(columns[1].declaredType, "REAL");
+    EXPECT_TRUE(sqlite::tableColumns(database.handle(), "progress").empty());
+}
+
 TEST(SqliteDatabase, AReaderSeesColumnsByNameAndValueByType) {
     const test::ScratchDir dir;
     const auto database = Database::open(makeDatabase(dir), Database::Access::ReadOnly);
