@@ -19,6 +19,8 @@ int checkJob(const CommandLine& commandLine);
 int importLogs(const CommandLine& commandLine);
 // bench_mpi merge DB OTHER.db...: adds other databases to it (merge_command.cpp).
 int mergeDatabases(const CommandLine& commandLine);
+// bench_mpi compare BASE.db NEW.db: what changed significantly (compare_command.cpp).
+int compareStudies(const CommandLine& commandLine);
 
 // bench_mpi summary DB [--experiment NAME] (summary_command.cpp).
 int summarizeStudy(const CommandLine& commandLine);

@@ -40,6 +40,8 @@ int runCommand(const CommandLine& commandLine) {
                 return mergeDatabases(commandLine);
             case Command::Summary:
                 return summarizeStudy(commandLine);
+            case Command::Compare:
+                return compareStudies(commandLine);
         }
     } catch (const JobError& e) {
         std::cerr << "bench_mpi: " << e.what() << "\n";

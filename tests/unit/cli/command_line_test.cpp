@@ -34,6 +34,7 @@ constexpr const char* kCheckUsage = "Usage: bench_mpi check JOB.cfg [--path FILE
 constexpr const char* kImportUsage = "Usage: bench_mpi import DB LOG...";
 constexpr const char* kMergeUsage = "Usage: bench_mpi merge DB OTHER.db...";
 constexpr const char* kSummaryUsage = "Usage: bench_mpi summary DB [--experiment NAME]";
+constexpr const char* kCompareUsage = "Usage: bench_mpi compare BASE.db NEW.db";
 
 TEST(Run, JobAloneRunsItWithTheDefaults) {
     const CommandLine commandLine = parseCommandLine({"job.cfg"});
@@ -97,9 +98,10 @@ TEST(Run, DryRunListPlannersHelpVersion) {
 
 TEST(Run, TopLevelHelpListsTheOptionsAndTheSubcommands) {
     const std::string help = usageText();
-    for (const char* item : {"--out PREFIX", "--order roundrobin|ompl", "--plugin LIB.so",
-                             "--verbose", "--resume", "--in-process", "--dry-run",
-                             "--list-planners", "--version", "check", "import", "merge", "summary"})
+    for (const char* item :
+         {"--out PREFIX", "--order roundrobin|ompl", "--plugin LIB.so", "--verbose", "--resume",
+          "--in-process", "--dry-run", "--list-planners", "--version", "check", "import", "merge",
+          "summary", "compare"})
         EXPECT_NE(help.find(item), std::string::npos) << item;
     EXPECT_EQ(help.find("--path"), std::string::npos);
 }
@@ -167,6 +169,28 @@ TEST(Summary, DatabaseAndExperiment) {
     expectUsageError({"summary", "a.db", "--resume"},
                      "--resume is an option of 'bench_mpi', not of 'bench_mpi summary'",
                      kSummaryUsage);
+}
+
+TEST(Compare, BaseThenNew) {
+    const CommandLine compare = parseCommandLine({"compare", "base.db", "new.db"});
+    EXPECT_EQ(compare.command, Command::Compare);
+    EXPECT_EQ(compare.database, "base.db");
+    EXPECT_EQ(compare.inputs, (std::vector<std::filesystem::path>{"new.db"}));
+    const CommandLine help = parseCommandLine({"compare", "--help"});
+    EXPECT_EQ(help.command, Command::Help);
+    EXPECT_NE(help.helpText.find(kCompareUsage), std::string::npos);
+}
+
+TEST(Compare, NeedsExactlyTwoDatabases) {
+    expectUsageError({"compare"}, "'compare' needs two databases, BASE.db and NEW.db",
+                     kCompareUsage);
+    expectUsageError({"compare", "base.db"}, "'compare' needs two databases, BASE.db and NEW.db",
+                     kCompareUsage);
+    expectUsageError({"compare", "a.db", "b.db", "c.db"}, "unexpected argument 'c.db'",
+                     kCompareUsage);
+    expectUsageError({"compare", "a.db", "b.db", "--out", "x"},
+                     "--out is an option of 'bench_mpi', not of 'bench_mpi compare'",
+                     kCompareUsage);
 }
 
 TEST(Errors, UnknownOptionsAndArguments) {
