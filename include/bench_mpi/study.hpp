@@ -146,7 +146,9 @@ struct AbnormalRuns {
 };
 
 // An open database, read-only, inside one read transaction: every answer is of the same
-// snapshot, and a job that writes the database (WAL) is never blocked or disturbed.
+// snapshot, and a job that writes the database (WAL) is never blocked or disturbed. Keep it
+// for as long as the answers are needed, not longer: while it lives, the writer's WAL cannot
+// be checkpointed past its snapshot and grows.
 class Study {
   public:
     // Throws StudyError naming the file if it is missing, unreadable, not an SQLite database
@@ -174,8 +176,9 @@ class Study {
     const Attribute* timeAttribute() const;
     // True if runs has bench_mpi's termination column.
     bool hasTermination() const;
-    // Every label RunGroup::endings can hold, in order: the termination labels, or
-    // "completed", "crash", "not recorded" from OMPL's status.
+    // Every label RunGroup::endings can hold, in order: the termination labels where runs has
+    // that column ("completed", "hard timeout", ...), then for runs without a termination
+    // "completed" (if not there yet), "crash" (status Crash) and "not recorded" (no status).
     const std::vector<std::string>& endings() const;
 
     // One pass over runs: every (experiment, planner) with runs, with the distribution of each
