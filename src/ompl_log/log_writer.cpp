@@ -259,8 +259,8 @@ struct LogColumn {
 std::vector<LogColumn> plannerColumns(sqlite3* db, std::int64_t experimentId,
                                       std::int64_t plannerId, const std::string& kind,
                                       const std::string& table) {
-    std::map<std::string, detail::TableColumn> tableByKey;
-    for (auto& column : detail::tableColumns(db, table))
+    std::map<std::string, sqlite::TableColumn> tableByKey;
+    for (auto& column : sqlite::tableColumns(db, table))
         tableByKey.emplace(detail::columnKey(column.name), column);
 
     sqlite::Statement names(db,
@@ -309,7 +309,7 @@ void writeHeader(LogOutput& out, const std::vector<LogColumn>& columns) {
 void writeExperimentProperties(sqlite3* db, std::int64_t experimentId, LogOutput& out) {
     std::map<std::string, std::string> typeByName;
     const auto& fixed = detail::experimentValueColumns();
-    for (auto& column : detail::tableColumns(db, "experiments")) {
+    for (auto& column : sqlite::tableColumns(db, "experiments")) {
         const auto key = detail::columnKey(column.name);
         if (key == "id" || std::find(fixed.begin(), fixed.end(), key) != fixed.end() ||
             column.name.find_first_of(" -") != std::string::npos ||
@@ -485,7 +485,7 @@ void writeLog(const ResultStore& store, std::int64_t experimentId, std::ostream&
 
     // Runs in task order when bench_mpi recorded task ids, else in the order they arrived.
     std::string runOrder = "id";
-    for (const auto& column : detail::tableColumns(store.db(), "runs"))
+    for (const auto& column : sqlite::tableColumns(store.db(), "runs"))
         if (detail::columnKey(column.name) == "task_id")
             runOrder = sqlite::quotedIdentifier(column.name) + ", id";
 
