@@ -148,7 +148,8 @@ TEST(FaultPlugin, RegistersOnePlannerPerMisbehaviour) {
                                                            "slowdata",
                                                            "hangdata",
                                                            "crashdata",
-                                                           "clashingdata"}));
+                                                           "clashingdata",
+                                                           "delayed"}));
     EXPECT_EQ(registry.find("membomb", PlannerKind::Geometric)->className,
               "fault_injection::MemBombPlanner");
 }
@@ -198,8 +199,10 @@ TEST(PlannerRegistryFor, AddsTheJobsPluginsThenTheExtraOnes) {
     Job job;
     job.plugins.push_back({BENCH_MPI_EXAMPLE_PLUGIN, "libexample.so", {"job.cfg", 4}});
     const PlannerRegistry registry = plannerRegistryFor(job, {BENCH_MPI_FAULT_PLUGIN});
-    // The example plugin's one planner and the fault plugin's 24.
-    EXPECT_EQ(addedNames(registry).size(), 29u);
+    PlannerRegistry faultPlannersOnly = PlannerRegistry::builtin();
+    loadPlugin(faultPlannersOnly, BENCH_MPI_FAULT_PLUGIN);
+    // The example plugin's one planner and every fault planner.
+    EXPECT_EQ(addedNames(registry).size(), 1 + addedNames(faultPlannersOnly).size());
     EXPECT_NE(registry.find("straightline", PlannerKind::Geometric), nullptr);
     EXPECT_NE(registry.find("sleepy", PlannerKind::Geometric), nullptr);
 }
