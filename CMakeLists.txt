@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(bench_mpi VERSION 0.1.0 LANGUAGES CXX)
+project(bench_mpi VERSION 0.2.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -12,6 +12,7 @@ endif()
 option(BENCH_MPI_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(BENCH_MPI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(BUILD_TESTING "Build the tests" ON)
+include(GNUInstallDirs)
 
 # Every dependency comes from Debian 12's packages (see cluster/install-debian-deps.sh).
 find_package(ompl REQUIRED)
@@ -32,6 +33,14 @@ target_link_libraries(bench_mpi_ompl INTERFACE ${OMPL_LIBRARIES} Eigen3::Eigen T
 
 set(BENCH_MPI_OMPL_VERSION "${OMPL_VERSION}")
 
+# What a planner plugin builds with: the header and OMPL. An installed bench_mpi gives plugin
+# authors the same as an imported target (cmake/bench_mpiConfig.cmake.in).
+add_library(bench_mpi_plugin INTERFACE)
+target_include_directories(bench_mpi_plugin INTERFACE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(bench_mpi_plugin INTERFACE bench_mpi_ompl)
+add_library(bench_mpi::plugin ALIAS bench_mpi_plugin)
+include(cmake/bench_mpi_add_plugin.cmake)
+
 add_library(bench_mpi_warnings INTERFACE)
 target_compile_options(bench_mpi_warnings INTERFACE -Wall -Wextra -Wpedantic)
 if(BENCH_MPI_WERROR)
@@ -44,6 +53,11 @@ endif()
 
 add_subdirectory(src)
 add_subdirectory(jobs)
+# The example plugin is built as its authors' would be, and held to the project's warnings.
+target_link_libraries(straight_line_planner PRIVATE bench_mpi_warnings)
+
+include(cmake/install.cmake)
+include(cmake/packages.cmake)
 
 if(BUILD_TESTING)
     enable_testing()

@@ -14,6 +14,8 @@ packages=(
     ompl-demos sqlite3 util-linux procps
     # network namespaces and ss for the cluster tests (Slurm itself: install-slurm-for-tests.sh)
     iproute2
+    # the .deb (cpack runs dpkg-shlibdeps, which needs file) and man -l for the install tests
+    dpkg-dev file man-db
 )
 
 missing=()

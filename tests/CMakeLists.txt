@@ -70,6 +70,7 @@ endif()
 
 add_subdirectory(fault_injection)
 add_subdirectory(integration)
+add_subdirectory(install)
 add_subdirectory(perf)
 
 # The checked-in .clang-format holds for every source file.

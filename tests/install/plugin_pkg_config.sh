@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# The example plugin built with pkg-config and one compiler call, and a plugin built against
+# another plugin API version (the installed header with its version changed), which the
+# installed bench_mpi refuses to load.
+source "$(dirname "$0")/lib.sh"
+install_prefix
+export PKG_CONFIG_PATH=$PREFIX/lib/pkgconfig
+
+version=$("$PREFIX/bin/bench_mpi" --version | awk '{ print $2 }')
+[ "$(pkg-config --modversion bench_mpi)" = "$version" ] || fail "bench_mpi.pc's version is not $version"
+api=$(sed -n 's/.*kPluginApiVersion = \([0-9]*\);.*/\1/p' "$PREFIX/include/bench_mpi/plugin.hpp")
+[ "$(pkg-config --variable=plugin_api_version bench_mpi)" = "$api" ] ||
+    fail "bench_mpi.pc's plugin_api_version is not the header's $api"
+
+plugin=$SCRATCH/libstraight_line_planner.so
+sources=("$PREFIX"/share/bench_mpi/jobs/plugin/*.cpp)
+# shellcheck disable=SC2046
+expect_exit 0 g++ -shared -o "$plugin" "${sources[@]}" $(pkg-config --cflags --libs bench_mpi)
+expect_only_entry_point_exported "$plugin"
+expect_exit 0 "$PREFIX/bin/bench_mpi" --plugin "$plugin" --list-planners
+expect_output "straightline"
+
+other=$SCRATCH/other_api
+mkdir -p "$other/include/bench_mpi"
+sed "s/kPluginApiVersion = $api;/kPluginApiVersion = $((api + 1));/" \
+    "$PREFIX/include/bench_mpi/plugin.hpp" >"$other/include/bench_mpi/plugin.hpp"
+cat >"$other/rrt_connect_plugin.cpp" <<'CPP'
+#include <bench_mpi/plugin.hpp>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+
+BENCH_MPI_PLUGIN_PLANNERS({
+    {"otherapi", "RRTConnect", [](const ompl::base::SpaceInformationPtr& si) -> ompl::base::PlannerPtr {
+         return std::make_shared<ompl::geometric::RRTConnect>(si);
+     }},
+})
+CPP
+# shellcheck disable=SC2046
+expect_exit 0 g++ -shared -o "$other/libother_api.so" -I"$other/include" "$other/rrt_connect_plugin.cpp" \
+    $(pkg-config --cflags --libs bench_mpi)
+expect_exit 2 "$PREFIX/bin/bench_mpi" --plugin "$other/libother_api.so" --list-planners
+expect_output "it was built for plugin API version $((api + 1)), this bench_mpi reads version $api"
+echo "plugin built with pkg-config loads; one built for API $((api + 1)) is refused"
