@@ -43,7 +43,7 @@ fi
 mpi_cleanup_end
 
 db=$SCRATCH/quick2d.db
-[ -f "$db" ] && [ -f "$SCRATCH/quick2d.log" ] || fail "no database or log at --out"
+{ [ -f "$db" ] && [ -f "$SCRATCH/quick2d.log" ]; } || fail "no database or log at --out"
 [ "$(sql "$db" "SELECT COUNT(*) FROM runs")" -eq 30 ] || fail "not 30 runs (3 planners x 10)"
 [ "$(sql "$db" "SELECT COUNT(DISTINCT task_id) FROM runs")" -eq 30 ] || fail "a task twice"
 per_planner=$(sql "$db" "SELECT p.name || '=' || COUNT(*) FROM runs r
