@@ -26,7 +26,9 @@ run=(mpirun -n 3 "${MPIRUN_FLAGS[@]}" "$PREFIX/bin/bench_mpi" --out "$SCRATCH/qu
 hidden=("$SOURCE_DIR")
 case $BUILD_DIR/ in "$SOURCE_DIR"/*) ;; *) hidden+=("$BUILD_DIR") ;; esac
 mpi_cleanup_start
-if [ "$(id -u)" -eq 0 ] && unshare --mount --propagation private true 2>/dev/null; then
+mkdir "$SCRATCH/probe"
+if [ "$(id -u)" -eq 0 ] &&
+    unshare --mount --propagation private mount -t tmpfs none "$SCRATCH/probe" 2>/dev/null; then
     # shellcheck disable=SC2016
     expect_exit 0 unshare --mount --propagation private bash -c '
         count=$1; shift
