@@ -11,6 +11,16 @@ expect_exit 0 cmake -S "$project" -B "$SCRATCH/plugin" -DCMAKE_PREFIX_PATH="$PRE
 grep -q "^bench_mpi_DIR:PATH=$PREFIX/lib/cmake/bench_mpi$" "$SCRATCH/plugin/CMakeCache.txt" ||
     fail "the package was not found in the prefix: $(grep bench_mpi_DIR "$SCRATCH/plugin/CMakeCache.txt")"
 expect_exit 0 cmake --build "$SCRATCH/plugin" -j2
+mkdir -p "$SCRATCH/probe"
+cat >"$SCRATCH/probe/CMakeLists.txt" <<'CMAKE'
+cmake_minimum_required(VERSION 3.22)
+project(probe LANGUAGES CXX)
+find_package(bench_mpi 0.2 REQUIRED)
+message(STATUS "plugin API version ${bench_mpi_PLUGIN_API_VERSION}")
+CMAKE
+expect_exit 0 cmake -S "$SCRATCH/probe" -B "$SCRATCH/probe/build" -DCMAKE_PREFIX_PATH="$PREFIX"
+api=$(sed -n 's/.*kPluginApiVersion = \([0-9]*\);.*/\1/p' "$PREFIX/include/bench_mpi/plugin.hpp")
+expect_output "plugin API version $api"
 plugin=$SCRATCH/plugin/libstraight_line_planner.so
 [ -f "$plugin" ] || fail "no $plugin"
 expect_only_entry_point_exported "$plugin"
