@@ -17,6 +17,9 @@ for file in bin/bench_mpi include/bench_mpi/plugin.hpp share/man/man1/bench_mpi.
 done
 # plugin.hpp includes nothing of bench_mpi's: it is the one header a plugin author needs.
 [ "$(ls "$PREFIX/include/bench_mpi")" = plugin.hpp ] || fail "include/bench_mpi holds more than plugin.hpp"
+# No installed text file (the package, the pc file, the man page, ...) names the trees.
+naming=$(grep -rlIF -e "$SOURCE_DIR" -e "$BUILD_DIR" "$PREFIX" || true)
+[ -z "$naming" ] || fail "installed files name the source or build tree: $naming"
 for job in "$SOURCE_DIR"/jobs/*.cfg; do
     [ -f "$PREFIX/share/bench_mpi/jobs/${job##*/}" ] || fail "job not installed: ${job##*/}"
 done
