@@ -151,15 +151,20 @@ def roff_entry(entry, positional):
     return [".TP", tag, *"\n.br\n".join(roff(line) for line in entry.lines).split("\n")]
 
 
-def roff_exit_status(footer):
-    """'Exit status: 0 done; 1 ...' as one tagged paragraph per status."""
-    text = " ".join(line for line in footer if line)
-    match = re.match(r"Exit status: (.*)$", text)
-    if not match:
-        return [".PP", roff(text)] if text else []
+def split_footer(footer):
+    """A footer's text before its 'Exit status:' line, and the statuses as (number, meaning)."""
+    start = next((i for i, line in enumerate(footer) if line.startswith("Exit status: ")),
+                 len(footer))
+    note = " ".join(line for line in footer[:start] if line)
+    text = " ".join(line for line in footer[start:] if line)[len("Exit status: "):]
+    statuses = [status.partition(" ")[::2] for status in re.split(r";\s+(?=\d+\s)", text)
+                if status]
+    return note, statuses
+
+
+def roff_exit_status(statuses):
     out = []
-    for status in re.split(r";\s+(?=\d+\s)", match.group(1)):
-        number, _, meaning = status.partition(" ")
+    for number, meaning in statuses:
         out += [".TP", f"\\fB{number}\\fR", roff(meaning.rstrip("."))]
     return out
 
@@ -199,8 +204,11 @@ def man_page(top, version, keys):
         out += [roff(line) for line in command.usage]
         out += [".fi"]
         out += roff_arguments(command)
-        if command.footer:
-            out += [".PP", "Exit status:", ".RS"] + roff_exit_status(command.footer) + [".RE"]
+        note, statuses = split_footer(command.footer)
+        if note:
+            out += [".PP", roff(note)]
+        if statuses:
+            out += [".PP", "Exit status:", ".RS"] + roff_exit_status(statuses) + [".RE"]
     out += [
         ".SH JOB KEYS",
         "A job is an OMPL.app benchmark .cfg file, with the same keys and meaning.",
@@ -210,7 +218,10 @@ def man_page(top, version, keys):
         out += [".TP", roff_markdown(key), roff_markdown(meaning)]
         if rest:
             out += [".br", "Default: " + roff_markdown(rest[0]) + "."]
-    out += [".SH EXIT STATUS"] + roff_exit_status(top.footer)
+    note, statuses = split_footer(top.footer)
+    if note:
+        out += [".SH NOTES", roff(note)]
+    out += [".SH EXIT STATUS"] + roff_exit_status(statuses)
     out += [
         ".SH FILES",
         ".TP",
@@ -231,20 +242,26 @@ def man_page(top, version, keys):
 # ---- the bash completion --------------------------------------------------------------------
 
 
-def file_extension(name):
-    """What files a value names: JOB.cfg a .cfg, DB a .db, LOG a .log; None for any file."""
+ANY_FILE = ""
+
+
+def files_named(name):
+    """What files a value or positional names: JOB.cfg and BASE.db their extension, DB and LOG
+    .db and .log files, FILE, PATH and PREFIX any file (ANY_FILE); None for no file (NAME)."""
     match = re.search(r"\.([A-Za-z0-9]+)$", name)
     if match:
         return match.group(1)
+    if name in ("FILE", "PATH", "PREFIX"):
+        return ANY_FILE
     return {"DB": "db", "LOG": "log"}.get(name)
 
 
 def value_completion(value):
-    """The bash words that complete an option's value."""
+    """The bash words that complete an option's value, or None."""
     if "|" in value:
         return f'COMPREPLY=($(compgen -W "{" ".join(value.split("|"))}" -- "$cur"))'
-    extension = file_extension(value)
-    return f"_bench_mpi_files {extension}" if extension else "_bench_mpi_files"
+    files = files_named(value)
+    return None if files is None else f"_bench_mpi_files {files}".rstrip()
 
 
 def bash_completion(top):
@@ -294,15 +311,17 @@ def bash_completion(top):
         for option in command.options:
             if option.value:
                 patterns = "|".join(f'"{" ".join(command.words)} {name}"' for name in option.names)
-                lines += [f"        {patterns})", f"            {value_completion(option.value)}",
-                          "            return", "            ;;"]
+                completion = value_completion(option.value)
+                lines += [f"        {patterns})"]
+                lines += [f"            {completion}"] if completion else []
+                lines += ["            return", "            ;;"]
     lines += ["    esac", '    case "$command" in']
     for command in commands:
         options = sorted({name for option in command.options for name in option.names})
         words = [child.words[-1] for child in command.children]
-        extensions = sorted({file_extension(p.names[0]) or "" for p in command.positionals})
-        if "" in extensions:  # a positional that is any file
-            extensions = [""]
+        extensions = {files_named(p.names[0]) for p in command.positionals} - {None}
+        if ANY_FILE in extensions:
+            extensions = {ANY_FILE}
         lines += [f'        "{" ".join(command.words)}")']
         lines += ['            if [[ $cur == -* ]]; then',
                   f'                COMPREPLY=($(compgen -W "{" ".join(options)}" -- "$cur"))',
@@ -311,7 +330,7 @@ def bash_completion(top):
         if words:
             lines += [f'            COMPREPLY=($(compgen -W "{" ".join(words)}" -- "$cur"))']
         if extensions:
-            lines += [f"            _bench_mpi_files {' '.join(extensions)}".rstrip()]
+            lines += [f"            _bench_mpi_files {' '.join(sorted(extensions))}".rstrip()]
         lines += ["            ;;"]
     lines += ["    esac", "}", "complete -F _bench_mpi bench_mpi"]
     return "\n".join(lines) + "\n"

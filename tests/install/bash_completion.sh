@@ -38,4 +38,15 @@ expect_completion 'files/a.cfg\nfiles/folder' check files/
 expect_completion 'files/b.db\nfiles/folder' merge files/
 expect_completion 'files/b.db\nfiles/c.log\nfiles/folder' import files/
 expect_completion 'files/folder' --plugin files/
+# Every subcommand that takes a job or a database (DB, X.db) completes its files.
+while read -r command; do
+    positionals=$(help_of "$command" | awk '/^Positionals:$/ { p = 1; next } /^$/ { p = 0 } p { print $1 }')
+    got=$(completes "$command" files/)
+    if grep -qxE 'DB|.*\.db' <<<"$positionals"; then
+        grep -qx files/b.db <<<"$got" || fail "bench_mpi $command files/<TAB> does not offer files/b.db"
+    fi
+    if grep -qx '.*\.cfg' <<<"$positionals"; then
+        grep -qx files/a.cfg <<<"$got" || fail "bench_mpi $command files/<TAB> does not offer files/a.cfg"
+    fi
+done < <(subcommands)
 echo "bash completion: commands, options, values, .cfg and .db files"
