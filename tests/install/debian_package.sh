@@ -75,4 +75,7 @@ expect_exit 0 env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install
 expect_exit 0 /usr/bin/bench_mpi --version
 expect_output "bench_mpi $version"
 expect_exit 0 /usr/bin/bench_mpi --dry-run /usr/share/bench_mpi/jobs/quick2d.cfg
+# Plugin authors find the package where pkg-config looks by itself.
+[ "$(env -u PKG_CONFIG_PATH pkg-config --modversion bench_mpi)" = "$version" ] ||
+    fail "pkg-config does not find bench_mpi.pc of the installed .deb"
 echo "installed with apt: /usr/bin/bench_mpi --version says bench_mpi $version"
