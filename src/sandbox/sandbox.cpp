@@ -22,6 +22,7 @@
 
 #include "bench_mpi/wire.hpp"
 #include "helper_protocol.hpp"
+#include "memory_cgroup.hpp"
 #include "process_tree.hpp"
 #include "run_child.hpp"
 
@@ -149,15 +150,30 @@ std::string describeExit(int status) {
 
 }  // namespace
 
-const char* isolationName(SandboxIsolation isolation) {
-    return isolation == SandboxIsolation::PidNamespace ? "pid namespace" : "subreaper";
+std::string isolationName(const SandboxIsolation& isolation) {
+    std::string name =
+        isolation.processes == ProcessIsolation::PidNamespace ? "pid namespace" : "subreaper";
+    if (isolation.memory == MemoryCap::CgroupV1) name += ", cgroup v1 memory";
+    if (isolation.memory == MemoryCap::CgroupV2) name += ", cgroup v2 memory";
+    return name;
 }
 
 SandboxIsolation sandboxIsolation() {
-    if (const char* off = std::getenv(kNoPidNamespaceVariable); off && *off)
-        return SandboxIsolation::Subreaper;
-    static const bool namespaces = pidNamespacesWork();
-    return namespaces ? SandboxIsolation::PidNamespace : SandboxIsolation::Subreaper;
+    SandboxIsolation isolation;
+    if (const char* off = std::getenv(kNoPidNamespaceVariable); !off || !*off) {
+        static const bool namespaces = pidNamespacesWork();
+        if (namespaces) isolation.processes = ProcessIsolation::PidNamespace;
+    }
+    if (!sandbox::cgroupsDisabled()) {
+        static const std::optional<sandbox::CgroupVersion> cgroups = [] {
+            const auto found = sandbox::RunCgroups::find();
+            return found ? std::optional(found->version()) : std::nullopt;
+        }();
+        if (cgroups)
+            isolation.memory =
+                *cgroups == sandbox::CgroupVersion::V1 ? MemoryCap::CgroupV1 : MemoryCap::CgroupV2;
+    }
+    return isolation;
 }
 
 std::string currentExecutable() {
@@ -178,8 +194,15 @@ Sandbox::Sandbox(const std::string& program, const JobSource& job)
     : program_(program), job_(job), isolation_(sandboxIsolation()) {
     // What a dead helper's runs leave is adopted here, to be ended (a PID namespace's
     // processes die with its helper).
-    if (isolation_ == SandboxIsolation::Subreaper) prctl(PR_SET_CHILD_SUBREAPER, 1);
+    if (isolation_.processes == ProcessIsolation::Subreaper) prctl(PR_SET_CHILD_SUBREAPER, 1);
+    if (isolation_.memory != MemoryCap::Watchdog)
+        if (const auto cgroups = sandbox::RunCgroups::find())
+            cgroupParent_ = cgroups->parent().string();
     startHelper();
+}
+
+void Sandbox::removeAbandonedRunCgroups() {
+    if (!cgroupParent_.empty()) sandbox::removeAbandonedRunCgroups(cgroupParent_);
 }
 
 void Sandbox::startHelper() {
@@ -197,13 +220,13 @@ void Sandbox::startHelper() {
     for (char** variable = environ; *variable; ++variable) environment.push_back(*variable);
     environment.push_back(nullptr);
     int failed = 0;
-    if (isolation_ == SandboxIsolation::PidNamespace) {
+    if (isolation_.processes == ProcessIsolation::PidNamespace) {
         NamespaceLaunch launch{program_.c_str(), argv, environment.data(), helperTasks,
                                helperResults};
         helper_->pid = cloneIntoNamespace(launch);
-        if (helper_->pid < 0) isolation_ = SandboxIsolation::Subreaper;
+        if (helper_->pid < 0) isolation_.processes = ProcessIsolation::Subreaper;
     }
-    if (isolation_ == SandboxIsolation::Subreaper) {
+    if (isolation_.processes == ProcessIsolation::Subreaper) {
         posix_spawn_file_actions_t actions;
         posix_spawn_file_actions_init(&actions);
         posix_spawn_file_actions_adddup2(&actions, helperTasks, sandbox::kHelperTaskFd);
@@ -233,10 +256,11 @@ Sandbox::~Sandbox() {
     endHelper();
     reapAbandoned();
     endOrphans(true);
+    removeAbandonedRunCgroups();
 }
 
 void Sandbox::endOrphans(bool untilNoneIsLeft) {
-    if (isolation_ != SandboxIsolation::Subreaper) return;  // none: see the constructor
+    if (isolation_.processes != ProcessIsolation::Subreaper) return;  // none: see the constructor
     bool found = true;
     while (found) {
         found = false;
