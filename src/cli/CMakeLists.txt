@@ -3,6 +3,6 @@ bench_mpi_module(cli SOURCES
     progress_line.cpp stop_signals.cpp import_command.cpp merge_command.cpp summary_command.cpp
     compare_command.cpp
     DEPENDS bench_mpi_run bench_mpi_recorder bench_mpi_mpi bench_mpi_study bench_mpi_statistics
-    bench_mpi_comparison)
+    bench_mpi_comparison bench_mpi_ompl_log bench_mpi_merge)
 # CLI11 is header-only and only command_line.cpp parses.
 target_link_libraries(bench_mpi_cli PRIVATE CLI11::CLI11)

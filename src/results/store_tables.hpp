@@ -65,15 +65,33 @@ class StoreTables {
     void forget();
 
   private:
-    std::map<std::string, TableColumn>& columns(const std::string& table);
+    std::map<std::string, sqlite::TableColumn>& columns(const std::string& table);
 
     sqlite3* db_;
     std::unordered_map<std::string, sqlite::Statement> statements_;
     // By table, then by columnKey: the column as the table spells it, and its declared type.
     // Loaded when first used.
-    std::map<std::string, std::map<std::string, TableColumn>> columnsByTable_;
+    std::map<std::string, std::map<std::string, sqlite::TableColumn>> columnsByTable_;
     std::set<std::tuple<std::int64_t, std::int64_t, std::string, std::string>> recordedNames_;
 };
+
+// One large addition (a log, another database): `add()` in one transaction with the rollback
+// journal (sqlite::RollbackJournal), the views rebuilt before it commits. Returns what add()
+// returns. After a failure the cache is forgotten: the rollback undid columns it holds.
+template <class Add>
+auto addInBulk(StoreTables& tables, Add add) {
+    const sqlite::RollbackJournal journal(tables.db());
+    try {
+        sqlite::Transaction transaction(tables.db());
+        auto added = add();
+        rebuildOmplViews(tables.db());
+        transaction.commit();
+        return added;
+    } catch (...) {
+        tables.forget();
+        throw;
+    }
+}
 
 // "<verb> INTO table (c1, c2) VALUES (?, ?)" with every identifier quoted.
 std::string insertSql(const std::string& verb, const std::string& table,
