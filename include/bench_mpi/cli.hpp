@@ -1,7 +1,7 @@
 #pragma once
 // The bench_mpi command line: `bench_mpi [options] job.cfg`, `bench_mpi --dry-run job.cfg`,
 // `bench_mpi check job.cfg [--path FILE]`, `bench_mpi import DB LOG...`, `bench_mpi merge DB
-// OTHER.db...`. Exit status: 0 success, 1 a check found invalid states, the run failed at run
+// OTHER.db...`, `bench_mpi report DB... [-o FILE.html]`. Exit status: 0 success, 1 a check found invalid states, the run failed at run
 // time or a database could not be written, 2 a usage or job error (nothing was written) or a
 // malformed log (import keeps the logs before it), 3 the job was stopped by a signal before it
 // was done (run it again with --resume to go on).
@@ -16,7 +16,7 @@
 
 namespace bench_mpi {
 
-enum class Command { Run, DryRun, Check, ListPlanners, Help, Version, Import, Merge };
+enum class Command { Run, DryRun, Check, ListPlanners, Help, Version, Import, Merge, Report };
 
 struct CommandLine {
     Command command = Command::Run;
@@ -33,6 +33,8 @@ struct CommandLine {
     // import DB LOG... and merge DB OTHER.db...: the database and what goes into it.
     std::filesystem::path database;
     std::vector<std::filesystem::path> inputs;
+    // report DB... [-o FILE.html]: the databases are the inputs; the page, if given.
+    std::optional<std::filesystem::path> reportFile;
     // Help: the help of the command asked about (bench_mpi --help, bench_mpi check --help, ...).
     std::string helpText;
 };

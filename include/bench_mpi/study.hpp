@@ -120,6 +120,18 @@ struct NodeDistribution {
     Distribution values;
 };
 
+// Each run's time and whether it solved, for time to solve (Kaplan-Meier): the pairs that
+// Distribution, sorted per attribute, does not keep.
+struct RunTime {
+    double time = 0;
+    bool solved = false;
+};
+struct RunTimes {
+    std::size_t experiment = 0;
+    std::size_t planner = 0;
+    std::vector<RunTime> runs;  // in run id order
+};
+
 struct ProgressSample {
     std::size_t experiment = 0;
     std::size_t planner = 0;
@@ -184,6 +196,9 @@ class Study {
     // One pass: the attribute's values per experiment, planner and node (runs.node_id); with
     // no node_id column, one entry per experiment and planner without a node.
     std::vector<NodeDistribution> byNode(const std::string& attributeColumn) const;
+    // One pass: each run's time and solved per experiment and planner; a run without a time is
+    // left out, one with a NULL solved counts as unsolved. Empty without a time column.
+    std::vector<RunTimes> runTimes() const;
     // Every progress sample of the attribute (a progress column), by run id then time.
     void forEachProgressSample(const std::string& attributeColumn,
                                const std::function<void(const ProgressSample&)>& visit) const;

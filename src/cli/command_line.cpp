@@ -44,7 +44,9 @@ class CommandParser {
     std::string topLevelHelp() const { return app_.help(); }
 
   private:
-    std::array<const CLI::App*, 4> allCommands() const { return {&app_, check_, import_, merge_}; }
+    std::array<const CLI::App*, 5> allCommands() const {
+        return {&app_, check_, import_, merge_, report_};
+    }
     // The subcommand given, else the top-level command.
     const CLI::App& commandGiven() const;
     std::string commandName(const CLI::App& command) const;
@@ -60,6 +62,7 @@ class CommandParser {
     CLI::App* check_ = nullptr;
     CLI::App* import_ = nullptr;
     CLI::App* merge_ = nullptr;
+    CLI::App* report_ = nullptr;
     CLI::Option* jobOfRun_ = nullptr;
     CLI::Option* dryRun_ = nullptr;
     CLI::Option* listPlanners_ = nullptr;
@@ -89,7 +92,7 @@ CommandParser::CommandParser(CommandLine& commandLine) : commandLine_(commandLin
         "Usage: bench_mpi [OPTIONS] JOB.cfg\n"
         "       bench_mpi --dry-run [--plugin LIB.so]... JOB.cfg\n"
         "       bench_mpi --list-planners [--plugin LIB.so]...\n"
-        "       bench_mpi check|import|merge ...  (see bench_mpi SUBCOMMAND --help)\n");
+        "       bench_mpi check|import|merge|report ...  (see bench_mpi SUBCOMMAND --help)\n");
     app_.footer(
         "Exit status: 0 done; 1 the run failed at run time (the message says why; the\n"
         "database keeps every run stored before); 2 a usage or job error (nothing written);\n"
@@ -173,6 +176,20 @@ CommandParser::CommandParser(CommandLine& commandLine) : commandLine_(commandLin
         ->add_option_function<std::vector<std::string>>("OTHER.db", setInputs,
                                                         "the databases to add")
         ->type_name("");
+    report_ = app_.add_subcommand("report", "write one HTML page of databases' results");
+    formatter_->setUsage(report_, "Usage: bench_mpi report DB... [-o FILE.html]\n");
+    report_->footer(
+        "The page opens from file:// in a browser, with no server and no network.\n"
+        "Exit status: 0 done; 1 a database could not be read or the page not written;\n"
+        "2 a usage error.");
+    report_->add_option_function<std::vector<std::string>>("DB", setInputs, "the databases")
+        ->type_name("");
+    report_
+        ->add_option_function<std::string>(
+            "-o,--output", [this](const std::string& page) { commandLine_.reportFile = page; },
+            "the page to write (default: next to the first database, .html)")
+        ->type_name("FILE.html")
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
     app_.require_subcommand(0, 1);
 }
 
@@ -195,7 +212,7 @@ void CommandParser::parse(const std::vector<std::string>& arguments) {
 }
 
 const CLI::App& CommandParser::commandGiven() const {
-    for (const CLI::App* subcommand : {check_, import_, merge_})
+    for (const CLI::App* subcommand : {check_, import_, merge_, report_})
         if (subcommand->parsed()) return *subcommand;
     return app_;
 }
@@ -241,6 +258,11 @@ void CommandParser::rejectTopLevelArguments(const CLI::App& subcommand) const {
 
 void CommandParser::chooseCommand() {
     const CLI::App& command = commandGiven();
+    if (&command == report_) {
+        commandLine_.command = Command::Report;
+        if (commandLine_.inputs.empty()) throw usageError(command, "'report' needs a database");
+        return;
+    }
     if (&command == import_ || &command == merge_) {
         commandLine_.command = &command == import_ ? Command::Import : Command::Merge;
         if (commandLine_.database.empty() || commandLine_.inputs.empty())

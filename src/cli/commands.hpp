@@ -15,6 +15,8 @@ int checkJob(const CommandLine& commandLine);
 int importLogs(const CommandLine& commandLine);
 // bench_mpi merge DB OTHER.db...: adds other databases to it (merge_command.cpp).
 int mergeDatabases(const CommandLine& commandLine);
+// bench_mpi report DB... [-o FILE.html]: one HTML page of the databases (report_command.cpp).
+int writeReportPage(const CommandLine& commandLine);
 
 // The database of import and merge: opened if it exists, else created with bench_mpi's schema.
 ResultStore openOrCreateStore(const std::filesystem::path& database);

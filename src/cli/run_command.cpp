@@ -38,6 +38,8 @@ int runCommand(const CommandLine& commandLine) {
                 return importLogs(commandLine);
             case Command::Merge:
                 return mergeDatabases(commandLine);
+            case Command::Report:
+                return writeReportPage(commandLine);
         }
     } catch (const JobError& e) {
         std::cerr << "bench_mpi: " << e.what() << "\n";

@@ -14,16 +14,19 @@ set(BENCH_MPI_PLOTLY_VERSION "${CMAKE_MATCH_1}")
 set(generated ${CMAKE_CURRENT_BINARY_DIR}/page_assets.cpp)
 set(plotly_packed ${CMAKE_CURRENT_BINARY_DIR}/plotly.js.gz.b64)
 add_custom_command(OUTPUT ${plotly_packed}
-    COMMAND sh -c "gzip -9 -n -c '${BENCH_MPI_PLOTLY_JS}' | base64 -w 0 > '${plotly_packed}'"
+    COMMAND sh -c "gzip -9 -n -c \"$1\" | base64 -w 0 > \"$2\"" pack ${BENCH_MPI_PLOTLY_JS}
+            ${plotly_packed}
     DEPENDS ${BENCH_MPI_PLOTLY_JS}
-    COMMENT "Packing plotly.js for the report page")
+    COMMENT "Packing plotly.js for the report page"
+    VERBATIM)
 set(page_files page.html page.css page.js)
 add_custom_command(OUTPUT ${generated}
     COMMAND ${CMAKE_COMMAND} -DOUTPUT=${generated} -DPLOTLY=${plotly_packed}
             -DPLOTLY_VERSION=${BENCH_MPI_PLOTLY_VERSION} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_page.cmake
     DEPENDS ${plotly_packed} ${page_files} embed_page.cmake
-    COMMENT "Embedding the report page")
+    COMMENT "Embedding the report page"
+    VERBATIM)
 
 bench_mpi_module(report SOURCES
     json_writer.cpp report_model.cpp report_page.cpp ${generated}

@@ -30,11 +30,25 @@ function table(target, header, rows) {
   target.replaceChildren(element("tr", {}, header.map((text) => element("th", { text }))), ...rows);
 }
 
-function setOptions(select, values, labels) {
-  const previous = select.value;
+// Keeps the choice if it is still there, else takes `preferred` (if there).
+function setOptions(select, values, labels, preferred) {
+  const previous = select.options.length > 0 ? select.value : null;
   select.replaceChildren(...values.map((value, i) =>
     element("option", { value, text: labels ? labels[i] : value })));
   if (values.includes(previous)) select.value = previous;
+  else if (values.includes(preferred)) select.value = preferred;
+}
+
+// One colour per planner, the same in every plot.
+const palette = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f",
+  "#bcbd22", "#17becf"];
+const plannerColours = new Map();
+function colourOf(planner, alpha) {
+  if (!plannerColours.has(planner)) plannerColours.set(planner, palette[plannerColours.size % palette.length]);
+  const hex = plannerColours.get(planner);
+  if (alpha === undefined) return hex;
+  const [r, g, b] = [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16));
+  return `rgba(${r}, ${g}, ${b}, ${alpha})`;
 }
 
 // ---- downloads: every plot as SVG and PNG, and the numbers behind it as CSV ----
@@ -131,9 +145,8 @@ function chooseVersion() {
     }));
   }
   const attributes = group.attributes.map((attribute) => attribute.column);
-  setOptions($("attribute"), attributes, group.attributes.map((a) => a.label));
-  if (!attributes.includes($("attribute").value) && attributes.includes("time"))
-    $("attribute").value = "time";
+  // Planner Arena's default attribute: time.
+  setOptions($("attribute"), attributes, group.attributes.map((a) => a.label), "time");
   setOptions($("progress-attribute"), group.progress.map((p) => p.column),
     group.progress.map((p) => p.label));
   $("parameters-choice").style.display = group.separate ? "" : "none";
@@ -153,7 +166,7 @@ function drawAll() {
 
 // ---- overall performance ----
 
-function boxTraces(names, summaries, hideOutliers) {
+function boxTraces(names, summaries, colours, hideOutliers) {
   const traces = [];
   names.forEach((name, i) => {
     const summary = summaries[i];
@@ -162,7 +175,7 @@ function boxTraces(names, summaries, hideOutliers) {
     traces.push({
       type: "box", name, x: [name], q1: [box.q1], median: [box.median], q3: [box.q3],
       lowerfence: [box.low], upperfence: [box.high], mean: [summary.mean.value],
-      boxpoints: false, showlegend: false, hoverinfo: "y",
+      boxpoints: false, showlegend: false, hoverinfo: "y", marker: { color: colours[i] },
     });
     if (!hideOutliers && summary.outliers.length > 0)
       traces.push({
@@ -185,12 +198,12 @@ function performanceSeries(group, attribute) {
     const parts = separate ? attribute.separate.map((part) => [name + " " + part.label, part.planners[i]])
       : [[name, attribute.aggregate[i]]];
     for (const [label, summary] of parts) {
-      series.push([label, summary]);
+      series.push([label, summary, name]);
       if (simplified) {
         const same = separate
           ? simplified.separate[attribute.separate.findIndex((p) => name + " " + p.label === label)].planners[i]
           : simplified.aggregate[i];
-        series.push([label + " (simplified)", same]);
+        series.push([label + " (simplified)", same, name]);
       }
     }
   }
@@ -203,6 +216,7 @@ function drawPerformance(group) {
   if (!attribute) return message("performance-plot", "No run attributes.");
   const series = performanceSeries(group, attribute);
   const names = series.map(([name]) => name);
+  const colours = series.map(([, , planner]) => colourOf(planner));
   const summaries = series.map(([, summary]) => summary);
   table($("performance-counts"), ["planner", "runs", "values present", "values missing"],
     series.map(([name, summary]) => element("tr", { "data-planner": name }, [
@@ -219,12 +233,13 @@ function drawPerformance(group) {
       ...series.map(([name, s]) => [name, ...labels.map((label) => countOf(s, label))])]);
   } else if ($("as-cdf").checked) {
     draw("performance-plot", series.map(([name, summary]) => ({
-      type: "scatter", mode: "lines", name, x: summary.ecdf.x, y: summary.ecdf.p, line: { shape: "hv" },
+      type: "scatter", mode: "lines", name, x: summary.ecdf.x, y: summary.ecdf.p,
+      line: { shape: "hv", color: colourOf(series.find(([n]) => n === name)[2]) },
     })), { xaxis: { title: attribute.label, type: yaxis.type }, yaxis: { title: "cumulative probability" } },
     () => [["planner", attribute.column, "cumulative probability"],
       ...series.flatMap(([name, s]) => s.ecdf.x.map((x, k) => [name, x, s.ecdf.p[k]]))]);
   } else {
-    draw("performance-plot", boxTraces(names, summaries, $("hide-outliers").checked), { yaxis },
+    draw("performance-plot", boxTraces(names, summaries, colours, $("hide-outliers").checked), { yaxis },
       () => [["planner", "runs", "present", "missing", "lower whisker", "first quartile", "median",
         "third quartile", "upper whisker", "mean", "outliers"],
       ...series.map(([name, s]) => [name, s.runs, s.present, s.missing, ...(s.box
@@ -259,17 +274,20 @@ function drawSuccess(group) {
 
 // ---- Kaplan-Meier ----
 
+// A 95% band: the upper edge, then the lower one filled up to it.
+function band(x, low, high, color, shape) {
+  const edge = { type: "scatter", mode: "lines", x, line: { width: 0, shape }, hoverinfo: "skip", showlegend: false };
+  return [Object.assign({ y: high }, edge), Object.assign({ y: low, fill: "tonexty", fillcolor: color }, edge)];
+}
+
 function drawSurvival(group) {
   const traces = [];
   const planners = chosenPlanners(group);
-  planners.forEach(([name, i], k) => {
+  planners.forEach(([name, i]) => {
     const curve = group.survival[i];
-    traces.push({ type: "scatter", mode: "lines", x: curve.t.concat([...curve.t].reverse()),
-      y: curve.high.concat([...curve.low].reverse()), fill: "toself", line: { width: 0 },
-      fillcolor: `hsla(${(k * 360) / planners.length}, 60%, 50%, 0.15)`, hoverinfo: "skip",
-      showlegend: false, name: name + " 95%" });
-    traces.push({ type: "scatter", mode: "lines", name, x: curve.t, y: curve.p, line: { shape: "hv",
-      color: `hsl(${(k * 360) / planners.length}, 60%, 40%)` } });
+    traces.push(...band(curve.t, curve.low, curve.high, colourOf(name, 0.15), "hv"));
+    traces.push({ type: "scatter", mode: "lines", name, x: curve.t, y: curve.p,
+      line: { shape: "hv", color: colourOf(name) } });
   });
   draw("survival-plot", traces, { xaxis: { title: "time (s)" },
     yaxis: { title: "probability solved by t", range: [0, 1.02] } },
@@ -304,18 +322,15 @@ function drawProgress(group) {
   const traces = [];
   const counts = [];
   const planners = chosenPlanners(group);
-  planners.forEach(([name, i], k) => {
+  planners.forEach(([name, i]) => {
     const p = progress.planners[i];
-    const hue = (k * 360) / planners.length;
     if (p.t.length === 0) return;
-    traces.push({ type: "scatter", mode: "lines", x: p.t.concat([...p.t].reverse()),
-      y: p.high.concat([...p.low].reverse()), fill: "toself", line: { width: 0 },
-      fillcolor: `hsla(${hue}, 60%, 50%, 0.2)`, hoverinfo: "skip", showlegend: false });
-    traces.push({ type: "scatter", mode: "lines", name, x: p.t, y: p.mean, line: { color: `hsl(${hue}, 60%, 40%)` } });
+    traces.push(...band(p.t, p.low, p.high, colourOf(name, 0.2), "linear"));
+    traces.push({ type: "scatter", mode: "lines", name, x: p.t, y: p.mean, line: { color: colourOf(name) } });
     if ($("progress-samples").checked)
       traces.push({ type: "scatter", mode: "markers", name: name + " samples", x: p.sampleT, y: p.sampleV,
-        marker: { size: 3, color: `hsla(${hue}, 60%, 40%, 0.3)` }, showlegend: false });
-    counts.push({ type: "bar", name, x: p.countT, y: p.count, marker: { color: `hsl(${hue}, 60%, 40%)` } });
+        marker: { size: 3, color: colourOf(name, 0.3) }, showlegend: false });
+    counts.push({ type: "bar", name, x: p.countT, y: p.count, marker: { color: colourOf(name) } });
   });
   draw("progress-plot", traces, { xaxis: { title: "time (s)" }, yaxis: { title: progress.label + " (mean, 95% band)" } },
     () => [["planner", "time", "mean", "low", "high", "runs"], ...planners.flatMap(([name, i]) =>
@@ -325,8 +340,8 @@ function drawProgress(group) {
     yaxis: { title: "runs with a value" }, showlegend: false },
   () => [["planner", "interval start", "runs with a value"], ...planners.flatMap(([name, i]) =>
     progress.planners[i].countT.map((t, k) => [name, t, progress.planners[i].count[k]]))]);
-  $("progress-note").textContent = "Mean over the runs that have a value at each time (the value a run last " +
-    "reported), with its Student-t 95% band; below: runs with a value in each 1 s interval.";
+  $("progress-note").textContent = "Mean of the samples in each time bin (as wide as the sampling interval), " +
+    "with its Student-t 95% band; below: how many runs have a value in each 1 s interval.";
 }
 
 // ---- regression: the experiment's planners across versions ----
@@ -336,8 +351,7 @@ function drawRegression() {
   const numeric = new Map();
   for (const group of groups)
     for (const a of group.attributes) if (a.kind === "numbers") numeric.set(a.column, a.label);
-  setOptions($("regression-attribute"), [...numeric.keys()], [...numeric.values()]);
-  if (!numeric.has($("regression-attribute").value) && numeric.has("time")) $("regression-attribute").value = "time";
+  setOptions($("regression-attribute"), [...numeric.keys()], [...numeric.values()], "time");
   const column = $("regression-attribute").value;
   const rows = [];
   const traces = groups.map((group) => {
@@ -365,7 +379,8 @@ function drawNodes(group) {
     const shown = boxes.map((b, k) => [b, group.nodes[k].node]).filter(([b]) => b.box);
     return { type: "box", name, x: shown.map(([, node]) => node), q1: shown.map(([b]) => b.box.q1),
       median: shown.map(([b]) => b.box.median), q3: shown.map(([b]) => b.box.q3),
-      lowerfence: shown.map(([b]) => b.box.low), upperfence: shown.map(([b]) => b.box.high), boxpoints: false };
+      lowerfence: shown.map(([b]) => b.box.low), upperfence: shown.map(([b]) => b.box.high), boxpoints: false,
+      marker: { color: colourOf(name) } };
   });
   draw("node-plot", traces, { boxmode: "group", xaxis: { title: "node" }, yaxis: { title: "time (s)" } },
     () => [["node", "planner", "runs", "lower whisker", "first quartile", "median", "third quartile", "upper whisker"],

@@ -17,6 +17,7 @@ constexpr std::size_t kMaxOutliers = 100;
 constexpr std::size_t kCurvePoints = 200;  // ECDF and Kaplan-Meier steps
 constexpr std::size_t kProgressBins = 100;
 constexpr std::size_t kProgressSamplesShown = 1000;
+constexpr std::size_t kIntervalsMeasured = 10000;
 constexpr std::size_t kAbnormalRunsShown = 20;
 // The 0.975 quantile of the standard normal, for Greenwood's band.
 constexpr double kNormalQuantile975 = 1.959963984540054;
@@ -73,10 +74,8 @@ Distribution pooled(const std::vector<const Distribution*>& parts) {
         }
     }
     std::sort(all.values.begin(), all.values.end());
-    std::stable_sort(all.counts.begin(), all.counts.end(),
-                     [](const ValueCount& a, const ValueCount& b) {
-                         return a.value.has_value() && (!b.value || *a.value < *b.value);
-                     });
+    std::sort(all.counts.begin(), all.counts.end(),
+              [](const ValueCount& a, const ValueCount& b) { return a.value < b.value; });
     return all;
 }
 
@@ -137,13 +136,12 @@ void writeCountSummary(JsonWriter& json, std::uint64_t runs, const Distribution&
     json.key("runs").value(runs);
     json.key("counts").beginArray();
     for (const ValueCount& count : distribution.counts) {
-        if (!count.value) continue;  // NULL: counted as missing
         present += count.count;
         json.beginArray().value(count.label).value(count.count).endArray();
     }
     json.endArray();
     json.key("present").value(present);
-    json.key("missing").value(runs - present);
+    json.key("missing").value(distribution.missing);
     json.endObject();
 }
 
@@ -203,10 +201,14 @@ class StudyModel {
         std::vector<std::uint64_t> runsPerSecond;      // runs with a value in [s, s+1)
         std::int64_t lastRun = -1;
         std::int64_t lastSecond = -1;
+        double lastTime = 0;
     };
     struct ProgressOfAttribute {
         const Attribute* attribute;
         std::map<std::pair<std::size_t, std::size_t>, ProgressOfPlanner> planners;  // group, planner
+        // The time between a run's samples, from the first kIntervalsMeasured pairs.
+        std::vector<double> intervals;
+        double samplingInterval = 0;  // their median
     };
     std::vector<ProgressOfAttribute> progress_;
 };
@@ -258,12 +260,15 @@ StudyModel::StudyModel(const Study& study,
 
     for (const Attribute& attribute : study.progressAttributes()) {
         if (!attribute.numeric()) continue;
-        ProgressOfAttribute progress{&attribute, {}};
+        ProgressOfAttribute progress{&attribute, {}, {}, 0};
         study.forEachProgressSample(attribute.column, [&](const ProgressSample& sample) {
             if (!sample.value) return;
             auto& planner = progress.planners[{groupOfExperiment[sample.experiment], sample.planner}];
             planner.samples.emplace_back(static_cast<float>(sample.time),
                                          static_cast<float>(*sample.value));
+            if (sample.runId == planner.lastRun && progress.intervals.size() < kIntervalsMeasured)
+                progress.intervals.push_back(sample.time - planner.lastTime);
+            planner.lastTime = sample.time;
             const auto second = static_cast<std::int64_t>(std::floor(sample.time));
             if (sample.runId == planner.lastRun && second == planner.lastSecond) return;
             planner.lastRun = sample.runId;
@@ -273,6 +278,9 @@ StudyModel::StudyModel(const Study& study,
                 planner.runsPerSecond.resize(static_cast<std::size_t>(second) + 1);
             ++planner.runsPerSecond[static_cast<std::size_t>(second)];
         });
+        std::sort(progress.intervals.begin(), progress.intervals.end());
+        if (!progress.intervals.empty())
+            progress.samplingInterval = quantileOfSorted(progress.intervals, 0.5);
         if (!progress.planners.empty()) progress_.push_back(std::move(progress));
     }
 }
@@ -527,8 +535,8 @@ void StudyModel::writeComparisons(JsonWriter& json, const Group& group) const {
     json.endArray();
 }
 
-// Per progress attribute and planner: the mean of the samples in each of kProgressBins time
-// bins with its 95% interval, a bounded set of the samples, and runs per 1 s interval.
+// Per progress attribute and planner: the mean of the samples in each time bin with its 95%
+// interval, a bounded set of the samples, and runs per 1 s interval.
 void StudyModel::writeProgress(JsonWriter& json, std::size_t groupIndex) const {
     const Group& group = groups_[groupIndex];
     json.key("progress").beginArray();
@@ -542,7 +550,12 @@ void StudyModel::writeProgress(JsonWriter& json, std::size_t groupIndex) const {
             for (const auto& [time, value] : found->second.samples) end = std::max(end, time);
         }
         if (!any) continue;
-        const double width = end > 0 ? static_cast<double>(end) / kProgressBins : 1.0;
+        // Bins centred on multiples of the sampling interval, so that the samples of one tick
+        // of every run fall into one bin; at most kProgressBins + 1 of them.
+        const double width =
+            end > 0 ? std::max(static_cast<double>(end) / kProgressBins, progress.samplingInterval)
+                    : 1.0;
+        const std::size_t binCount = static_cast<std::size_t>(std::lround(end / width)) + 1;
         json.beginObject();
         json.key("column").value(progress.attribute->column);
         json.key("label").value(progress.attribute->label);
@@ -552,15 +565,16 @@ void StudyModel::writeProgress(JsonWriter& json, std::size_t groupIndex) const {
             static const ProgressOfPlanner none;
             const ProgressOfPlanner& samples =
                 found == progress.planners.end() ? none : found->second;
-            std::vector<std::vector<double>> bins(kProgressBins);
+            std::vector<std::vector<double>> bins(binCount);
             for (const auto& [time, value] : samples.samples)
-                bins[std::min(kProgressBins - 1, static_cast<std::size_t>(time / width))]
+                bins[std::min(binCount - 1,
+                              static_cast<std::size_t>(std::lround(std::max(0.0, time / width))))]
                     .push_back(value);
             std::vector<double> t, mean, low, high, n;
-            for (std::size_t k = 0; k < kProgressBins; ++k) {
+            for (std::size_t k = 0; k < binCount; ++k) {
                 const auto estimate = meanWithInterval(bins[k]);
                 if (!estimate) continue;
-                t.push_back((static_cast<double>(k) + 0.5) * width);
+                t.push_back(static_cast<double>(k) * width);
                 mean.push_back(estimate->mean);
                 low.push_back(estimate->interval ? estimate->interval->low : estimate->mean);
                 high.push_back(estimate->interval ? estimate->interval->high : estimate->mean);

@@ -196,6 +196,26 @@ std::vector<NodeDistribution> Study::byNode(const std::string& attributeColumn) 
     return result;
 }
 
+std::vector<RunTimes> Study::runTimes() const {
+    const detail::StudyData& data = *data_;
+    if (!data.runAttribute("time")) return {};
+    Statement rows(data.connection(), "SELECT experimentid, plannerid, " + quoted("time") + ", " +
+                                          columnOrNull(data.runAttribute("solved")) +
+                                          " FROM runs ORDER BY id");
+    std::map<std::pair<std::size_t, std::size_t>, std::vector<RunTime>> groups;
+    GroupFinder finder(data);
+    while (rows.step()) {
+        if (!finder.find(rows.columnInt(0), rows.columnInt(1))) continue;
+        const int type = rows.columnType(2);
+        if (type != SQLITE_INTEGER && type != SQLITE_FLOAT) continue;
+        groups[{finder.experiment(), finder.planner()}].push_back(
+            {rows.columnDouble(2), rows.columnType(3) != SQLITE_NULL && rows.columnInt(3) == 1});
+    }
+    std::vector<RunTimes> result;
+    for (auto& [key, runs] : groups) result.push_back({key.first, key.second, std::move(runs)});
+    return result;
+}
+
 void Study::forEachProgressSample(const std::string& attributeColumn,
                                   const std::function<void(const ProgressSample&)>& visit) const {
     const detail::StudyData& data = *data_;

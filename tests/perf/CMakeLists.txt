@@ -29,3 +29,7 @@ target_link_libraries(perf_log_write_speed PRIVATE bench_mpi_results bench_mpi_g
 
 add_executable(perf_master_scale master_scale.cpp)
 target_link_libraries(perf_master_scale PRIVATE bench_mpi_mpi bench_mpi_warnings)
+
+add_executable(perf_report_speed report_speed.cpp)
+target_link_libraries(perf_report_speed PRIVATE bench_mpi_report bench_mpi_results
+    bench_mpi_generated_log bench_mpi_warnings)

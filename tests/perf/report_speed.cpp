@@ -1,0 +1,46 @@
+// How long `bench_mpi report` takes on a big database, and how big the page is.
+//
+//   perf_report_speed [RUNS]      (default 1000000)
+//
+// Generates a log as OMPL 1.5.2 writes it (generated_log.hpp: RUNS runs over four planners,
+// 25 run properties, 10 progress samples per run of the two optimizing planners), imports it
+// into a database, then writes the report of that database and prints the wall time of
+// writeReport (reading the database, the statistics, the page) and the page's size.
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "bench_mpi/report.hpp"
+#include "bench_mpi/results.hpp"
+#include "generated_log.hpp"
+
+int main(int argc, char** argv) {
+    const std::size_t runs = argc > 1 ? std::stoul(argv[1]) : 1000000;
+    std::string folder =
+        (std::filesystem::temp_directory_path() / "perf_report_speed_XXXXXX").string();
+    if (!mkdtemp(folder.data())) return 1;
+    const auto log = std::filesystem::path(folder) / "runs.log";
+    const auto database = std::filesystem::path(folder) / "runs.db";
+    const auto page = std::filesystem::path(folder) / "runs.html";
+    bench_mpi::perf::writeGeneratedLog(log, runs);
+    {
+        auto store = bench_mpi::ResultStore::create(database);
+        store.importLog(log);
+    }
+    std::filesystem::remove(log);
+
+    const auto start = std::chrono::steady_clock::now();
+    const bench_mpi::WrittenReport written = bench_mpi::writeReport({database}, page);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("%9s %9s %9s %10s\n", "runs", "db MB", "report s", "report MB");
+    std::printf("%9llu %9.1f %9.2f %10.2f\n", static_cast<unsigned long long>(written.runs),
+                static_cast<double>(std::filesystem::file_size(database)) / 1e6, seconds,
+                static_cast<double>(written.bytes) / 1e6);
+    std::filesystem::remove_all(folder);
+    return written.runs == runs ? 0 : 1;
+}
