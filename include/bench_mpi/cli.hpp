@@ -1,10 +1,10 @@
 #pragma once
 // The bench_mpi command line: `bench_mpi [options] job.cfg`, `bench_mpi --dry-run job.cfg`,
 // `bench_mpi check job.cfg [--path FILE]`, `bench_mpi import DB LOG...`, `bench_mpi merge DB
-// OTHER.db...`, `bench_mpi report DB... [-o FILE.html]`. Exit status: 0 success, 1 a check found invalid states, the run failed at run
-// time or a database could not be written, 2 a usage or job error (nothing was written) or a
-// malformed log (import keeps the logs before it), 3 the job was stopped by a signal before it
-// was done (run it again with --resume to go on).
+// OTHER.db...`, `bench_mpi report DB... [-o FILE.html]`. Exit status: 0 success, 1 a check found
+// invalid states, the run failed at run time or a database could not be written, 2 a usage or job
+// error (nothing was written) or a malformed log (import keeps the logs before it), 3 the job was
+// stopped by a signal before it was done (run it again with --resume to go on).
 
 #include <filesystem>
 #include <optional>

@@ -5,6 +5,8 @@
 const data = JSON.parse(document.getElementById("report-data").textContent);
 const $ = (id) => document.getElementById(id);
 const state = { planners: new Set() };
+// The first choices may be given in the address: page.html#experiment=NAME&version=V&attribute=COLUMN.
+const chosenInAddress = new URLSearchParams(location.hash.slice(1));
 
 function element(tag, attributes, children) {
   const node = document.createElement(tag);
@@ -121,8 +123,8 @@ function chosenPlanners(group) {
 function chooseExperiment() {
   const groups = groupsOf($("experiment").value);
   const versions = data.versions.filter((version) => groups.some((g) => g.version === version));
-  setOptions($("version"), versions);
-  if (!versions.includes($("version").value)) $("version").value = versions[versions.length - 1];
+  // The newest version by natural order is the default, as in Planner Arena.
+  setOptions($("version"), versions, null, chosenInAddress.get("version") || versions[versions.length - 1]);
   chooseVersion();
 }
 
@@ -146,7 +148,8 @@ function chooseVersion() {
   }
   const attributes = group.attributes.map((attribute) => attribute.column);
   // Planner Arena's default attribute: time.
-  setOptions($("attribute"), attributes, group.attributes.map((a) => a.label), "time");
+  setOptions($("attribute"), attributes, group.attributes.map((a) => a.label),
+    chosenInAddress.get("attribute") || "time");
   setOptions($("progress-attribute"), group.progress.map((p) => p.column),
     group.progress.map((p) => p.label));
   $("parameters-choice").style.display = group.separate ? "" : "none";
@@ -218,6 +221,7 @@ function drawPerformance(group) {
   const names = series.map(([name]) => name);
   const colours = series.map(([, , planner]) => colourOf(planner));
   const summaries = series.map(([, summary]) => summary);
+  $("performance-counts").dataset.attribute = attribute.column;
   table($("performance-counts"), ["planner", "runs", "values present", "values missing"],
     series.map(([name, summary]) => element("tr", { "data-planner": name }, [
       element("td", { text: name }), numberCell(summary.runs, { "data-field": "runs" }),
@@ -251,6 +255,9 @@ function drawPerformance(group) {
 // ---- success rate and median time ----
 
 function drawSuccess(group) {
+  // What the table is of, for a reader of the page's DOM (the browser test).
+  $("success-table").dataset.experiment = group.experiment;
+  $("success-table").dataset.version = group.version;
   const endings = [...new Set(group.success.flatMap((s) => s.endings.map(([label]) => label)))];
   const interval = (low, high) => low === null ? "\u2013" : formatNumber(low) + " \u2013 " + formatNumber(high);
   table($("success-table"), ["planner", "runs", "solved", "success rate", "95% interval", "median time (s)",
@@ -439,7 +446,7 @@ async function start() {
   await loadPlotly();
   $("loading").remove();
   const experiments = [...new Set(data.groups.map((g) => g.experiment))];
-  setOptions($("experiment"), experiments);
+  setOptions($("experiment"), experiments, null, chosenInAddress.get("experiment"));
   $("experiment").onchange = chooseExperiment;
   $("version").onchange = chooseVersion;
   for (const id of ["attribute", "parameters", "as-cdf", "hide-outliers", "log-scale", "simplified"])

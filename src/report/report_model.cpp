@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <tuple>
 
 #include "bench_mpi/statistics.hpp"
 
@@ -64,9 +65,8 @@ Distribution pooled(const std::vector<const Distribution*>& parts) {
         all.missing += part->missing;
         all.values.insert(all.values.end(), part->values.begin(), part->values.end());
         for (const ValueCount& count : part->counts) {
-            auto same = std::find_if(all.counts.begin(), all.counts.end(), [&](const ValueCount& c) {
-                return c.value == count.value;
-            });
+            auto same = std::find_if(all.counts.begin(), all.counts.end(),
+                                     [&](const ValueCount& c) { return c.value == count.value; });
             if (same == all.counts.end())
                 all.counts.push_back(count);
             else
@@ -173,9 +173,10 @@ class StudyModel {
   private:
     const RunGroup* runGroup(std::size_t experiment, std::size_t planner) const;
     std::uint64_t runsOf(std::size_t planner, const std::vector<std::size_t>& rows) const;
-    // The attribute (index into columns_) pooled over the rows for one planner.
-    Distribution distributionOf(const std::vector<std::size_t>& rows, std::size_t planner,
-                                std::size_t attribute) const;
+    // The attribute (index into columns_) pooled over the rows for one planner: the
+    // RunGroup's own for one row, else pooled once and kept.
+    const Distribution& distributionOf(const std::vector<std::size_t>& rows, std::size_t planner,
+                                       std::size_t attribute) const;
     std::optional<std::size_t> columnIndex(const std::string& column) const;
     std::string rowLabel(std::size_t row) const;
 
@@ -193,6 +194,8 @@ class StudyModel {
     std::map<std::pair<std::size_t, std::size_t>, RunGroup> runGroups_;
     std::map<std::pair<std::size_t, std::size_t>, std::vector<RunTime>> runTimes_;
     std::vector<NodeDistribution> nodeTimes_;
+    // Key: the first of the rows, the planner, the attribute.
+    mutable std::map<std::tuple<std::size_t, std::size_t, std::size_t>, Distribution> pooled_;
     std::uint64_t runs_ = 0;
 
     // Progress, binned while the samples stream by: per progress attribute, group, planner.
@@ -205,7 +208,8 @@ class StudyModel {
     };
     struct ProgressOfAttribute {
         const Attribute* attribute;
-        std::map<std::pair<std::size_t, std::size_t>, ProgressOfPlanner> planners;  // group, planner
+        std::map<std::pair<std::size_t, std::size_t>, ProgressOfPlanner>
+            planners;  // group, planner
         // The time between a run's samples, from the first kIntervalsMeasured pairs.
         std::vector<double> intervals;
         double samplingInterval = 0;  // their median
@@ -229,7 +233,8 @@ StudyModel::StudyModel(const Study& study,
         for (RunTimes& times : study.runTimes())
             runTimes_.emplace(std::make_pair(times.experiment, times.planner),
                               std::move(times.runs));
-        nodeTimes_ = study.byNode("time");
+        // Without a node table the runs do not say where they ran: no pass for nothing.
+        if (!study.nodes().empty()) nodeTimes_ = study.byNode("time");
     }
 
     std::map<std::pair<std::string, std::string>, std::size_t> groupOf;
@@ -263,7 +268,8 @@ StudyModel::StudyModel(const Study& study,
         ProgressOfAttribute progress{&attribute, {}, {}, 0};
         study.forEachProgressSample(attribute.column, [&](const ProgressSample& sample) {
             if (!sample.value) return;
-            auto& planner = progress.planners[{groupOfExperiment[sample.experiment], sample.planner}];
+            auto& planner =
+                progress.planners[{groupOfExperiment[sample.experiment], sample.planner}];
             planner.samples.emplace_back(static_cast<float>(sample.time),
                                          static_cast<float>(*sample.value));
             if (sample.runId == planner.lastRun && progress.intervals.size() < kIntervalsMeasured)
@@ -297,14 +303,19 @@ std::uint64_t StudyModel::runsOf(std::size_t planner, const std::vector<std::siz
     return runs;
 }
 
-Distribution StudyModel::distributionOf(const std::vector<std::size_t>& rows, std::size_t planner,
-                                        std::size_t attribute) const {
+const Distribution& StudyModel::distributionOf(const std::vector<std::size_t>& rows,
+                                               std::size_t planner, std::size_t attribute) const {
+    static const Distribution none;
     std::vector<const Distribution*> parts;
     for (const std::size_t row : rows)
         if (const RunGroup* group = runGroup(row, planner))
             parts.push_back(&group->attributes[attribute]);
-    if (parts.empty()) return {};
-    return pooled(parts);
+    if (parts.empty()) return none;
+    if (parts.size() == 1) return *parts.front();
+    const auto key = std::make_tuple(rows.front(), planner, attribute);
+    auto found = pooled_.find(key);
+    if (found == pooled_.end()) found = pooled_.emplace(key, pooled(parts)).first;
+    return found->second;
 }
 
 std::optional<std::size_t> StudyModel::columnIndex(const std::string& column) const {
@@ -416,8 +427,8 @@ void StudyModel::writeSuccess(JsonWriter& json, const Group& group) const {
         const auto finalCost =
             cost ? medianWithInterval(distributionOf(group.rows, planner, *cost).values)
                  : std::nullopt;
-        json.key("finalCost").value(finalCost ? std::optional<double>(finalCost->median)
-                                              : std::nullopt);
+        json.key("finalCost")
+            .value(finalCost ? std::optional<double>(finalCost->median) : std::nullopt);
         json.endObject();
     }
     json.endArray();
@@ -433,6 +444,9 @@ void StudyModel::writeSurvival(JsonWriter& json, const Group& group) const {
             if (found == runTimes_.end()) continue;
             for (const RunTime& run : found->second) observations.push_back({run.time, run.solved});
         }
+        double lastTime = 0;
+        for (const SurvivalObservation& observation : observations)
+            lastTime = std::max(lastTime, observation.time);
         const auto steps = kaplanMeier(std::move(observations));
         std::vector<double> t{0}, p{0}, low{0}, high{0};
         for (const std::size_t i : spreadIndices(steps.size(), kCurvePoints)) {
@@ -442,6 +456,13 @@ void StudyModel::writeSurvival(JsonWriter& json, const Group& group) const {
             p.push_back(1 - step.survival);
             low.push_back(std::max(0.0, 1 - step.survival - halfWidth));
             high.push_back(std::min(1.0, 1 - step.survival + halfWidth));
+        }
+        // The curve goes on to the last run's end (censored runs: normally the time limit).
+        if (lastTime > t.back()) {
+            t.push_back(lastTime);
+            p.push_back(p.back());
+            low.push_back(low.back());
+            high.push_back(high.back());
         }
         json.beginObject().key("t").values(t).key("p").values(p);
         json.key("low").values(low).key("high").values(high).endObject();
@@ -460,8 +481,10 @@ void StudyModel::writeComparisons(JsonWriter& json, const Group& group) const {
         std::optional<Test> time, cost;
         double successP = 1;
     };
-    const auto values = [&](const std::optional<std::size_t>& column, std::size_t planner) {
-        return column ? distributionOf(group.rows, planner, *column).values : std::vector<double>{};
+    static const std::vector<double> noValues;
+    const auto values = [&](const std::optional<std::size_t>& column,
+                            std::size_t planner) -> const std::vector<double>& {
+        return column ? distributionOf(group.rows, planner, *column).values : noValues;
     };
     const auto test = [](const std::vector<double>& x,
                          const std::vector<double>& y) -> std::optional<Test> {
@@ -474,10 +497,9 @@ void StudyModel::writeComparisons(JsonWriter& json, const Group& group) const {
     for (std::size_t i = 0; i < group.planners.size(); ++i)
         for (std::size_t j = i + 1; j < group.planners.size(); ++j) {
             const std::size_t a = group.planners[i], b = group.planners[j];
-            Pair pair{i, j, test(values(columnIndex("time"), a), values(columnIndex("time"), b)),
-                      test(values(columnIndex("best_cost"), a),
-                           values(columnIndex("best_cost"), b)),
-                      1};
+            Pair pair{
+                i, j, test(values(columnIndex("time"), a), values(columnIndex("time"), b)),
+                test(values(columnIndex("best_cost"), a), values(columnIndex("best_cost"), b)), 1};
             if (solved) {
                 const std::uint64_t runsA = runsOf(a, group.rows);
                 const std::uint64_t runsB = runsOf(b, group.rows);
@@ -700,7 +722,8 @@ std::uint64_t writeReportData(JsonWriter& json, const std::vector<Study>& studie
     // A version label names its database too when several databases have that version.
     std::map<std::string, std::set<std::size_t>> databasesOfVersion;
     for (std::size_t d = 0; d < studies.size(); ++d)
-        for (const Experiment& e : studies[d].experiments()) databasesOfVersion[e.version].insert(d);
+        for (const Experiment& e : studies[d].experiments())
+            databasesOfVersion[e.version].insert(d);
     std::set<std::string, decltype(&naturalLess)> versions(&naturalLess);
     std::vector<StudyModel> models;
     for (std::size_t d = 0; d < studies.size(); ++d) {

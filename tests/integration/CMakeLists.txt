@@ -68,6 +68,9 @@ bench_mpi_script_test(import_merge_cli import_merge_cli.sh)
 set_property(TEST integration.import_merge_cli APPEND PROPERTY ENVIRONMENT
     "OMPL_BENCHMARK_LOG=$<TARGET_FILE:ompl_benchmark_log>")
 
+# bench_mpi report's pages in headless Chromium; screenshots go to the build folder.
+bench_mpi_script_test(report_pages report_pages.sh ${PROJECT_BINARY_DIR}/report_screenshots)
+
 # Cluster tests: a real Slurm started by the test (cluster/slurm/bench_mpi.sbatch under
 # slurmctld + slurmd) and three hosts made of network namespaces. They need root, start
 # daemons and count processes of the whole machine, so nothing else may run beside them.

@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# bench_mpi report in a real browser: pages of an optimizing job (progress), the kinodynamic job
+# (solution difference), an imported OMPL log and a merged database of two versions, each opened
+# from file:// by headless Chromium. Fails on an error of the page (in the browser's console or
+# recorded by the page), on a plot that was not drawn, or on a planner whose runs, solved count
+# or median time on the page differ from the database's. Saves a screenshot of each page in
+# the folder given (under the build folder), for a person to look at.
+#   report_pages.sh SCREENSHOT_FOLDER
+source "$(dirname "$0")/lib.sh"
+screenshots=${1:?screenshot folder}
+mkdir -p "$screenshots"
+command -v chromium >/dev/null || skip "chromium is not installed"
+checker="$(dirname "$0")/report_page_numbers.py"
+
+mpi_cleanup_start
+expect_exit 0 run_mpi 2 "$BENCH_MPI" --out "$SCRATCH/optimizing" "$SOURCE_DIR/jobs/optimizing2d.cfg"
+expect_exit 0 run_mpi 2 "$BENCH_MPI" --out "$SCRATCH/kinodynamic" "$SOURCE_DIR/jobs/kinodynamic.cfg"
+mpi_cleanup_end
+expect_exit 0 "$BENCH_MPI" import "$SCRATCH/imported.db" "$SOURCE_DIR/tests/data/maze_se2_example.log"
+# Two versions of one study: the optimizing job's database, and a copy of it labelled as the
+# next OMPL version, merged into one.
+cp "$SCRATCH/optimizing.db" "$SCRATCH/next.db"
+sql "$SCRATCH/next.db" "UPDATE experiments SET version = 'OMPL 1.6.0'"
+expect_exit 0 "$BENCH_MPI" merge "$SCRATCH/merged.db" "$SCRATCH/optimizing.db" "$SCRATCH/next.db"
+
+# The default page name: next to the database.
+expect_exit 0 "$BENCH_MPI" report "$SCRATCH/imported.db"
+[ -f "$SCRATCH/imported.html" ] || fail "no imported.html next to imported.db"
+expect_output "imported.html: 4 runs"
+
+# Each page with what its overall performance plot must show: time (the default), and for the
+# kinodynamic job the distance to the goal, chosen in the page's address.
+declare -A address=([optimizing]="" [kinodynamic]="#attribute=solution_difference" [imported]=""
+    [merged]="")
+declare -A attribute=([optimizing]=time [kinodynamic]=solution_difference [imported]=time
+    [merged]=time)
+for name in optimizing kinodynamic imported merged; do
+    page="$SCRATCH/$name.html"
+    expect_exit 0 "$BENCH_MPI" report "$SCRATCH/$name.db" -o "$page"
+    url="file://$page${address[$name]}"
+    browser=(chromium --headless --no-sandbox --disable-gpu --virtual-time-budget=60000)
+    "${browser[@]}" --enable-logging=stderr --dump-dom "$url" >"$SCRATCH/$name.dom" \
+        2>"$SCRATCH/$name.console" || fail "$name: chromium failed: $(tail -5 "$SCRATCH/$name.console")"
+    # The page's own console errors (Chromium's dbus complaints are not CONSOLE lines).
+    if grep -E 'CONSOLE' "$SCRATCH/$name.console" | grep -E 'Uncaught|TypeError|ReferenceError|Error'; then
+        fail "$name: the page logged errors"
+    fi
+    expect_exit 0 /usr/bin/python3 "$checker" "$SCRATCH/$name.dom" "$SCRATCH/$name.db"
+    expect_output "attribute ${attribute[$name]}"
+    cat "$SCRATCH/out"
+    [ "$name" != merged ] || expect_output "maze2d_opt (OMPL 1.6.0)"  # the newest version first
+    "${browser[@]}" --window-size=1400,4200 --hide-scrollbars --screenshot="$screenshots/$name.png" \
+        "$url" >/dev/null 2>&1 || fail "$name: no screenshot"
+    [ -s "$screenshots/$name.png" ] || fail "$name: empty screenshot"
+done
+
+# The merged database's regression plot has one bar series per version.
+grep -q '"versions":\["OMPL 1.5.2","OMPL 1.6.0"\]' "$SCRATCH/merged.html" ||
+    fail "the merged page does not list both versions"
+echo "screenshots in $screenshots"
