@@ -14,6 +14,9 @@ packages=(
     ompl-demos sqlite3 util-linux procps
     # network namespaces and ss for the cluster tests (Slurm itself: install-slurm-for-tests.sh)
     iproute2
+    # plotly.js, taken into the binary for `bench_mpi report` (packed with gzip and base64);
+    # the browser the report's test opens its pages in
+    python3-plotly gzip coreutils chromium
 )
 
 missing=()

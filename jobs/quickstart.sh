@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # From a fresh Debian 12 machine: installs what bench_mpi needs, builds it, and runs the
-# default job (jobs/quick2d.cfg) under mpirun: a master and two workers.
+# default job (jobs/quick2d.cfg) under mpirun: a master and two workers, and writes the HTML
+# report of its database.
 #   bash jobs/quickstart.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -22,3 +23,5 @@ sqlite3 -column -header "$out.db" \
     "SELECT plannerConfigs.name AS planner, COUNT(*) AS runs, SUM(solved) AS solved,
             ROUND(AVG(time), 4) AS mean_time_s
      FROM runs JOIN plannerConfigs ON plannerConfigs.id = runs.plannerid GROUP BY plannerid"
+build/release/bench_mpi report "$out.db"
+echo "Open $out.html in a browser: every plot of the study, with its statistics."
