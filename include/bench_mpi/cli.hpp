@@ -1,12 +1,12 @@
 #pragma once
 // The bench_mpi command line: `bench_mpi [options] job.cfg`, `bench_mpi --dry-run job.cfg`,
 // `bench_mpi check job.cfg [--path FILE]`, `bench_mpi import DB LOG...`, `bench_mpi merge DB
-// OTHER.db...`, `bench_mpi compare BASE.db NEW.db`, `bench_mpi report DB... [-o FILE.html]`.
-// Exit status: 0 success, 1 a check found invalid states, the run failed at run time, a database
-// could not be written (or read, by report) or compare found a significant regression, 2 a
-// usage or job error (nothing was written), a malformed log (import keeps the logs before it)
-// or a database compare cannot read, 3 the job was stopped by a signal before it was done (run
-// it again with --resume to go on).
+// OTHER.db...`, `bench_mpi summary DB [--experiment NAME]`, `bench_mpi compare BASE.db NEW.db`,
+// `bench_mpi report DB... [-o FILE.html]`. Exit status: 0 success, 1 a check found invalid
+// states, the run failed at run time, a database could not be read or written or compare found
+// a significant regression, 2 a usage or job error (nothing was written), a malformed log
+// (import keeps the logs before it) or a database compare cannot read, 3 the job was stopped
+// by a signal before it was done (run it again with --resume to go on).
 
 #include <filesystem>
 #include <optional>
@@ -18,7 +18,9 @@
 
 namespace bench_mpi {
 
-enum class Command { Run, DryRun, Check, ListPlanners, Help, Version, Import, Merge, Compare, Report };
+enum class Command {
+    Run, DryRun, Check, ListPlanners, Help, Version, Import, Merge, Summary, Compare, Report
+};
 
 struct CommandLine {
     Command command = Command::Run;
@@ -36,6 +38,8 @@ struct CommandLine {
     // compare BASE.db NEW.db: BASE.db, then NEW.db.
     std::filesystem::path database;
     std::vector<std::filesystem::path> inputs;
+    // summary DB [--experiment NAME]: only the experiments of that name.
+    std::optional<std::string> experiment;
     // report DB... [-o FILE.html]: the databases are the inputs; the page, if given.
     std::optional<std::filesystem::path> reportFile;
     // Help: the help of the command asked about (bench_mpi --help, bench_mpi check --help, ...).

@@ -32,7 +32,7 @@ class HelpFormatter : public CLI::Formatter {
 
 // bench_mpi's command tree, each option bound to its field of one CommandLine. The top-level
 // command is the run (with --dry-run, --list-planners and --version as its other modes);
-// check, import, merge and compare are subcommands.
+// check, import, merge, summary, compare and report are subcommands.
 class CommandParser {
   public:
     explicit CommandParser(CommandLine& commandLine);
@@ -44,8 +44,8 @@ class CommandParser {
     std::string topLevelHelp() const { return app_.help(); }
 
   private:
-    std::array<const CLI::App*, 6> allCommands() const {
-        return {&app_, check_, import_, merge_, compare_, report_};
+    std::array<const CLI::App*, 7> allCommands() const {
+        return {&app_, check_, import_, merge_, summary_, compare_, report_};
     }
     // The subcommand given, else the top-level command.
     const CLI::App& commandGiven() const;
@@ -62,6 +62,7 @@ class CommandParser {
     CLI::App* check_ = nullptr;
     CLI::App* import_ = nullptr;
     CLI::App* merge_ = nullptr;
+    CLI::App* summary_ = nullptr;
     CLI::App* compare_ = nullptr;
     CLI::App* report_ = nullptr;
     CLI::Option* jobOfRun_ = nullptr;
@@ -177,6 +178,20 @@ CommandParser::CommandParser(CommandLine& commandLine) : commandLine_(commandLin
         ->add_option_function<std::vector<std::string>>("OTHER.db", setInputs,
                                                         "the databases to add")
         ->type_name("");
+    summary_ = app_.add_subcommand(
+        "summary", "print per experiment and planner: runs, solved, median time, endings");
+    formatter_->setUsage(summary_, "Usage: bench_mpi summary DB [--experiment NAME]\n");
+    summary_->footer(
+        "Reads any database of OMPL's schema (a running job's too), read-only.\n"
+        "Exit status: 0 done; 1 the database could not be read; 2 a usage error or no\n"
+        "experiment of that name.");
+    summary_->add_option_function<std::string>("DB", setDatabase, "the database")->type_name("");
+    summary_
+        ->add_option_function<std::string>(
+            "--experiment", [this](const std::string& name) { commandLine_.experiment = name; },
+            "only the experiments of this name")
+        ->type_name("NAME")
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
     compare_ = app_.add_subcommand("compare", "what changed significantly between two studies");
     formatter_->setUsage(compare_, "Usage: bench_mpi compare BASE.db NEW.db\n");
     compare_->footer(
@@ -228,7 +243,7 @@ void CommandParser::parse(const std::vector<std::string>& arguments) {
 }
 
 const CLI::App& CommandParser::commandGiven() const {
-    for (const CLI::App* subcommand : {check_, import_, merge_, compare_, report_})
+    for (const CLI::App* subcommand : {check_, import_, merge_, summary_, compare_, report_})
         if (subcommand->parsed()) return *subcommand;
     return app_;
 }
@@ -274,6 +289,11 @@ void CommandParser::rejectTopLevelArguments(const CLI::App& subcommand) const {
 
 void CommandParser::chooseCommand() {
     const CLI::App& command = commandGiven();
+    if (&command == summary_) {
+        commandLine_.command = Command::Summary;
+        if (commandLine_.database.empty()) throw usageError(command, "'summary' needs a database");
+        return;
+    }
     if (&command == compare_) {
         commandLine_.command = Command::Compare;
         if (commandLine_.database.empty() || commandLine_.inputs.empty())
