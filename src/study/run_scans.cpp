@@ -199,9 +199,9 @@ std::vector<NodeDistribution> Study::byNode(const std::string& attributeColumn) 
 std::vector<RunTimes> Study::runTimes() const {
     const detail::StudyData& data = *data_;
     if (!data.runAttribute("time")) return {};
-    Statement rows(data.connection(), "SELECT experimentid, plannerid, " + quoted("time") + ", " +
-                                          columnOrNull(data.runAttribute("solved")) +
-                                          " FROM runs ORDER BY id");
+    Statement rows(data.connection(),
+                   "SELECT experimentid, plannerid, " + quotedIdentifier("time") + ", " +
+                       columnOrNull(data.runAttribute("solved")) + " FROM runs ORDER BY id");
     std::map<std::pair<std::size_t, std::size_t>, std::vector<RunTime>> groups;
     GroupFinder finder(data);
     while (rows.step()) {
