@@ -137,7 +137,8 @@ struct ProgressSample {
     std::size_t planner = 0;
     std::int64_t runId = 0;
     double time = 0;
-    std::optional<double> value;  // nullopt: no value yet (no solution so far)
+    // One per progress column asked for; nullopt: no value yet (no solution so far).
+    std::vector<std::optional<double>> values;
 };
 
 // A run that did not end normally: termination other than "completed", or (without bench_mpi's
@@ -196,11 +197,13 @@ class Study {
     // One pass: the attribute's values per experiment, planner and node (runs.node_id); with
     // no node_id column, one entry per experiment and planner without a node.
     std::vector<NodeDistribution> byNode(const std::string& attributeColumn) const;
-    // One pass: each run's time and solved per experiment and planner; a run without a time is
-    // left out, one with a NULL solved counts as unsolved. Empty without a time column.
+    // One pass: each run's time (timeAttribute()) and solved per experiment and planner; a run
+    // without a time is left out, one with a NULL solved counts as unsolved. Empty without a
+    // time attribute.
     std::vector<RunTimes> runTimes() const;
-    // Every progress sample of the attribute (a progress column), by run id then time.
-    void forEachProgressSample(const std::string& attributeColumn,
+    // Every progress sample, by run id then time, with the values of the attributes (progress
+    // columns) named: one pass for all of them. Throws StudyError for a column progress lacks.
+    void forEachProgressSample(const std::vector<std::string>& attributeColumns,
                                const std::function<void(const ProgressSample&)>& visit) const;
     // The runs that did not end normally, with their console tails: the first `limit`.
     AbnormalRuns abnormalRuns(std::size_t limit) const;

@@ -82,13 +82,14 @@ StudySamples readSamples(const Study& study) {
             sampleOf(run->experiment, run->planner).finalCosts.push_back(*run->cost);
         }
     };
-    study.forEachProgressSample(kCostColumn, [&](const ProgressSample& sample) {
+    study.forEachProgressSample({kCostColumn}, [&](const ProgressSample& sample) {
         if (!run || run->runId != sample.runId) {
             finishRun();
             run = RunCost{sample.runId, sample.experiment, sample.planner, std::nullopt};
         }
-        if (sample.value && std::isfinite(*sample.value)) {
-            run->cost = *sample.value;
+        const std::optional<double>& cost = sample.values.front();
+        if (cost && std::isfinite(*cost)) {
+            run->cost = *cost;
         }
     });
     finishRun();

@@ -147,9 +147,9 @@ function chooseVersion() {
     }));
   }
   const attributes = group.attributes.map((attribute) => attribute.column);
-  // Planner Arena's default attribute: time.
+  // Planner Arena's default attribute: time (MoveIt's total_time where there is no time).
   setOptions($("attribute"), attributes, group.attributes.map((a) => a.label),
-    chosenInAddress.get("attribute") || "time");
+    chosenInAddress.get("attribute") || group.time);
   setOptions($("progress-attribute"), group.progress.map((p) => p.column),
     group.progress.map((p) => p.label));
   $("parameters-choice").style.display = group.separate ? "" : "none";
@@ -358,7 +358,7 @@ function drawRegression() {
   const numeric = new Map();
   for (const group of groups)
     for (const a of group.attributes) if (a.kind === "numbers") numeric.set(a.column, a.label);
-  setOptions($("regression-attribute"), [...numeric.keys()], [...numeric.values()], "time");
+  setOptions($("regression-attribute"), [...numeric.keys()], [...numeric.values()], groups[0].time);
   const column = $("regression-attribute").value;
   const rows = [];
   const traces = groups.map((group) => {

@@ -194,6 +194,7 @@ class StudyModel {
     std::map<std::pair<std::size_t, std::size_t>, RunGroup> runGroups_;
     std::map<std::pair<std::size_t, std::size_t>, std::vector<RunTime>> runTimes_;
     std::vector<NodeDistribution> nodeTimes_;
+    std::string timeColumn_;  // time, or MoveIt's total_time; "" if there is neither
     // Key: the first of the rows, the planner, the attribute.
     mutable std::map<std::tuple<std::size_t, std::size_t, std::size_t>, Distribution> pooled_;
     std::uint64_t runs_ = 0;
@@ -229,12 +230,13 @@ StudyModel::StudyModel(const Study& study,
         runs_ += group.runs;
         runGroups_.emplace(std::make_pair(group.experiment, group.planner), std::move(group));
     }
-    if (study.runAttribute("time") != nullptr) {
+    if (const Attribute* time = study.timeAttribute()) {
+        timeColumn_ = time->column;
         for (RunTimes& times : study.runTimes())
             runTimes_.emplace(std::make_pair(times.experiment, times.planner),
                               std::move(times.runs));
         // Without a node table the runs do not say where they ran: no pass for nothing.
-        if (!study.nodes().empty()) nodeTimes_ = study.byNode("time");
+        if (!study.nodes().empty()) nodeTimes_ = study.byNode(timeColumn_);
     }
 
     std::map<std::pair<std::string, std::string>, std::size_t> groupOf;
@@ -263,31 +265,47 @@ StudyModel::StudyModel(const Study& study,
     for (std::size_t g = 0; g < groups_.size(); ++g)
         for (const std::size_t row : groups_[g].rows) groupOfExperiment[row] = g;
 
+    std::vector<std::string> progressColumns;
     for (const Attribute& attribute : study.progressAttributes()) {
         if (!attribute.numeric()) continue;
-        ProgressOfAttribute progress{&attribute, {}, {}, 0};
-        study.forEachProgressSample(attribute.column, [&](const ProgressSample& sample) {
-            if (!sample.value) return;
-            auto& planner =
-                progress.planners[{groupOfExperiment[sample.experiment], sample.planner}];
+        progressColumns.push_back(attribute.column);
+        progress_.push_back({&attribute, {}, {}, 0});
+    }
+    if (progressColumns.empty()) return;
+    // One pass for every progress column; a run's samples come one after another, so the
+    // buckets of the last sample's group and planner are kept.
+    std::vector<ProgressOfPlanner*> buckets(progress_.size(), nullptr);
+    std::pair<std::size_t, std::size_t> bucketKey{SIZE_MAX, SIZE_MAX};
+    study.forEachProgressSample(progressColumns, [&](const ProgressSample& sample) {
+        const std::pair key{groupOfExperiment[sample.experiment], sample.planner};
+        if (key != bucketKey) {
+            bucketKey = key;
+            std::fill(buckets.begin(), buckets.end(), nullptr);
+        }
+        for (std::size_t a = 0; a < progress_.size(); ++a) {
+            if (!sample.values[a]) continue;
+            ProgressOfAttribute& progress = progress_[a];
+            if (!buckets[a]) buckets[a] = &progress.planners[key];
+            ProgressOfPlanner& planner = *buckets[a];
             planner.samples.emplace_back(static_cast<float>(sample.time),
-                                         static_cast<float>(*sample.value));
+                                         static_cast<float>(*sample.values[a]));
             if (sample.runId == planner.lastRun && progress.intervals.size() < kIntervalsMeasured)
                 progress.intervals.push_back(sample.time - planner.lastTime);
             planner.lastTime = sample.time;
             const auto second = static_cast<std::int64_t>(std::floor(sample.time));
-            if (sample.runId == planner.lastRun && second == planner.lastSecond) return;
+            if (sample.runId == planner.lastRun && second == planner.lastSecond) continue;
             planner.lastRun = sample.runId;
             planner.lastSecond = second;
-            if (second < 0) return;
+            if (second < 0) continue;
             if (planner.runsPerSecond.size() <= static_cast<std::size_t>(second))
                 planner.runsPerSecond.resize(static_cast<std::size_t>(second) + 1);
             ++planner.runsPerSecond[static_cast<std::size_t>(second)];
-        });
+        }
+    });
+    for (ProgressOfAttribute& progress : progress_) {
         std::sort(progress.intervals.begin(), progress.intervals.end());
         if (!progress.intervals.empty())
             progress.samplingInterval = quantileOfSorted(progress.intervals, 0.5);
-        if (!progress.planners.empty()) progress_.push_back(std::move(progress));
     }
 }
 
@@ -347,6 +365,7 @@ void StudyModel::writeGroups(JsonWriter& json) const {
             json.value(study_.planners()[planner].displayName);
         json.endArray();
         json.key("separate").value(group.rows.size() > 1);
+        json.key("time").value(timeColumn_);
         writeAttributes(json, group);
         writeSuccess(json, group);
         writeSurvival(json, group);
@@ -390,7 +409,7 @@ void StudyModel::writeAttributes(JsonWriter& json, const Group& group) const {
 
 void StudyModel::writeSuccess(JsonWriter& json, const Group& group) const {
     const auto solved = columnIndex("solved");
-    const auto time = columnIndex("time");
+    const auto time = columnIndex(timeColumn_);
     const auto cost = columnIndex("best_cost");
     json.key("success").beginArray();
     for (const std::size_t planner : group.planners) {
@@ -498,7 +517,8 @@ void StudyModel::writeComparisons(JsonWriter& json, const Group& group) const {
         for (std::size_t j = i + 1; j < group.planners.size(); ++j) {
             const std::size_t a = group.planners[i], b = group.planners[j];
             Pair pair{
-                i, j, test(values(columnIndex("time"), a), values(columnIndex("time"), b)),
+                i, j,
+                test(values(columnIndex(timeColumn_), a), values(columnIndex(timeColumn_), b)),
                 test(values(columnIndex("best_cost"), a), values(columnIndex("best_cost"), b)), 1};
             if (solved) {
                 const std::uint64_t runsA = runsOf(a, group.rows);
@@ -639,8 +659,12 @@ void StudyModel::writeNodes(JsonWriter& json, const Group& group) const {
         hostnames[node.id] = seen[node.hostname] > 1
                                  ? node.hostname + " #" + std::to_string(node.id)
                                  : node.hostname;
-    const Attribute& time = *study_.runAttribute("time");
     json.key("nodes").beginArray();
+    if (byNode.empty()) {
+        json.endArray();
+        return;
+    }
+    const Attribute& time = *study_.timeAttribute();
     for (const auto& [nodeId, planners] : byNode) {
         json.beginObject();
         const auto host = hostnames.find(nodeId);

@@ -198,9 +198,10 @@ std::vector<NodeDistribution> Study::byNode(const std::string& attributeColumn) 
 
 std::vector<RunTimes> Study::runTimes() const {
     const detail::StudyData& data = *data_;
-    if (!data.runAttribute("time")) return {};
+    const Attribute* time = timeAttribute();
+    if (!time) return {};
     Statement rows(data.connection(),
-                   "SELECT experimentid, plannerid, " + quotedIdentifier("time") + ", " +
+                   "SELECT experimentid, plannerid, " + quotedIdentifier(time->column) + ", " +
                        columnOrNull(data.runAttribute("solved")) + " FROM runs ORDER BY id");
     std::map<std::pair<std::size_t, std::size_t>, std::vector<RunTime>> groups;
     GroupFinder finder(data);
@@ -216,33 +217,40 @@ std::vector<RunTimes> Study::runTimes() const {
     return result;
 }
 
-void Study::forEachProgressSample(const std::string& attributeColumn,
+void Study::forEachProgressSample(const std::vector<std::string>& attributeColumns,
                                   const std::function<void(const ProgressSample&)>& visit) const {
     const detail::StudyData& data = *data_;
-    const bool known = std::any_of(
-        data.progressAttributes.begin(), data.progressAttributes.end(),
-        [&](const Attribute& attribute) { return attribute.column == attributeColumn; });
-    if (!known)
-        throw StudyError(data.file.string() + ": progress has no column \"" + attributeColumn +
-                         "\"");
+    std::string columns;
+    for (const std::string& column : attributeColumns) {
+        const bool known =
+            std::any_of(data.progressAttributes.begin(), data.progressAttributes.end(),
+                        [&](const Attribute& attribute) { return attribute.column == column; });
+        if (!known)
+            throw StudyError(data.file.string() + ": progress has no column \"" + column + "\"");
+        columns += ", progress." + quotedIdentifier(column);
+    }
     // progress's primary key (runid, time) gives the order; each run is found by its rowid.
     Statement rows(data.connection(),
-                   "SELECT progress.runid, progress.time, progress." +
-                       quotedIdentifier(attributeColumn) +
-                       ", runs.experimentid, runs.plannerid FROM progress JOIN runs ON runs.id = "
-                       "progress.runid ORDER BY progress.runid, progress.time");
+                   "SELECT progress.runid, progress.time, runs.experimentid, runs.plannerid" +
+                       columns +
+                       " FROM progress JOIN runs ON runs.id = progress.runid ORDER BY "
+                       "progress.runid, progress.time");
     GroupFinder finder(data);
     ProgressSample sample;
+    sample.values.resize(attributeColumns.size());
     while (rows.step()) {
-        if (!finder.find(rows.columnInt(3), rows.columnInt(4))) continue;
+        if (!finder.find(rows.columnInt(2), rows.columnInt(3))) continue;
         sample.experiment = finder.experiment();
         sample.planner = finder.planner();
         sample.runId = rows.columnInt(0);
         sample.time = rows.columnDouble(1);
-        const int type = rows.columnType(2);
-        sample.value = type == SQLITE_INTEGER || type == SQLITE_FLOAT
-                           ? std::optional(rows.columnDouble(2))
-                           : std::nullopt;
+        for (std::size_t i = 0; i < attributeColumns.size(); ++i) {
+            const int column = static_cast<int>(4 + i);
+            const int type = rows.columnType(column);
+            sample.values[i] = type == SQLITE_INTEGER || type == SQLITE_FLOAT
+                                   ? std::optional(rows.columnDouble(column))
+                                   : std::nullopt;
+        }
         visit(sample);
     }
 }

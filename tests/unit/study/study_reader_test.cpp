@@ -120,6 +120,17 @@ TEST(StudyReader, ReadsBenchMpisOwnDatabase) {
     EXPECT_EQ(star.attributes[3].values, (std::vector<double>{2.5, 3.5}));
     EXPECT_EQ(countOf(star.endings, "completed"), 2u);
 
+    const auto times = study.runTimes();
+    ASSERT_EQ(times.size(), 2u);
+    const auto& connectTimes = study.planners()[times[0].planner].displayName == "RRTConnect"
+                                   ? times[0].runs
+                                   : times[1].runs;
+    ASSERT_EQ(connectTimes.size(), 3u);  // in run id order, each time with its solved
+    EXPECT_EQ(connectTimes[0].time, 0.25);
+    EXPECT_TRUE(connectTimes[0].solved);
+    EXPECT_EQ(connectTimes[2].time, 1.5);
+    EXPECT_FALSE(connectTimes[2].solved);
+
     ASSERT_EQ(study.nodes().size(), 2u);
     EXPECT_EQ(study.nodes()[0].cpuModel, "Test CPU 9000");
     EXPECT_EQ(study.nodes()[0].cores, 4);
@@ -139,13 +150,13 @@ TEST(StudyReader, ReadsBenchMpisOwnDatabase) {
     EXPECT_EQ(study.abnormalRuns(0).first.size(), 0u);
 
     std::vector<ProgressSample> samples;
-    study.forEachProgressSample("best_cost",
+    study.forEachProgressSample({"best_cost"},
                                 [&](const ProgressSample& sample) { samples.push_back(sample); });
     ASSERT_EQ(samples.size(), 4u);
     EXPECT_EQ(samples[0].time, 0.1);
-    EXPECT_FALSE(samples[0].value);  // inf: no solution yet
-    EXPECT_EQ(samples[1].value, 3.5);
-    EXPECT_EQ(samples[3].value, 2.5);
+    EXPECT_FALSE(samples[0].values.at(0));  // inf: no solution yet
+    EXPECT_EQ(samples[1].values.at(0), 3.5);
+    EXPECT_EQ(samples[3].values.at(0), 2.5);
     EXPECT_EQ(study.planners()[samples[3].planner].displayName, "RRTstar");
 
     ASSERT_EQ(study.jobValues().size(), 1u);
@@ -197,8 +208,9 @@ void expectTheMazeExample(const Study& study) {
     EXPECT_EQ(countOf(star.attributes[3].counts, "Approximate solution"), 1u);
 
     std::size_t present = 0, absent = 0;
-    study.forEachProgressSample(
-        "best_cost", [&](const ProgressSample& sample) { ++(sample.value ? present : absent); });
+    study.forEachProgressSample({"best_cost"}, [&](const ProgressSample& sample) {
+        ++(sample.values.at(0) ? present : absent);
+    });
     EXPECT_EQ(present, 3u);
     EXPECT_EQ(absent, 3u);
     EXPECT_EQ(study.abnormalRuns(10).total, 0u);
