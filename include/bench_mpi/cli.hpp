@@ -19,7 +19,17 @@
 namespace bench_mpi {
 
 enum class Command {
-    Run, DryRun, Check, ListPlanners, Help, Version, Import, Merge, Summary, Compare, Report
+    Run,
+    DryRun,
+    Check,
+    ListPlanners,
+    Help,
+    Version,
+    Import,
+    Merge,
+    Summary,
+    Compare,
+    Report
 };
 
 struct CommandLine {
