@@ -78,6 +78,11 @@ if(TARGET study_test)
         BENCH_MPI_ROUNDTRIP_CHECK="$<TARGET_FILE:ompl_roundtrip_check>"
         BENCH_MPI_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 endif()
+bench_mpi_unit_test(report)
+if(TARGET report_test)
+    # The JSON writer is the report module's own (src/report).
+    target_include_directories(report_test PRIVATE ${PROJECT_SOURCE_DIR}/src/report)
+endif()
 bench_mpi_unit_test(mpi)
 bench_mpi_unit_test(cli)
 bench_mpi_unit_test(sandbox SERIAL bench_mpi_run bench_mpi_test_problems)

@@ -35,6 +35,7 @@ constexpr const char* kImportUsage = "Usage: bench_mpi import DB LOG...";
 constexpr const char* kMergeUsage = "Usage: bench_mpi merge DB OTHER.db...";
 constexpr const char* kSummaryUsage = "Usage: bench_mpi summary DB [--experiment NAME]";
 constexpr const char* kCompareUsage = "Usage: bench_mpi compare BASE.db NEW.db";
+constexpr const char* kReportUsage = "Usage: bench_mpi report DB... [-o FILE.html]";
 
 TEST(Run, JobAloneRunsItWithTheDefaults) {
     const CommandLine commandLine = parseCommandLine({"job.cfg"});
@@ -191,6 +192,23 @@ TEST(Compare, NeedsExactlyTwoDatabases) {
     expectUsageError({"compare", "a.db", "b.db", "--out", "x"},
                      "--out is an option of 'bench_mpi', not of 'bench_mpi compare'",
                      kCompareUsage);
+}
+
+TEST(Report, DatabasesAndThePage) {
+    const CommandLine report = parseCommandLine({"report", "a.db", "b.db", "-o", "x.html"});
+    EXPECT_EQ(report.command, Command::Report);
+    EXPECT_EQ(report.inputs, (std::vector<std::filesystem::path>{"a.db", "b.db"}));
+    EXPECT_EQ(report.reportFile, std::filesystem::path("x.html"));
+    EXPECT_FALSE(parseCommandLine({"report", "a.db"}).reportFile);
+    const CommandLine help = parseCommandLine({"report", "--help"});
+    EXPECT_EQ(help.command, Command::Help);
+    EXPECT_NE(help.helpText.find(kReportUsage), std::string::npos);
+}
+
+TEST(Report, NeedsADatabase) {
+    expectUsageError({"report"}, "'report' needs a database", kReportUsage);
+    expectUsageError({"report", "a.db", "--out", "x"},
+                     "--out is an option of 'bench_mpi', not of 'bench_mpi report'", kReportUsage);
 }
 
 TEST(Errors, UnknownOptionsAndArguments) {
