@@ -85,7 +85,8 @@ int main(int argc, char** argv) {
     const auto nodes = study.byNode("time");
     stopwatch.lap("time by node");
     std::size_t samples = 0;
-    study.forEachProgressSample("best_cost", [&](const bench_mpi::ProgressSample&) { ++samples; });
+    study.forEachProgressSample({"best_cost"},
+                                [&](const bench_mpi::ProgressSample&) { ++samples; });
     stopwatch.lap(("progress: best cost (" + std::to_string(samples) + " samples)").c_str());
     const auto abnormal = study.abnormalRuns(100);
     stopwatch.lap("abnormal runs");
