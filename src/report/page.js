@@ -5,7 +5,8 @@
 const data = JSON.parse(document.getElementById("report-data").textContent);
 const $ = (id) => document.getElementById(id);
 const state = { planners: new Set() };
-// The first choices may be given in the address: page.html#experiment=NAME&version=V&attribute=COLUMN.
+// The first choices may be given in the address: page.html#experiment=NAME&version=V&attribute=COLUMN
+// (and the options, see start()).
 const chosenInAddress = new URLSearchParams(location.hash.slice(1));
 
 function element(tag, attributes, children) {
@@ -453,6 +454,10 @@ async function start() {
     $(id).onchange = () => drawPerformance(currentGroup());
   for (const id of ["progress-attribute", "progress-samples"]) $(id).onchange = () => drawProgress(currentGroup());
   $("regression-attribute").onchange = drawRegression;
+  // Options in the address too: #parameters=separate&as-cdf=1&simplified=1...
+  if (chosenInAddress.get("parameters") === "separate") $("parameters").value = "separate";
+  for (const id of ["as-cdf", "hide-outliers", "log-scale", "simplified", "progress-samples"])
+    $(id).checked = chosenInAddress.get(id) === "1";
   chooseExperiment();
   document.body.dataset.rendered = "yes";
 }

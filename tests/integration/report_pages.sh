@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # bench_mpi report in a real browser: pages of an optimizing job (progress), the kinodynamic job
-# (solution difference), an imported OMPL log and a merged database of two versions, each opened
+# (solution difference), an imported OMPL log, a merged database of two versions and a parameter
+# sweep (experiment parameters shown separate, with simplified values), each opened
 # from file:// by headless Chromium. Fails on an error of the page (in the browser's console or
 # recorded by the page), on a plot that was not drawn, or on a planner whose runs, solved count
 # or median time on the page differ from the database's. Saves a screenshot of each page in
@@ -23,6 +24,15 @@ cp "$SCRATCH/optimizing.db" "$SCRATCH/next.db"
 sql "$SCRATCH/next.db" "UPDATE experiments SET version = 'OMPL 1.6.0'"
 expect_exit 0 "$BENCH_MPI" merge "$SCRATCH/merged.db" "$SCRATCH/optimizing.db" "$SCRATCH/next.db"
 
+# A parameter sweep: the imported experiment again with another parameter value (slower), so
+# that one experiment name has two experiments rows (shown pooled or separate).
+cp "$SCRATCH/imported.db" "$SCRATCH/sweep.db"
+sql "$SCRATCH/sweep.db" "CREATE TEMP TABLE e AS SELECT * FROM experiments;
+    UPDATE e SET id = id + 1000, num_obstacles = num_obstacles + 10; INSERT INTO experiments SELECT * FROM e;
+    CREATE TEMP TABLE r AS SELECT * FROM runs;
+    UPDATE r SET id = id + 1000, experimentid = experimentid + 1000, time = time * 2;
+    INSERT INTO runs SELECT * FROM r"
+
 # The default page name: next to the database.
 expect_exit 0 "$BENCH_MPI" report "$SCRATCH/imported.db"
 [ -f "$SCRATCH/imported.html" ] || fail "no imported.html next to imported.db"
@@ -31,10 +41,10 @@ expect_output "imported.html: 4 runs"
 # Each page with what its overall performance plot must show: time (the default), and for the
 # kinodynamic job the distance to the goal, chosen in the page's address.
 declare -A address=([optimizing]="" [kinodynamic]="#attribute=solution_difference" [imported]=""
-    [merged]="")
+    [merged]="" [sweep]="#parameters=separate&simplified=1&attribute=solution_length")
 declare -A attribute=([optimizing]=time [kinodynamic]=solution_difference [imported]=time
-    [merged]=time)
-for name in optimizing kinodynamic imported merged; do
+    [merged]=time [sweep]=solution_length)
+for name in optimizing kinodynamic imported merged sweep; do
     page="$SCRATCH/$name.html"
     expect_exit 0 "$BENCH_MPI" report "$SCRATCH/$name.db" -o "$page"
     url="file://$page${address[$name]}"
@@ -49,6 +59,10 @@ for name in optimizing kinodynamic imported merged; do
     expect_output "attribute ${attribute[$name]}"
     cat "$SCRATCH/out"
     [ "$name" != merged ] || expect_output "maze2d_opt (OMPL 1.6.0)"  # the newest version first
+    if [ "$name" = sweep ]; then  # one box per parameter value, the simplified value beside it
+        grep -qF 'data-planner="RRTConnect num obstacles=20 (simplified)"' "$SCRATCH/$name.dom" ||
+            fail "sweep: no separate boxes with simplified values"
+    fi
     "${browser[@]}" --window-size=1400,4200 --hide-scrollbars --screenshot="$screenshots/$name.png" \
         "$url" >/dev/null 2>&1 || fail "$name: no screenshot"
     [ -s "$screenshots/$name.png" ] || fail "$name: empty screenshot"
