@@ -18,6 +18,7 @@
 #include <string>
 
 #include "bench_mpi/report.hpp"
+#include "bench_mpi/ompl_log.hpp"
 #include "bench_mpi/results.hpp"
 #include "generated_log.hpp"
 
@@ -46,7 +47,7 @@ int main(int argc, char** argv) {
     if (!std::filesystem::exists(database)) {
         bench_mpi::perf::writeGeneratedLog(log, runs);
         auto store = bench_mpi::ResultStore::create(database);
-        store.importLog(log);
+        bench_mpi::importLog(store, log);
         std::filesystem::remove(log);
     }
 

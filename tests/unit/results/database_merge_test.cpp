@@ -1,10 +1,12 @@
-// ResultStore::mergeDatabase: the databases of separate jobs (one per Slurm array task, say)
+// mergeDatabase: the databases of separate jobs (one per Slurm array task, say)
 // become one, which ompl_benchmark_statistics and Planner Arena read.
 
 #include <gtest/gtest.h>
 
 #include <fstream>
 
+#include "bench_mpi/merge.hpp"
+#include "bench_mpi/ompl_log.hpp"
 #include "bench_mpi/results.hpp"
 #include "results_test_tools.hpp"
 
@@ -16,6 +18,7 @@ using test::queryRows;
 using test::queryValue;
 using test::ScratchDir;
 using test::testData;
+using test::typedRows;
 using Rows = std::vector<std::vector<std::string>>;
 
 // What one array task of a study stores: tasks firstTask.. on machine `host`. RRTConnect's
@@ -78,11 +81,11 @@ TEST(DatabaseMerge, TwoArrayTasksOfAStudyBecomeOneDatabase) {
     const auto merged = scratch.path() / "merged.db";
     {
         auto store = ResultStore::create(merged);
-        const auto fromFirst = store.mergeDatabase(first);
+        const auto fromFirst = mergeDatabase(store, first);
         EXPECT_EQ(fromFirst.experiments, 1u);
         EXPECT_EQ(fromFirst.runs, 3u);
         EXPECT_EQ(fromFirst.progressRows, 2u);
-        store.mergeDatabase(second);
+        mergeDatabase(store, second);
     }
     for (const auto& query : {runsByTask, progressByTask, consoleByTask, workers})
         EXPECT_EQ(queryRows(merged, query),
@@ -113,14 +116,14 @@ TEST(DatabaseMerge, TheMergedDatabaseReadsAsTheScriptReadsItsLogs) {
     ScratchDir scratch;
     const auto merged = scratch.path() / "merged.db";
     auto store = ResultStore::create(merged);
-    store.mergeDatabase(arrayTaskDatabase(scratch, "node1", 0, "0.25"));
-    store.mergeDatabase(arrayTaskDatabase(scratch, "node2", 3, "0.75"));
+    mergeDatabase(store, arrayTaskDatabase(scratch, "node1", 0, "0.25"));
+    mergeDatabase(store, arrayTaskDatabase(scratch, "node2", 3, "0.75"));
     // bench_planner_properties came along: each experiment's log lists its properties.
     std::vector<std::filesystem::path> logs;
     for (const auto& experiment : store.experiments()) {
         logs.push_back(scratch.path() / ("experiment" + std::to_string(experiment.id) + ".log"));
         std::ofstream out(logs.back());
-        store.writeLog(experiment.id, out);
+        writeLog(store, experiment.id, out);
     }
     const auto check = test::runRoundTripCheck(merged, logs, scratch);
     EXPECT_EQ(check.exitStatus, 0) << check.output;
@@ -144,7 +147,7 @@ TEST(DatabaseMerge, IntoADatabaseWithRunsTheNewRunsFollow) {
     const auto before = queryRows(first, runsByTask);
     {
         auto store = ResultStore::open(first);
-        store.mergeDatabase(second);
+        mergeDatabase(store, second);
     }
     EXPECT_EQ(queryRows(first, runsByTask), concatenated(before, queryRows(second, runsByTask)));
     EXPECT_EQ(queryRows(first, "SELECT hostname, isolation FROM bench_nodes ORDER BY id"),
@@ -161,8 +164,8 @@ TEST(DatabaseMerge, DatabasesTheScriptMadeMergeIntoWhatTheScriptMakesOfAllTheirL
     const auto merged = scratch.path() / "merged.db";
     {
         auto store = ResultStore::create(merged);
-        store.mergeDatabase(first);
-        store.mergeDatabase(second);
+        mergeDatabase(store, first);
+        mergeDatabase(store, second);
     }
     // Experiment-property columns of both (num_obstacles, numobstacles), their types, the
     // first status enum kept: everything as the script makes it of the two logs at once.
@@ -170,11 +173,32 @@ TEST(DatabaseMerge, DatabasesTheScriptMadeMergeIntoWhatTheScriptMakesOfAllTheirL
               std::vector<std::string>{});
 }
 
+// Values another program wrote, which no run a worker sends and no log can hold, are stored
+// as a run's values are: line breaks become spaces, "; " in a run value ", ", ',' and ';' in
+// a progress value spaces, and '' NULL.
+TEST(DatabaseMerge, ValuesAreStoredAsARunsValuesAre) {
+    ScratchDir scratch;
+    const auto other = arrayTaskDatabase(scratch, "node1", 0, "0.25");
+    queryRows(other,
+              "UPDATE runs SET simplification_time = 'a; b' || char(10) || 'c' WHERE task_id = 0");
+    queryRows(other, "UPDATE runs SET simplification_time = '' WHERE task_id = 1");
+    queryRows(other, "UPDATE progress SET best_cost = '1,5;2' WHERE best_cost IS NULL");
+    const auto merged = scratch.path() / "merged.db";
+    {
+        auto store = ResultStore::create(merged);
+        mergeDatabase(store, other);
+    }
+    EXPECT_EQ(typedRows(merged, "SELECT simplification_time FROM runs ORDER BY task_id"),
+              (Rows{{"t:'a, b c'"}, {"NULL"}, {"r:0.001"}}));
+    EXPECT_EQ(typedRows(merged, "SELECT best_cost FROM progress ORDER BY time"),
+              (Rows{{"t:'1 5 2'"}, {"r:0.5"}}));
+}
+
 TEST(DatabaseMerge, AFailedMergeLeavesTheDatabaseAsItWas) {
     ScratchDir scratch;
     const auto merged = scratch.path() / "merged.db";
     auto store = ResultStore::create(merged);
-    store.mergeDatabase(arrayTaskDatabase(scratch, "node1", 0, "0.25"));
+    mergeDatabase(store, arrayTaskDatabase(scratch, "node1", 0, "0.25"));
     const auto before = test::databaseDump(merged);
 
     // A database whose run names an experiment it does not have (and a column ours lacks).
@@ -182,7 +206,7 @@ TEST(DatabaseMerge, AFailedMergeLeavesTheDatabaseAsItWas) {
     queryRows(broken, "ALTER TABLE runs ADD COLUMN \"new column\" REAL");
     queryRows(broken, "UPDATE runs SET experimentid = 99 WHERE id = 3");
     try {
-        store.mergeDatabase(broken);
+        mergeDatabase(store, broken);
         FAIL() << "merged";
     } catch (const StoreError& error) {
         EXPECT_EQ(
@@ -198,7 +222,7 @@ TEST(DatabaseMerge, RefusesWhatIsNotAnotherDatabase) {
     auto store = ResultStore::create(file);
     const auto message = [&](const std::filesystem::path& other) {
         try {
-            store.mergeDatabase(other);
+            mergeDatabase(store, other);
         } catch (const StoreError& error) {
             return std::string(error.what());
         }
