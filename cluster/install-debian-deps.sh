@@ -19,6 +19,9 @@ packages=(
     iproute2
     # the .deb (cpack runs dpkg-shlibdeps, which needs file) and man -l for the install tests
     dpkg-dev file man-db
+    # plotly.js, taken into the binary for `bench_mpi report` (packed with gzip and base64);
+    # the browser the report's test opens its pages in
+    python3-plotly gzip coreutils chromium
 )
 
 missing=()

@@ -1,12 +1,12 @@
 #pragma once
 // The bench_mpi command line: `bench_mpi [options] job.cfg`, `bench_mpi --dry-run job.cfg`,
 // `bench_mpi check job.cfg [--path FILE]`, `bench_mpi import DB LOG...`, `bench_mpi merge DB
-// OTHER.db...`, `bench_mpi summary DB [--experiment NAME]`, `bench_mpi compare BASE.db NEW.db`.
-// Exit status: 0 success, 1 a check found invalid states, the run failed at run time, a database
-// could not be read or written, or compare found a significant regression, 2 a usage or job
-// error (nothing was written), a malformed log (import keeps the logs before it) or a database
-// compare cannot read, 3 the job was stopped by a signal before it was done (run it again with
-// --resume to go on).
+// OTHER.db...`, `bench_mpi summary DB [--experiment NAME]`, `bench_mpi compare BASE.db NEW.db`,
+// `bench_mpi report DB... [-o FILE.html]`. Exit status: 0 success, 1 a check found invalid
+// states, the run failed at run time, a database could not be read or written or compare found
+// a significant regression, 2 a usage or job error (nothing was written), a malformed log
+// (import keeps the logs before it) or a database compare cannot read, 3 the job was stopped
+// by a signal before it was done (run it again with --resume to go on).
 
 #include <filesystem>
 #include <optional>
@@ -28,7 +28,8 @@ enum class Command {
     Import,
     Merge,
     Summary,
-    Compare
+    Compare,
+    Report
 };
 
 struct CommandLine {
@@ -49,6 +50,8 @@ struct CommandLine {
     std::vector<std::filesystem::path> inputs;
     // summary DB [--experiment NAME]: only the experiments of that name.
     std::optional<std::string> experiment;
+    // report DB... [-o FILE.html]: the databases are the inputs; the page, if given.
+    std::optional<std::filesystem::path> reportFile;
     // Help: the help of the command asked about (bench_mpi --help, bench_mpi check --help, ...).
     std::string helpText;
 };

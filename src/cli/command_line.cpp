@@ -32,7 +32,7 @@ class HelpFormatter : public CLI::Formatter {
 
 // bench_mpi's command tree, each option bound to its field of one CommandLine. The top-level
 // command is the run (with --dry-run, --list-planners and --version as its other modes);
-// check, import, merge, summary and compare are subcommands.
+// check, import, merge, summary, compare and report are subcommands.
 class CommandParser {
   public:
     explicit CommandParser(CommandLine& commandLine);
@@ -44,8 +44,8 @@ class CommandParser {
     std::string topLevelHelp() const { return app_.help(); }
 
   private:
-    std::array<const CLI::App*, 6> allCommands() const {
-        return {&app_, check_, import_, merge_, summary_, compare_};
+    std::array<const CLI::App*, 7> allCommands() const {
+        return {&app_, check_, import_, merge_, summary_, compare_, report_};
     }
     // The subcommand given, else the top-level command.
     const CLI::App& commandGiven() const;
@@ -64,6 +64,7 @@ class CommandParser {
     CLI::App* merge_ = nullptr;
     CLI::App* summary_ = nullptr;
     CLI::App* compare_ = nullptr;
+    CLI::App* report_ = nullptr;
     CLI::Option* jobOfRun_ = nullptr;
     CLI::Option* dryRun_ = nullptr;
     CLI::Option* listPlanners_ = nullptr;
@@ -206,6 +207,20 @@ CommandParser::CommandParser(CommandLine& commandLine) : commandLine_(commandLin
             "NEW.db", [this](const std::string& next) { commandLine_.inputs = {next}; },
             "the study after")
         ->type_name("");
+    report_ = app_.add_subcommand("report", "write one HTML page of databases' results");
+    formatter_->setUsage(report_, "Usage: bench_mpi report DB... [-o FILE.html]\n");
+    report_->footer(
+        "The page opens from file:// in a browser, with no server and no network.\n"
+        "Exit status: 0 done; 1 a database could not be read or the page not written;\n"
+        "2 a usage error.");
+    report_->add_option_function<std::vector<std::string>>("DB", setInputs, "the databases")
+        ->type_name("");
+    report_
+        ->add_option_function<std::string>(
+            "-o,--output", [this](const std::string& page) { commandLine_.reportFile = page; },
+            "the page to write (default: next to the first database, .html)")
+        ->type_name("FILE.html")
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
     app_.require_subcommand(0, 1);
 }
 
@@ -228,7 +243,7 @@ void CommandParser::parse(const std::vector<std::string>& arguments) {
 }
 
 const CLI::App& CommandParser::commandGiven() const {
-    for (const CLI::App* subcommand : {check_, import_, merge_, summary_, compare_})
+    for (const CLI::App* subcommand : {check_, import_, merge_, summary_, compare_, report_})
         if (subcommand->parsed()) return *subcommand;
     return app_;
 }
@@ -283,6 +298,11 @@ void CommandParser::chooseCommand() {
         commandLine_.command = Command::Compare;
         if (commandLine_.database.empty() || commandLine_.inputs.empty())
             throw usageError(command, "'compare' needs two databases, BASE.db and NEW.db");
+        return;
+    }
+    if (&command == report_) {
+        commandLine_.command = Command::Report;
+        if (commandLine_.inputs.empty()) throw usageError(command, "'report' needs a database");
         return;
     }
     if (&command == import_ || &command == merge_) {

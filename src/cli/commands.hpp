@@ -21,6 +21,8 @@ int importLogs(const CommandLine& commandLine);
 int mergeDatabases(const CommandLine& commandLine);
 // bench_mpi compare BASE.db NEW.db: what changed significantly (compare_command.cpp).
 int compareStudies(const CommandLine& commandLine);
+// bench_mpi report DB... [-o FILE.html]: one HTML page of the databases (report_command.cpp).
+int writeReportPage(const CommandLine& commandLine);
 
 // bench_mpi summary DB [--experiment NAME] (summary_command.cpp).
 int summarizeStudy(const CommandLine& commandLine);

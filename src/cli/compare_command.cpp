@@ -47,17 +47,17 @@ std::map<PlannerKey, std::vector<double>> progressFinalCosts(const Study& study)
         if (last) {
             costs[{study.experiments()[last->experiment].name,
                    study.planners()[last->planner].name}]
-                .push_back(*last->value);
+                .push_back(*last->values.front());
         }
         last.reset();
     };
     std::int64_t runId = -1;
-    study.forEachProgressSample(kCostColumn, [&](const ProgressSample& sample) {
+    study.forEachProgressSample({kCostColumn}, [&](const ProgressSample& sample) {
         if (sample.runId != runId) {
             finishRun();
             runId = sample.runId;
         }
-        if (sample.value && std::isfinite(*sample.value)) {
+        if (sample.values.front() && std::isfinite(*sample.values.front())) {
             last = sample;
         }
     });

@@ -42,6 +42,8 @@ int runCommand(const CommandLine& commandLine) {
                 return summarizeStudy(commandLine);
             case Command::Compare:
                 return compareStudies(commandLine);
+            case Command::Report:
+                return writeReportPage(commandLine);
         }
     } catch (const JobError& e) {
         std::cerr << "bench_mpi: " << e.what() << "\n";
