@@ -57,7 +57,10 @@ bench_mpi_unit_test(planners bench_mpi_problem bench_mpi_run bench_mpi_test_prob
 bench_mpi_unit_test(run SERIAL bench_mpi_test_problems)
 bench_mpi_unit_test(results SQLite::SQLite3)
 bench_mpi_unit_test(recorder SQLite::SQLite3)
-bench_mpi_unit_test(mpi)
+bench_mpi_unit_test(mpi bench_mpi_wire)
+if(TARGET mpi_test)
+    target_include_directories(mpi_test PRIVATE ${PROJECT_SOURCE_DIR}/src/mpi)  # protocol.hpp
+endif()
 bench_mpi_unit_test(cli)
 bench_mpi_unit_test(sandbox SERIAL bench_mpi_run bench_mpi_test_problems)
 if(TARGET sandbox_test)
@@ -67,6 +70,11 @@ if(TARGET sandbox_test)
         BENCH_MPI_EXECUTABLE="$<TARGET_FILE:bench_mpi>")
     add_dependencies(sandbox_test bench_mpi_fault_planners bench_mpi)
 endif()
+
+# No module includes one above it (DESIGN.md's order).
+add_test(NAME module_order
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/module_order.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(module_order PROPERTIES LABELS unit)
 
 add_subdirectory(fault_injection)
 add_subdirectory(integration)

@@ -1,10 +1,11 @@
 #pragma once
-// The task farm: a master that hands out tasks dynamically and stores results as they
-// arrive, and workers that run them. Master and workers talk through a Transport: MPI across
-// ranks (`mpirun -n N bench_mpi job.cfg`: rank 0 the master, ranks 1..N-1 workers), or an
-// in-process link to one local worker thread when there is no mpirun. Either way the same
-// master and worker code runs. Messages are Boost.Serialization archives of plain structs.
-// Nothing here knows OMPL: a worker runs tasks through a TaskExecutor.
+// The task farm: a master that hands out tasks dynamically and hands every result to a
+// ResultSink as it arrives, and workers that run them. Master and workers talk through a
+// Transport: MPI across ranks (`mpirun -n N bench_mpi job.cfg`: rank 0 the master, ranks
+// 1..N-1 workers), or an in-process link to local worker threads when there is no mpirun.
+// Either way the same master and worker code runs. The messages are the farm's own
+// (src/mpi/protocol.hpp). Nothing here knows OMPL or SQLite: a worker runs tasks through a
+// TaskExecutor, the master stores results through a ResultSink.
 
 #include <chrono>
 #include <cstdint>
@@ -16,64 +17,21 @@
 #include <vector>
 
 #include "bench_mpi/matrix.hpp"
-#include "bench_mpi/recorder.hpp"
 #include "bench_mpi/records.hpp"
-#include "bench_mpi/sandbox.hpp"
-#include "bench_mpi/wire.hpp"
 
 namespace bench_mpi {
 
-// Bumped whenever a message's layout changes; a worker of another version is refused.
-constexpr std::uint32_t kProtocolVersion = 1;
+// The farm's messages (src/mpi/protocol.hpp).
+enum class MessageKind : int;
+struct Envelope;
 
-// The MPI tag of each message. 4 stays unused: it named an experiment setup from a worker,
-// never sent (the master describes every experiment itself).
-enum class MessageKind : int {
-    Hello = 1,    // worker -> master: WorkerHello
-    Start = 2,    // master -> worker: JobSource
-    Tasks = 3,    // master -> worker: TaskBatch
-    Result = 5,   // worker -> master: RunRecord
-    Stop = 6,     // master -> worker: no more tasks; finish and exit
-    Failure = 7,  // worker -> master: WorkerFailure (the worker cannot go on)
-};
+// This machine, as a worker announces it. Hostname and cpuinfo as OMPL's machine::getHostname
+// and getCPUInfo give them (lscpu's output; empty if lscpu is missing); `isolation` is left to
+// the caller. It runs lscpu through popen, so call it before MPI_Init: Open MPI warns about
+// fork() after it.
+NodeRecord describeLocalNode();
 
-struct WorkerHello {
-    std::uint32_t protocol = kProtocolVersion;
-    NodeRecord node;
-    int rank = 0;
-    long pid = 0;
-
-    template <class Archive>
-    void serialize(Archive& ar, unsigned /*version*/) {
-        ar& protocol& node& rank& pid;
-    }
-};
-
-struct TaskBatch {
-    std::vector<Task> tasks;
-
-    template <class Archive>
-    void serialize(Archive& ar, unsigned /*version*/) {
-        ar& tasks;
-    }
-};
-
-struct WorkerFailure {
-    std::string message;
-
-    template <class Archive>
-    void serialize(Archive& ar, unsigned /*version*/) {
-        ar& message;
-    }
-};
-
-struct Envelope {
-    int peer = 0;  // the sender
-    MessageKind kind = MessageKind::Hello;
-    std::string payload;
-};
-
-// Rank 0 is the master; workers are 1..workerCount().
+// How the master (rank 0) and the workers (1..workerCount()) reach each other.
 class Transport {
   public:
     virtual ~Transport() = default;
@@ -119,6 +77,9 @@ class LocalLink {
     ~LocalLink();
     Transport& master();
     Transport& worker(int rank = 1);
+    // Tells worker `rank`, as the master would, that no more tasks come: it finishes the ones
+    // it holds and returns. For a master that ended without saying so (it threw).
+    void stopWorker(int rank = 1);
 
   private:
     struct Queues;
@@ -128,16 +89,44 @@ class LocalLink {
     std::vector<std::unique_ptr<Endpoint>> workers_;
 };
 
-// The worker's OMPL side, provided by the caller.
-class TaskExecutor {
+// Runs one task on a worker: the caller's side, which knows OMPL (in a sandbox, or in process).
+using TaskExecutor = std::function<RunRecord(const Task& task)>;
+
+// Where the master puts what its workers report, each call done before it returns (a run
+// committed): the job's recorder (recorder.hpp), or a test's memory.
+class ResultSink {
   public:
-    virtual ~TaskExecutor() = default;
-    virtual RunRecord run(const Task& task) = 0;
+    virtual ~ResultSink() = default;
+    // A worker announced itself.
+    virtual void recordWorker(int rank, long pid, const NodeRecord& node) = 0;
+    // A task is handed out.
+    virtual void taskStarted(const Task& task) = 0;
+    // A worker's result for `task`. Throws RunRefused or SinkError.
+    virtual void recordRun(const Task& task, RunRecord run, int rank) = 0;
+};
+
+// A ResultSink that cannot store anything more (the disk is full, say).
+class SinkError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+// A run the sink refuses for what it holds (a property name without a type word): the
+// worker's fault, not the sink's; nothing of it is stored.
+class RunRefused : public SinkError {
+  public:
+    using SinkError::SinkError;
+};
+
+// The tasks a job's sink already holds (a job that resumes).
+struct StoredTasks {
+    std::vector<bool> byId;  // one flag per task id
+    std::uint64_t count = 0;
 };
 
 struct MasterReport {
     std::uint64_t runsStored = 0;  // in this session
-    // Results for unknown or already finished tasks, that cannot be read, or that the store
+    // Results for unknown or already finished tasks, that cannot be read, or that the sink
     // refused (each of those stored as a crash row)
     std::uint64_t rejectedResults = 0;
     int failedWorkers = 0;
@@ -172,22 +161,21 @@ class FarmError : public std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-// Hands out every task of `matrix` not already stored and stores every result through
-// `recorder` (each committed before its task counts as done), then stops the workers (if it
-// was stopped early with runs in flight, it leaves the workers to its caller). The recorder
-// must already hold every experiment's setup. A message that cannot be decoded means that
-// worker's channel is broken: it counts as failed (its tasks go to the others) and is sent Stop.
-// A result whose contents the store refuses (RecordError) is stored as a minimal row for its
-// task (status Crash, termination MalformedResult, the store's reason as its console tail), so
-// the task is done. A failure to store (StoreError) stops the master at once
-// (MasterReport::storeFailure). Throws FarmError if every worker failed before the job was done.
-MasterReport runMaster(Transport& transport, const TaskMatrix& matrix, JobRecorder& recorder,
+// Hands out every task of `matrix` not already stored and hands every result to `sink` (each
+// stored before its task counts as done), then stops the workers (if it was stopped early with
+// runs in flight, it leaves the workers to its caller). A message that cannot be decoded means
+// that worker's channel is broken: it counts as failed (its tasks go to the others) and is sent
+// Stop. A result the sink refuses (RunRefused) is stored as a minimal row for its task (status
+// Crash, termination MalformedResult, the sink's reason as its console tail), so the task is
+// done. A sink that fails (SinkError) stops the master at once (MasterReport::storeFailure).
+// Throws FarmError if every worker failed before the job was done.
+MasterReport runMaster(Transport& transport, const TaskMatrix& matrix, ResultSink& sink,
                        const MasterOptions& options);
 
-// Announces `node`, receives the job, builds an executor for it and runs the tasks it is given
-// until told to stop. A failure to build the executor or to run a task is reported to the
+// Announces `node`, receives the job, makes the executor for it and runs the tasks it is given
+// until told to stop. A failure to make the executor or to run a task is reported to the
 // master, and ends this worker.
 void runWorker(Transport& transport, const NodeRecord& node,
-               const std::function<std::unique_ptr<TaskExecutor>(const JobSource&)>& makeExecutor);
+               const std::function<TaskExecutor(const JobSource&)>& executorFor);
 
 }  // namespace bench_mpi

@@ -1,6 +1,7 @@
 #pragma once
 // The master's side of a job: where its outputs go, and turning arriving setup records and
-// run records into database rows, path files and, at the end, OMPL logs. No OMPL here.
+// run records into database rows, path files and, at the end, OMPL logs: the farm's
+// ResultSink (mpi.hpp) for a job. No OMPL here.
 
 #include <chrono>
 #include <cstdint>
@@ -13,6 +14,7 @@
 
 #include "bench_mpi/config.hpp"
 #include "bench_mpi/matrix.hpp"
+#include "bench_mpi/mpi.hpp"
 #include "bench_mpi/records.hpp"
 #include "bench_mpi/results.hpp"
 
@@ -29,12 +31,6 @@ struct OutputFiles {
 // writes one log per experiment: <name>.<experiment>.log.
 OutputFiles outputFilesFor(const Job& job, const std::optional<std::filesystem::path>& prefix);
 
-// The tasks a job's database already holds (a job that resumes).
-struct StoredTasks {
-    std::vector<bool> byId;  // one flag per task id
-    std::uint64_t count = 0;
-};
-
 struct ExperimentSummary {
     std::string name;
     std::uint64_t runs = 0;     // in this session
@@ -42,7 +38,7 @@ struct ExperimentSummary {
     double computeSeconds = 0;  // the runs' own times, summed
 };
 
-class JobRecorder {
+class JobRecorder : public ResultSink {
   public:
     // Creates the experiments rows (their setup text arrives later, from a worker); or, when
     // the store already holds the job's (a job that resumes), takes them over, with the time
@@ -58,19 +54,21 @@ class JobRecorder {
     // succeeds on a disk that just filled; throws StoreError if it cannot.
     void markStopped(const std::string& reason);
 
-    // A worker announced itself: its node gets a bench_nodes row (one per machine).
-    void recordWorker(int rank, long pid, const NodeRecord& node);
+    // A worker announced itself: its node gets a bench_nodes row (one per machine). Throws
+    // SinkError if it cannot be written.
+    void recordWorker(int rank, long pid, const NodeRecord& node) override;
     void recordSetup(const ExperimentSetupRecord& setup);
     bool hasSetup(std::uint32_t experiment) const;
     // Marks the moment a task is handed out: an experiment's total time runs from its first
     // task handed out to its last result stored.
-    void taskStarted(const Task& task);
+    void taskStarted(const Task& task) override;
     // Writes the run's path file if asked for, then stores the run (committed before this
     // returns), naming the worker rank and node that ran it. The experiment's "Running on" host
     // and cpuinfo cover every node that ran one of its runs. With save_paths = best, the best
     // path of each planner instance is kept over every session of the job (bench_job holds its
-    // cost). Throws StoreError if the path or the run cannot be written.
-    void recordRun(const Task& task, RunRecord run, int rank);
+    // cost). Throws RunRefused for a run the store refuses (RecordError), SinkError if the path
+    // or the run cannot be written.
+    void recordRun(const Task& task, RunRecord run, int rank) override;
     // Stores the experiments' total times (each the sum over every session of the job, from its
     // first task handed out to its last result stored) and the views, and writes every log.
     // Throws StoreError if one of them cannot be written.
@@ -97,6 +95,7 @@ class JobRecorder {
         double sessionSeconds() const;  // first task handed out to last result stored, or 0
     };
     void describeNodes(ExperimentState& experiment);
+    void storeRun(const Task& task, RunRecord run, int rank);  // recordRun, in the store's terms
     void adopt(const std::vector<StoredExperiment>& stored);
 
     void writePath(const Task& task, const RunRecord& run, ExperimentState& experiment);

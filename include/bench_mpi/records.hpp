@@ -1,8 +1,8 @@
 #pragma once
-// The plain data that crosses process boundaries: what a run produced, what a planner
-// configuration and an experiment's setup look like. No OMPL and no MPI here, so that the
-// run code can produce these, the sandbox and the MPI farm can carry them, and the result
-// store can write them, without any of them knowing the others.
+// The plain data that crosses process boundaries: the job a process is sent, what a run
+// produced, what a planner configuration, an experiment's setup and a node look like. No OMPL
+// and no MPI here, so that the run code can produce these, the sandbox and the MPI farm can
+// carry them, and the result store can write them, without any of them knowing the others.
 
 #include <cstdint>
 #include <map>
@@ -14,6 +14,19 @@ namespace bench_mpi {
 // Property names carry their type as the last word, exactly as OMPL writes them:
 // "time REAL", "status ENUM", "graph states INTEGER".
 using PropertyMap = std::map<std::string, std::string>;
+
+// Where a process gets the job from: the master sends it to every worker, a worker to its
+// sandbox helper, so that every process runs the job the master checked.
+struct JobSource {
+    std::string file;  // relative meshes and plugins resolve against its folder
+    std::string text;
+    std::vector<std::string> plugins;  // --plugin libraries, absolute
+
+    template <class Archive>
+    void serialize(Archive& ar, unsigned /*version*/) {
+        ar& file& text& plugins;
+    }
+};
 
 // One finished run, as OMPL's Benchmark records it plus bench_mpi's additions.
 struct RunRecord {
@@ -85,11 +98,6 @@ struct NodeRecord {
             isolation;
     }
 };
-
-// This machine. Hostname and cpuinfo as OMPL's machine::getHostname and getCPUInfo give them
-// (lscpu's output; empty if lscpu is missing). It runs lscpu through popen, so call it before
-// MPI_Init: Open MPI warns about fork() after it.
-NodeRecord describeLocalNode();
 
 // How a run ended, recorded as the run property "termination ENUM" (with its own enum line
 // in the log); "termination signal INTEGER" holds the signal number when there was one. The

@@ -88,4 +88,17 @@ class TaskRunner {
     std::map<std::uint32_t, std::unique_ptr<Problem>> problems_;
 };
 
+// A worker's runs of one job in its own process (--in-process: no sandbox, no hard limits):
+// the job parsed from what the master sent, its planners (with their plugins) and a TaskRunner.
+class InProcessRuns {
+  public:
+    explicit InProcessRuns(const JobSource& job);
+    RunRecord run(const Task& task) { return runner_.run(task); }
+
+  private:
+    Job job_;
+    PlannerRegistry registry_;
+    TaskRunner runner_;
+};
+
 }  // namespace bench_mpi

@@ -21,19 +21,6 @@
 
 namespace bench_mpi {
 
-// Where a process gets the job from: the master sends it to every worker, a worker to its
-// helper, so that every process runs the job the master checked.
-struct JobSource {
-    std::string file;  // relative meshes and plugins resolve against its folder
-    std::string text;
-    std::vector<std::string> plugins;  // --plugin libraries, absolute
-
-    template <class Archive>
-    void serialize(Archive& ar, unsigned /*version*/) {
-        ar& file& text& plugins;
-    }
-};
-
 // How a node keeps a run's processes apart from everything else. PidNamespace: the helper is
 // PID 1 of a PID namespace of its own (with its own /proc), so no run can signal it or see
 // anything outside, and when the helper dies the kernel kills every process in it.
@@ -110,5 +97,19 @@ int runSandboxHelper();
 
 // This process's executable, for starting helpers (/proc/self/exe).
 std::string currentExecutable();
+
+// A worker's runs of one job, each in a Sandbox whose helper is this executable. The job's
+// limits say how long a run's helper has to answer: the helper ends a run by time_limit +
+// grace + measurement_limit, and kHelperMarginSeconds more covers building a problem.
+class SandboxedRuns {
+  public:
+    static constexpr double kHelperMarginSeconds = 30;
+    explicit SandboxedRuns(const JobSource& job);
+    RunRecord run(const Task& task);
+
+  private:
+    std::vector<double> answerWithinSeconds_;  // by experiment
+    Sandbox sandbox_;
+};
 
 }  // namespace bench_mpi

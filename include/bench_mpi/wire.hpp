@@ -19,7 +19,7 @@
 namespace bench_mpi {
 
 // Without Boost's archive header. Versions are checked once, not per message: a worker's hello
-// carries kProtocolVersion (mpi.hpp); a sandbox helper is the worker's own executable.
+// carries kProtocolVersion (src/mpi/protocol.hpp); a sandbox helper is the worker's own executable.
 template <class T>
 std::string encode(const T& body) {
     std::ostringstream out;

@@ -44,6 +44,17 @@ class CommandParser {
     std::string topLevelHelp() const { return app_.help(); }
 
   private:
+    // The top-level command: the run's job and options, then its flags and other modes.
+    void addRunOptions();
+    void addRunFlags();
+    void addCheck();
+    // import and merge: DB, then the files that go into it.
+    CLI::App* addDatabaseCommand(const std::string& name, const std::string& description,
+                                 const std::string& inputs, const std::string& inputsHelp,
+                                 const std::string& footer);
+    void setJob(const std::string& job) { commandLine_.jobFile = job; }
+    void setVerbose() { commandLine_.verbose = true; }
+
     std::array<const CLI::App*, 4> allCommands() const { return {&app_, check_, import_, merge_}; }
     // The subcommand given, else the top-level command.
     const CLI::App& commandGiven() const;
@@ -81,9 +92,20 @@ CommandParser::CommandParser(CommandLine& commandLine) : commandLine_(commandLin
     app_.allow_extras();
     // --verbose=false would otherwise be taken as --verbose.
     app_.option_defaults()->disable_flag_override();
-    auto setJob = [this](const std::string& job) { commandLine_.jobFile = job; };
-    auto setVerbose = [this](std::int64_t) { commandLine_.verbose = true; };
+    addRunOptions();
+    addRunFlags();
+    addCheck();
+    import_ = addDatabaseCommand(
+        "import", "add OMPL benchmark logs to a database", "LOG", "the logs to add",
+        "Exit status: 0 done; 1 the database could not be written; 2 a usage error or a\n"
+        "malformed log (the logs before it are kept).");
+    merge_ = addDatabaseCommand(
+        "merge", "add bench_mpi databases to a database", "OTHER.db", "the databases to add",
+        "Exit status: 0 done; 1 a database could not be read or written; 2 a usage error.");
+    app_.require_subcommand(0, 1);
+}
 
+void CommandParser::addRunOptions() {
     formatter_->setUsage(
         &app_,
         "Usage: bench_mpi [OPTIONS] JOB.cfg\n"
@@ -95,7 +117,9 @@ CommandParser::CommandParser(CommandLine& commandLine) : commandLine_(commandLin
         "database keeps every run stored before); 2 a usage or job error (nothing written);\n"
         "3 stopped by a signal before the job was done (go on with --resume).");
     jobOfRun_ =
-        app_.add_option_function<std::string>("JOB.cfg", setJob, "the job to run")->type_name("");
+        app_.add_option_function<std::string>(
+                "JOB.cfg", [this](const std::string& job) { setJob(job); }, "the job to run")
+            ->type_name("");
     app_.add_option_function<std::string>(
             "--out", [this](const std::string& prefix) { commandLine_.outPrefix = prefix; },
             "write PREFIX.db and PREFIX.log instead of next to the job")
@@ -125,7 +149,11 @@ CommandParser::CommandParser(CommandLine& commandLine) : commandLine_(commandLin
         ->type_name("LIB.so")
         // One library per --plugin: the word after it is the job, not another library.
         ->allow_extra_args(false);
-    app_.add_flag_function("--verbose", setVerbose, "show OMPL's own messages");
+}
+
+void CommandParser::addRunFlags() {
+    app_.add_flag_function(
+        "--verbose", [this](std::int64_t) { setVerbose(); }, "show OMPL's own messages");
     app_.add_flag_function(
         "--resume", [this](std::int64_t) { commandLine_.resume = true; },
         "go on with a stopped job: run the tasks its database lacks");
@@ -137,43 +165,47 @@ CommandParser::CommandParser(CommandLine& commandLine) : commandLine_(commandLin
         app_.add_flag("--dry-run", "print the experiment x planner x run matrix, run nothing");
     listPlanners_ = app_.add_flag("--list-planners", "print the planner names a job can use");
     version_ = app_.add_flag("--version", "print the versions of bench_mpi and OMPL");
+}
 
+void CommandParser::addCheck() {
     check_ = app_.add_subcommand("check", "check the problem of a job (and a .path file)");
     formatter_->setUsage(check_, "Usage: bench_mpi check JOB.cfg [--path FILE] [--verbose]\n");
     check_->footer("Exit status: 0 valid; 1 invalid states or motions; 2 a usage or job error.");
-    check_->add_option_function<std::string>("JOB.cfg", setJob, "the job to check")->type_name("");
+    check_
+        ->add_option_function<std::string>(
+            "JOB.cfg", [this](const std::string& job) { setJob(job); }, "the job to check")
+        ->type_name("");
     check_
         ->add_option_function<std::string>(
             "--path", [this](const std::string& path) { commandLine_.pathFile = path; },
             "also check every state and motion of an OMPL.app .path file")
         ->type_name("FILE")
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
-    check_->add_flag_function("--verbose", setVerbose, "show OMPL's own messages");
+    check_->add_flag_function(
+        "--verbose", [this](std::int64_t) { setVerbose(); }, "show OMPL's own messages");
+}
 
-    auto setDatabase = [this](const std::string& database) { commandLine_.database = database; };
-    auto setInputs = [this](const std::vector<std::string>& inputs) {
-        commandLine_.inputs.assign(inputs.begin(), inputs.end());
-    };
-    import_ = app_.add_subcommand("import", "add OMPL benchmark logs to a database");
-    formatter_->setUsage(import_, "Usage: bench_mpi import DB LOG...\n");
-    import_->footer(
-        "Exit status: 0 done; 1 the database could not be written; 2 a usage error or a\n"
-        "malformed log (the logs before it are kept).");
-    import_->add_option_function<std::string>("DB", setDatabase, "the database, created if missing")
+CLI::App* CommandParser::addDatabaseCommand(const std::string& name, const std::string& description,
+                                            const std::string& inputs,
+                                            const std::string& inputsHelp,
+                                            const std::string& footer) {
+    CLI::App* command = app_.add_subcommand(name, description);
+    formatter_->setUsage(command, "Usage: bench_mpi " + name + " DB " + inputs + "...\n");
+    command->footer(footer);
+    command
+        ->add_option_function<std::string>(
+            "DB", [this](const std::string& database) { commandLine_.database = database; },
+            "the database, created if missing")
         ->type_name("");
-    import_->add_option_function<std::vector<std::string>>("LOG", setInputs, "the logs to add")
+    command
+        ->add_option_function<std::vector<std::string>>(
+            inputs,
+            [this](const std::vector<std::string>& files) {
+                commandLine_.inputs.assign(files.begin(), files.end());
+            },
+            inputsHelp)
         ->type_name("");
-    merge_ = app_.add_subcommand("merge", "add bench_mpi databases to a database");
-    formatter_->setUsage(merge_, "Usage: bench_mpi merge DB OTHER.db...\n");
-    merge_->footer(
-        "Exit status: 0 done; 1 a database could not be read or written; 2 a usage error.");
-    merge_->add_option_function<std::string>("DB", setDatabase, "the database, created if missing")
-        ->type_name("");
-    merge_
-        ->add_option_function<std::vector<std::string>>("OTHER.db", setInputs,
-                                                        "the databases to add")
-        ->type_name("");
-    app_.require_subcommand(0, 1);
+    return command;
 }
 
 void CommandParser::parse(const std::vector<std::string>& arguments) {

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <random>
 #include <sstream>
 #include <thread>
@@ -11,6 +12,7 @@
 
 #include "bench_mpi/mpi.hpp"
 #include "bench_mpi/recorder.hpp"
+#include "bench_mpi/run.hpp"
 #include "bench_mpi/sandbox.hpp"
 #include "bench_mpi/version.hpp"
 #include "commands.hpp"
@@ -93,50 +95,17 @@ bool exactlySolved(const RunRecord& run) {
     return solved != run.properties.end() && solved->second == "1";
 }
 
-// Runs tasks in this process (--in-process), on problems it has built.
-class InProcessExecutor : public TaskExecutor {
-  public:
-    explicit InProcessExecutor(TaskRunner& runner) : runner_(runner) {}
-    RunRecord run(const Task& task) override { return runner_.run(task); }
-
-  private:
-    TaskRunner& runner_;
-};
-
-// An MPI worker's own copy of the job (--in-process), parsed from what the master sent; each
-// experiment's problem is built at its first task.
-class WorkerJob : public TaskExecutor {
-  public:
-    explicit WorkerJob(const JobSource& source)
-        : job_(parseJob(source.text, source.file)),
-          registry_(plannerRegistryFor(job_, {source.plugins.begin(), source.plugins.end()})),
-          runner_(job_, registry_) {}
-    RunRecord run(const Task& task) override { return runner_.run(task); }
-
-  private:
-    Job job_;
-    PlannerRegistry registry_;
-    TaskRunner runner_;
-};
-
-// Every run in a process of its own (the default).
-class SandboxExecutor : public TaskExecutor {
-  public:
-    explicit SandboxExecutor(const JobSource& source)
-        : job_(parseJob(source.text, source.file)), sandbox_(currentExecutable(), source) {}
-    RunRecord run(const Task& task) override {
-        // The helper answers by time_limit + grace + measurement_limit; the margin covers
-        // building a problem.
-        const BenchmarkSpec& benchmark = job_.experiments.at(task.experiment).benchmark;
-        return sandbox_.run(task, benchmark.timeLimit + benchmark.grace +
-                                      benchmark.measurementLimit + kHelperMarginSeconds);
-    }
-
-  private:
-    static constexpr double kHelperMarginSeconds = 30;
-    Job job_;
-    Sandbox sandbox_;
-};
+// How a worker runs the tasks of the job it is sent: each in a sandbox (the default), or in
+// its own process (--in-process).
+TaskExecutor executorFor(const JobSource& source, bool inProcess) {
+    if (inProcess)
+        return [runs = std::make_shared<InProcessRuns>(source)](const Task& task) {
+            return runs->run(task);
+        };
+    return [runs = std::make_shared<SandboxedRuns>(source)](const Task& task) {
+        return runs->run(task);
+    };
+}
 
 // The job file goes as an absolute path: ranks started in another working directory (PBS and
 // LSF start them in the home folder) resolve meshes and plugins beside it all the same.
@@ -166,9 +135,121 @@ void printSummary(const std::vector<ExperimentSummary>& experiments, const Maste
     for (const auto& log : files.logs) std::cerr << "log: " << log.string() << "\n";
 }
 
+// A job that passed its checks, with its store open and its setups recorded.
+struct OpenedJob {
+    std::unique_ptr<PreparedJob> prepared;
+    OutputFiles files;
+    std::uint64_t seed = 0;
+    std::optional<JobRecorder> recorder;
+};
+
+// Throws JobError for the job or a store that is not the job's.
+void openJob(const CommandLine& commandLine, OpenedJob& opened) {
+    opened.prepared = prepareJob(commandLine.jobFile, commandLine.plugins);
+    const Job& job = opened.prepared->job;
+    opened.files = outputFilesFor(job, commandLine.outPrefix);
+    ResultStore store = openStore(opened.files, job, commandLine.resume, opened.seed);
+    try {
+        opened.recorder.emplace(job, opened.seed, opened.files, std::move(store));
+    } catch (const StoreError& e) {
+        throw JobError({}, e.what());
+    }
+}
+
 struct MasterOutcome {
     int status = 0;
     bool workersBusy = false;  // stopped with runs in flight: the workers must be ended
+};
+
+// Farms the tasks of an opened job out through a transport, with a progress line, and says
+// how it went: done, stopped by a signal, or stopped by a failure of the job itself.
+class Farm {
+  public:
+    Farm(Transport& transport, const CommandLine& commandLine, OpenedJob& opened)
+        : transport_(transport),
+          commandLine_(commandLine),
+          opened_(opened),
+          recorder_(*opened.recorder),
+          matrix_(opened.prepared->job, opened.seed, commandLine.order) {
+        options_.start = sourceOf(opened.prepared->job, commandLine);
+        options_.alreadyStored = recorder_.storedTasks(matrix_.size());
+        storedBefore_ = options_.alreadyStored.count;
+        const std::uint64_t toRun = matrix_.size() - storedBefore_;
+        if (storedBefore_ > 0)
+            std::cerr << "resuming: " << storedBefore_ << " of " << matrix_.size()
+                      << " runs are stored already\n";
+        std::cerr << toRun << " runs on " << transport.workerCount() << " worker"
+                  << (transport.workerCount() == 1 ? "" : "s") << "\n";
+        progress_.emplace(std::cerr, isatty(STDERR_FILENO), toRun);
+        options_.onRunStored = [this](const Task&, const RunRecord& run) {
+            progress_->runFinished(!exactlySolved(run));
+        };
+        stopSignals_.emplace();
+        options_.stopRequested = [this] { return stopSignals_->received(); };
+    }
+
+    MasterOutcome run(bool ownProcess) {
+        std::vector<ExperimentSummary> summaries;
+        try {
+            recorder_.setJobState("running");
+            report_ = runMaster(transport_, matrix_, recorder_, options_);
+            finishProgress();
+            if (!report_.storeFailure.empty()) return stopOnFailure(report_.storeFailure);
+            if (report_.stopped)
+                recorder_.markStopped("stopped by signal " +
+                                      std::to_string(stopSignals_->signal()));
+            summaries = recorder_.finish();
+            // Complete only once the logs are written: a job killed while writing them resumes.
+            if (!report_.stopped) recorder_.setJobState("complete");
+        } catch (const std::exception& e) {
+            return stopOnFailure(e.what());
+        }
+        printSummary(summaries, report_, ownProcess, opened_.files);
+        if (!report_.stopped) return {0, false};
+        std::cerr << "bench_mpi: stopped by signal " << stopSignals_->signal() << ": "
+                  << storedNow() << " of " << matrix_.size() << " runs are stored ("
+                  << report_.runsInFlight
+                  << " in flight were dropped); the logs hold what is done. To go on:\n  "
+                  << resumeCommand(commandLine_) << "\n";
+        return {kStoppedStatus, report_.runsInFlight > 0};
+    }
+
+  private:
+    std::uint64_t storedNow() const { return storedBefore_ + report_.runsStored; }
+
+    void finishProgress() {
+        if (!std::exchange(progressFinished_, true)) progress_->finish();
+    }
+
+    // A failure of the job itself (the disk is full, every worker failed) stops it: what is
+    // stored stays, the job is marked stopped with the reason (if the disk still takes that),
+    // and --resume goes on once the cause is gone.
+    MasterOutcome stopOnFailure(const std::string& reason) {
+        finishProgress();
+        std::cerr << "bench_mpi: " << reason << "\n";
+        try {
+            recorder_.markStopped(reason);
+        } catch (const std::exception& e) {
+            std::cerr << "bench_mpi: the job could not be marked stopped either: " << e.what()
+                      << "\n";
+        }
+        std::cerr << "bench_mpi: stopped: " << storedNow() << " of " << matrix_.size()
+                  << " runs are stored. Once the cause is gone, go on with:\n  "
+                  << resumeCommand(commandLine_) << "\n";
+        return {1, report_.runsInFlight > 0};
+    }
+
+    Transport& transport_;
+    const CommandLine& commandLine_;
+    OpenedJob& opened_;
+    JobRecorder& recorder_;
+    const TaskMatrix matrix_;
+    MasterOptions options_;
+    std::uint64_t storedBefore_ = 0;
+    std::optional<ProgressLine> progress_;
+    std::optional<StopSignals> stopSignals_;  // from the moment the runs are announced
+    bool progressFinished_ = false;
+    MasterReport report_;
 };
 
 // The master's side: checks the job, opens its store, then farms the tasks out through
@@ -176,152 +257,71 @@ struct MasterOutcome {
 // the job has been checked.
 MasterOutcome runMasterSide(Transport& transport, const CommandLine& commandLine, bool ownProcess,
                             const std::function<void(PreparedJob&)>& startLocalWorker) {
-    std::unique_ptr<PreparedJob> prepared;
-    std::uint64_t seed = 0;
-    OutputFiles files;
-    std::optional<JobRecorder> recorder;
+    OpenedJob opened;
     try {
-        prepared = prepareJob(commandLine.jobFile, commandLine.plugins);
-        const Job& job = prepared->job;
-        files = outputFilesFor(job, commandLine.outPrefix);
-        ResultStore store = openStore(files, job, commandLine.resume, seed);
-        try {
-            recorder.emplace(job, seed, files, std::move(store));
-        } catch (const StoreError& e) {
-            throw JobError({}, e.what());
-        }
+        openJob(commandLine, opened);
     } catch (const JobError& e) {
         std::cerr << "bench_mpi: " << e.what() << "\n";
         if (!startLocalWorker) sendWorkersHome(transport);  // a local worker is not started yet
         return {2, false};
     }
-    const Job& job = prepared->job;
+    const Job& job = opened.prepared->job;
     if (!job.seed)
-        std::cerr << "seed " << seed << " (add `seed = " << seed
+        std::cerr << "seed " << opened.seed << " (add `seed = " << opened.seed
                   << "` to [benchmark] to repeat these runs)\n";
-    for (const ExperimentSetupRecord& setup : prepared->setups) recorder->recordSetup(setup);
-
-    const TaskMatrix matrix(job, seed, commandLine.order);
-    MasterOptions options;
-    options.start = sourceOf(job, commandLine);
-    options.alreadyStored = recorder->storedTasks(matrix.size());
-    const std::uint64_t storedBefore = options.alreadyStored.count;
-    const std::uint64_t toRun = matrix.size() - storedBefore;
-    if (storedBefore > 0)
-        std::cerr << "resuming: " << storedBefore << " of " << matrix.size()
-                  << " runs are stored already\n";
-    std::cerr << toRun << " runs on " << transport.workerCount() << " worker"
-              << (transport.workerCount() == 1 ? "" : "s") << "\n";
-    ProgressLine progress(std::cerr, isatty(STDERR_FILENO), toRun);
-    options.onRunStored = [&](const Task&, const RunRecord& run) {
-        progress.runFinished(!exactlySolved(run));
-    };
-    const StopSignals stopSignals;
-    options.stopRequested = [&] { return stopSignals.received(); };
-    if (startLocalWorker) startLocalWorker(*prepared);
-
-    bool progressFinished = false;
-    auto finishProgress = [&] {
-        if (!std::exchange(progressFinished, true)) progress.finish();
-    };
-    MasterReport report;
-    // A failure of the job itself (the disk is full, every worker failed) stops it: what is
-    // stored stays, the job is marked stopped with the reason (if the disk still takes that),
-    // and --resume goes on once the cause is gone.
-    auto stopOnFailure = [&](const std::string& reason) -> MasterOutcome {
-        finishProgress();
-        std::cerr << "bench_mpi: " << reason << "\n";
-        try {
-            recorder->markStopped(reason);
-        } catch (const std::exception& e) {
-            std::cerr << "bench_mpi: the job could not be marked stopped either: " << e.what()
-                      << "\n";
-        }
-        std::cerr << "bench_mpi: stopped: " << storedBefore + report.runsStored << " of "
-                  << matrix.size() << " runs are stored. Once the cause is gone, go on with:\n  "
-                  << resumeCommand(commandLine) << "\n";
-        return {1, report.runsInFlight > 0};
-    };
-    std::vector<ExperimentSummary> summaries;
-    try {
-        recorder->setJobState("running");
-        report = runMaster(transport, matrix, *recorder, options);
-        finishProgress();
-        if (!report.storeFailure.empty()) return stopOnFailure(report.storeFailure);
-        if (report.stopped)
-            recorder->markStopped("stopped by signal " + std::to_string(stopSignals.signal()));
-        summaries = recorder->finish();
-        // Complete only once the logs are written: a job killed while writing them resumes.
-        if (!report.stopped) recorder->setJobState("complete");
-    } catch (const std::exception& e) {
-        return stopOnFailure(e.what());
-    }
-    printSummary(summaries, report, ownProcess, files);
-    if (!report.stopped) return {0, false};
-    std::cerr << "bench_mpi: stopped by signal " << stopSignals.signal() << ": "
-              << storedBefore + report.runsStored << " of " << matrix.size() << " runs are stored ("
-              << report.runsInFlight
-              << " in flight were dropped); the logs hold what is done. To go on:\n  "
-              << resumeCommand(commandLine) << "\n";
-    return {kStoppedStatus, report.runsInFlight > 0};
+    for (const ExperimentSetupRecord& setup : opened.prepared->setups)
+        opened.recorder->recordSetup(setup);
+    Farm farm(transport, commandLine, opened);
+    if (startLocalWorker) startLocalWorker(*opened.prepared);
+    return farm.run(ownProcess);
 }
 
-}  // namespace
-
-int runJob(const CommandLine& commandLine) {
-    // Before MPI_Init: it runs lscpu through popen, the isolation probe starts a process, and
-    // Open MPI warns about fork after init.
-    NodeRecord node = describeLocalNode();
-    node.isolation = commandLine.inProcess ? "in process" : isolationName(sandboxIsolation());
-    // Planners' own messages would drown the progress line.
-    if (!commandLine.verbose) ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-
-    if (launchedByMpi()) {
-        MpiTransport transport(nullptr, nullptr);
-        if (transport.rank() != 0) {
-            ignoreStopSignals();  // the master decides when to stop
-            runWorker(transport, node,
-                      [&](const JobSource& source) -> std::unique_ptr<TaskExecutor> {
-                          if (commandLine.inProcess) return std::make_unique<WorkerJob>(source);
-                          return std::make_unique<SandboxExecutor>(source);
-                      });
-            return 0;
-        }
-        if (transport.workerCount() > 0) {
-            try {
-                const MasterOutcome outcome = runMasterSide(transport, commandLine, true, {});
-                // Workers busy with runs would keep mpirun waiting; the data is committed.
-                if (outcome.workersBusy) transport.abortAll(outcome.status);
-                return outcome.status;
-            } catch (const std::exception& e) {
-                // Every run stored so far is committed; the workers cannot go on alone.
-                std::cerr << "bench_mpi: " << e.what() << "\n";
-                transport.abortAll(1);
-            }
-        }
-        // `mpirun -n 1`: the master and one local worker, as without mpirun.
+// With mpirun: rank 0 is the master, the others workers. Nothing if there is no worker rank
+// (`mpirun -n 1`), for the caller to run the job locally.
+std::optional<int> runOverMpi(const CommandLine& commandLine, const NodeRecord& node) {
+    MpiTransport transport(nullptr, nullptr);
+    if (transport.rank() != 0) {
+        ignoreStopSignals();  // the master decides when to stop
+        runWorker(transport, node, [&](const JobSource& source) {
+            return executorFor(source, commandLine.inProcess);
+        });
+        return 0;
     }
+    if (transport.workerCount() == 0) return std::nullopt;
+    try {
+        const MasterOutcome outcome = runMasterSide(transport, commandLine, true, {});
+        // Workers busy with runs would keep mpirun waiting; the data is committed.
+        if (outcome.workersBusy) transport.abortAll(outcome.status);
+        return outcome.status;
+    } catch (const std::exception& e) {
+        // Every run stored so far is committed; the workers cannot go on alone.
+        std::cerr << "bench_mpi: " << e.what() << "\n";
+        transport.abortAll(1);
+    }
+}
 
+// Without mpirun: the master here, and one worker in a thread of this process. With
+// --in-process it runs on the problems the master built to check the job.
+int runLocally(const CommandLine& commandLine, const NodeRecord& node) {
     LocalLink link;
     std::thread worker;
     auto stopWorker = [&] {
         if (!worker.joinable()) return;
-        link.master().send(1, MessageKind::Stop, {});
+        link.stopWorker();
         worker.join();
     };
-    try {
-        const MasterOutcome outcome =
-            runMasterSide(link.master(), commandLine, false, [&](PreparedJob& prepared) {
-                TaskRunner* runner = prepared.runner.get();
-                worker = std::thread([&link, &node, &commandLine, runner] {
-                    runWorker(link.worker(), node,
-                              [&](const JobSource& source) -> std::unique_ptr<TaskExecutor> {
-                                  if (commandLine.inProcess)
-                                      return std::make_unique<InProcessExecutor>(*runner);
-                                  return std::make_unique<SandboxExecutor>(source);
-                              });
-                });
+    auto startWorker = [&](PreparedJob& prepared) {
+        TaskRunner* runner = prepared.runner.get();
+        worker = std::thread([&link, &node, &commandLine, runner] {
+            runWorker(link.worker(), node, [&](const JobSource& source) -> TaskExecutor {
+                if (commandLine.inProcess)
+                    return [runner](const Task& task) { return runner->run(task); };
+                return executorFor(source, false);
             });
+        });
+    };
+    try {
+        const MasterOutcome outcome = runMasterSide(link.master(), commandLine, false, startWorker);
         if (outcome.workersBusy) {
             // The worker thread is inside a run; its helper and run die with this process
             // (they are sent SIGKILL when their parent goes). Everything stored is committed.
@@ -334,6 +334,20 @@ int runJob(const CommandLine& commandLine) {
         stopWorker();
         throw;
     }
+}
+
+}  // namespace
+
+int runJob(const CommandLine& commandLine) {
+    // Before MPI_Init: it runs lscpu through popen, the isolation probe starts a process, and
+    // Open MPI warns about fork after init.
+    NodeRecord node = describeLocalNode();
+    node.isolation = commandLine.inProcess ? "in process" : isolationName(sandboxIsolation());
+    // Planners' own messages would drown the progress line.
+    if (!commandLine.verbose) ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    if (launchedByMpi())
+        if (const std::optional<int> status = runOverMpi(commandLine, node)) return *status;
+    return runLocally(commandLine, node);  // also `mpirun -n 1`: no worker rank
 }
 
 }  // namespace bench_mpi

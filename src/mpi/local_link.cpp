@@ -3,7 +3,7 @@
 #include <mutex>
 #include <vector>
 
-#include "bench_mpi/mpi.hpp"
+#include "protocol.hpp"
 
 namespace bench_mpi {
 
@@ -56,5 +56,6 @@ LocalLink::LocalLink(int workers)
 LocalLink::~LocalLink() = default;
 Transport& LocalLink::master() { return *master_; }
 Transport& LocalLink::worker(int rank) { return *workers_.at(static_cast<std::size_t>(rank - 1)); }
+void LocalLink::stopWorker(int rank) { master_->send(rank, MessageKind::Stop, {}); }
 
 }  // namespace bench_mpi

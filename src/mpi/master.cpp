@@ -6,7 +6,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include "bench_mpi/mpi.hpp"
+#include "protocol.hpp"
 
 namespace bench_mpi {
 namespace {
@@ -32,8 +32,8 @@ struct WorkerState {
     }
 };
 
-// The row of a task whose result the store refused: status Crash, and the store's reason as
-// its console tail.
+// The row of a task whose result the sink refused: status Crash, and the sink's reason as its
+// console tail.
 RunRecord malformedResultRow(const Task& task, const std::string& reason) {
     constexpr int kStatusCrash = 7;  // OMPL's PlannerStatus::CRASH
     RunRecord row;
@@ -58,11 +58,11 @@ double cpuSeconds(int who) {
 
 class Master {
   public:
-    Master(Transport& transport, const TaskMatrix& matrix, JobRecorder& recorder,
+    Master(Transport& transport, const TaskMatrix& matrix, ResultSink& sink,
            const MasterOptions& options)
         : transport_(transport),
           matrix_(matrix),
-          recorder_(recorder),
+          sink_(sink),
           options_(options),
           workers_(static_cast<std::size_t>(transport.workerCount()) + 1),
           done_(options.alreadyStored.byId),
@@ -89,7 +89,7 @@ class Master {
                 stopBy ? std::chrono::milliseconds(10) : std::chrono::milliseconds(200);
             try {
                 if (auto envelope = transport_.receive(wait)) handle(*envelope);
-            } catch (const StoreError& e) {
+            } catch (const SinkError& e) {
                 // Ours, not a worker's: no task can count as done any more.
                 report_.storeFailure = e.what();
                 break;
@@ -124,24 +124,14 @@ class Master {
     void handle(const Envelope& envelope) {
         if (envelope.peer <= 0 || envelope.peer >= static_cast<int>(workers_.size())) return;
         switch (envelope.kind) {
-            case MessageKind::Hello: {
-                std::optional<WorkerHello> hello;
-                try {
-                    hello = decode<WorkerHello>(envelope.payload);
-                } catch (const std::runtime_error& e) {
-                    return loseBrokenChannel(envelope.peer, "a hello", e);
-                }
-                return welcome(envelope.peer, *hello);
-            }
-            case MessageKind::Result: {
-                std::optional<RunRecord> run;
-                try {
-                    run = decode<RunRecord>(envelope.payload);
-                } catch (const std::runtime_error& e) {
-                    return loseBrokenChannel(envelope.peer, "a result", e);
-                }
-                return store(envelope.peer, *run);
-            }
+            case MessageKind::Hello:
+                if (const auto hello = decodeFrom<WorkerHello>(envelope, "a hello"))
+                    welcome(envelope.peer, *hello);
+                return;
+            case MessageKind::Result:
+                if (const auto run = decodeFrom<RunRecord>(envelope, "a result"))
+                    store(envelope.peer, *run);
+                return;
             case MessageKind::Failure: {
                 std::string message;
                 try {
@@ -157,6 +147,17 @@ class Master {
         std::cerr << "bench_mpi: warning: rank " << envelope.peer
                   << " sent an unexpected message (kind " << static_cast<int>(envelope.kind)
                   << "); ignored\n";
+    }
+
+    // The body of a hello or a result; nothing if it cannot be read (its worker is then lost).
+    template <class Body>
+    std::optional<Body> decodeFrom(const Envelope& envelope, const std::string& what) {
+        try {
+            return decode<Body>(envelope.payload);
+        } catch (const std::runtime_error& e) {
+            loseBrokenChannel(envelope.peer, what, e);
+            return std::nullopt;
+        }
     }
 
     void reject(int rank, const std::string& what) {
@@ -183,7 +184,7 @@ class Master {
             transport_.send(rank, MessageKind::Stop, {});
             return;
         }
-        recorder_.recordWorker(rank, hello.pid, hello.node);
+        sink_.recordWorker(rank, hello.pid, hello.node);
         worker.started = true;
         transport_.send(rank, MessageKind::Start, encode(options_.start));
         refill(rank);
@@ -204,15 +205,15 @@ class Master {
         const RunRecord* stored = &run;
         RunRecord malformed;
         try {
-            recorder_.recordRun(task, run, rank);
-        } catch (const RecordError& e) {
+            sink_.recordRun(task, run, rank);
+        } catch (const RunRefused& e) {
             // The task is done all the same, as one row that says what happened: running it
             // again would most likely give the same result.
             ++report_.rejectedResults;
             std::cerr << "bench_mpi: warning: rank " << rank << " sent a result for task " << id
                       << " that cannot be stored (" << e.what() << "); stored as a crash\n";
             malformed = malformedResultRow(task, e.what());
-            recorder_.recordRun(task, malformed, rank);
+            sink_.recordRun(task, malformed, rank);
             stored = &malformed;
         }
         done_[id] = true;
@@ -264,7 +265,7 @@ class Master {
             const auto task = nextTask();
             if (!task) break;
             worker.inFlight.push_back(task->id);
-            recorder_.taskStarted(*task);
+            sink_.taskStarted(*task);
             batch.tasks.push_back(*task);
         }
         if (batch.tasks.empty()) return;
@@ -274,7 +275,7 @@ class Master {
 
     Transport& transport_;
     const TaskMatrix& matrix_;
-    JobRecorder& recorder_;
+    ResultSink& sink_;
     const MasterOptions& options_;
     std::vector<WorkerState> workers_;  // by rank; [0] unused
     std::vector<bool> done_;            // by task id
@@ -298,9 +299,9 @@ void sendWorkersHome(Transport& transport) {
     }
 }
 
-MasterReport runMaster(Transport& transport, const TaskMatrix& matrix, JobRecorder& recorder,
+MasterReport runMaster(Transport& transport, const TaskMatrix& matrix, ResultSink& sink,
                        const MasterOptions& options) {
-    return Master(transport, matrix, recorder, options).run();
+    return Master(transport, matrix, sink, options).run();
 }
 
 }  // namespace bench_mpi

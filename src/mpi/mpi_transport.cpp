@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "bench_mpi/mpi.hpp"
+#include "protocol.hpp"
 
 namespace bench_mpi {
 

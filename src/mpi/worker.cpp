@@ -2,61 +2,86 @@
 
 #include <deque>
 
-#include "bench_mpi/mpi.hpp"
+#include "protocol.hpp"
 
 namespace bench_mpi {
+namespace {
 
-void runWorker(Transport& transport, const NodeRecord& node,
-               const std::function<std::unique_ptr<TaskExecutor>(const JobSource&)>& makeExecutor) {
-    WorkerHello hello;
-    hello.node = node;
-    hello.rank = transport.rank();
-    hello.pid = static_cast<long>(getpid());
-    transport.send(0, MessageKind::Hello, encode(hello));
+// A worker's state between messages: the job's executor once it has arrived, the tasks it
+// holds, and whether the master said there are no more.
+class Worker {
+  public:
+    Worker(Transport& transport, const std::function<TaskExecutor(const JobSource&)>& executorFor)
+        : transport_(transport), executorFor_(executorFor) {}
 
-    std::unique_ptr<TaskExecutor> executor;
-    std::deque<Task> queue;
-    bool stopping = false;
-    auto fail = [&](const std::string& message) {
-        transport.send(0, MessageKind::Failure, encode(WorkerFailure{message}));
-    };
-    while (true) {
-        // Take every message that is waiting; wait only when there is nothing to run.
-        auto wait = queue.empty() ? std::chrono::milliseconds(200) : std::chrono::milliseconds(0);
-        while (auto envelope = transport.receive(wait)) {
+    void run(const NodeRecord& node) {
+        WorkerHello hello;
+        hello.node = node;
+        hello.rank = transport_.rank();
+        hello.pid = static_cast<long>(getpid());
+        transport_.send(0, MessageKind::Hello, encode(hello));
+        while (takeMessages()) {
+            if (queue_.empty()) {
+                if (stopping_) return;
+                continue;
+            }
+            if (!executor_) return fail("tasks arrived before the job");
+            const Task task = queue_.front();
+            queue_.pop_front();
+            try {
+                transport_.send(0, MessageKind::Result, encode(executor_(task)));
+            } catch (const std::exception& e) {
+                return fail("task " + std::to_string(task.id) + ": " + e.what());
+            }
+        }
+    }
+
+  private:
+    // Takes every message that is waiting; waits only when there is nothing to run. False once
+    // this worker failed.
+    bool takeMessages() {
+        auto wait = queue_.empty() ? std::chrono::milliseconds(200) : std::chrono::milliseconds(0);
+        while (auto envelope = transport_.receive(wait)) {
             wait = std::chrono::milliseconds(0);
             switch (envelope->kind) {
                 case MessageKind::Start:
                     try {
-                        executor = makeExecutor(decode<JobSource>(envelope->payload));
+                        executor_ = executorFor_(decode<JobSource>(envelope->payload));
                     } catch (const std::exception& e) {
-                        return fail(e.what());
+                        fail(e.what());
+                        return false;
                     }
                     break;
                 case MessageKind::Tasks:
                     for (const Task& task : decode<TaskBatch>(envelope->payload).tasks)
-                        queue.push_back(task);
+                        queue_.push_back(task);
                     break;
                 case MessageKind::Stop:
-                    stopping = true;
+                    stopping_ = true;
                     break;
                 default:
                     break;
             }
         }
-        if (queue.empty()) {
-            if (stopping) return;
-            continue;
-        }
-        if (!executor) return fail("tasks arrived before the job");
-        const Task task = queue.front();
-        queue.pop_front();
-        try {
-            transport.send(0, MessageKind::Result, encode(executor->run(task)));
-        } catch (const std::exception& e) {
-            return fail("task " + std::to_string(task.id) + ": " + e.what());
-        }
+        return true;
     }
+
+    void fail(const std::string& message) {
+        transport_.send(0, MessageKind::Failure, encode(WorkerFailure{message}));
+    }
+
+    Transport& transport_;
+    const std::function<TaskExecutor(const JobSource&)>& executorFor_;
+    TaskExecutor executor_;
+    std::deque<Task> queue_;
+    bool stopping_ = false;
+};
+
+}  // namespace
+
+void runWorker(Transport& transport, const NodeRecord& node,
+               const std::function<TaskExecutor(const JobSource&)>& executorFor) {
+    Worker(transport, executorFor).run(node);
 }
 
 }  // namespace bench_mpi

@@ -58,6 +58,19 @@ std::string bestPathKey(std::size_t experiment, std::size_t planner) {
     return "best path " + std::to_string(experiment) + " " + std::to_string(planner);
 }
 
+// The store's failures in the farm's terms (mpi.hpp): a run refused for what it holds, or a
+// store that cannot go on.
+template <class Store>
+void asSinkCall(const Store& store) {
+    try {
+        store();
+    } catch (const RecordError& e) {
+        throw RunRefused(e.what());
+    } catch (const StoreError& e) {
+        throw SinkError(e.what());
+    }
+}
+
 }  // namespace
 
 OutputFiles outputFilesFor(const Job& job, const std::optional<std::filesystem::path>& prefix) {
@@ -154,9 +167,11 @@ void JobRecorder::markStopped(const std::string& reason) {
 }
 
 void JobRecorder::recordWorker(int rank, long pid, const NodeRecord& node) {
-    const std::int64_t nodeId = store_.nodeId(node);
-    store_.addWorker(rank, nodeId, pid);
-    nodeIdsByRank_[rank] = nodeId;
+    asSinkCall([&] {
+        const std::int64_t nodeId = store_.nodeId(node);
+        store_.addWorker(rank, nodeId, pid);
+        nodeIdsByRank_[rank] = nodeId;
+    });
 }
 
 void JobRecorder::describeNodes(ExperimentState& experiment) {
@@ -195,6 +210,10 @@ void JobRecorder::taskStarted(const Task& task) {
 }
 
 void JobRecorder::recordRun(const Task& task, RunRecord run, int rank) {
+    asSinkCall([&] { storeRun(task, std::move(run), rank); });
+}
+
+void JobRecorder::storeRun(const Task& task, RunRecord run, int rank) {
     ExperimentState& experiment = experiments_.at(task.experiment);
     if (experiment.plannerIds.empty())
         throw std::logic_error("a run arrived before its experiment's setup");

@@ -108,6 +108,37 @@ ompl::base::PlannerTerminationCondition limits(double timeLimit, double memoryLi
             [memoryCap] { return residentBytes(getpid()) >= memoryCap; }, 0.1));
 }
 
+// How solve() ended, and how long it took (OMPL times solve() only, not setup()).
+struct SolveOutcome {
+    ompl::base::PlannerStatus::StatusType status = ompl::base::PlannerStatus::UNKNOWN;
+    Termination termination = Termination::Completed;
+    double seconds = 0;
+};
+
+// Sets the planner up and solves under the request's limits, sampling progress meanwhile. A
+// planner that throws ends as a crash: "memory limit" for std::bad_alloc, else "exception".
+SolveOutcome solve(ompl::base::Planner& planner, const RunRequest& request, RunRecord& record) {
+    SolveOutcome outcome;
+    auto start = Clock::now();
+    try {
+        planner.setup();
+        start = Clock::now();
+        ProgressCollector progress(planner.getPlannerProgressProperties(), request, record);
+        outcome.status = planner.solve(limits(request.timeLimit, request.memoryLimit));
+        progress.stop();
+    } catch (const std::bad_alloc&) {
+        outcome.status = ompl::base::PlannerStatus::CRASH;
+        outcome.termination = Termination::MemoryLimit;
+        OMPL_ERROR("planner %s ran out of memory", planner.getName().c_str());
+    } catch (const std::exception& e) {
+        outcome.status = ompl::base::PlannerStatus::CRASH;
+        outcome.termination = Termination::Exception;
+        OMPL_ERROR("planner %s threw: %s", planner.getName().c_str(), e.what());
+    }
+    outcome.seconds = secondsSince(start);
+    return outcome;
+}
+
 // The solution properties of spec section 3.4: no smoothness, no strict check and no
 // simplification for control paths, whatever `simplify` says; the length is a duration.
 void recordControlSolution(const ompl::base::ProblemDefinitionPtr& pdef, PropertyMap& properties) {
@@ -292,6 +323,22 @@ std::uint64_t residentBytes(pid_t pid) {
     return resident * static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
 }
 
+namespace {
+
+// The size of the planner's graph, and its own run properties (addPlannerProperties).
+void recordPlannerData(const ompl::base::Planner& planner,
+                       const ompl::base::SpaceInformationPtr& si, RunRecord& record) {
+    ompl::base::PlannerData data(si);
+    planner.getPlannerData(data);
+    record.properties["graph states INTEGER"] = std::to_string(data.numVertices());
+    record.properties["graph motions INTEGER"] = std::to_string(data.numEdges());
+    std::string notes;
+    addPlannerProperties(data.properties, record.properties, notes);
+    if (!notes.empty()) record.consoleTail = notes;
+}
+
+}  // namespace
+
 RunRecord runPlanner(Problem& problem, const PlannerRegistry& registry, const PlannerSpec& spec,
                      const RunRequest& request) {
     seedOmplRandomness(request.seed);
@@ -307,29 +354,11 @@ RunRecord runPlanner(Problem& problem, const PlannerRegistry& registry, const Pl
     planner->setProblemDefinition(pdef);
     si->getMotionValidator()->resetMotionCounter();
 
-    auto status = ompl::base::PlannerStatus::UNKNOWN;
-    auto termination = Termination::Completed;
-    auto start = Clock::now();
-    try {
-        planner->setup();
-        start = Clock::now();  // OMPL times solve() only
-        ProgressCollector progress(planner->getPlannerProgressProperties(), request, record);
-        status = planner->solve(limits(request.timeLimit, request.memoryLimit));
-        progress.stop();
-    } catch (const std::bad_alloc&) {
-        status = ompl::base::PlannerStatus::CRASH;
-        termination = Termination::MemoryLimit;
-        OMPL_ERROR("planner %s ran out of memory", planner->getName().c_str());
-    } catch (const std::exception& e) {
-        status = ompl::base::PlannerStatus::CRASH;
-        termination = Termination::Exception;
-        OMPL_ERROR("planner %s threw: %s", planner->getName().c_str(), e.what());
-    }
-    properties["termination ENUM"] = std::to_string(static_cast<int>(termination));
-    properties["time REAL"] = formatReal(secondsSince(start));
+    const SolveOutcome solved = solve(*planner, request, record);
+    properties["termination ENUM"] = std::to_string(static_cast<int>(solved.termination));
+    properties["time REAL"] = formatReal(solved.seconds);
     properties["memory REAL"] = formatReal(residentBytes(getpid()) / (1024.0 * 1024.0));
-    properties["status ENUM"] =
-        std::to_string(static_cast<ompl::base::PlannerStatus::StatusType>(status));
+    properties["status ENUM"] = std::to_string(solved.status);
     properties["solved BOOLEAN"] = toText(pdef->hasExactSolution());
     properties["valid segment fraction REAL"] =
         formatReal(si->getMotionValidator()->getValidMotionFraction());
@@ -346,13 +375,7 @@ RunRecord runPlanner(Problem& problem, const PlannerRegistry& registry, const Pl
         measured();
     }
 
-    ompl::base::PlannerData data(si);
-    planner->getPlannerData(data);
-    properties["graph states INTEGER"] = std::to_string(data.numVertices());
-    properties["graph motions INTEGER"] = std::to_string(data.numEdges());
-    std::string notes;
-    addPlannerProperties(data.properties, properties, notes);
-    if (!notes.empty()) record.consoleTail = notes;
+    recordPlannerData(*planner, si, record);
     measured();
 
     recordPath(si, pdef, request.savePaths, record);

@@ -38,4 +38,9 @@ RunRecord TaskRunner::run(const Task& task) {
     return runPlanner(problem(task.experiment), registry_, planner(task), request(task));
 }
 
+InProcessRuns::InProcessRuns(const JobSource& job)
+    : job_(parseJob(job.text, job.file)),
+      registry_(plannerRegistryFor(job_, {job.plugins.begin(), job.plugins.end()})),
+      runner_(job_, registry_) {}
+
 }  // namespace bench_mpi

@@ -10,7 +10,7 @@ target_link_libraries(perf_time_limit_overshoot PRIVATE bench_mpi_run bench_mpi_
     bench_mpi_warnings)
 
 add_executable(perf_farm_overhead farm_overhead.cpp)
-target_link_libraries(perf_farm_overhead PRIVATE bench_mpi_mpi bench_mpi_warnings)
+target_link_libraries(perf_farm_overhead PRIVATE bench_mpi_recorder bench_mpi_warnings)
 
 add_executable(perf_isolation_overhead isolation_overhead.cpp)
 target_link_libraries(perf_isolation_overhead PRIVATE bench_mpi_run bench_mpi_sandbox
@@ -28,4 +28,6 @@ target_link_libraries(perf_log_write_speed PRIVATE bench_mpi_results bench_mpi_g
     bench_mpi_warnings)
 
 add_executable(perf_master_scale master_scale.cpp)
-target_link_libraries(perf_master_scale PRIVATE bench_mpi_mpi bench_mpi_warnings)
+target_link_libraries(perf_master_scale PRIVATE bench_mpi_recorder bench_mpi_wire bench_mpi_warnings)
+# Its stub worker speaks the farm's protocol.
+target_include_directories(perf_master_scale PRIVATE ${PROJECT_SOURCE_DIR}/src/mpi)

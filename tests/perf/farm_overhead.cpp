@@ -31,10 +31,10 @@ using Clock = std::chrono::steady_clock;
 
 // A run: spin for a fixed time, then report properties shaped like a real run's. The gaps
 // between runs go to `waits`, which outlives the executor (runWorker destroys it).
-class SpinExecutor : public bench_mpi::TaskExecutor {
+class SpinExecutor {
   public:
     SpinExecutor(double seconds, std::vector<double>& waits) : seconds_(seconds), waits_(waits) {}
-    bench_mpi::RunRecord run(const bench_mpi::Task& task) override {
+    bench_mpi::RunRecord operator()(const bench_mpi::Task& task) {
         const auto start = Clock::now();
         if (last_) waits_.push_back(std::chrono::duration<double>(start - *last_).count());
         while (std::chrono::duration<double>(Clock::now() - start).count() < seconds_) {
@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
     if (transport.rank() != 0) {
         std::vector<double> waits;
         bench_mpi::runWorker(transport, node, [&](const bench_mpi::JobSource&) {
-            return std::make_unique<SpinExecutor>(runSeconds, waits);
+            return bench_mpi::TaskExecutor(SpinExecutor(runSeconds, waits));
         });
         std::fprintf(stderr, "wait %g\n", median(waits));
         return 0;

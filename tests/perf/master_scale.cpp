@@ -16,6 +16,8 @@
 #include <optional>
 
 #include "bench_mpi/mpi.hpp"
+#include "bench_mpi/recorder.hpp"
+#include "protocol.hpp"
 
 namespace {
 

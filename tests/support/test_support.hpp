@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <set>
 #include <string>
 
 namespace bench_mpi::test {
@@ -28,6 +29,14 @@ class ScratchDir {
   private:
     std::filesystem::path path_;
 };
+
+// The keys of a map (of run properties, say), to compare as a set.
+template <class Map>
+std::set<std::string> keysOf(const Map& map) {
+    std::set<std::string> keys;
+    for (const auto& [key, value] : map) keys.insert(key);
+    return keys;
+}
 
 }  // namespace bench_mpi::test
 

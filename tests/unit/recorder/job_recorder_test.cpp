@@ -291,5 +291,34 @@ TEST(JobRecorder, AStoppedJobKeepsItsReasonUntilItRunsAgain) {
               "state|running\n");
 }
 
+// As the farm's sink, the recorder tells a run the store refuses (the worker's fault) from a
+// store that cannot go on, and stores nothing of either.
+TEST(JobRecorder, TellsTheFarmARefusedRunFromAFailedStore) {
+    const test::ScratchDir dir;
+    const Job job = twoExperimentJob(dir.path(), SavePaths::All);
+    OutputFiles files = outputFilesFor(job, std::nullopt);
+    files.pathsDir = dir.path() / "a file, not a folder";
+    std::ofstream(files.pathsDir) << "x";
+    const TaskMatrix matrix(job, 9, TaskOrder::Ompl);
+    JobRecorder recorder(job, 9, files, ResultStore::create(files.database));
+    recorder.recordWorker(1, 1, nodeNamed("alpha"));
+    recorder.recordSetup(setupOf(0));
+    const Task task = matrix.byId(0);
+    RunRecord untyped = runOf(task);
+    untyped.properties["untyped"] = "1";
+    EXPECT_THROW(recorder.recordRun(task, untyped, 1), RunRefused);
+    try {
+        recorder.recordRun(task, runOf(task, 1, "1 2 3\n"), 1);
+        ADD_FAILURE() << "a path that cannot be written was taken";
+    } catch (const RunRefused& e) {
+        ADD_FAILURE() << "refused: " << e.what();
+    } catch (const SinkError& e) {
+        EXPECT_NE(std::string(e.what()).find("cannot write " + files.pathsDir.string()),
+                  std::string::npos)
+            << e.what();
+    }
+    EXPECT_EQ(recorder.storedTasks(matrix.size()).count, 0u);
+}
+
 }  // namespace
 }  // namespace bench_mpi

@@ -14,12 +14,6 @@
 namespace bench_mpi {
 namespace {
 
-std::set<std::string> keysOf(const PropertyMap& properties) {
-    std::set<std::string> keys;
-    for (const auto& [key, value] : properties) keys.insert(key);
-    return keys;
-}
-
 double propagationStep(const Problem& problem) {
     return static_cast<const ompl::control::SpaceInformation&>(*problem.spaceInformation())
         .getPropagationStepSize();
@@ -53,7 +47,7 @@ TEST(ControlRun, RecordsTheControlPropertiesOfOmplsBenchmark) {
                                             "run seed INTEGER",
                                             "task id INTEGER",
                                             "termination ENUM"};
-    EXPECT_EQ(keysOf(run.properties), expected);
+    EXPECT_EQ(test::keysOf(run.properties), expected);
     EXPECT_TRUE(run.progressNames.empty());  // control planners declare no progress properties
     EXPECT_EQ(run.properties.at("correct solution BOOLEAN"), "1");
     EXPECT_EQ(run.properties.at("valid segment fraction REAL"), "0");  // nothing checks motions

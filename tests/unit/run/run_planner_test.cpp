@@ -10,12 +10,6 @@
 namespace bench_mpi {
 namespace {
 
-std::set<std::string> keysOf(const PropertyMap& properties) {
-    std::set<std::string> keys;
-    for (const auto& [key, value] : properties) keys.insert(key);
-    return keys;
-}
-
 RunRecord runOnce(const ExperimentSpec& experiment, RunRequest request,
                   const PlannerRegistry& registry = PlannerRegistry::builtin()) {
     Problem problem(experiment);
@@ -56,7 +50,7 @@ TEST(RunPlanner, SolvedRunHasOmplsPropertiesWithTheirTypes) {
                                             "termination ENUM",
                                             "time REAL",
                                             "valid segment fraction REAL"};
-    EXPECT_EQ(keysOf(run.properties), expected);
+    EXPECT_EQ(test::keysOf(run.properties), expected);
     EXPECT_EQ(run.taskId, 17u);
     EXPECT_EQ(run.properties.at("task id INTEGER"), "17");
     EXPECT_EQ(run.properties.at("run seed INTEGER"), "99");
@@ -204,15 +198,23 @@ TEST(DescribeExperiment, NamesPlannersAsOmplLogsThem) {
     EXPECT_EQ(setup.setupText.back(), '\n');
 }
 
-TEST(PlannerProperties, AClashWithAMeasuredColumnIsStoredUnderThePlannersName) {
-    PropertyMap properties{{"time REAL", "1.5"}, {"solved BOOLEAN", "1"}};
+// What addPlannerProperties makes of a planner's properties beside the measured ones.
+struct Added {
+    Added(const PropertyMap& planners, PropertyMap measured = {})
+        : properties(std::move(measured)) {
+        addPlannerProperties(planners, properties, notes);
+    }
+    PropertyMap properties;
     std::string notes;
-    addPlannerProperties({{"Time INTEGER", "3"},  // the column `time`, as SQLite compares
-                          {"solved  BOOLEAN", "0"},
-                          {"memory REAL", "2"},  // measured later, by the sandbox
-                          {"planner time REAL", "4"},
-                          {"iterations INTEGER", "12"}},
-                         properties, notes);
+};
+
+TEST(PlannerProperties, AClashWithAMeasuredColumnIsStoredUnderThePlannersName) {
+    const auto [properties, notes] = Added({{"Time INTEGER", "3"},  // `time`, as SQLite compares
+                                            {"solved  BOOLEAN", "0"},
+                                            {"memory REAL", "2"},  // measured by the sandbox
+                                            {"planner time REAL", "4"},
+                                            {"iterations INTEGER", "12"}},
+                                           {{"time REAL", "1.5"}, {"solved BOOLEAN", "1"}});
     EXPECT_EQ(properties.at("time REAL"), "1.5");
     EXPECT_EQ(properties.at("solved BOOLEAN"), "1");
     EXPECT_EQ(properties.at("planner Time INTEGER"), "3");
@@ -227,15 +229,12 @@ TEST(PlannerProperties, AClashWithAMeasuredColumnIsStoredUnderThePlannersName) {
 }
 
 TEST(PlannerProperties, AValueThatIsNotOfItsTypeIsStoredAsNull) {
-    PropertyMap properties;
-    std::string notes;
-    addPlannerProperties({{"best cost REAL", "cheap"},
-                          {"cost DOUBLE", "-inf"},
-                          {"iterations INTEGER", "1e3"},
-                          {"approximate BOOLEAN", "yes"},
-                          {"label STRING", "anything"},
-                          {"distance REAL", "8.7646e-05"}},
-                         properties, notes);
+    const auto [properties, notes] = Added({{"best cost REAL", "cheap"},
+                                            {"cost DOUBLE", "-inf"},
+                                            {"iterations INTEGER", "1e3"},
+                                            {"approximate BOOLEAN", "yes"},
+                                            {"label STRING", "anything"},
+                                            {"distance REAL", "8.7646e-05"}});
     EXPECT_EQ(properties.at("best cost REAL"), "");
     EXPECT_EQ(properties.at("cost DOUBLE"), "-inf");
     EXPECT_EQ(properties.at("iterations INTEGER"), "");

@@ -34,12 +34,13 @@ JobSource mazeJob(const test::ScratchDir& dir, const std::string& planners) {
     return JobSource{file.string(), text, {BENCH_MPI_FAULT_PLUGIN}};
 }
 
-// The index of the planner called `name` in the job's only experiment.
-std::uint32_t plannerIndex(const JobSource& source, const std::string& name) {
+// Task `id` of the job's only experiment: a run of the planner called `name`, with `seed`.
+Task taskOf(const JobSource& source, const std::string& name, std::uint64_t id = 0,
+            std::uint32_t seed = 11) {
     const Job job = parseJob(source.text, source.file);
     const auto& planners = job.experiments.at(0).planners;
     for (std::uint32_t i = 0; i < planners.size(); ++i)
-        if (planners[i].shortName == name) return i;
+        if (planners[i].shortName == name) return Task{id, 0, i, 0, seed};
     throw std::runtime_error("no planner " + name);
 }
 
@@ -66,6 +67,17 @@ std::set<pid_t> childrenOfThisProcess() {
     return children;
 }
 
+// Makes `sandbox` for `source` and returns the helper it started: the one new child of this
+// process (0 if there is not exactly one).
+pid_t startSandbox(std::optional<Sandbox>& sandbox, const JobSource& source) {
+    const std::set<pid_t> before = childrenOfThisProcess();
+    sandbox.emplace(BENCH_MPI_EXECUTABLE, source);
+    std::set<pid_t> started;
+    for (const pid_t child : childrenOfThisProcess())
+        if (!before.count(child)) started.insert(child);
+    return started.size() == 1 ? *started.begin() : 0;
+}
+
 double secondsSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -79,14 +91,12 @@ TEST(SandboxHelper, AHelperThatStallsOnceIsReplacedAndTheRunStartsAgainOnTheNewO
     Sandbox sandbox(BENCH_MPI_EXECUTABLE, source);
     unsetenv("BENCH_MPI_FAULT_MARKER");
     const auto start = std::chrono::steady_clock::now();
-    const RunRecord record =
-        sandbox.run(Task{0, 0, plannerIndex(source, "stopshelperonce"), 0, 11}, 2.0);
+    const RunRecord record = sandbox.run(taskOf(source, "stopshelperonce"), 2.0);
     const double seconds = secondsSince(start);
     ASSERT_TRUE(std::filesystem::exists(marker)) << "the first attempt did not stop its helper";
     EXPECT_GE(seconds, 2.0 + 0.5);  // the stalled attempt, then a run of time_limit 0.5 s
     EXPECT_EQ(record.taskId, 0u);
-    EXPECT_EQ(record.properties.at("termination ENUM"),
-              std::to_string(static_cast<int>(Termination::Completed)));
+    EXPECT_EQ(terminationOf(record), "completed");
     EXPECT_EQ(record.properties.at("status ENUM"), "4");  // the planner's own timeout
     EXPECT_EQ(record.properties.at("run seed INTEGER"), "11");
     EXPECT_EQ(
@@ -101,13 +111,11 @@ TEST(SandboxHelper, ARunWhoseHelperStallsTwiceIsAHardTimeoutThatSaysWhy) {
     const SubreaperHelpers stoppable;
     Sandbox sandbox(BENCH_MPI_EXECUTABLE, source);
     const auto start = std::chrono::steady_clock::now();
-    const RunRecord wedged =
-        sandbox.run(Task{0, 0, plannerIndex(source, "stopshelper"), 0, 11}, 2.0);
+    const RunRecord wedged = sandbox.run(taskOf(source, "stopshelper"), 2.0);
     const double seconds = secondsSince(start);
     EXPECT_GE(seconds, 4.0);
     EXPECT_EQ(wedged.taskId, 0u);
-    EXPECT_EQ(wedged.properties.at("termination ENUM"),
-              std::to_string(static_cast<int>(Termination::HardTimeout)));
+    EXPECT_EQ(terminationOf(wedged), "hard timeout");
     EXPECT_EQ(wedged.properties.at("status ENUM"), "4");
     EXPECT_EQ(wedged.properties.at("solved BOOLEAN"), "0");
     EXPECT_EQ(wedged.properties.at("run seed INTEGER"), "11");
@@ -115,9 +123,8 @@ TEST(SandboxHelper, ARunWhoseHelperStallsTwiceIsAHardTimeoutThatSaysWhy) {
         << wedged.consoleTail;
     EXPECT_NE(wedged.consoleTail.find("twice"), std::string::npos) << wedged.consoleTail;
     // The new helper runs the next task as any helper would.
-    const RunRecord next = sandbox.run(Task{1, 0, plannerIndex(source, "rrtconnect"), 0, 12}, 30.0);
-    EXPECT_EQ(next.properties.at("termination ENUM"),
-              std::to_string(static_cast<int>(Termination::Completed)));
+    const RunRecord next = sandbox.run(taskOf(source, "rrtconnect", 1, 12), 30.0);
+    EXPECT_EQ(terminationOf(next), "completed");
     EXPECT_EQ(next.properties.at("solved BOOLEAN"), "1");
 }
 
@@ -139,8 +146,7 @@ TEST(SandboxHelper, InAPidNamespaceARunCannotKillItsHelper) {
     Sandbox sandbox(BENCH_MPI_EXECUTABLE, source);
     if (sandbox.isolation() != SandboxIsolation::PidNamespace)
         GTEST_SKIP() << "no PID namespace on this node";
-    const RunRecord record =
-        sandbox.run(Task{0, 0, plannerIndex(source, "killshelper"), 0, 11}, 30.0);
+    const RunRecord record = sandbox.run(taskOf(source, "killshelper"), 30.0);
     EXPECT_EQ(terminationOf(record), "completed") << record.consoleTail;
     EXPECT_EQ(record.properties.at("status ENUM"), "4");
     EXPECT_EQ(record.consoleTail, "");  // not started again
@@ -165,8 +171,7 @@ TEST(SandboxHelper, AHelperKilledTwiceIsASandboxFailureAndTheWorkerGoesOn) {
     const SubreaperHelpers killable;
     {
         Sandbox sandbox(BENCH_MPI_EXECUTABLE, source);
-        const RunRecord record =
-            sandbox.run(Task{0, 0, plannerIndex(source, "killshelper"), 0, 11}, 30.0);
+        const RunRecord record = sandbox.run(taskOf(source, "killshelper"), 30.0);
         EXPECT_EQ(record.taskId, 0u);
         EXPECT_EQ(terminationOf(record), "sandbox failure");
         EXPECT_EQ(record.properties.at("status ENUM"), "7");
@@ -178,8 +183,7 @@ TEST(SandboxHelper, AHelperKilledTwiceIsASandboxFailureAndTheWorkerGoesOn) {
             << record.consoleTail;
         EXPECT_NE(record.consoleTail.find("Then: " + ended), std::string::npos)
             << record.consoleTail;
-        const RunRecord next =
-            sandbox.run(Task{1, 0, plannerIndex(source, "rrtconnect"), 0, 12}, 30.0);
+        const RunRecord next = sandbox.run(taskOf(source, "rrtconnect", 1, 12), 30.0);
         EXPECT_EQ(terminationOf(next), "completed");
         EXPECT_EQ(next.properties.at("solved BOOLEAN"), "1");
     }
@@ -213,16 +217,12 @@ TEST(SandboxHelper, AHelperThatCannotForkIsReplacedAndTheRunStartsAgain) {
     if (getuid() != 0 || !std::filesystem::create_directory(cgroup, error))
         GTEST_SKIP() << "needs root and the cgroup v1 pids controller";
     test::ScratchDir dir;
-    const JobSource source = mazeJob(dir, "sleepy =\n");
-    const std::set<pid_t> before = childrenOfThisProcess();
-    Sandbox sandbox(BENCH_MPI_EXECUTABLE, source);
-    std::set<pid_t> started;
-    for (const pid_t child : childrenOfThisProcess())
-        if (!before.count(child)) started.insert(child);
-    ASSERT_EQ(started.size(), 1u);
+    std::optional<Sandbox> sandbox;
+    const pid_t helper = startSandbox(sandbox, mazeJob(dir, "sleepy =\n"));
+    ASSERT_NE(helper, 0) << "not one helper started";
     std::ofstream(cgroup / "pids.max") << "1\n";
-    std::ofstream(cgroup / "cgroup.procs") << *started.begin() << "\n";
-    const RunRecord record = sandbox.run(Task{0, 0, 0, 0, 11}, 30.0);
+    std::ofstream(cgroup / "cgroup.procs") << helper << "\n";
+    const RunRecord record = sandbox->run(Task{0, 0, 0, 0, 11}, 30.0);
     EXPECT_EQ(terminationOf(record), "completed") << record.consoleTail;
     EXPECT_EQ(record.properties.at("status ENUM"), "4");
     EXPECT_EQ(record.consoleTail.rfind("bench_mpi: the sandbox helper could not run it (fork: "
@@ -240,19 +240,14 @@ TEST(SandboxHelper, AHelperThatCannotForkIsReplacedAndTheRunStartsAgain) {
 // worker's death by SIGPIPE, and the task runs on a new helper.
 TEST(SandboxHelper, AHelperThatDiedBeforeItsTaskIsReplacedWithoutSigpipe) {
     test::ScratchDir dir;
-    const JobSource source = mazeJob(dir, "sleepy =\n");
-    const std::set<pid_t> before = childrenOfThisProcess();
-    Sandbox sandbox(BENCH_MPI_EXECUTABLE, source);
-    std::set<pid_t> started;
-    for (const pid_t child : childrenOfThisProcess())
-        if (!before.count(child)) started.insert(child);
-    ASSERT_EQ(started.size(), 1u);
-    const pid_t helper = *started.begin();
+    std::optional<Sandbox> sandbox;
+    const pid_t helper = startSandbox(sandbox, mazeJob(dir, "sleepy =\n"));
+    ASSERT_NE(helper, 0) << "not one helper started";
     ASSERT_EQ(kill(helper, SIGKILL), 0);
     // Dead (a zombie, whose pipes are closed), not yet reaped: the sandbox reaps it.
     siginfo_t info{};
     ASSERT_EQ(waitid(P_PID, helper, &info, WEXITED | WNOWAIT), 0);
-    const RunRecord record = sandbox.run(Task{0, 0, 0, 0, 11}, 30.0);
+    const RunRecord record = sandbox->run(Task{0, 0, 0, 0, 11}, 30.0);
     EXPECT_EQ(terminationOf(record), "completed") << record.consoleTail;
     EXPECT_EQ(record.consoleTail.rfind("bench_mpi: the sandbox helper could not be given the task "
                                        "(write to pipe: Broken pipe); it was killed by signal 9; "

@@ -1,0 +1,27 @@
+#include "bench_mpi/sandbox.hpp"
+
+namespace bench_mpi {
+namespace {
+
+// By experiment. Parsed before any helper starts: a job that does not parse on this node (a
+// mesh missing here) fails the worker without one.
+std::vector<double> answerWindows(const JobSource& job) {
+    std::vector<double> seconds;
+    for (const ExperimentSpec& experiment : parseJob(job.text, job.file).experiments) {
+        const BenchmarkSpec& limits = experiment.benchmark;
+        seconds.push_back(limits.timeLimit + limits.grace + limits.measurementLimit +
+                          SandboxedRuns::kHelperMarginSeconds);
+    }
+    return seconds;
+}
+
+}  // namespace
+
+SandboxedRuns::SandboxedRuns(const JobSource& job)
+    : answerWithinSeconds_(answerWindows(job)), sandbox_(currentExecutable(), job) {}
+
+RunRecord SandboxedRuns::run(const Task& task) {
+    return sandbox_.run(task, answerWithinSeconds_.at(task.experiment));
+}
+
+}  // namespace bench_mpi

@@ -1,0 +1,52 @@
+#!/bin/bash
+# No module includes one above it: each module's header (include/bench_mpi/<module>.hpp) and
+# code (src/<module>/) include only the bench_mpi headers of the modules listed for it here,
+# bottom to top as DESIGN.md orders them (results beside mpi; the recorder joins the two).
+#
+#   tests/module_order.sh [SOURCE_DIR]
+set -u
+source_dir=${1:-$(dirname "$0")/..}
+
+declare -A may_include=(
+    [records]=""
+    [wire]=""
+    [config]=""
+    [matrix]="config"
+    [geometry]=""
+    [problem]="config geometry"
+    [planners]="config plugin"
+    [run]="config matrix geometry planners problem records"
+    [sandbox]="config matrix records wire run"
+    [mpi]="config matrix records wire"
+    [sqlite]="records"
+    [results]="records sqlite"
+    [recorder]="config matrix records mpi results sqlite"
+    [cli]="config matrix records wire geometry problem planners run sandbox mpi sqlite results recorder"
+    [apps]="cli"
+)
+# Headers that are part of a module: the planner plugin interface is the planners'; the
+# generated version header is everyone's.
+declare -A part_of=([plugin]=planners [version]=all)
+
+status=0
+for folder in "$source_dir"/src/*/; do
+    module=$(basename "$folder")
+    if [[ ! -v may_include[$module] ]]; then
+        echo "src/$module: not in tests/module_order.sh; add it with the modules it may include"
+        status=1
+        continue
+    fi
+    files=("$folder"*)
+    [[ -f $source_dir/include/bench_mpi/$module.hpp ]] && files+=("$source_dir/include/bench_mpi/$module.hpp")
+    while IFS=: read -r file line included; do
+        [[ $included == "$module" || ${part_of[$included]:-} == all ]] && continue
+        [[ ${part_of[$included]:-} == "$module" ]] && continue
+        if [[ " ${may_include[$module]} " != *" $included "* ]]; then
+            echo "${file#"$source_dir"/}:$line: $module includes bench_mpi/$included.hpp, not below it"
+            status=1
+        fi
+    done < <(grep -Hno '^#include "bench_mpi/[a-z_]*\.hpp"' "${files[@]}" |
+        sed -E 's|#include "bench_mpi/([a-z_]*)\.hpp"|\1|')
+done
+[[ $status == 0 ]] && echo "every module includes only the modules below it"
+exit $status
