@@ -145,15 +145,11 @@ struct MasterOptions {
     // Tasks stored before (a job that resumes): never handed out again.
     StoredTasks alreadyStored;
     // Polled in the master's loop; once true, no more tasks are handed out, results that
-    // arrive within kStopWindow are still stored, and runMaster returns.
+    // arrive within 200 ms are still stored, and runMaster returns.
     std::function<bool()> stopRequested;
     // Called after each run is stored, from the master's loop.
     std::function<void(const Task&, const RunRecord&)> onRunStored;
 };
-
-// How long a stopping master still stores arriving results: mpirun kills every rank about
-// a second (odls_base_sigkill_timeout) after it forwards SIGTERM.
-constexpr std::chrono::milliseconds kStopWindow{200};
 
 // Every worker failed before the job was done; what() names each worker's failure.
 class FarmError : public std::runtime_error {

@@ -45,9 +45,6 @@ struct RunRequest {
 void addPlannerProperties(const PropertyMap& plannerProperties, PropertyMap& properties,
                           std::string& notes);
 
-// The names of the run properties bench_mpi itself records, from solve() to the database.
-const std::vector<std::string>& measuredPropertyNames();
-
 // The resident set of a process in bytes (/proc/<pid>/statm), 0 if it is gone: the memory
 // measure of OMPL's Benchmark, which a run's "memory REAL" and its memory limit use.
 std::uint64_t residentBytes(pid_t pid);

@@ -1,6 +1,6 @@
 bench_mpi_module(cli SOURCES
     command_line.cpp run_command.cpp prepared_job.cpp run_job.cpp dry_run.cpp check_job.cpp
     progress_line.cpp stop_signals.cpp import_command.cpp merge_command.cpp
-    DEPENDS bench_mpi_run bench_mpi_recorder bench_mpi_mpi)
+    DEPENDS bench_mpi_run bench_mpi_sandbox bench_mpi_recorder bench_mpi_mpi)
 # CLI11 is header-only and only command_line.cpp parses.
 target_link_libraries(bench_mpi_cli PRIVATE CLI11::CLI11)

@@ -18,6 +18,10 @@ using Clock = std::chrono::steady_clock;
 constexpr double kLatencyBudgetSeconds = 0.002;
 constexpr std::size_t kMaxTasksInFlight = 64;
 
+// How long a stopping master still stores arriving results: mpirun kills every rank about
+// a second (odls_base_sigkill_timeout) after it forwards SIGTERM.
+constexpr std::chrono::milliseconds kStopWindow{200};
+
 struct WorkerState {
     bool started = false;
     bool gone = false;  // failed, or refused

@@ -259,8 +259,7 @@ bool readsAsItsType(const std::string& type, const std::string& value) {
     return true;
 }
 
-}  // namespace
-
+// The names of the run properties bench_mpi itself records, from solve() to the database.
 const std::vector<std::string>& measuredPropertyNames() {
     // Everything runPlanner, the sandbox and the recorder write, whatever the run did.
     static const std::vector<std::string> names = [] {
@@ -293,6 +292,8 @@ const std::vector<std::string>& measuredPropertyNames() {
     }();
     return names;
 }
+
+}  // namespace
 
 void addPlannerProperties(const PropertyMap& plannerProperties, PropertyMap& properties,
                           std::string& notes) {

@@ -14,6 +14,11 @@
 namespace bench_mpi {
 namespace {
 
+// A run of the problem's first planner instance.
+RunRecord runFirstPlanner(Problem& problem, const RunRequest& request) {
+    return runPlanner(problem, PlannerRegistry::builtin(), problem.spec().planners.at(0), request);
+}
+
 double propagationStep(const Problem& problem) {
     return static_cast<const ompl::control::SpaceInformation&>(*problem.spaceInformation())
         .getPropagationStepSize();
@@ -28,8 +33,7 @@ TEST(ControlRun, RecordsTheControlPropertiesOfOmplsBenchmark) {
     request.taskId = 4;
     request.seed = 21;
     request.simplify = true;  // control paths are never simplified
-    const RunRecord run =
-        runPlanner(problem, PlannerRegistry::builtin(), experiment.planners[0], request);
+    const RunRecord run = runFirstPlanner(problem, request);
     // Spec 3.4's 13 properties, then bench_mpi's task id, seed and termination.
     const std::set<std::string> expected = {"approximate solution BOOLEAN",
                                             "correct solution BOOLEAN",
@@ -66,8 +70,7 @@ TEST(ControlRun, AnUnreachedGoalGivesAnApproximateSolution) {
     Problem problem(experiment);
     RunRequest request;
     request.timeLimit = 0.3;
-    const RunRecord run =
-        runPlanner(problem, PlannerRegistry::builtin(), experiment.planners[0], request);
+    const RunRecord run = runFirstPlanner(problem, request);
     EXPECT_EQ(run.properties.at("status ENUM"), "5");
     EXPECT_EQ(run.properties.at("solved BOOLEAN"), "0");
     EXPECT_EQ(run.properties.at("approximate solution BOOLEAN"), "1");
@@ -109,8 +112,7 @@ TEST(ControlRun, SavedPathsAreControlPathsThatCheckValid) {
         RunRequest request;
         request.timeLimit = 0.3;
         request.savePaths = SavePaths::All;
-        const RunRecord run =
-            runPlanner(problem, PlannerRegistry::builtin(), experiment.planners[0], request);
+        const RunRecord run = runFirstPlanner(problem, request);
         ASSERT_FALSE(run.pathText.empty());
         // The best control path is the shortest in time: its duration.
         EXPECT_NEAR(run.pathCost, std::stod(run.properties.at("solution length REAL")), 1e-4);
@@ -139,8 +141,7 @@ TEST(ControlRun, SavedPathStartsAtTheStartWithZeroControls) {
     RunRequest request;
     request.timeLimit = 0.3;
     request.savePaths = SavePaths::All;
-    const RunRecord run =
-        runPlanner(problem, PlannerRegistry::builtin(), experiment.planners[0], request);
+    const RunRecord run = runFirstPlanner(problem, request);
     // printAsMatrix: x y yaw, then 0 for each control and for the duration, no trailing space.
     EXPECT_EQ(run.pathText.substr(0, run.pathText.find('\n')), "-5 0 0 0 0 0");
     EXPECT_EQ(run.pathText.back(), '\n');
