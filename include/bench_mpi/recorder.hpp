@@ -40,7 +40,7 @@ struct ExperimentSummary {
 
 class JobRecorder : public ResultSink {
   public:
-    // Creates the experiments rows (their setup text arrives later, from a worker); or, when
+    // Creates the experiments rows (their setup text comes later, with recordSetup); or, when
     // the store already holds the job's (a job that resumes), takes them over, with the time
     // spent on them so far. Throws StoreError if the store's experiments are not the job's.
     JobRecorder(const Job& job, std::uint64_t jobSeed, OutputFiles files, ResultStore store);

@@ -135,7 +135,7 @@ void printSummary(const std::vector<ExperimentSummary>& experiments, const Maste
     for (const auto& log : files.logs) std::cerr << "log: " << log.string() << "\n";
 }
 
-// A job that passed its checks, with its store open and its setups recorded.
+// A job that passed its checks, with its store open and its recorder made.
 struct OpenedJob {
     std::unique_ptr<PreparedJob> prepared;
     OutputFiles files;
