@@ -44,6 +44,21 @@ RunRecord runOf(const Task& task, double pathCost = 0, std::string pathText = {}
     return run;
 }
 
+std::vector<Task> tasksOf(const TaskMatrix& matrix) {  // by id
+    std::vector<Task> tasks;
+    for (std::uint64_t id = 0; id < matrix.size(); ++id) tasks.push_back(matrix.byId(id));
+    return tasks;
+}
+
+// twoExperimentJob in a scratch folder, with its output files and its tasks.
+struct TwoExperiments {
+    test::ScratchDir dir;
+    Job job = twoExperimentJob(dir.path());
+    OutputFiles files = outputFilesFor(job, std::nullopt);
+    TaskMatrix matrix{job, 9, TaskOrder::Ompl};
+    std::vector<Task> tasks = tasksOf(matrix);
+};
+
 NodeRecord nodeNamed(const std::string& hostname) {
     NodeRecord node;
     node.hostname = hostname;
@@ -84,10 +99,8 @@ TEST(OutputFiles, FollowOmplAppNamesOrThePrefix) {
 }
 
 TEST(JobRecorder, StoresRunsWithTheirWorkerAndNodeAndWritesEveryLog) {
-    const test::ScratchDir dir;
-    const Job job = twoExperimentJob(dir.path());
-    const OutputFiles files = outputFilesFor(job, std::nullopt);
-    const TaskMatrix matrix(job, 9, TaskOrder::Ompl);
+    const TwoExperiments study;
+    const auto& [dir, job, files, matrix, tasks] = study;
     {
         JobRecorder recorder(job, 9, files, ResultStore::create(files.database));
         recorder.recordWorker(1, 100, nodeNamed("alpha"));
@@ -126,12 +139,8 @@ TEST(JobRecorder, StoresRunsWithTheirWorkerAndNodeAndWritesEveryLog) {
 
 // Workers announce in any order; the hosts are named in the order of their ranks.
 TEST(JobRecorder, NamesTheNodesInTheOrderOfTheirRanks) {
-    const test::ScratchDir dir;
-    const Job job = twoExperimentJob(dir.path());
-    const OutputFiles files = outputFilesFor(job, std::nullopt);
-    const TaskMatrix matrix(job, 9, TaskOrder::Ompl);
-    std::vector<Task> tasks;
-    for (std::uint64_t id = 0; id < matrix.size(); ++id) tasks.push_back(matrix.byId(id));
+    const TwoExperiments study;
+    const auto& [dir, job, files, matrix, tasks] = study;
     JobRecorder recorder(job, 9, files, ResultStore::create(files.database));
     recorder.recordWorker(2, 200, nodeNamed("beta"));
     recorder.recordWorker(1, 100, nodeNamed("alpha"));
@@ -146,12 +155,8 @@ TEST(JobRecorder, NamesTheNodesInTheOrderOfTheirRanks) {
 
 // A job resumed on another machine: the experiment names the nodes of both sessions.
 TEST(JobRecorder, AResumedExperimentNamesTheNodesOfEverySession) {
-    const test::ScratchDir dir;
-    const Job job = twoExperimentJob(dir.path());
-    const OutputFiles files = outputFilesFor(job, std::nullopt);
-    const TaskMatrix matrix(job, 9, TaskOrder::Ompl);
-    std::vector<Task> tasks;
-    for (std::uint64_t id = 0; id < matrix.size(); ++id) tasks.push_back(matrix.byId(id));
+    const TwoExperiments study;
+    const auto& [dir, job, files, matrix, tasks] = study;
     {
         JobRecorder first(job, 9, files, ResultStore::create(files.database));
         first.recordWorker(1, 100, nodeNamed("alpha"));
@@ -212,10 +217,8 @@ double totalTimeOf(const std::filesystem::path& db, const std::string& experimen
 
 // An experiment's totaltime is the sum of every session that worked on it.
 TEST(JobRecorder, TotalTimeSumsEverySessionOfAResumedJob) {
-    const test::ScratchDir dir;
-    const Job job = twoExperimentJob(dir.path());
-    const OutputFiles files = outputFilesFor(job, std::nullopt);
-    const TaskMatrix matrix(job, 9, TaskOrder::Ompl);
+    const TwoExperiments study;
+    const auto& [dir, job, files, matrix, tasks] = study;
     auto recordTask = [&](JobRecorder& recorder, std::uint64_t id) {
         const Task task = matrix.byId(id);
         recorder.taskStarted(task);
