@@ -11,6 +11,9 @@ source_dir=${1:-$(dirname "$0")/..}
 
 declare -A may_include=(
     [records]=""
+    [statistics]=""
+    [comparison]="statistics"
+    [sqlite]=""
     [wire]=""
     [config]=""
     [matrix]="config"
@@ -20,10 +23,11 @@ declare -A may_include=(
     [run]="config matrix geometry planners problem records"
     [sandbox]="config matrix records wire run"
     [mpi]="config matrix records wire"
-    [sqlite]="records"
     [results]="records sqlite"
+    [study]="records sqlite"
     [recorder]="config matrix records mpi results sqlite"
-    [cli]="config matrix records wire geometry problem planners run sandbox mpi sqlite results recorder"
+    [cli]="records statistics comparison sqlite config matrix geometry problem planners run sandbox
+        mpi results study recorder"
     [apps]="cli"
 )
 # Headers that are part of a module: the planner plugin interface is the planners'; the
@@ -38,12 +42,13 @@ for folder in "$source_dir"/src/*/; do
         status=1
         continue
     fi
+    allowed=" $(echo ${may_include[$module]}) "  # one line, spaces around each name
     files=("$folder"*)
     [[ -f $source_dir/include/bench_mpi/$module.hpp ]] && files+=("$source_dir/include/bench_mpi/$module.hpp")
     while IFS=: read -r file line included; do
         [[ $included == "$module" || ${part_of[$included]:-} == all ]] && continue
         [[ ${part_of[$included]:-} == "$module" ]] && continue
-        if [[ " ${may_include[$module]} " != *" $included "* ]]; then
+        if [[ $allowed != *" $included "* ]]; then
             echo "${file#"$source_dir"/}:$line: $module includes bench_mpi/$included.hpp, not below it"
             status=1
         fi

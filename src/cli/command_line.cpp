@@ -32,7 +32,7 @@ class HelpFormatter : public CLI::Formatter {
 
 // bench_mpi's command tree, each option bound to its field of one CommandLine. The top-level
 // command is the run (with --dry-run, --list-planners and --version as its other modes);
-// check, import and merge are subcommands.
+// check, import, merge, summary and compare are subcommands.
 class CommandParser {
   public:
     explicit CommandParser(CommandLine& commandLine);
@@ -52,10 +52,15 @@ class CommandParser {
     CLI::App* addDatabaseCommand(const std::string& name, const std::string& description,
                                  const std::string& inputs, const std::string& inputsHelp,
                                  const std::string& footer);
+    void addSummary();
+    void addCompare();
     void setJob(const std::string& job) { commandLine_.jobFile = job; }
     void setVerbose() { commandLine_.verbose = true; }
+    void setDatabase(const std::string& database) { commandLine_.database = database; }
 
-    std::array<const CLI::App*, 4> allCommands() const { return {&app_, check_, import_, merge_}; }
+    std::array<const CLI::App*, 6> allCommands() const {
+        return {&app_, check_, import_, merge_, summary_, compare_};
+    }
     // The subcommand given, else the top-level command.
     const CLI::App& commandGiven() const;
     std::string commandName(const CLI::App& command) const;
@@ -71,6 +76,8 @@ class CommandParser {
     CLI::App* check_ = nullptr;
     CLI::App* import_ = nullptr;
     CLI::App* merge_ = nullptr;
+    CLI::App* summary_ = nullptr;
+    CLI::App* compare_ = nullptr;
     CLI::Option* jobOfRun_ = nullptr;
     CLI::Option* dryRun_ = nullptr;
     CLI::Option* listPlanners_ = nullptr;
@@ -102,6 +109,8 @@ CommandParser::CommandParser(CommandLine& commandLine) : commandLine_(commandLin
     merge_ = addDatabaseCommand(
         "merge", "add bench_mpi databases to a database", "OTHER.db", "the databases to add",
         "Exit status: 0 done; 1 a database could not be read or written; 2 a usage error.");
+    addSummary();
+    addCompare();
     app_.require_subcommand(0, 1);
 }
 
@@ -111,7 +120,7 @@ void CommandParser::addRunOptions() {
         "Usage: bench_mpi [OPTIONS] JOB.cfg\n"
         "       bench_mpi --dry-run [--plugin LIB.so]... JOB.cfg\n"
         "       bench_mpi --list-planners [--plugin LIB.so]...\n"
-        "       bench_mpi check|import|merge ...  (see bench_mpi SUBCOMMAND --help)\n");
+        "       bench_mpi SUBCOMMAND ...  (the subcommands below; bench_mpi SUBCOMMAND --help)\n");
     app_.footer(
         "Exit status: 0 done; 1 the run failed at run time (the message says why; the\n"
         "database keeps every run stored before); 2 a usage or job error (nothing written);\n"
@@ -208,6 +217,47 @@ CLI::App* CommandParser::addDatabaseCommand(const std::string& name, const std::
     return command;
 }
 
+void CommandParser::addSummary() {
+    summary_ = app_.add_subcommand(
+        "summary", "print per experiment and planner: runs, solved, median time, endings");
+    formatter_->setUsage(summary_, "Usage: bench_mpi summary DB [--experiment NAME]\n");
+    summary_->footer(
+        "Reads any database of OMPL's schema (a running job's too), read-only.\n"
+        "Exit status: 0 done; 1 the database could not be read; 2 a usage error or no\n"
+        "experiment of that name.");
+    summary_
+        ->add_option_function<std::string>(
+            "DB", [this](const std::string& database) { setDatabase(database); }, "the database")
+        ->type_name("");
+    summary_
+        ->add_option_function<std::string>(
+            "--experiment", [this](const std::string& name) { commandLine_.experiment = name; },
+            "only the experiments of this name")
+        ->type_name("NAME")
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+}
+
+void CommandParser::addCompare() {
+    compare_ = app_.add_subcommand("compare", "what changed significantly between two studies");
+    formatter_->setUsage(compare_, "Usage: bench_mpi compare BASE.db NEW.db\n");
+    compare_->footer(
+        "Matches experiments and planners by name; per pair: success (Fisher's exact test),\n"
+        "median time and final cost (Mann-Whitney U, Vargha-Delaney A12), Holm-corrected per\n"
+        "experiment and measure (docs/statistics.md).\n"
+        "Exit status: 0 no significant regression; 1 something got significantly worse;\n"
+        "2 a usage error, a database that cannot be read, or nothing in common.");
+    compare_
+        ->add_option_function<std::string>(
+            "BASE.db", [this](const std::string& database) { setDatabase(database); },
+            "the study before")
+        ->type_name("");
+    compare_
+        ->add_option_function<std::string>(
+            "NEW.db", [this](const std::string& next) { commandLine_.inputs = {next}; },
+            "the study after")
+        ->type_name("");
+}
+
 void CommandParser::parse(const std::vector<std::string>& arguments) {
     try {
         // CLI11 takes the arguments in reverse order.
@@ -227,7 +277,7 @@ void CommandParser::parse(const std::vector<std::string>& arguments) {
 }
 
 const CLI::App& CommandParser::commandGiven() const {
-    for (const CLI::App* subcommand : {check_, import_, merge_})
+    for (const CLI::App* subcommand : {check_, import_, merge_, summary_, compare_})
         if (subcommand->parsed()) return *subcommand;
     return app_;
 }
@@ -273,6 +323,17 @@ void CommandParser::rejectTopLevelArguments(const CLI::App& subcommand) const {
 
 void CommandParser::chooseCommand() {
     const CLI::App& command = commandGiven();
+    if (&command == summary_) {
+        commandLine_.command = Command::Summary;
+        if (commandLine_.database.empty()) throw usageError(command, "'summary' needs a database");
+        return;
+    }
+    if (&command == compare_) {
+        commandLine_.command = Command::Compare;
+        if (commandLine_.database.empty() || commandLine_.inputs.empty())
+            throw usageError(command, "'compare' needs two databases, BASE.db and NEW.db");
+        return;
+    }
     if (&command == import_ || &command == merge_) {
         commandLine_.command = &command == import_ ? Command::Import : Command::Merge;
         if (commandLine_.database.empty() || commandLine_.inputs.empty())

@@ -204,6 +204,7 @@ class Farm {
         } catch (const std::exception& e) {
             return stopOnFailure(e.what());
         }
+        printJobSummary(opened_.files.database);
         printSummary(summaries, report_, ownProcess, opened_.files);
         if (!report_.stopped) return {0, false};
         std::cerr << "bench_mpi: stopped by signal " << stopSignals_->signal() << ": "

@@ -31,3 +31,7 @@ add_executable(perf_master_scale master_scale.cpp)
 target_link_libraries(perf_master_scale PRIVATE bench_mpi_recorder bench_mpi_wire bench_mpi_warnings)
 # Its stub worker speaks the farm's protocol.
 target_include_directories(perf_master_scale PRIVATE ${PROJECT_SOURCE_DIR}/src/mpi)
+
+add_executable(perf_study_read_speed study_read_speed.cpp)
+target_link_libraries(perf_study_read_speed PRIVATE bench_mpi_study bench_mpi_results
+    bench_mpi_generated_log bench_mpi_warnings)
