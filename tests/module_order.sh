@@ -24,10 +24,12 @@ declare -A may_include=(
     [sandbox]="config matrix records wire run"
     [mpi]="config matrix records wire"
     [results]="records sqlite"
+    [ompl_log]="records sqlite results"
+    [merge]="records sqlite results"
     [study]="records sqlite"
-    [recorder]="config matrix records mpi results sqlite"
+    [recorder]="config matrix records mpi results ompl_log sqlite"
     [cli]="records statistics comparison sqlite config matrix geometry problem planners run sandbox
-        mpi results study recorder"
+        mpi results ompl_log merge study recorder"
     [apps]="cli"
 )
 # Headers that are part of a module: the planner plugin interface is the planners'; the

@@ -218,8 +218,8 @@ CLI::App* CommandParser::addDatabaseCommand(const std::string& name, const std::
 }
 
 void CommandParser::addSummary() {
-    summary_ = app_.add_subcommand(
-        "summary", "print per experiment and planner: runs, solved, median time, endings");
+    summary_ = app_.add_subcommand("summary",
+                                   "print per planner: runs, solved, median time, how runs ended");
     formatter_->setUsage(summary_, "Usage: bench_mpi summary DB [--experiment NAME]\n");
     summary_->footer(
         "Reads any database of OMPL's schema (a running job's too), read-only.\n"
