@@ -45,9 +45,6 @@ struct RunRequest {
 void addPlannerProperties(const PropertyMap& plannerProperties, PropertyMap& properties,
                           std::string& notes);
 
-// The names of the run properties bench_mpi itself records, from solve() to the database.
-const std::vector<std::string>& measuredPropertyNames();
-
 // The resident set of a process in bytes (/proc/<pid>/statm), 0 if it is gone: the memory
 // measure of OMPL's Benchmark, which a run's "memory REAL" and its memory limit use.
 std::uint64_t residentBytes(pid_t pid);
@@ -86,6 +83,19 @@ class TaskRunner {
     const Job& job_;
     const PlannerRegistry& registry_;
     std::map<std::uint32_t, std::unique_ptr<Problem>> problems_;
+};
+
+// A worker's runs of one job in its own process (--in-process: no sandbox, no hard limits):
+// the job parsed from what the master sent, its planners (with their plugins) and a TaskRunner.
+class InProcessRuns {
+  public:
+    explicit InProcessRuns(const JobSource& job);
+    RunRecord run(const Task& task) { return runner_.run(task); }
+
+  private:
+    Job job_;
+    PlannerRegistry registry_;
+    TaskRunner runner_;
 };
 
 }  // namespace bench_mpi

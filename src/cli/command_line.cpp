@@ -44,6 +44,24 @@ class CommandParser {
     std::string topLevelHelp() const { return app_.help(); }
 
   private:
+    // The top-level command: the run's job and options, then its flags and other modes.
+    void addRunOptions();
+    void addRunFlags();
+    void addCheck();
+    // import and merge: DB, then the files that go into it.
+    CLI::App* addDatabaseCommand(const std::string& name, const std::string& description,
+                                 const std::string& inputs, const std::string& inputsHelp,
+                                 const std::string& footer);
+    void addSummary();
+    void addCompare();
+    void addReport();
+    void setJob(const std::string& job) { commandLine_.jobFile = job; }
+    void setVerbose() { commandLine_.verbose = true; }
+    void setDatabase(const std::string& database) { commandLine_.database = database; }
+    void setInputs(const std::vector<std::string>& files) {
+        commandLine_.inputs.assign(files.begin(), files.end());
+    }
+
     std::array<const CLI::App*, 7> allCommands() const {
         return {&app_, check_, import_, merge_, summary_, compare_, report_};
     }
@@ -86,9 +104,23 @@ CommandParser::CommandParser(CommandLine& commandLine) : commandLine_(commandLin
     app_.allow_extras();
     // --verbose=false would otherwise be taken as --verbose.
     app_.option_defaults()->disable_flag_override();
-    auto setJob = [this](const std::string& job) { commandLine_.jobFile = job; };
-    auto setVerbose = [this](std::int64_t) { commandLine_.verbose = true; };
+    addRunOptions();
+    addRunFlags();
+    addCheck();
+    import_ = addDatabaseCommand(
+        "import", "add OMPL benchmark logs to a database", "LOG", "the logs to add",
+        "Exit status: 0 done; 1 the database could not be written; 2 a usage error or a\n"
+        "malformed log (the logs before it are kept).");
+    merge_ = addDatabaseCommand(
+        "merge", "add bench_mpi databases to a database", "OTHER.db", "the databases to add",
+        "Exit status: 0 done; 1 a database could not be read or written; 2 a usage error.");
+    addSummary();
+    addCompare();
+    addReport();
+    app_.require_subcommand(0, 1);
+}
 
+void CommandParser::addRunOptions() {
     formatter_->setUsage(
         &app_,
         "Usage: bench_mpi [OPTIONS] JOB.cfg\n"
@@ -100,7 +132,9 @@ CommandParser::CommandParser(CommandLine& commandLine) : commandLine_(commandLin
         "database keeps every run stored before); 2 a usage or job error (nothing written);\n"
         "3 stopped by a signal before the job was done (go on with --resume).");
     jobOfRun_ =
-        app_.add_option_function<std::string>("JOB.cfg", setJob, "the job to run")->type_name("");
+        app_.add_option_function<std::string>(
+                "JOB.cfg", [this](const std::string& job) { setJob(job); }, "the job to run")
+            ->type_name("");
     app_.add_option_function<std::string>(
             "--out", [this](const std::string& prefix) { commandLine_.outPrefix = prefix; },
             "write PREFIX.db and PREFIX.log instead of next to the job")
@@ -130,7 +164,11 @@ CommandParser::CommandParser(CommandLine& commandLine) : commandLine_(commandLin
         ->type_name("LIB.so")
         // One library per --plugin: the word after it is the job, not another library.
         ->allow_extra_args(false);
-    app_.add_flag_function("--verbose", setVerbose, "show OMPL's own messages");
+}
+
+void CommandParser::addRunFlags() {
+    app_.add_flag_function(
+        "--verbose", [this](std::int64_t) { setVerbose(); }, "show OMPL's own messages");
     app_.add_flag_function(
         "--resume", [this](std::int64_t) { commandLine_.resume = true; },
         "go on with a stopped job: run the tasks its database lacks");
@@ -142,42 +180,46 @@ CommandParser::CommandParser(CommandLine& commandLine) : commandLine_(commandLin
         app_.add_flag("--dry-run", "print the experiment x planner x run matrix, run nothing");
     listPlanners_ = app_.add_flag("--list-planners", "print the planner names a job can use");
     version_ = app_.add_flag("--version", "print the versions of bench_mpi and OMPL");
+}
 
+void CommandParser::addCheck() {
     check_ = app_.add_subcommand("check", "check the problem of a job (and a .path file)");
     formatter_->setUsage(check_, "Usage: bench_mpi check JOB.cfg [--path FILE] [--verbose]\n");
     check_->footer("Exit status: 0 valid; 1 invalid states or motions; 2 a usage or job error.");
-    check_->add_option_function<std::string>("JOB.cfg", setJob, "the job to check")->type_name("");
+    check_
+        ->add_option_function<std::string>(
+            "JOB.cfg", [this](const std::string& job) { setJob(job); }, "the job to check")
+        ->type_name("");
     check_
         ->add_option_function<std::string>(
             "--path", [this](const std::string& path) { commandLine_.pathFile = path; },
             "also check every state and motion of an OMPL.app .path file")
         ->type_name("FILE")
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
-    check_->add_flag_function("--verbose", setVerbose, "show OMPL's own messages");
+    check_->add_flag_function(
+        "--verbose", [this](std::int64_t) { setVerbose(); }, "show OMPL's own messages");
+}
 
-    auto setDatabase = [this](const std::string& database) { commandLine_.database = database; };
-    auto setInputs = [this](const std::vector<std::string>& inputs) {
-        commandLine_.inputs.assign(inputs.begin(), inputs.end());
-    };
-    import_ = app_.add_subcommand("import", "add OMPL benchmark logs to a database");
-    formatter_->setUsage(import_, "Usage: bench_mpi import DB LOG...\n");
-    import_->footer(
-        "Exit status: 0 done; 1 the database could not be written; 2 a usage error or a\n"
-        "malformed log (the logs before it are kept).");
-    import_->add_option_function<std::string>("DB", setDatabase, "the database, created if missing")
+CLI::App* CommandParser::addDatabaseCommand(const std::string& name, const std::string& description,
+                                            const std::string& inputs,
+                                            const std::string& inputsHelp,
+                                            const std::string& footer) {
+    CLI::App* command = app_.add_subcommand(name, description);
+    formatter_->setUsage(command, "Usage: bench_mpi " + name + " DB " + inputs + "...\n");
+    command->footer(footer);
+    command
+        ->add_option_function<std::string>(
+            "DB", [this](const std::string& database) { commandLine_.database = database; },
+            "the database, created if missing")
         ->type_name("");
-    import_->add_option_function<std::vector<std::string>>("LOG", setInputs, "the logs to add")
+    command
+        ->add_option_function<std::vector<std::string>>(
+            inputs, [this](const std::vector<std::string>& files) { setInputs(files); }, inputsHelp)
         ->type_name("");
-    merge_ = app_.add_subcommand("merge", "add bench_mpi databases to a database");
-    formatter_->setUsage(merge_, "Usage: bench_mpi merge DB OTHER.db...\n");
-    merge_->footer(
-        "Exit status: 0 done; 1 a database could not be read or written; 2 a usage error.");
-    merge_->add_option_function<std::string>("DB", setDatabase, "the database, created if missing")
-        ->type_name("");
-    merge_
-        ->add_option_function<std::vector<std::string>>("OTHER.db", setInputs,
-                                                        "the databases to add")
-        ->type_name("");
+    return command;
+}
+
+void CommandParser::addSummary() {
     summary_ = app_.add_subcommand("summary",
                                    "print per planner: runs, solved, median time, how runs ended");
     formatter_->setUsage(summary_, "Usage: bench_mpi summary DB [--experiment NAME]\n");
@@ -185,13 +227,19 @@ CommandParser::CommandParser(CommandLine& commandLine) : commandLine_(commandLin
         "Reads any database of OMPL's schema (a running job's too), read-only.\n"
         "Exit status: 0 done; 1 the database could not be read; 2 a usage error or no\n"
         "experiment of that name.");
-    summary_->add_option_function<std::string>("DB", setDatabase, "the database")->type_name("");
+    summary_
+        ->add_option_function<std::string>(
+            "DB", [this](const std::string& database) { setDatabase(database); }, "the database")
+        ->type_name("");
     summary_
         ->add_option_function<std::string>(
             "--experiment", [this](const std::string& name) { commandLine_.experiment = name; },
             "only the experiments of this name")
         ->type_name("NAME")
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+}
+
+void CommandParser::addCompare() {
     compare_ = app_.add_subcommand("compare", "what changed significantly between two studies");
     formatter_->setUsage(compare_, "Usage: bench_mpi compare BASE.db NEW.db\n");
     compare_->footer(
@@ -200,20 +248,29 @@ CommandParser::CommandParser(CommandLine& commandLine) : commandLine_(commandLin
         "experiment and measure (docs/statistics.md).\n"
         "Exit status: 0 no significant regression; 1 something got significantly worse;\n"
         "2 a usage error, a database that cannot be read, or nothing in common.");
-    compare_->add_option_function<std::string>("BASE.db", setDatabase, "the study before")
+    compare_
+        ->add_option_function<std::string>(
+            "BASE.db", [this](const std::string& database) { setDatabase(database); },
+            "the study before")
         ->type_name("");
     compare_
         ->add_option_function<std::string>(
             "NEW.db", [this](const std::string& next) { commandLine_.inputs = {next}; },
             "the study after")
         ->type_name("");
+}
+
+void CommandParser::addReport() {
     report_ = app_.add_subcommand("report", "write one HTML page of databases' results");
     formatter_->setUsage(report_, "Usage: bench_mpi report DB... [-o FILE.html]\n");
     report_->footer(
         "The page opens from file:// in a browser, with no server and no network.\n"
         "Exit status: 0 done; 1 a database could not be read or the page not written;\n"
         "2 a usage error.");
-    report_->add_option_function<std::vector<std::string>>("DB", setInputs, "the databases")
+    report_
+        ->add_option_function<std::vector<std::string>>(
+            "DB", [this](const std::vector<std::string>& files) { setInputs(files); },
+            "the databases")
         ->type_name("");
     report_
         ->add_option_function<std::string>(
@@ -221,7 +278,6 @@ CommandParser::CommandParser(CommandLine& commandLine) : commandLine_(commandLin
             "the page to write (default: next to the first database, .html)")
         ->type_name("FILE.html")
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
-    app_.require_subcommand(0, 1);
 }
 
 void CommandParser::parse(const std::vector<std::string>& arguments) {

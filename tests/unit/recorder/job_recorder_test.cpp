@@ -46,6 +46,21 @@ RunRecord runOf(const Task& task, double pathCost = 0, std::string pathText = {}
     return run;
 }
 
+std::vector<Task> tasksOf(const TaskMatrix& matrix) {  // by id
+    std::vector<Task> tasks;
+    for (std::uint64_t id = 0; id < matrix.size(); ++id) tasks.push_back(matrix.byId(id));
+    return tasks;
+}
+
+// twoExperimentJob in a scratch folder, with its output files and its tasks.
+struct TwoExperiments {
+    test::ScratchDir dir;
+    Job job = twoExperimentJob(dir.path());
+    OutputFiles files = outputFilesFor(job, std::nullopt);
+    TaskMatrix matrix{job, 9, TaskOrder::Ompl};
+    std::vector<Task> tasks = tasksOf(matrix);
+};
+
 NodeRecord nodeNamed(const std::string& hostname) {
     NodeRecord node;
     node.hostname = hostname;
@@ -68,10 +83,8 @@ TEST(OutputFiles, FollowOmplAppNamesOrThePrefix) {
 }
 
 TEST(JobRecorder, StoresRunsWithTheirWorkerAndNodeAndWritesEveryLog) {
-    const test::ScratchDir dir;
-    const Job job = twoExperimentJob(dir.path());
-    const OutputFiles files = outputFilesFor(job, std::nullopt);
-    const TaskMatrix matrix(job, 9, TaskOrder::Ompl);
+    const TwoExperiments study;
+    const auto& [dir, job, files, matrix, tasks] = study;
     {
         JobRecorder recorder(job, 9, files, ResultStore::create(files.database));
         recorder.recordWorker(1, 100, nodeNamed("alpha"));
@@ -110,12 +123,8 @@ TEST(JobRecorder, StoresRunsWithTheirWorkerAndNodeAndWritesEveryLog) {
 
 // Workers announce in any order; the hosts are named in the order of their ranks.
 TEST(JobRecorder, NamesTheNodesInTheOrderOfTheirRanks) {
-    const test::ScratchDir dir;
-    const Job job = twoExperimentJob(dir.path());
-    const OutputFiles files = outputFilesFor(job, std::nullopt);
-    const TaskMatrix matrix(job, 9, TaskOrder::Ompl);
-    std::vector<Task> tasks;
-    for (std::uint64_t id = 0; id < matrix.size(); ++id) tasks.push_back(matrix.byId(id));
+    const TwoExperiments study;
+    const auto& [dir, job, files, matrix, tasks] = study;
     JobRecorder recorder(job, 9, files, ResultStore::create(files.database));
     recorder.recordWorker(2, 200, nodeNamed("beta"));
     recorder.recordWorker(1, 100, nodeNamed("alpha"));
@@ -130,12 +139,8 @@ TEST(JobRecorder, NamesTheNodesInTheOrderOfTheirRanks) {
 
 // A job resumed on another machine: the experiment names the nodes of both sessions.
 TEST(JobRecorder, AResumedExperimentNamesTheNodesOfEverySession) {
-    const test::ScratchDir dir;
-    const Job job = twoExperimentJob(dir.path());
-    const OutputFiles files = outputFilesFor(job, std::nullopt);
-    const TaskMatrix matrix(job, 9, TaskOrder::Ompl);
-    std::vector<Task> tasks;
-    for (std::uint64_t id = 0; id < matrix.size(); ++id) tasks.push_back(matrix.byId(id));
+    const TwoExperiments study;
+    const auto& [dir, job, files, matrix, tasks] = study;
     {
         JobRecorder first(job, 9, files, ResultStore::create(files.database));
         first.recordWorker(1, 100, nodeNamed("alpha"));
@@ -196,10 +201,8 @@ double totalTimeOf(const std::filesystem::path& db, const std::string& experimen
 
 // An experiment's totaltime is the sum of every session that worked on it.
 TEST(JobRecorder, TotalTimeSumsEverySessionOfAResumedJob) {
-    const test::ScratchDir dir;
-    const Job job = twoExperimentJob(dir.path());
-    const OutputFiles files = outputFilesFor(job, std::nullopt);
-    const TaskMatrix matrix(job, 9, TaskOrder::Ompl);
+    const TwoExperiments study;
+    const auto& [dir, job, files, matrix, tasks] = study;
     auto recordTask = [&](JobRecorder& recorder, std::uint64_t id) {
         const Task task = matrix.byId(id);
         recorder.taskStarted(task);
@@ -273,6 +276,35 @@ TEST(JobRecorder, AStoppedJobKeepsItsReasonUntilItRunsAgain) {
     recorder.setJobState("running");
     EXPECT_EQ(query(files.database, "SELECT key, value FROM bench_job WHERE key LIKE 'st%'"),
               "state|running\n");
+}
+
+// As the farm's sink, the recorder tells a run the store refuses (the worker's fault) from a
+// store that cannot go on, and stores nothing of either.
+TEST(JobRecorder, TellsTheFarmARefusedRunFromAFailedStore) {
+    const test::ScratchDir dir;
+    const Job job = twoExperimentJob(dir.path(), SavePaths::All);
+    OutputFiles files = outputFilesFor(job, std::nullopt);
+    files.pathsDir = dir.path() / "a file, not a folder";
+    std::ofstream(files.pathsDir) << "x";
+    const TaskMatrix matrix(job, 9, TaskOrder::Ompl);
+    JobRecorder recorder(job, 9, files, ResultStore::create(files.database));
+    recorder.recordWorker(1, 1, nodeNamed("alpha"));
+    recorder.recordSetup(setupOf(0));
+    const Task task = matrix.byId(0);
+    RunRecord untyped = runOf(task);
+    untyped.properties["untyped"] = "1";
+    EXPECT_THROW(recorder.recordRun(task, untyped, 1), RunRefused);
+    try {
+        recorder.recordRun(task, runOf(task, 1, "1 2 3\n"), 1);
+        ADD_FAILURE() << "a path that cannot be written was taken";
+    } catch (const RunRefused& e) {
+        ADD_FAILURE() << "refused: " << e.what();
+    } catch (const SinkError& e) {
+        EXPECT_NE(std::string(e.what()).find("cannot write " + files.pathsDir.string()),
+                  std::string::npos)
+            << e.what();
+    }
+    EXPECT_EQ(recorder.storedTasks(matrix.size()).count, 0u);
 }
 
 }  // namespace
