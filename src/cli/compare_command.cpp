@@ -1,6 +1,5 @@
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <iostream>
 #include <iterator>
 #include <map>
@@ -9,6 +8,7 @@
 #include "bench_mpi/comparison.hpp"
 #include "bench_mpi/study.hpp"
 #include "commands.hpp"
+#include "table.hpp"
 
 namespace bench_mpi {
 namespace {
@@ -112,14 +112,6 @@ StudySamples readSamples(const Study& study) {
     return read;
 }
 
-std::string formatted(const char* format, double value) {
-    char text[32];
-    std::snprintf(text, sizeof text, format, value);
-    return text;
-}
-
-std::string number(double value) { return formatted("%.4g", value); }
-std::string percent(double fraction) { return formatted("%.1f%%", 100 * fraction); }
 std::string pValue(double p) { return formatted("%.3g", p); }
 
 std::string successText(std::uint64_t solved, std::uint64_t runs,
@@ -143,38 +135,7 @@ std::string medianText(const std::optional<MedianEstimate>& median) {
     return text;
 }
 
-// Rows of cells printed with each column as wide as its widest cell.
-class Table {
-  public:
-    void add(std::vector<std::string> row) { rows_.push_back(std::move(row)); }
-    void print(std::ostream& out) const {
-        std::vector<std::size_t> widths;
-        for (const auto& row : rows_) {
-            widths.resize(std::max(widths.size(), row.size()));
-            for (std::size_t i = 0; i < row.size(); ++i) {
-                widths[i] = std::max(widths[i], row[i].size());
-            }
-        }
-        for (const auto& row : rows_) {
-            std::string line = " ";
-            for (std::size_t i = 0; i < row.size(); ++i) {
-                line += " " + row[i];
-                if (i + 1 < row.size()) {
-                    line += std::string(widths[i] - row[i].size() + 1, ' ');
-                }
-            }
-            while (!line.empty() && line.back() == ' ') {
-                line.pop_back();
-            }
-            out << line << "\n";
-        }
-    }
-
-  private:
-    std::vector<std::vector<std::string>> rows_;
-};
-
-void addValueRow(Table& table, const std::string& planner, const std::string& measure,
+void addValueRow(TableRows& table, const std::string& planner, const std::string& measure,
                  const ValueChange& change) {
     std::string ratio = "-";
     if (change.base && change.candidate && change.base->median != 0) {
@@ -189,20 +150,21 @@ void addValueRow(Table& table, const std::string& planner, const std::string& me
         p = pValue(change.test->pValue);
         adjusted = pValue(change.adjustedPValue);
     }
-    table.add({planner, measure, medianText(change.base), medianText(change.candidate), ratio, test,
-               p, adjusted, verdictName(change.verdict)});
+    table.push_back({planner, measure, medianText(change.base), medianText(change.candidate), ratio,
+                     test, p, adjusted, verdictName(change.verdict)});
 }
 
 void printChanges(const std::vector<PlannerChange>& changes,
                   const std::map<std::string, std::string>& displayNames) {
-    std::map<std::string, Table> tables;
+    std::map<std::string, TableRows> tables;
     std::vector<std::string> experiments;
     for (const PlannerChange& change : changes) {
         auto [where, added] = tables.try_emplace(change.experiment);
-        Table& table = where->second;
+        TableRows& table = where->second;
         if (added) {
             experiments.push_back(change.experiment);
-            table.add({"planner", "measure", "base", "new", "change", "test", "p", "Holm p", ""});
+            table.push_back(
+                {"planner", "measure", "base", "new", "change", "test", "p", "Holm p", ""});
         }
         const std::string& planner = displayNames.at(change.planner);
         if (change.success) {
@@ -211,10 +173,11 @@ void printChanges(const std::vector<PlannerChange>& changes,
                 100 *
                 (static_cast<double>(s.candidateSolved) / static_cast<double>(s.candidateRuns) -
                  static_cast<double>(s.baseSolved) / static_cast<double>(s.baseRuns));
-            table.add({planner, "solved", successText(s.baseSolved, s.baseRuns, s.baseInterval),
-                       successText(s.candidateSolved, s.candidateRuns, s.candidateInterval),
-                       formatted("%+.1f pt", points), "Fisher", pValue(s.pValue),
-                       pValue(s.adjustedPValue), verdictName(s.verdict)});
+            table.push_back({planner, "solved",
+                             successText(s.baseSolved, s.baseRuns, s.baseInterval),
+                             successText(s.candidateSolved, s.candidateRuns, s.candidateInterval),
+                             formatted("%+.1f pt", points), "Fisher", pValue(s.pValue),
+                             pValue(s.adjustedPValue), verdictName(s.verdict)});
         }
         addValueRow(table, change.success ? "" : planner, "median time", change.time);
         if (change.finalCost) {
@@ -223,7 +186,7 @@ void printChanges(const std::vector<PlannerChange>& changes,
     }
     for (const std::string& experiment : experiments) {
         std::cout << "\nexperiment " << experiment << "\n";
-        tables.at(experiment).print(std::cout);
+        printTable(tables.at(experiment), ColumnAlignment::kLeft, std::cout);
     }
 }
 

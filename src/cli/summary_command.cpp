@@ -3,25 +3,16 @@
 // time (with its distribution-free 95% interval), how the runs ended and, for optimizing
 // planners, the best cost at the end.
 
-#include <cstdio>
 #include <iostream>
 
 #include "bench_mpi/statistics.hpp"
 #include "bench_mpi/study.hpp"
 #include "commands.hpp"
+#include "table.hpp"
 
 namespace bench_mpi {
 
 namespace {
-
-std::string formatted(const char* format, double value) {
-    char text[64];
-    std::snprintf(text, sizeof text, format, value);
-    return text;
-}
-
-std::string number(double value) { return formatted("%.4g", value); }
-std::string percent(double fraction) { return formatted("%.1f", 100 * fraction) + "%"; }
 
 std::string interval(const std::optional<Interval>& bounds, std::string (*format)(double)) {
     if (!bounds) return "-";
@@ -32,25 +23,6 @@ std::uint64_t countOf(const Distribution& distribution, std::int64_t value) {
     for (const ValueCount& count : distribution.counts)
         if (count.value == value) return count.count;
     return 0;
-}
-
-// One table, columns padded to their widest cell; the first column left-aligned.
-void printTable(const std::vector<std::vector<std::string>>& rows, std::ostream& out) {
-    std::vector<std::size_t> widths;
-    for (const auto& row : rows)
-        for (std::size_t i = 0; i < row.size(); ++i) {
-            if (widths.size() <= i) widths.push_back(0);
-            widths[i] = std::max(widths[i], row[i].size());
-        }
-    for (const auto& row : rows) {
-        std::string line = " ";
-        for (std::size_t i = 0; i < row.size(); ++i) {
-            const std::string padding(widths[i] - row[i].size(), ' ');
-            const bool last = i + 1 == row.size();
-            line += "  " + (i == 0 || last ? row[i] + (last ? "" : padding) : padding + row[i]);
-        }
-        out << line << "\n";
-    }
 }
 
 // Column indexes of the attributes runGroups reads for the summary.
@@ -131,7 +103,7 @@ void printStudySummary(const Study& study, std::ostream& out,
         rows[0].push_back("how runs ended");
         for (const RunGroup* group : ofExperiment)
             rows.push_back(plannerRow(study, *group, columns, withCost));
-        printTable(rows, out);
+        printTable(rows, ColumnAlignment::kInnerToRight, out);
     }
 }
 
