@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <fstream>
 
 #include "bench_mpi/merge.hpp"
@@ -262,6 +263,21 @@ TEST(StudyReader, ReadsAnImportedMoveItLog) {
     EXPECT_EQ(countOf(groups[0].attributes[1].counts, "false"), 1u);
     EXPECT_EQ(countOf(groups[0].endings, "not recorded"), 3u);  // MoveIt records no status
     EXPECT_EQ(groups[1].runs, 2u);
+
+    // Kaplan-Meier reads runTimes: total_time, in run id order, each with its solved.
+    const auto times = study.runTimes();
+    ASSERT_EQ(times.size(), 2u);
+    const auto rrt = std::find_if(times.begin(), times.end(), [&](const RunTimes& t) {
+        return study.planners()[t.planner].displayName == "OMPL_RRTkConfigDefault";
+    });
+    ASSERT_NE(rrt, times.end());
+    ASSERT_EQ(rrt->runs.size(), 3u);
+    EXPECT_EQ(rrt->runs[0].time, 0.104471);
+    EXPECT_TRUE(rrt->runs[0].solved);
+    EXPECT_EQ(rrt->runs[1].time, 5.0018539428710938);
+    EXPECT_FALSE(rrt->runs[1].solved);
+    EXPECT_EQ(rrt->runs[2].time, 0.088849999999999998);
+    EXPECT_TRUE(rrt->runs[2].solved);
 }
 
 TEST(StudyReader, ReadsAMergedDatabaseOfBenchMpiRunsAndALog) {
