@@ -15,7 +15,7 @@ namespace bench_mpi {
 
 // One planner in one experiment of one study.
 struct PlannerSample {
-    std::uint64_t runs = 0;
+    std::uint64_t runs = 0;               // the runs with a `solved` value: the success rate's n
     std::optional<std::uint64_t> solved;  // none: the database has no `solved`
     std::vector<double> times;            // one per run that has a time
     std::vector<double> finalCosts;       // one per run that ended with a finite best cost

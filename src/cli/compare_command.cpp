@@ -85,10 +85,10 @@ StudySamples readSamples(const Study& study) {
             read.order.push_back(key);
             read.displayNames[planner.name] = planner.displayName;
         }
-        sample.runs += group.runs;
         auto attribute = group.attributes.begin();
         if (solved != nullptr) {
-            // A run without a value did not solve.
+            // A run without a value is left out, as summary leaves it out.
+            sample.runs += group.runs - attribute->missing;
             std::uint64_t yes = 0;
             for (const ValueCount& count : (attribute++)->counts) {
                 yes += count.value == 1 ? count.count : 0;

@@ -87,6 +87,13 @@ expect_row "median time 0.55 [0.2, 0.9] 0.55 [0.2, 0.9] x1 A12 0.5 negligible, U
 expect_row "final cost 5.5 [2, 9] 15.5 [12, 19] x2.818 A12 1 large, U asymptotic 0.000183 0.000365 WORSE"
 expect_row "final cost 6.5 [3, 10] 0.55 [0.2, 0.9] x0.08462 A12 0 large, U asymptotic 0.000183 0.000365 better"
 expect_output "A significant regression: exit status 1."
+# A run without a solved value is left out of the rate, as summary does: RRT's five unsolved
+# runs of new with solved NULL leave 5/5, Wilson [56.6%, 100%]; Fisher on [[10, 0], [5, 0]]: p = 1.
+cp "$SCRATCH/new.db" "$SCRATCH/unknown.db"
+sqlite3 "$SCRATCH/unknown.db" "UPDATE runs SET solved = NULL WHERE solved = 0 AND plannerid IN
+    (SELECT id FROM plannerConfigs WHERE name = 'geometric_RRT')"
+expect_exit 1 "$BENCH_MPI" compare "$SCRATCH/base.db" "$SCRATCH/unknown.db"
+expect_row "RRT solved 10/10 100.0% [72.2%, 100.0%] 5/5 100.0% [56.6%, 100.0%] +0.0 pt Fisher 1 1"
 # The same database against itself: nothing changed.
 expect_exit 0 "$BENCH_MPI" compare "$SCRATCH/base.db" "$SCRATCH/base.db"
 expect_output "No significant regression."
