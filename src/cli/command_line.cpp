@@ -46,6 +46,8 @@ class CommandParser {
   private:
     // The top-level command: the run's job and options, then its flags and other modes.
     void addRunOptions();
+    // The top-level usage, listing every subcommand: called once they are all added.
+    void setRunUsage();
     void addRunFlags();
     void addCheck();
     // import and merge: DB, then the files that go into it.
@@ -118,15 +120,23 @@ CommandParser::CommandParser(CommandLine& commandLine) : commandLine_(commandLin
     addCompare();
     addReport();
     app_.require_subcommand(0, 1);
+    setRunUsage();
+}
+
+void CommandParser::setRunUsage() {
+    // The subcommands' names from the tree, so that a new one is listed without an edit here.
+    std::string names;
+    for (const CLI::App* command : app_.get_subcommands({}))
+        names += (names.empty() ? "" : "|") + command->get_name();
+    formatter_->setUsage(&app_,
+                         "Usage: bench_mpi [OPTIONS] JOB.cfg\n"
+                         "       bench_mpi --dry-run [--plugin LIB.so]... JOB.cfg\n"
+                         "       bench_mpi --list-planners [--plugin LIB.so]...\n"
+                         "       bench_mpi " +
+                             names + " ...  (bench_mpi SUBCOMMAND --help)\n");
 }
 
 void CommandParser::addRunOptions() {
-    formatter_->setUsage(
-        &app_,
-        "Usage: bench_mpi [OPTIONS] JOB.cfg\n"
-        "       bench_mpi --dry-run [--plugin LIB.so]... JOB.cfg\n"
-        "       bench_mpi --list-planners [--plugin LIB.so]...\n"
-        "       bench_mpi SUBCOMMAND ...  (the subcommands below; bench_mpi SUBCOMMAND --help)\n");
     app_.footer(
         "Exit status: 0 done; 1 the run failed at run time (the message says why; the\n"
         "database keeps every run stored before); 2 a usage or job error (nothing written);\n"

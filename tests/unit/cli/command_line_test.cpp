@@ -102,7 +102,8 @@ TEST(Run, TopLevelHelpListsTheOptionsAndTheSubcommands) {
     for (const char* item :
          {"--out PREFIX", "--order roundrobin|ompl", "--plugin LIB.so", "--verbose", "--resume",
           "--in-process", "--dry-run", "--list-planners", "--version", "check", "import", "merge",
-          "summary", "compare"})
+          "summary", "compare", "report",
+          "bench_mpi check|import|merge|summary|compare|report ...  (bench_mpi SUBCOMMAND --help)"})
         EXPECT_NE(help.find(item), std::string::npos) << item;
     EXPECT_EQ(help.find("--path"), std::string::npos);
 }
