@@ -117,9 +117,6 @@ class Sandbox {
 constexpr const char* kSandboxHelperArgument = "--sandbox-helper";
 int runSandboxHelper();
 
-// This process's executable, for starting helpers (/proc/self/exe).
-std::string currentExecutable();
-
 // A worker's runs of one job, each in a Sandbox whose helper is this executable. The job's
 // limits say how long a run's helper has to answer: the helper ends a run by time_limit +
 // grace + measurement_limit, and kHelperMarginSeconds more covers building a problem.

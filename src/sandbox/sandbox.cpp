@@ -15,7 +15,6 @@
 #include <cerrno>
 #include <chrono>
 #include <cstdlib>
-#include <filesystem>
 #include <optional>
 #include <stdexcept>
 #include <vector>
@@ -174,14 +173,6 @@ SandboxIsolation sandboxIsolation() {
                 *cgroups == sandbox::CgroupVersion::V1 ? MemoryCap::CgroupV1 : MemoryCap::CgroupV2;
     }
     return isolation;
-}
-
-std::string currentExecutable() {
-    std::error_code error;
-    const auto path = std::filesystem::read_symlink("/proc/self/exe", error);
-    if (error)
-        throw std::runtime_error("cannot find this program's executable: " + error.message());
-    return path.string();
 }
 
 struct Sandbox::Helper {

@@ -1,7 +1,19 @@
+#include <filesystem>
+#include <stdexcept>
+
 #include "bench_mpi/sandbox.hpp"
 
 namespace bench_mpi {
 namespace {
+
+// This process's executable, the helper every Sandbox starts (/proc/self/exe).
+std::string currentExecutable() {
+    std::error_code error;
+    const auto path = std::filesystem::read_symlink("/proc/self/exe", error);
+    if (error)
+        throw std::runtime_error("cannot find this program's executable: " + error.message());
+    return path.string();
+}
 
 // By experiment. Parsed before any helper starts: a job that does not parse on this node (a
 // mesh missing here) fails the worker without one.
