@@ -19,12 +19,10 @@ void answer(sandbox::HelperMessage kind, const std::string& payload) {
     writeFrame(sandbox::kHelperResultFd, static_cast<int>(kind), payload);
 }
 
-}  // namespace
-
-int runSandboxHelper() {
-    const int taskFd = sandbox::kHelperTaskFd;
-    // The helper keeps only its two pipes and the standard streams: whatever else it inherited
-    // (MPI's sockets, say) must not reach the runs.
+// The helper keeps only its two pipes and the standard streams, no signal mask, and dies with
+// its worker.
+void detachFromWorker() {
+    // Whatever else it inherited (MPI's sockets, say) must not reach the runs.
     static_assert(sandbox::kHelperResultFd == sandbox::kHelperTaskFd + 1);
     close_range(sandbox::kHelperResultFd + 1, ~0U, 0);
     // Started with every signal blocked from a PID namespace's clone (see sandbox.cpp); its
@@ -40,31 +38,47 @@ int runSandboxHelper() {
     // /proc/<helper>/fd.
     prctl(PR_SET_DUMPABLE, 0);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);  // a run's warnings end up in its console tail
+}
+
+// The first frame on the task pipe: the job.
+JobSource readJob() {
+    const auto frame = readFrame(sandbox::kHelperTaskFd, kControlFrameLimit);
+    if (!frame || frame->kind != static_cast<int>(sandbox::HelperMessage::Job))
+        throw std::runtime_error("the sandbox helper expected the job first");
+    return decode<JobSource>(frame->payload);
+}
+
+// Each task until the task pipe closes (0), or until one fails (1, after saying how).
+int answerTasks(TaskRunner& runner) {
+    sandbox::IsolatedRuns runs;
+    while (const auto frame = readFrame(sandbox::kHelperTaskFd, kControlFrameLimit)) {
+        const Task task = decode<Task>(frame->payload);
+        RunRecord record;
+        try {
+            record = runs.run(runner, task);
+        } catch (const JobError& e) {  // e.g. a mesh missing on this node: the worker's
+            answer(sandbox::HelperMessage::JobFailure, encode(std::string(e.what())));
+            return 1;
+        } catch (const std::exception& e) {  // e.g. fork failed: this helper's alone
+            answer(sandbox::HelperMessage::HelperFailure, encode(std::string(e.what())));
+            return 1;
+        }
+        answer(sandbox::HelperMessage::Result, encode(record));
+    }
+    return 0;
+}
+
+}  // namespace
+
+int runSandboxHelper() {
+    detachFromWorker();
     try {
-        const auto jobFrame = readFrame(taskFd, kControlFrameLimit);
-        if (!jobFrame || jobFrame->kind != static_cast<int>(sandbox::HelperMessage::Job))
-            throw std::runtime_error("the sandbox helper expected the job first");
-        const JobSource source = decode<JobSource>(jobFrame->payload);
+        const JobSource source = readJob();
         const Job job = parseJob(source.text, source.file);
         const PlannerRegistry registry =
             plannerRegistryFor(job, {source.plugins.begin(), source.plugins.end()});
         TaskRunner runner(job, registry);
-        sandbox::IsolatedRuns runs;
-        while (const auto frame = readFrame(taskFd, kControlFrameLimit)) {
-            const Task task = decode<Task>(frame->payload);
-            RunRecord record;
-            try {
-                record = runs.run(runner, task);
-            } catch (const JobError& e) {  // e.g. a mesh missing on this node: the worker's
-                answer(sandbox::HelperMessage::JobFailure, encode(std::string(e.what())));
-                return 1;
-            } catch (const std::exception& e) {  // e.g. fork failed: this helper's alone
-                answer(sandbox::HelperMessage::HelperFailure, encode(std::string(e.what())));
-                return 1;
-            }
-            answer(sandbox::HelperMessage::Result, encode(record));
-        }
-        return 0;
+        return answerTasks(runner);
     } catch (const std::exception& e) {
         try {
             answer(sandbox::HelperMessage::JobFailure, encode(std::string(e.what())));
