@@ -17,8 +17,8 @@
 #include <filesystem>
 #include <string>
 
-#include "bench_mpi/report.hpp"
 #include "bench_mpi/ompl_log.hpp"
+#include "bench_mpi/report.hpp"
 #include "bench_mpi/results.hpp"
 #include "generated_log.hpp"
 
