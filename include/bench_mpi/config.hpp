@@ -42,6 +42,25 @@ struct Setting {
     SourceLocation where;
 };
 
+// One value a sweep gave a planner instance or an experiment (docs/jobs.md, "Sweeps"):
+// `rrt.range = sweep(1, 2, 4)` gives three instances, each with one SweptValue{"range", ...}.
+struct SweptValue {
+    std::string key;       // as written: "range" (a planner parameter), "goal.theta", "world"
+    std::string value;     // the text the key gets: as listed, or as a range computes it ("0.15")
+    SourceLocation where;  // the line of the sweep
+};
+
+// An experiment parameter: an OMPL experiment property (a "<name> <TYPE> = <value>" line of
+// the log, a column of experiments after the twelfth). Declared as `parameter.NAME = VALUE`,
+// or made by a sweep of a problem key.
+struct ExperimentParameter {
+    std::string name;   // a bare SQL identifier (ompl_benchmark_statistics inserts it unquoted):
+                        // NAME, or the swept key with each '.' as '_' ("goal_theta")
+    std::string type;   // "INTEGER", "REAL", "BOOLEAN" or "STRING"
+    std::string value;  // as text
+    SourceLocation where;
+};
+
 enum class ProblemKind { SE2, SE3 };
 enum class StateSpaceKind { SE2, Dubins, DubinsSymmetric, ReedsShepp };  // SE2 problems only
 // `control =`: OMPL.app's kinodynamic systems, planned with control planners. The cars move in
@@ -106,6 +125,12 @@ struct PlannerSpec {
     std::vector<Setting> params;  // `p.param = v`, key = param, in file order
     // The global context with this instance's `problem.K = V` lines on top (instance wins).
     std::vector<Setting> context;
+    // The instance as declared, before sweeps expand it: its index among the experiment's
+    // declared instances in OMPL.app's order, and the values its sweeps gave it (empty when it
+    // sweeps nothing; then `params` hold them too). Seeds derive from these, so adding a value
+    // to a sweep leaves the other values' seeds as they were.
+    std::uint32_t declared = 0;
+    std::vector<SweptValue> swept;
 };
 
 // The bounds the parser puts on [benchmark] numbers, so that every conversion downstream fits
@@ -141,8 +166,15 @@ struct BenchmarkSpec {
 struct ExperimentSpec {
     ProblemSpec problem;
     BenchmarkSpec benchmark;
-    std::vector<PlannerSpec> planners;  // in OMPL.app's order: by short name, then file order
+    // In OMPL.app's order (by short name, then file order), a swept instance expanded in place.
+    std::vector<PlannerSpec> planners;
     SourceLocation where;
+    // The experiment as declared (its index among the job's experiments as written) and the
+    // values its problem sweeps gave it, as PlannerSpec's.
+    std::uint32_t declared = 0;
+    std::vector<SweptValue> swept;
+    // `parameter.NAME` lines and the swept problem keys, sorted by name as OMPL writes them.
+    std::vector<ExperimentParameter> parameters;
 };
 
 struct Job {
@@ -158,10 +190,20 @@ struct Job {
     std::vector<std::string> warnings;
 };
 
+// How many planner instances (over all experiments, after sweeps) a job may have unless the
+// user confirms more (`--allow-large-sweep`): a typo in a sweep must not queue a billion runs.
+constexpr std::uint64_t kDefaultMaxPlannerInstances = 10000;
+
+struct ParseOptions {
+    // A job expanding past this is a JobError naming the sweeps, raised before it is expanded.
+    std::uint64_t maxPlannerInstances = UINT64_MAX;
+};
+
 // Reads and parses a job file. Throws JobError for every mistake in it.
-Job parseJobFile(const std::filesystem::path& file);
+Job parseJobFile(const std::filesystem::path& file, const ParseOptions& options = {});
 
 // Parses job text as if read from `file` (relative mesh paths resolve against its folder).
-Job parseJob(std::string_view text, const std::filesystem::path& file);
+Job parseJob(std::string_view text, const std::filesystem::path& file,
+             const ParseOptions& options = {});
 
 }  // namespace bench_mpi

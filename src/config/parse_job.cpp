@@ -165,7 +165,8 @@ void checkTaskCount(const std::vector<ExperimentSettings>& settings,
 
 }  // namespace
 
-Job parseJob(std::string_view text, const std::filesystem::path& file) {
+Job parseJob(std::string_view text, const std::filesystem::path& file,
+             const ParseOptions& /*options*/) {
     Job job;
     job.file = file;
     job.text = std::string(text);
@@ -187,7 +188,7 @@ Job parseJob(std::string_view text, const std::filesystem::path& file) {
     return job;
 }
 
-Job parseJobFile(const std::filesystem::path& file) {
+Job parseJobFile(const std::filesystem::path& file, const ParseOptions& options) {
     const SourceLocation wholeFile{file.string(), 0};
     // Opening a folder succeeds and reading it yields nothing, so it is caught here.
     std::error_code error;
@@ -198,7 +199,7 @@ Job parseJobFile(const std::filesystem::path& file) {
         throw JobError(wholeFile, "cannot read job file: " + std::string(std::strerror(errno)));
     std::ostringstream text;
     text << in.rdbuf();
-    return parseJob(text.str(), file);
+    return parseJob(text.str(), file, options);
 }
 
 }  // namespace bench_mpi
