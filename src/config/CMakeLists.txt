@@ -3,6 +3,8 @@ bench_mpi_module(config SOURCES
     cfg_text.cpp
     setting_list.cpp
     setting_values.cpp
+    sweep.cpp
+    experiment_parameters.cpp
     problem_section.cpp
     benchmark_section.cpp
     planner_section.cpp

@@ -5,6 +5,7 @@
 
 #include "setting_list.hpp"
 #include "setting_values.hpp"
+#include "sweep.hpp"
 
 namespace bench_mpi {
 namespace {
@@ -77,6 +78,10 @@ std::uint64_t readSeed(const Setting& setting) {
 }  // namespace
 
 void checkBenchmarkKey(const Setting& setting, bool inExperiment) {
+    if (isSweep(setting)) {
+        throw JobError(setting.where, quotedSetting(setting) + ": " + std::string(kSweepsAllowed) +
+                                          ", not in [benchmark]");
+    }
     if (!contains(kBenchmarkKeys, setting.key)) {
         rejectMiscasedKey(setting, kBenchmarkKeys);
         throw JobError(setting.where,

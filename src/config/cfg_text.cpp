@@ -12,13 +12,13 @@ const KeyList kKnownSections = {"[problem]", "[benchmark]", "[planner]", "[exper
 // The characters Boost.Program_options trims around lines, keys and values.
 constexpr std::string_view kBlank = " \t\r\n";
 
+}  // namespace
+
 std::string_view trimmed(std::string_view text) {
     const auto first = text.find_first_not_of(kBlank);
     if (first == std::string_view::npos) return {};
     return text.substr(first, text.find_last_not_of(kBlank) - first + 1);
 }
-
-}  // namespace
 
 std::string lowerCase(std::string_view text) {
     std::string lower(text);

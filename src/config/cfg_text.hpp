@@ -24,6 +24,9 @@ std::vector<CfgSection> readCfgSections(std::string_view text, const std::string
 // Where keys belong, for messages about a misplaced key.
 inline constexpr std::string_view kKeySections = "[problem], [benchmark] or [planner]";
 
+// `text` without the blanks (spaces, tabs, line ends) around it, as keys and values are read.
+std::string_view trimmed(std::string_view text);
+
 // ASCII lower case: OMPL.app lower-cases the keys it does not declare.
 std::string lowerCase(std::string_view text);
 

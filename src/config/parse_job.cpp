@@ -1,16 +1,20 @@
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <sstream>
 
 #include "bench_mpi/config.hpp"
 #include "benchmark_section.hpp"
 #include "cfg_text.hpp"
+#include "experiment_parameters.hpp"
 #include "planner_section.hpp"
 #include "problem_section.hpp"
 #include "setting_list.hpp"
 #include "setting_values.hpp"
+#include "sweep.hpp"
 
 namespace bench_mpi {
 namespace {
@@ -105,68 +109,184 @@ ExperimentSettings mergedExperiment(const Scope& shared, const Scope& own) {
     return experiment;
 }
 
-ExperimentSpec readExperiment(const ExperimentSettings& settings,
-                              const std::filesystem::path& jobFolder,
-                              std::vector<std::string>& warnings) {
-    ExperimentSpec experiment;
-    experiment.where = settings.where;
-    experiment.problem =
-        readProblem(settings.problem, settings.problemMissingAt, jobFolder, warnings);
-    experiment.benchmark = readBenchmark(settings.benchmark, settings.benchmarkMissingAt);
-    experiment.planners =
-        readPlanners(settings.planner, experiment.problem, settings.plannerMissingAt);
-    checkObjectiveThresholds(experiment.problem, settings.problem, experiment.planners);
-    return experiment;
+// One experiment as written, before its sweeps expand it.
+struct DeclaredExperiment {
+    ExperimentSettings settings;
+    std::vector<Sweep> sweeps;  // of its [problem] keys, in their order
+    BenchmarkSpec benchmark;
+    DeclaredPlanners planners;
+
+    // How many planner instances its expansion has (at most UINT64_MAX).
+    std::uint64_t instanceCount() const {
+        return saturatingProduct(combinationCount(sweeps), planners.instanceCount());
+    }
+};
+
+std::vector<Sweep> problemSweeps(const std::vector<Setting>& problem) {
+    std::vector<Sweep> sweeps;
+    for (const Setting& setting : problem) {
+        if (setting.key == "name" && isSweep(setting)) {
+            throw JobError(setting.where, quotedSetting(setting) +
+                                              ": the name cannot sweep (the experiments a sweep "
+                                              "makes get its values appended to their name); " +
+                                              std::string(kSweepsAllowed));
+        }
+        if (std::optional<Sweep> sweep = Sweep::of(setting)) sweeps.push_back(std::move(*sweep));
+    }
+    return sweeps;
 }
 
-// With several experiments, each needs a name, and no two may share one.
-void checkExperimentNames(const std::vector<ExperimentSettings>& settings,
-                          const std::vector<ExperimentSpec>& experiments) {
-    if (experiments.size() < 2) return;
-    for (std::size_t i = 0; i < experiments.size(); ++i) {
-        const Setting* name = findSetting(settings[i].problem, "name");
-        if (!name) {
-            throw JobError(experiments[i].where,
-                           "missing name in [problem]: a job with several experiments needs a "
-                           "unique name for each");
-        }
-        for (std::size_t j = 0; j < i; ++j) {
-            if (experiments[j].problem.name == name->value) {
-                throw JobError(name->where, quotedSetting(*name) +
-                                                " is already the name of the experiment at line " +
-                                                std::to_string(experiments[j].where.line) +
-                                                "; experiment names must be unique within a job");
-            }
-        }
+DeclaredExperiment declaredExperiment(ExperimentSettings settings) {
+    std::vector<Sweep> sweeps = problemSweeps(settings.problem);
+    BenchmarkSpec benchmark = readBenchmark(settings.benchmark, settings.benchmarkMissingAt);
+    DeclaredPlanners planners(settings.planner, settings.plannerMissingAt);
+    return DeclaredExperiment{std::move(settings), std::move(sweeps), benchmark,
+                              std::move(planners)};
+}
+
+std::string countText(std::uint64_t count) {
+    return count == UINT64_MAX ? "at least " + std::to_string(count) : std::to_string(count);
+}
+
+// A typo in a sweep must not queue a billion runs: past the bound, the job is refused at its
+// largest sweep before any instance is made.
+void checkInstanceBound(const std::vector<DeclaredExperiment>& experiments, std::uint64_t bound) {
+    std::uint64_t instances = 0;
+    const Sweep* largest = nullptr;
+    for (const DeclaredExperiment& experiment : experiments) {
+        instances = saturatingSum(instances, experiment.instanceCount());
+        std::vector<const Sweep*> sweeps{experiment.planners.largestSweep()};
+        for (const Sweep& sweep : experiment.sweeps) sweeps.push_back(&sweep);
+        for (const Sweep* sweep : sweeps)
+            if (sweep && (!largest || sweep->size() > largest->size())) largest = sweep;
     }
+    if (!largest || instances <= bound) return;
+    throw JobError(largest->setting().where,
+                   quotedSetting(largest->setting()) + " has " + countText(largest->size()) +
+                       " values: with its sweeps the job would have " + countText(instances) +
+                       " planner instances, more than the bound of " + std::to_string(bound) +
+                       "; check the sweep, or run with --allow-large-sweep to confirm");
 }
 
 // Task ids number every run of the job (experiments x planners x runs) and are stored as SQLite
 // INTEGERs, so their count must stay within int64. (With run_count at most kMaxRunCount, only
-// billions of planner instances could pass it: the check keeps the sum from wrapping.)
-void checkTaskCount(const std::vector<ExperimentSettings>& settings,
-                    const std::vector<ExperimentSpec>& experiments) {
+// billions of planner instances could pass it: the check keeps the sum from wrapping.) Counted
+// before the sweeps expand.
+void checkTaskCount(const std::vector<DeclaredExperiment>& experiments) {
     constexpr auto kMaxTasks = static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max());
     std::uint64_t tasks = 0;
-    for (std::size_t i = 0; i < experiments.size(); ++i) {
-        const std::uint64_t planners = experiments[i].planners.size();
-        const std::uint64_t runs = experiments[i].benchmark.runCount;
+    for (const DeclaredExperiment& experiment : experiments) {
+        const std::uint64_t planners = experiment.instanceCount();
+        const std::uint64_t runs = experiment.benchmark.runCount;
         if (planners > (kMaxTasks - tasks) / runs) {
-            const Setting& runCount = *findSetting(settings[i].benchmark, "run_count");
-            throw JobError(runCount.where,
-                           quotedSetting(runCount) + " for " + std::to_string(planners) +
-                               " planner instances: the job would have more "
-                               "than " +
-                               std::to_string(kMaxTasks) + " tasks, more than task ids can number");
+            const Setting& runCount = *findSetting(experiment.settings.benchmark, "run_count");
+            throw JobError(runCount.where, quotedSetting(runCount) + " for " + countText(planners) +
+                                               " planner instances: the job would have more "
+                                               "than " +
+                                               std::to_string(kMaxTasks) +
+                                               " tasks, more than task ids can number");
         }
         tasks += planners * runs;
+    }
+}
+
+// The name of an experiment a sweep made: the declared name, then `_key=value` per swept key
+// (a mesh by its file name), each character a name may not hold as '_'.
+std::string sweptName(const std::string& declaredName, const std::vector<SweptValue>& swept) {
+    std::string name = declaredName;
+    for (const SweptValue& value : swept) {
+        const std::string key =
+            isParameterKey(value.key) ? value.key.substr(kParameterPrefix.size()) : value.key;
+        const std::string text = key == "robot" || key == "world"
+                                     ? std::filesystem::path(value.value).filename().string()
+                                     : value.value;
+        name += "_" + key + "=" + text;
+    }
+    std::replace_if(
+        name.begin(), name.end(), [](char c) { return !isExperimentNameCharacter(c); }, '_');
+    if (name.size() > kMaxExperimentNameLength) {
+        throw JobError(swept.front().where,
+                       "the experiment name '" + name + "' that the sweeps make is " +
+                           std::to_string(name.size()) +
+                           " characters long; experiment names become file names, so they may "
+                           "have at most " +
+                           std::to_string(kMaxExperimentNameLength) +
+                           " (give a shorter name, or shorter values)");
+    }
+    return name;
+}
+
+// The experiments a declared one expands into, one per combination of its sweeps' values,
+// each read and checked as a plain experiment with those values.
+void expand(const DeclaredExperiment& declared, std::uint32_t index,
+            const std::filesystem::path& jobFolder, Job& job) {
+    const ParameterColumns columns(declared.settings.problem, declared.sweeps);
+    for (std::vector<SweptValue>& values : sweepCombinations(declared.sweeps)) {
+        std::vector<Setting> problemSettings = declared.settings.problem;
+        for (const SweptValue& value : values) {
+            for (Setting& setting : problemSettings)
+                if (setting.key == value.key) setting.value = value.value;
+        }
+        ExperimentSpec experiment;
+        experiment.where = declared.settings.where;
+        experiment.problem = readProblem(problemSettings, declared.settings.problemMissingAt,
+                                         jobFolder, job.warnings);
+        experiment.benchmark = declared.benchmark;
+        experiment.planners = declared.planners.expanded(experiment.problem);
+        checkObjectiveThresholds(experiment.problem, problemSettings, experiment.planners);
+        experiment.declared = index;
+        experiment.parameters = columns.valuesIn(problemSettings);
+        if (!values.empty()) experiment.problem.name = sweptName(experiment.problem.name, values);
+        experiment.swept = std::move(values);
+        job.experiments.push_back(std::move(experiment));
+    }
+}
+
+std::string describedExperiment(const ExperimentSpec& experiment) {
+    std::string text = "the experiment at line " + std::to_string(experiment.where.line);
+    for (std::size_t i = 0; i < experiment.swept.size(); ++i) {
+        text += (i == 0 ? " with " : ", ") + experiment.swept[i].key + " = " +
+                experiment.swept[i].value;
+    }
+    return text;
+}
+
+// With several experiments declared, each needs a name; no two experiments (those sweeps made
+// included) may share one.
+void checkExperimentNames(const std::vector<DeclaredExperiment>& declared,
+                          const std::vector<ExperimentSpec>& experiments) {
+    if (declared.size() > 1) {
+        for (const DeclaredExperiment& experiment : declared) {
+            if (!findSetting(experiment.settings.problem, "name")) {
+                throw JobError(experiment.settings.where,
+                               "missing name in [problem]: a job with several experiments needs "
+                               "a unique name for each");
+            }
+        }
+    }
+    std::map<std::string_view, const ExperimentSpec*> byName;
+    for (const ExperimentSpec& experiment : experiments) {
+        const auto [earlier, added] = byName.emplace(experiment.problem.name, &experiment);
+        if (added) continue;
+        constexpr std::string_view kUnique = "; experiment names must be unique within a job";
+        if (experiment.swept.empty()) {
+            const Setting& name =
+                *findSetting(declared[experiment.declared].settings.problem, "name");
+            throw JobError(name.where, quotedSetting(name) + " is already the name of " +
+                                           describedExperiment(*earlier->second) +
+                                           std::string(kUnique));
+        }
+        throw JobError(experiment.swept.front().where,
+                       "the sweeps make the experiment name '" + experiment.problem.name +
+                           "' twice: for " + describedExperiment(experiment) + " and for " +
+                           describedExperiment(*earlier->second) + std::string(kUnique));
     }
 }
 
 }  // namespace
 
 Job parseJob(std::string_view text, const std::filesystem::path& file,
-             const ParseOptions& /*options*/) {
+             const ParseOptions& options) {
     Job job;
     job.file = file;
     job.text = std::string(text);
@@ -177,14 +297,16 @@ Job parseJob(std::string_view text, const std::filesystem::path& file,
     const Scopes scopes = collectScopes(readCfgSections(text, fileName));
     readJobLevelKeys(scopes.shared.benchmark, jobFolder, job);
 
-    std::vector<ExperimentSettings> settings;
-    if (scopes.experiments.empty()) settings.push_back(plainExperiment(scopes.shared, fileName));
+    std::vector<DeclaredExperiment> declared;
+    if (scopes.experiments.empty())
+        declared.push_back(declaredExperiment(plainExperiment(scopes.shared, fileName)));
     for (const Scope& own : scopes.experiments)
-        settings.push_back(mergedExperiment(scopes.shared, own));
-    for (const ExperimentSettings& experiment : settings)
-        job.experiments.push_back(readExperiment(experiment, jobFolder, job.warnings));
-    checkExperimentNames(settings, job.experiments);
-    checkTaskCount(settings, job.experiments);
+        declared.push_back(declaredExperiment(mergedExperiment(scopes.shared, own)));
+    checkInstanceBound(declared, options.maxPlannerInstances);
+    checkTaskCount(declared);
+    for (std::size_t i = 0; i < declared.size(); ++i)
+        expand(declared[i], static_cast<std::uint32_t>(i), jobFolder, job);
+    checkExperimentNames(declared, job.experiments);
     return job;
 }
 

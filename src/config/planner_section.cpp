@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 
+#include "experiment_parameters.hpp"
 #include "problem_section.hpp"
 #include "setting_list.hpp"
 #include "setting_values.hpp"
@@ -12,16 +13,26 @@ namespace {
 
 constexpr std::string_view kContextPrefix = "problem.";
 
-struct Instance {
-    PlannerSpec spec;
-    std::vector<Setting> ownContext;  // its `problem.K` settings
-};
+// Whether a planner's name (or a swept value, which becomes part of it) holds a '/' or a
+// control character: it is part of the path files' names
+// (<experiment>_geometric_<name>_<run>.path) and of a log line; spaces and '*' are fine there
+// (OMPL.app allows them).
+bool breaksFileNames(std::string_view name) {
+    return std::any_of(name.begin(), name.end(), [](char c) {
+        return c == '/' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
+    });
+}
+
+[[noreturn]] void throwObjectiveSet(const Setting& setting, const SourceLocation& setAt) {
+    throw JobError(setting.where, setting.key + ": the objective is already set at line " +
+                                      std::to_string(setAt.line) +
+                                      "; there is one objective per experiment, not one per "
+                                      "planner");
+}
 
 // Applies [planner] lines in file order, as OMPL.app does.
 class PlannerSection {
   public:
-    explicit PlannerSection(ProblemSpec& problem) : problem_(problem) {}
-
     void apply(const Setting& setting) {
         if (setting.key.substr(0, kContextPrefix.size()) == kContextPrefix) {
             applyContext(setting, setting.key.substr(kContextPrefix.size()));
@@ -48,30 +59,41 @@ class PlannerSection {
         const auto newest = newestOf_.find(shortName);
         last_ =
             newest == newestOf_.end() ? createInstance(shortName, setting.where) : newest->second;
-        setParam(instances_[last_].spec, Setting{param, setting.value, setting.where});
+        DeclaredInstance& instance = instances_[last_];
+        if (std::optional<Sweep> sweep = Sweep::of(setting, param)) {
+            if (param == "name") {
+                throw JobError(setting.where, quotedSetting(setting) +
+                                                  ": a planner's name cannot sweep (a swept "
+                                                  "instance's name gets its values appended); " +
+                                                  std::string(kSweepsAllowed));
+            }
+            instance.sweeps.push_back(std::move(*sweep));
+        }
+        setParam(instance.spec, Setting{param, setting.value, setting.where});
     }
 
-    std::vector<PlannerSpec> finish(const SourceLocation& noPlannersAt) {
+    // The instances in OMPL.app's order, and the `problem.objective` line.
+    std::vector<DeclaredInstance> finish(const SourceLocation& noPlannersAt) {
         if (instances_.empty()) {
             throw JobError(noPlannersAt,
                            "no planners: add at least one planner instance under [planner], "
                            "e.g. 'rrtconnect ='");
         }
-        std::vector<PlannerSpec> planners;
-        for (Instance& instance : instances_) {
-            instance.spec.context = overlay(problem_.context, instance.ownContext);
-            planners.push_back(std::move(instance.spec));
-        }
         // OMPL.app keeps instances in a std::map<short name, vector>.
-        std::stable_sort(
-            planners.begin(), planners.end(),
-            [](const PlannerSpec& a, const PlannerSpec& b) { return a.shortName < b.shortName; });
-        return planners;
+        std::stable_sort(instances_.begin(), instances_.end(),
+                         [](const DeclaredInstance& a, const DeclaredInstance& b) {
+                             return a.spec.shortName < b.spec.shortName;
+                         });
+        for (std::size_t i = 0; i < instances_.size(); ++i)
+            instances_[i].spec.declared = static_cast<std::uint32_t>(i);
+        return std::move(instances_);
     }
+
+    const std::optional<Setting>& objective() const { return objective_; }
 
   private:
     std::size_t createInstance(const std::string& shortName, const SourceLocation& where) {
-        Instance instance;
+        DeclaredInstance instance;
         instance.spec.shortName = shortName;
         instance.spec.where = where;
         instance.ownContext = std::move(pending_);
@@ -97,12 +119,7 @@ class PlannerSection {
             throw JobError(param.where,
                            spec.shortName + ".name is empty; give the name the log should show");
         }
-        // It is part of the path files' names (<experiment>_geometric_<name>_<run>.path) and of a
-        // log line; spaces and '*' are fine there (OMPL.app allows them), these are not.
-        const auto bad = std::find_if(param.value.begin(), param.value.end(), [](char c) {
-            return c == '/' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
-        });
-        if (bad != param.value.end()) {
+        if (breaksFileNames(param.value)) {
             throw JobError(param.where, spec.shortName + "." + quotedSetting(param) +
                                             " contains a '/' or a control character; the name "
                                             "becomes part of path file names");
@@ -112,6 +129,18 @@ class PlannerSection {
 
     void applyContext(const Setting& setting, const std::string& key) {
         if (key.empty()) throw JobError(setting.where, "'" + setting.key + "' names no key");
+        if (isSweep(setting)) {
+            throw JobError(setting.where, quotedSetting(setting) +
+                                              ": a planner's problem keys cannot sweep; sweep " +
+                                              key + " in [problem] instead (" +
+                                              std::string(kSweepsAllowed) + ")");
+        }
+        if (isParameterKey(key)) {
+            throw JobError(setting.where, setting.key +
+                                              ": experiment parameters belong to the experiment; "
+                                              "give " +
+                                              key + " in [problem]");
+        }
         if (key == "objective") {
             setObjective(setting);
             return;
@@ -126,7 +155,7 @@ class PlannerSection {
         if (instances_.empty()) {
             addOnce(pending_, std::move(context), "before the first planner");
         } else {
-            Instance& instance = instances_[last_];
+            DeclaredInstance& instance = instances_[last_];
             addOnce(instance.ownContext, std::move(context), instanceScope(instance.spec));
         }
     }
@@ -134,18 +163,13 @@ class PlannerSection {
     // `problem.objective` in [planner] defines the experiment's objective (OMPL.app has no
     // per-instance objective).
     void setObjective(const Setting& setting) {
-        if (problem_.objective != ObjectiveKind::None) {
-            throw JobError(setting.where,
-                           setting.key + ": the objective is already set at line " +
-                               std::to_string(problem_.objectiveAt.line) +
-                               "; there is one objective per experiment, not one per planner");
-        }
-        problem_.objective = objectiveKind(setting);
-        problem_.objectiveAt = setting.where;
+        if (objective_) throwObjectiveSet(setting, objective_->where);
+        objectiveKind(setting);  // checked here, applied to each problem it plans
+        objective_ = setting;
     }
 
-    ProblemSpec& problem_;
-    std::vector<Instance> instances_;              // in file order
+    std::optional<Setting> objective_;
+    std::vector<DeclaredInstance> instances_;      // in file order
     std::map<std::string, std::size_t> newestOf_;  // short name -> its newest instance
     std::size_t last_ = 0;                         // the last planner's newest instance
     std::vector<Setting> pending_;                 // `problem.K` before the first planner
@@ -153,11 +177,63 @@ class PlannerSection {
 
 }  // namespace
 
-std::vector<PlannerSpec> readPlanners(const std::vector<Setting>& settings, ProblemSpec& problem,
-                                      const SourceLocation& noPlannersAt) {
-    PlannerSection section(problem);
+DeclaredPlanners::DeclaredPlanners(const std::vector<Setting>& settings,
+                                   const SourceLocation& noPlannersAt) {
+    PlannerSection section;
     for (const Setting& setting : settings) section.apply(setting);
-    return section.finish(noPlannersAt);
+    instances_ = section.finish(noPlannersAt);
+    objective_ = section.objective();
+}
+
+std::uint64_t DeclaredPlanners::instanceCount() const {
+    std::uint64_t count = 0;
+    for (const DeclaredInstance& instance : instances_)
+        count = saturatingSum(count, combinationCount(instance.sweeps));
+    return count;
+}
+
+const Sweep* DeclaredPlanners::largestSweep() const {
+    const Sweep* largest = nullptr;
+    for (const DeclaredInstance& instance : instances_) {
+        for (const Sweep& sweep : instance.sweeps)
+            if (!largest || sweep.size() > largest->size()) largest = &sweep;
+    }
+    return largest;
+}
+
+std::vector<PlannerSpec> DeclaredPlanners::expanded(ProblemSpec& problem) const {
+    if (objective_) {
+        if (problem.objective != ObjectiveKind::None)
+            throwObjectiveSet(*objective_, problem.objectiveAt);
+        problem.objective = objectiveKind(*objective_);
+        problem.objectiveAt = objective_->where;
+    }
+    std::vector<PlannerSpec> planners;
+    for (const DeclaredInstance& instance : instances_) {
+        PlannerSpec spec = instance.spec;
+        spec.context = overlay(problem.context, instance.ownContext);
+        for (const Sweep& sweep : instance.sweeps) {
+            for (const std::string& value : sweep.values()) {
+                if (breaksFileNames(value)) {
+                    throw JobError(sweep.setting().where,
+                                   quotedSetting(sweep.setting()) + ": '" + value +
+                                       "' contains a '/' or a control character; a swept value "
+                                       "becomes part of the planner's name and of path file "
+                                       "names");
+                }
+            }
+        }
+        for (std::vector<SweptValue>& values : sweepCombinations(instance.sweeps)) {
+            PlannerSpec copy = spec;
+            for (const SweptValue& value : values) {
+                for (Setting& param : copy.params)
+                    if (param.key == value.key) param.value = value.value;
+            }
+            copy.swept = std::move(values);
+            planners.push_back(std::move(copy));
+        }
+    }
+    return planners;
 }
 
 }  // namespace bench_mpi

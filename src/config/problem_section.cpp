@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "cfg_text.hpp"
+#include "experiment_parameters.hpp"
 #include "setting_list.hpp"
 #include "setting_values.hpp"
 
@@ -66,10 +67,14 @@ std::string described(char c) {
     return text;
 }
 
-bool isNameCharacter(char c) {
+}  // namespace
+
+bool isExperimentNameCharacter(char c) {
     return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
-           c == '-' || c == '.' || c == '+';
+           c == '-' || c == '.' || c == '+' || c == '=';
 }
+
+namespace {
 
 // The name becomes part of file names (<job>.<name>.log, <name>_<planner>_<run>.path) and
 // OMPL's log reader keeps only its last word; every name OMPL.app ships fits this set.
@@ -84,9 +89,9 @@ std::string readName(const std::vector<Setting>& settings) {
     }
     constexpr std::string_view kRule =
         ": experiment names become file names, so they may hold only letters, digits, '_', "
-        "'-', '.' and '+', and start with a letter, digit or '_' (not a hidden file or an "
+        "'-', '.', '+' and '=', and start with a letter, digit or '_' (not a hidden file or an "
         "option)";
-    const auto bad = std::find_if_not(value.begin(), value.end(), isNameCharacter);
+    const auto bad = std::find_if_not(value.begin(), value.end(), isExperimentNameCharacter);
     if (bad != value.end())
         throw JobError(name->where,
                        quotedSetting(*name) + " contains " + described(*bad) + std::string(kRule));
@@ -254,7 +259,7 @@ ControlSystem controlSystem(const Setting& setting, ProblemKind kind) {
 bool isDeclaredProblemKey(std::string_view key) { return contains(kProblemKeys, key); }
 
 std::string problemKey(const Setting& setting) {
-    if (isDeclaredProblemKey(setting.key)) return setting.key;
+    if (isDeclaredProblemKey(setting.key) || isParameterKey(setting.key)) return setting.key;
     rejectMiscasedKey(setting, kProblemKeys);
     return lowerCase(setting.key);
 }
@@ -323,7 +328,7 @@ ProblemSpec readProblem(const std::vector<Setting>& settings, const SourceLocati
     }
 
     for (const Setting& s : settings) {
-        if (!isDeclaredProblemKey(s.key)) problem.context.push_back(s);
+        if (!isDeclaredProblemKey(s.key) && !isParameterKey(s.key)) problem.context.push_back(s);
     }
     return problem;
 }

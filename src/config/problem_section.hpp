@@ -13,8 +13,12 @@ namespace bench_mpi {
 
 bool isDeclaredProblemKey(std::string_view key);
 
-// The key a [problem] setting is kept under: a declared key as written, any other key
-// lower-cased (a context key, as OMPL.app does). A miscased declared key is an error.
+// What an experiment name may hold (it becomes part of file names).
+bool isExperimentNameCharacter(char c);
+
+// The key a [problem] setting is kept under: a declared key or a `parameter.NAME` as written,
+// any other key lower-cased (a context key, as OMPL.app does). A miscased declared key is an
+// error.
 std::string problemKey(const Setting& setting);
 
 // One experiment's problem from its [problem] settings (each key once, shared ones merged).

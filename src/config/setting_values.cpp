@@ -26,17 +26,33 @@ bool valueStartsWith(const Setting& setting, std::string_view prefix) {
     return std::string_view(setting.value).substr(0, prefix.size()) == prefix;
 }
 
-double numberValue(const Setting& setting) {
+std::optional<double> numberText(std::string_view text) {
     // from_chars ignores the locale; it rejects a leading '+', which stod accepts.
-    std::string_view text = setting.value;
     if (text.size() > 1 && text.front() == '+' && text[1] != '-') text.remove_prefix(1);
     double value = 0;
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (text.empty() || error != std::errc() || end != text.data() + text.size() ||
         !std::isfinite(value)) {
-        throw JobError(setting.where, quotedSetting(setting) + " is not a number");
+        return std::nullopt;
     }
     return value + 0.0;  // -0 is 0: no negative zero reaches a sign test or a log
+}
+
+std::optional<std::int64_t> integerText(std::string_view text) {
+    if (text.size() > 1 && text.front() == '+' && text[1] != '-') text.remove_prefix(1);
+    const auto digits = text.substr(!text.empty() && text.front() == '-' ? 1 : 0);
+    if (digits.empty() || digits.find_first_not_of("0123456789") != std::string_view::npos)
+        return std::nullopt;
+    std::int64_t value = 0;
+    if (std::from_chars(text.data(), text.data() + text.size(), value).ec != std::errc())
+        return std::nullopt;
+    return value;
+}
+
+double numberValue(const Setting& setting) {
+    const std::optional<double> value = numberText(setting.value);
+    if (!value) throw JobError(setting.where, quotedSetting(setting) + " is not a number");
+    return *value;
 }
 
 double positiveNumber(const Setting& setting) {

@@ -13,6 +13,8 @@ namespace bench_mpi {
 
 // The whole value as a finite double in the classic locale ("1e-6", "+2.5"; not "nan", "1x").
 double numberValue(const Setting& setting);
+// The same reading of a text; nothing when it is not a number.
+std::optional<double> numberText(std::string_view text);
 
 // numberValue, which must be greater than 0.
 double positiveNumber(const Setting& setting);
@@ -25,6 +27,10 @@ double numberWithin(const Setting& setting, double low, LowEnd lowEnd, double hi
                     std::string_view unit);
 // numberValue, which must be 0 or more.
 double nonNegativeNumber(const Setting& setting);
+
+// A text that is a whole number in decimal digits with an optional sign ("-12", "+3"), within
+// int64; nothing otherwise.
+std::optional<std::int64_t> integerText(std::string_view text);
 
 // The value as plain decimal digits ("0042"), or nothing when it is not or does not fit.
 std::optional<std::uint64_t> decimalDigits(const Setting& setting);

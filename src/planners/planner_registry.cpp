@@ -196,7 +196,10 @@ ompl::base::PlannerPtr makePlanner(const PlannerRegistry& registry, const Planne
     const PlannerEntry* entry = registry.find(spec.shortName, kind);
     if (!entry) throwNoSuchPlanner(registry, spec, kind);
     ompl::base::PlannerPtr planner = entry->allocate(si);
-    if (spec.name) planner->setName(spec.name->value);
+    // A swept instance is named by its values, so that logs and databases tell its copies apart.
+    std::string name = spec.name ? spec.name->value : planner->getName();
+    for (const SweptValue& value : spec.swept) name += " " + value.key + "=" + value.value;
+    if (spec.name || !spec.swept.empty()) planner->setName(name);
     for (const Setting& param : spec.params) {
         if (!planner->params().hasParam(param.key)) {
             std::vector<std::string> declared;

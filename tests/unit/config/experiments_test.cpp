@@ -234,7 +234,7 @@ TEST(ExperimentNames, AreCheckedInEachExperiment) {
                                      "[experiment]\n[problem]\nname = ../b\n"),
               kAt +
                   "20: name = '../b' contains '/': experiment names become file names, so they "
-                  "may hold only letters, digits, '_', '-', '.' and '+', and start with a "
+                  "may hold only letters, digits, '_', '-', '.', '+' and '=', and start with a "
                   "letter, digit or '_' (not a hidden file or an option)");
 }
 

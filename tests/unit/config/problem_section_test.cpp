@@ -284,7 +284,7 @@ TEST(Name, DefaultsToOmplsNoName) { EXPECT_EQ(parseProblem("").name, "NO_NAME");
 
 TEST(Name, MayHoldLettersDigitsAndFileNameSafePunctuation) {
     for (const std::string name :
-         {"Maze_2D-v1", "cubicles.se3", "RRT+PRM", "_draft", "9x9", "a..b"})
+         {"Maze_2D-v1", "cubicles.se3", "RRT+PRM", "_draft", "9x9", "a..b", "maze_width=2"})
         EXPECT_EQ(parseProblem("name = " + name + "\n").name, name);
     EXPECT_EQ(parseProblem("name = " + std::string(kMaxExperimentNameLength, 'n') + "\n").name,
               std::string(kMaxExperimentNameLength, 'n'));
@@ -292,7 +292,7 @@ TEST(Name, MayHoldLettersDigitsAndFileNameSafePunctuation) {
 
 const std::string kNameRule =
     ": experiment names become file names, so they may hold only letters, digits, '_', '-', "
-    "'.' and '+', and start with a letter, digit or '_' (not a hidden file or an option)";
+    "'.', '+' and '=', and start with a letter, digit or '_' (not a hidden file or an option)";
 
 TEST(Name, RejectsWhatAFileNameCannotHold) {
     const std::pair<std::string, std::string> cases[] = {
