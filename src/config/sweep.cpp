@@ -47,10 +47,12 @@ std::string withDecimals(double value, int decimals) {
     std::string text(static_cast<std::size_t>(length) + 1, '\0');
     std::snprintf(text.data(), text.size(), "%.*f", decimals, value);
     text.pop_back();
-    // A value a rounding error put just below 0 is 0, not "-0.00".
-    if (text.front() == '-' && text.find_first_not_of("0.", 1) == std::string::npos)
-        text.erase(0, 1);
-    return text;
+    if (text.find('.') != std::string::npos) {
+        text.erase(text.find_last_not_of('0') + 1);
+        if (text.back() == '.') text.pop_back();
+    }
+    // A value a rounding error put just below 0 is 0, not "-0".
+    return text == "-0" ? "0" : text;
 }
 
 }  // namespace

@@ -23,8 +23,9 @@ class Sweep {
     const std::string& key() const { return key_; }
     // How many values it has, known before any is made (at most UINT64_MAX).
     std::uint64_t size() const { return size_; }
-    // Its values as text, in order: a list's items as written, a range's numbers with as many
-    // decimals as the most precise of its ends and step as written ("0.15").
+    // Its values as text, in order: a list's items as written, a range's numbers rounded to as
+    // many decimals as the most precise of its ends and step as written, without trailing
+    // zeros ("0.15", "0.2"; not 0.15000000000000002).
     std::vector<std::string> values() const;
 
   private:
