@@ -274,5 +274,66 @@ TEST(MakePlanner, NameAndParametersAreApplied) {
     EXPECT_EQ(planner->params()["range"].getValue(), "2.5");
 }
 
+// The planner instances of a job whose [planner] section (line 13) holds `lines` (from line 14 on).
+std::vector<PlannerSpec> sweptPlanners(const std::string& lines) {
+    const std::string job =
+        "[problem]\nrobot = robot.obj\nstart.x = -5\nstart.y = 0\nstart.theta = 0\n"
+        "goal.x = 5\ngoal.y = 0\ngoal.theta = 0\n"
+        "[benchmark]\ntime_limit = 1\nmem_limit = 100\nrun_count = 1\n[planner]\n" +
+        lines;
+    return parseJob(job, "job.cfg").experiments.at(0).planners;
+}
+
+TEST(MakePlanner, SweptInstancesAreNamedByTheirValues) {
+    const test::ScratchDir dir;
+    Problem problem(test::easySE2Experiment(dir, "rrt"));
+    const auto planners = sweptPlanners(
+        "rrt.range = sweep(2, 4)\nrrt.goal_bias = sweep(0.05 .. 0.1 step 0.05)\n"
+        "rrtconnect.name = Fast\nrrtconnect.range = sweep(1, 2)\nest =\n");
+    std::vector<std::string> names, ranges;
+    for (const PlannerSpec& spec : planners) {
+        const auto planner =
+            makePlanner(PlannerRegistry::builtin(), spec, problem.spaceInformation());
+        names.push_back(planner->getName());
+        ranges.push_back(planner->params()["range"].getValue());
+    }
+    EXPECT_EQ(names, (std::vector<std::string>{
+                         "EST", "RRT range=2 goal_bias=0.05", "RRT range=2 goal_bias=0.1",
+                         "RRT range=4 goal_bias=0.05", "RRT range=4 goal_bias=0.1", "Fast range=1",
+                         "Fast range=2"}));
+    EXPECT_EQ(ranges[1], "2");
+    EXPECT_EQ(ranges[4], "4");
+    EXPECT_EQ(ranges[6], "2");
+}
+
+TEST(MakePlanner, EverySweptValueIsChecked) {
+    const test::ScratchDir dir;
+    Problem problem(test::easySE2Experiment(dir, "rrt"));
+    const PlannerRegistry& registry = PlannerRegistry::builtin();
+    const auto undeclared = sweptPlanners("rrtconnect.goal_bias = sweep(0.1, 0.2)\n");
+    ASSERT_EQ(undeclared.size(), 2u);
+    for (const PlannerSpec& spec : undeclared) {
+        try {
+            makePlanner(registry, spec, problem.spaceInformation());
+            FAIL() << "no error";
+        } catch (const JobError& e) {
+            EXPECT_EQ(std::string(e.what()),
+                      "job.cfg:14: planner 'rrtconnect' has no parameter 'goal_bias'; it "
+                      "declares: intermediate_states, range");
+        }
+    }
+    const auto rejected = sweptPlanners("rrt.range = sweep(1, lots)\n");
+    ASSERT_EQ(rejected.size(), 2u);
+    EXPECT_NO_THROW(makePlanner(registry, rejected[0], problem.spaceInformation()));
+    try {
+        makePlanner(registry, rejected[1], problem.spaceInformation());
+        FAIL() << "no error";
+    } catch (const JobError& e) {
+        EXPECT_EQ(
+            std::string(e.what()).rfind("job.cfg:14: planner 'rrt' rejects range = 'lots'", 0), 0u)
+            << e.what();
+    }
+}
+
 }  // namespace
 }  // namespace bench_mpi
