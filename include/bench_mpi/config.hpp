@@ -42,10 +42,12 @@ struct Setting {
     SourceLocation where;
 };
 
-// One value a sweep gave a planner instance or an experiment (docs/jobs.md, "Sweeps"):
-// `rrt.range = sweep(1, 2, 4)` gives three instances, each with one SweptValue{"range", ...}.
+// One value a sweep gave a planner instance or an experiment (docs/jobs.md, "Sweeps and
+// experiment parameters"): `rrt.range = sweep(1, 2, 4)` gives three instances, each with one
+// SweptValue{"range", ...}.
 struct SweptValue {
-    std::string key;       // as written: "range" (a planner parameter), "goal.theta", "world"
+    std::string key;       // as written: "range" (a planner parameter), "goal.theta", "world",
+                           // "parameter.width"
     std::string value;     // the text the key gets: as listed, or as a range computes it ("0.15")
     SourceLocation where;  // the line of the sweep
 };
@@ -55,9 +57,9 @@ struct SweptValue {
 // or made by a sweep of a problem key.
 struct ExperimentParameter {
     std::string name;   // a bare SQL identifier (ompl_benchmark_statistics inserts it unquoted):
-                        // NAME, or the swept key with each '.' as '_' ("goal_theta")
+                        // NAME, or the swept key with each '.' and '-' as '_' ("goal_theta")
     std::string type;   // "INTEGER", "REAL", "BOOLEAN" or "STRING"
-    std::string value;  // as text
+    std::string value;  // as text (a BOOLEAN as 0 or 1)
     SourceLocation where;
 };
 
@@ -98,7 +100,9 @@ struct Box {
 };
 
 struct ProblemSpec {
-    std::string name;  // the experiment name ("NO_NAME" when the cfg has none, as OMPL writes)
+    // The experiment name ("NO_NAME" when the cfg has none, as OMPL writes), followed, in an
+    // experiment a sweep made, by "_key=value" per swept key ("maze_world=alpha-1.0.dae").
+    std::string name;
     ProblemKind kind = ProblemKind::SE2;
     MeshFile robot;
     std::optional<MeshFile> world;  // absent: no obstacles

@@ -461,6 +461,28 @@ TEST(ProblemSweeps, MakeNamesOfAllowedCharactersThatMustDiffer) {
                   "shorter values)");
 }
 
+// The example of docs/jobs.md, "Sweeps and experiment parameters".
+TEST(SweepDocs, ExampleExpandsAsDocumented) {
+    const Job job = parse(
+        "[problem]\nname = maze\nworld = sweep(meshes/maze-1.0.obj, meshes/maze-1.2.obj)\n"
+        "parameter.robot_size = 1\n" +
+        completed("", kProblemKeys, {}) + kBenchmark +
+        "[planner]\nrrtconnect =\nrrt.range = sweep(1, 2, 4, 8)\n"
+        "rrt.goal_bias = sweep(0.05 .. 0.25 step 0.05)\n");
+    EXPECT_EQ(experimentNames(job), (Lines{"maze_world=maze-1.0.obj", "maze_world=maze-1.2.obj"}));
+    std::size_t instances = 0;
+    for (const ExperimentSpec& e : job.experiments) {
+        instances += e.planners.size();
+        EXPECT_EQ(described(e.parameters).size(), 2u);
+        EXPECT_EQ(e.parameters.at(0).name + " " + e.parameters.at(0).type, "robot_size INTEGER");
+        EXPECT_EQ(e.parameters.at(1).name + " " + e.parameters.at(1).type, "world STRING");
+        EXPECT_EQ(described(e.planners.front().swept), (Lines{"range=1@18", "goal_bias=0.05@19"}));
+        EXPECT_EQ(described(e.planners.at(19).swept), (Lines{"range=8@18", "goal_bias=0.25@19"}));
+        EXPECT_EQ(e.planners.back().shortName, "rrtconnect");
+    }
+    EXPECT_EQ(instances, 42u);
+}
+
 TEST(SweepBound, RefusesAJobPastItBeforeExpandingIt) {
     const std::string job =
         problemJob("threshold = sweep(1 .. 3)\n", {}) + "rrt.range = sweep(1 .. 5000)\n";
