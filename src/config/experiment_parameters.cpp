@@ -50,9 +50,21 @@ std::string unusableName(const std::string& name) {
     return {};
 }
 
+// `parameter.NAME.type` (a parameter named `type` is `parameter.type`).
 bool isTypeKey(std::string_view key) {
-    return key.size() > kTypeSuffix.size() &&
-           key.substr(key.size() - kTypeSuffix.size()) == kTypeSuffix;
+    const std::string_view name = key.substr(kParameterPrefix.size());
+    return name.size() > kTypeSuffix.size() &&
+           name.substr(name.size() - kTypeSuffix.size()) == kTypeSuffix;
+}
+
+// The NAME of `parameter.NAME` or `parameter.NAME.type`, checked.
+std::string parameterName(const Setting& setting) {
+    std::string name = setting.key.substr(kParameterPrefix.size());
+    if (isTypeKey(setting.key)) name.resize(name.size() - kTypeSuffix.size());
+    if (const std::string why = unusableName(name); !why.empty())
+        throw JobError(setting.where,
+                       setting.key + ": '" + name + "' " + why + std::string(kNameRule));
+    return name;
 }
 
 // `value` as a column of `type` stores it; nothing when it does not fit the type.
@@ -103,9 +115,7 @@ ParameterColumns::ParameterColumns(const std::vector<Setting>& problem,
             throw JobError(setting.where,
                            quotedSetting(setting) + " is not a type; use " + joinedList(kTypes));
         }
-        const std::string name =
-            setting.key.substr(kParameterPrefix.size(),
-                               setting.key.size() - kParameterPrefix.size() - kTypeSuffix.size());
+        const std::string name = parameterName(setting);
         if (!findSetting(problem, std::string(kParameterPrefix) + name)) {
             throw JobError(setting.where, setting.key + " has no effect without " +
                                               std::string(kParameterPrefix) + name);
@@ -115,10 +125,7 @@ ParameterColumns::ParameterColumns(const std::vector<Setting>& problem,
 
     for (const Setting& setting : problem) {
         if (!isParameterKey(setting.key) || isTypeKey(setting.key)) continue;
-        const std::string name = setting.key.substr(kParameterPrefix.size());
-        if (const std::string why = unusableName(name); !why.empty())
-            throw JobError(setting.where,
-                           setting.key + ": '" + name + "' " + why + std::string(kNameRule));
+        const std::string name = parameterName(setting);
         if (setting.value.empty()) {
             throw JobError(setting.where, setting.key + " is empty; give the parameter's value");
         }

@@ -304,6 +304,14 @@ TEST(ExperimentParameters, RefuseNamesThatCannotBeColumns) {
         EXPECT_EQ(parseError(problemJob("parameter." + name + " = 1\n")),
                   kAt + "2: parameter." + name + ": '" + name + "' " + why + rule);
     }
+    EXPECT_EQ(parseError(problemJob("parameter.a = 1\nparameter.a.type = REAL\n"
+                                    "parameter.a.type.type = STRING\n")),
+              kAt +
+                  "4: parameter.a.type.type: 'a.type' holds a character other than a letter, "
+                  "a digit or '_'" +
+                  rule);
+    EXPECT_EQ(described(parse(problemJob("parameter.type = 5\n")).experiments[0].parameters),
+              (Lines{"type INTEGER 5@2"}));
     EXPECT_EQ(parse(problemJob("parameter." + std::string(64, 'p') + " = 1\n"))
                   .experiments[0]
                   .parameters.size(),
