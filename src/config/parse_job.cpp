@@ -197,7 +197,7 @@ std::string sweptName(const std::string& declaredName, const std::vector<SweptVa
     for (const SweptValue& value : swept) {
         const std::string key =
             isParameterKey(value.key) ? value.key.substr(kParameterPrefix.size()) : value.key;
-        const std::string text = key == "robot" || key == "world"
+        const std::string text = value.key == "robot" || value.key == "world"
                                      ? std::filesystem::path(value.value).filename().string()
                                      : value.value;
         name += "_" + key + "=" + text;

@@ -126,6 +126,14 @@ TEST(OmplAppCfgs, AllParse) {
             EXPECT_TRUE(problem.volume) << name;
             EXPECT_FALSE(job.experiments[0].planners.empty()) << name;
             EXPECT_TRUE(job.warnings.empty()) << name;
+            // Nothing sweeps: the instances are as declared, and there are no parameters.
+            EXPECT_EQ(job.experiments[0].declared, 0u) << name;
+            EXPECT_TRUE(job.experiments[0].swept.empty()) << name;
+            EXPECT_TRUE(job.experiments[0].parameters.empty()) << name;
+            for (std::size_t p = 0; p < job.experiments[0].planners.size(); ++p) {
+                EXPECT_EQ(job.experiments[0].planners[p].declared, p) << name;
+                EXPECT_TRUE(job.experiments[0].planners[p].swept.empty()) << name;
+            }
         } catch (const JobError& e) {
             ADD_FAILURE() << e.what();
         }

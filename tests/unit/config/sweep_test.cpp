@@ -378,6 +378,7 @@ TEST(ProblemSweeps, CrossKeysInFileOrderWithMeshesNamedByTheirFiles) {
     EXPECT_EQ(described(last.swept),
               (Lines{"world=meshes/b.dae@3", "longest_valid_segment_fraction=0.03@5"}));
     EXPECT_EQ(last.problem.world->asWritten, "meshes/b.dae");
+    EXPECT_EQ(last.problem.world->where.line, 3);  // a missing mesh names the sweep's line
     // The swept context key reaches the problem and every planner instance.
     ASSERT_EQ(last.problem.context.size(), 1u);
     EXPECT_EQ(last.problem.context[0].value, "0.03");
@@ -385,6 +386,8 @@ TEST(ProblemSweeps, CrossKeysInFileOrderWithMeshesNamedByTheirFiles) {
 }
 
 TEST(ProblemSweeps, OfAParameterNameTheExperimentByItsName) {
+    EXPECT_EQ(experimentNames(parse(problemJob("parameter.robot = sweep(a/b, c/d)\n"))),
+              (Lines{"NO_NAME_robot=a_b", "NO_NAME_robot=c_d"}));
     const Job job = parse(problemJob("name = gap\nparameter.width = sweep(1, 2.5)\n"));
     EXPECT_EQ(experimentNames(job), (Lines{"gap_width=1", "gap_width=2.5"}));
     EXPECT_EQ(described(job.experiments[0].parameters), (Lines{"width REAL 1@3"}));
