@@ -1,6 +1,7 @@
 #include "sweep.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -29,17 +30,26 @@ std::string::size_type rangeDots(std::string_view text) {
     return std::string_view::npos;
 }
 
-// The decimals a number as written states: "0.05" 2, "5e-3" 3, "2.5e1" 0.
+// The decimals a number (as numberText accepts it) states: "0.05" 2, "5e-3" 3, "2.5e1" 0. At
+// most 400: past a double's 324, more would add only zeros.
 int decimalsOf(std::string_view number) {
+    constexpr long kMost = 400;
     const auto exponentAt = number.find_first_of("eE");
-    int exponent = 0;
-    if (exponentAt != std::string_view::npos)
-        exponent = std::atoi(std::string(number.substr(exponentAt + 1)).c_str());
+    long exponent = 0;
+    if (exponentAt != std::string_view::npos) {
+        std::string_view text = number.substr(exponentAt + 1);
+        if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+        // An exponent past a long's range (the mantissa is then 0) states as many as it can.
+        if (std::from_chars(text.data(), text.data() + text.size(), exponent).ec != std::errc())
+            exponent = text.front() == '-' ? -kMost : kMost;
+    }
     const std::string_view mantissa = number.substr(0, exponentAt);
     const auto point = mantissa.find('.');
-    const int fraction =
-        point == std::string_view::npos ? 0 : static_cast<int>(mantissa.size() - point - 1);
-    return std::clamp(fraction - exponent, 0, 400);
+    const long fraction =
+        point == std::string_view::npos ? 0 : static_cast<long>(mantissa.size() - point - 1);
+    const long decimals = exponent >= 0 ? fraction - std::min(exponent, kMost)
+                                        : fraction + std::min(-exponent, kMost);
+    return static_cast<int>(std::clamp(decimals, 0L, kMost));
 }
 
 std::string withDecimals(double value, int decimals) {

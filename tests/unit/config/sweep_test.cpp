@@ -94,6 +94,8 @@ TEST(SweepRange, IncludesBothEndsWrittenWithTheirDecimals) {
     EXPECT_EQ(rangeValues("sweep(1 .. 10 step 3)"), (Lines{"1", "4", "7", "10"}));
     EXPECT_EQ(rangeValues("sweep(1e-3 .. 3e-3 step 1e-3)"), (Lines{"0.001", "0.002", "0.003"}));
     EXPECT_EQ(rangeValues("sweep(2 .. 2 step 5)"), (Lines{"2"}));
+    EXPECT_EQ(rangeValues("sweep(0e99999999999999999999 .. 2.5e1 step 12.5)"),
+              (Lines{"0", "12.5", "25"}));
 }
 
 TEST(SweepRange, WithoutStepCountsWholeNumbersByOne) {
