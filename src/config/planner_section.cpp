@@ -60,19 +60,18 @@ class PlannerSection {
         last_ =
             newest == newestOf_.end() ? createInstance(shortName, setting.where) : newest->second;
         DeclaredInstance& instance = instances_[last_];
-        if (std::optional<Sweep> sweep = Sweep::of(setting, param)) {
-            if (param == "name") {
-                throw JobError(setting.where, quotedSetting(setting) +
-                                                  ": a planner's name cannot sweep (a swept "
-                                                  "instance's name gets its values appended); " +
-                                                  std::string(kSweepsAllowed));
-            }
-            instance.sweeps.push_back(std::move(*sweep));
+        if (param == "name" && isSweep(setting)) {
+            throw JobError(setting.where, quotedSetting(setting) +
+                                              ": a planner's name cannot sweep (a swept "
+                                              "instance's name gets its values appended); " +
+                                              std::string(kSweepsAllowed));
         }
+        if (std::optional<Sweep> sweep = Sweep::of(setting, param))
+            instance.sweeps.push_back(std::move(*sweep));
         setParam(instance.spec, Setting{param, setting.value, setting.where});
     }
 
-    // The instances in OMPL.app's order, and the `problem.objective` line.
+    // The instances in OMPL.app's order, each with its index in it.
     std::vector<DeclaredInstance> finish(const SourceLocation& noPlannersAt) {
         if (instances_.empty()) {
             throw JobError(noPlannersAt,
