@@ -199,7 +199,8 @@ struct Job {
 constexpr std::uint64_t kDefaultMaxPlannerInstances = 10000;
 
 struct ParseOptions {
-    // A job expanding past this is a JobError naming the sweeps, raised before it is expanded.
+    // A job whose sweeps expand it past this is a JobError at its largest sweep, raised before
+    // anything is expanded. (A job without sweeps has the instances it lists.)
     std::uint64_t maxPlannerInstances = UINT64_MAX;
 };
 
