@@ -35,19 +35,33 @@ class RecordError : public StoreError {
     using StoreError::StoreError;
 };
 
-// The fixed columns of one experiments row (spec section 2.2), in table order.
+// An experiment property (OMPL's word; a job's experiment parameter, docs/output.md): a column
+// of experiments after the fixed ones, added by the first experiment that has it, whose type
+// it keeps.
+struct ExperimentProperty {
+    std::string name;  // the column
+    std::string type;  // its declared type, one plain word ("INTEGER", "REAL", "STRING", ...)
+    // Text, which the column's affinity converts (as the script binds a log's value); nullopt
+    // is NULL.
+    std::optional<std::string> value;
+};
+
+// One experiments row (spec section 2.2): its fixed columns in table order, then its
+// properties.
 struct ExperimentRow {
     std::string name;
     double totalTime = 0;    // seconds
     double timeLimit = 0;    // seconds per run
     double memoryLimit = 0;  // MB per run
-    int runCount = 0;
+    std::int64_t runCount = 0;
     std::string version;  // "OMPL 1.5.2"
     std::string hostname;
-    std::string cpuInfo;
-    std::string date;  // "YYYY-MM-DD HH:MM:SS", local time
+    std::optional<std::string> cpuInfo;  // NULL only where a log has no CPU block
+    std::string date;                    // "YYYY-MM-DD HH:MM:SS", local time
     std::string seed;
     std::string setup;  // ends with '\n'
+    // Sorted by name or not; addExperiment adds their columns in sorted order, as the script.
+    std::vector<ExperimentProperty> properties;
 };
 
 // A machine that ran runs of an experiment (bench_nodes).
@@ -57,7 +71,8 @@ struct ExperimentNode {
     std::string cpuInfo;
 };
 
-// An experiments row as stored, for a job that resumes.
+// An experiments row as stored, for a job that resumes: its properties are the columns after
+// the fixed ones where it holds a value, each value as SQLite's text of it.
 struct StoredExperiment {
     std::int64_t id = 0;
     ExperimentRow row;
@@ -93,8 +108,17 @@ class ResultStore {
     ResultStore& operator=(ResultStore&&) noexcept;
     ~ResultStore();
 
+    // Adds an experiments row, each field as the log's reader will read it back, the columns
+    // of its properties where the table lacks them. Throws RecordError for a property that
+    // names id or a fixed column, or two that name one column (SQLite's names ignore case).
     std::int64_t addExperiment(const ExperimentRow& row);
+    // Changes the fixed columns; the experiment's properties stay as addExperiment stored them.
     void updateExperiment(std::int64_t experimentId, const ExperimentRow& row);
+    // The names of the properties in which the experiment differs from `properties` stored by
+    // addExperiment: a value stored otherwise (compared as SQLite compares a column with a
+    // text, so "0.50" is the REAL 0.5), one it lacks, or one it holds that `properties` lacks.
+    std::vector<std::string> propertiesDifferingFrom(
+        std::int64_t experimentId, const std::vector<ExperimentProperty>& properties) const;
 
     // The plannerConfigs id of this configuration: an existing row with the same name and
     // settings is reused, as ompl_benchmark_statistics does.

@@ -79,6 +79,13 @@ class Statement {
     Statement& bind(int index, double value);
     // A value read by another statement (columnValue), with its type kept exactly.
     Statement& bind(int index, sqlite3_value* value);
+    // Binds each value to the next parameter, from the first.
+    template <class... Values>
+    Statement& bindAll(const Values&... values) {
+        int index = 0;
+        (bind(++index, values), ...);
+        return *this;
+    }
 
     // Advances to the next row: true if there is one. Throws on error.
     bool step();

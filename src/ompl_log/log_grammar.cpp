@@ -15,7 +15,7 @@ ExperimentProperty experimentProperty(std::string_view line) {
                                     std::string(line) + "'");
     ExperimentProperty property;
     auto value = line.substr(equals + line::propertyValue.size());
-    property.value = value.substr(0, value.find(line::propertyValue));
+    property.value = std::string(value.substr(0, value.find(line::propertyValue)));
 
     const auto nameAndType = line.substr(0, equals);
     const auto typeStart = nameAndType.rfind(' ');
@@ -24,8 +24,8 @@ ExperimentProperty experimentProperty(std::string_view line) {
                                     "' needs a name before its type");
     property.type = nameAndType.substr(typeStart + 1);
     for (char c : nameAndType.substr(0, typeStart))
-        if (c != ' ') property.column += c == '-' ? '_' : c;
-    if (property.column.empty())
+        if (c != ' ') property.name += c == '-' ? '_' : c;
+    if (property.name.empty())
         throw std::invalid_argument("experiment property '" + std::string(line) +
                                     "' needs a name before its type");
     if (!isColumnType(property.type))

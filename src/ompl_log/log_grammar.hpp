@@ -11,6 +11,8 @@
 #include <string>
 #include <string_view>
 
+#include "bench_mpi/results.hpp"
+
 namespace bench_mpi::detail {
 
 struct ExpectedWord {
@@ -97,13 +99,9 @@ inline constexpr std::string_view propertyValue = " = ";
 
 // An experiment property line as the script reads it: split at the first " = " (the value ends
 // at a second one), the left part split on single spaces, its last word the type and the others
-// concatenated without separator, every '-' then made '_'. Throws std::invalid_argument for a
-// line without " = ", without a name, or whose type is not a column type.
-struct ExperimentProperty {
-    std::string column;
-    std::string type;
-    std::string value;
-};
+// concatenated without separator (the column), every '-' then made '_'. Throws
+// std::invalid_argument for a line without " = ", without a name, or whose type is not a column
+// type.
 ExperimentProperty experimentProperty(std::string_view line);
 // The line the writer writes for a column of the experiments table and its value.
 std::string experimentPropertyLine(const std::string& column, const std::string& type,

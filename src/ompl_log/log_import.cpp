@@ -57,21 +57,6 @@ std::string shownOf(const detail::LogLine& expected, const std::string& of) {
     return std::string(expected.shown) + of;
 }
 
-// The fields of the experiments row, as the script computes them.
-struct Preamble {
-    std::string version;
-    std::string name;
-    std::string hostname;
-    std::string date;
-    std::string setup;
-    std::optional<std::string> cpuInfo;
-    std::string seed;
-    double timeLimit = 0;
-    double memoryLimit = 0;
-    std::int64_t runCount = -1;
-    double totalTime = 0;
-};
-
 // Runs, or progress lines, the reader hands the insert thread at once: handing over costs a
 // wake-up of the other thread, which must be rare next to the rows' work.
 constexpr std::size_t rowsPerPost = 256;
@@ -108,7 +93,8 @@ class LogImport {
     LogImport(detail::StoreTables& tables, LogLines& lines) : tables_(tables), lines_(lines) {}
 
     ImportedLog read() {
-        Preamble preamble;
+        ExperimentRow preamble;  // the fields as the script computes them
+        preamble.runCount = -1;  // without the line
         readExperimentHeader(preamble);
         readSetup(preamble);
         if (auto runCount = optionalWords(line::runCount,
@@ -209,7 +195,7 @@ class LogImport {
         }
     }
 
-    void readExperimentHeader(Preamble& preamble) {
+    void readExperimentHeader(ExperimentRow& preamble) {
         // "OMPL version 1.5.2": the first word and the last; Debian's 1.5.2 writes no version,
         // so its logs read as "OMPL version". Without the line, "OMPL 0.0.0" (for Planner Arena).
         if (auto words =
@@ -227,9 +213,6 @@ class LogImport {
                 addExperimentProperty(requiredLine("experiment property " + std::to_string(i + 1) +
                                                    " of " + std::to_string(properties)));
         }
-        // The script adds the columns in sorted order, before it reads on.
-        for (auto& [column, property] : experimentProperties_)
-            property.column = tables().findOrAddColumn("experiments", column, property.type);
 
         preamble.hostname = requiredWords(line::host).back();
         const std::string dateShown(line::date.shown);
@@ -242,27 +225,27 @@ class LogImport {
     }
 
     void addExperimentProperty(std::string_view line) {
-        detail::ExperimentProperty property;
+        ExperimentProperty property;
         try {
             property = detail::experimentProperty(line);
         } catch (const std::invalid_argument& error) {
             lines_.fail(error.what());
         }
-        const auto key = detail::columnKey(property.column);
+        const auto key = detail::columnKey(property.name);
         if (key == "id") lines_.fail("an experiment property cannot be named id");
         // The script's INSERT names a fixed column twice, and SQLite keeps the first.
         const auto& fixed = detail::experimentValueColumns();
         if (std::find(fixed.begin(), fixed.end(), key) != fixed.end()) return;
-        const auto [spelling, isNew] = experimentPropertyKeys_.emplace(key, property.column);
-        if (!isNew && spelling->second != property.column)
-            lines_.fail("experiment properties " + spelling->second + " and " + property.column +
+        const auto [spelling, isNew] = experimentPropertyKeys_.emplace(key, property.name);
+        if (!isNew && spelling->second != property.name)
+            lines_.fail("experiment properties " + spelling->second + " and " + property.name +
                         " name the same column");
         // A repeated name: the last value and type count, as in the script's dict.
-        experimentProperties_[property.column] = std::move(property);
+        experimentProperties_[property.name] = std::move(property);
     }
 
     // OMPL's setup block, CPU block, seed and limits; or MoveIt's goal name and time limit.
-    void readSetup(Preamble& preamble) {
+    void readSetup(ExperimentRow& preamble) {
         const std::string opening =
             "'" + std::string(line::blockStart) + "' opening the setup block";
         const auto text = requiredLine(opening);
@@ -308,25 +291,10 @@ class LogImport {
         }
     }
 
-    std::int64_t insertExperiment(const Preamble& preamble) {
-        auto columns = detail::experimentValueColumns();
-        for (const auto& entry : experimentProperties_) columns.push_back(entry.second.column);
-        auto& insert = tables().statement(detail::insertSql("INSERT", "experiments", columns));
-        insert.bind(1, preamble.name)
-            .bind(2, preamble.totalTime)
-            .bind(3, preamble.timeLimit)
-            .bind(4, preamble.memoryLimit)
-            .bind(5, preamble.runCount)
-            .bind(6, preamble.version)
-            .bind(7, preamble.hostname)
-            .bind(8, preamble.cpuInfo)
-            .bind(9, preamble.date)
-            .bind(10, preamble.seed)
-            .bind(11, preamble.setup);
-        int index = 12;
-        for (const auto& entry : experimentProperties_) insert.bind(index++, entry.second.value);
-        insert.run();
-        return sqlite3_last_insert_rowid(tables().db());
+    // The row, with the experiment properties, inserted as the live store inserts one.
+    std::int64_t insertExperiment(ExperimentRow& preamble) {
+        for (auto& entry : experimentProperties_) preamble.properties.push_back(entry.second);
+        return tables().insertExperiment(preamble);
     }
 
     // Property lines "<name words> <TYPE>": the words joined by single spaces.
@@ -496,9 +464,8 @@ class LogImport {
 
     detail::StoreTables& tables_;
     LogLines& lines_;
-    // By column name as the log spells it, sorted, as the script adds them; after the
-    // columns are added, each holds the column as the table spells it.
-    std::map<std::string, detail::ExperimentProperty> experimentProperties_;
+    // By column name as the log spells it.
+    std::map<std::string, ExperimentProperty> experimentProperties_;
     std::map<std::string, std::string> experimentPropertyKeys_;  // columnKey -> spelling
     // Reused for every line, so that reading allocates nothing per line.
     std::vector<std::string_view> words_, fields_, samples_;

@@ -308,15 +308,10 @@ void writeHeader(LogOutput& out, const std::vector<LogColumn>& columns) {
 // the reader strips the line).
 void writeExperimentProperties(sqlite3* db, std::int64_t experimentId, LogOutput& out) {
     std::map<std::string, std::string> typeByName;
-    const auto& fixed = detail::experimentValueColumns();
-    for (auto& column : sqlite::tableColumns(db, "experiments")) {
-        const auto key = detail::columnKey(column.name);
-        if (key == "id" || std::find(fixed.begin(), fixed.end(), key) != fixed.end() ||
-            column.name.find_first_of(" -") != std::string::npos ||
-            !detail::isColumnType(column.declaredType))
-            continue;
-        typeByName.emplace(column.name, column.declaredType);
-    }
+    for (auto& column : detail::experimentPropertyColumns(db))
+        if (column.name.find_first_of(" -") == std::string::npos &&
+            detail::isColumnType(column.declaredType))
+            typeByName.emplace(column.name, column.declaredType);
     std::vector<std::string> lines;
     for (const auto& [name, type] : typeByName) {
         sqlite::Statement value(

@@ -59,6 +59,23 @@ std::string bestPathKey(std::size_t experiment, std::size_t planner) {
     return "best path " + std::to_string(experiment) + " " + std::to_string(planner);
 }
 
+// The experiment's parameters as its row's properties.
+std::vector<ExperimentProperty> propertiesOf(const ExperimentSpec& spec) {
+    std::vector<ExperimentProperty> properties;
+    for (const ExperimentParameter& parameter : spec.parameters)
+        properties.push_back({parameter.name, parameter.type, parameter.value});
+    return properties;
+}
+
+// "a = 1, b = 2", or "none".
+std::string listed(const std::vector<ExperimentProperty>& properties) {
+    std::string list;
+    for (const ExperimentProperty& property : properties)
+        list +=
+            (list.empty() ? "" : ", ") + property.name + " = " + property.value.value_or("NULL");
+    return list.empty() ? "none" : list;
+}
+
 // The store's failures in the farm's terms (mpi.hpp): a run refused for what it holds, or a
 // store that cannot go on.
 template <class Store>
@@ -102,10 +119,11 @@ JobRecorder::JobRecorder(const Job& job, std::uint64_t jobSeed, OutputFiles file
         state.row.name = spec.problem.name;
         state.row.timeLimit = spec.benchmark.timeLimit;
         state.row.memoryLimit = spec.benchmark.memLimit;
-        state.row.runCount = static_cast<int>(spec.benchmark.runCount);
+        state.row.runCount = spec.benchmark.runCount;
         state.row.version = std::string("OMPL ") + BENCH_MPI_OMPL_VERSION;
         state.row.date = date;
         state.row.seed = std::to_string(jobSeed);
+        state.row.properties = propertiesOf(spec);
         state.id = store_.addExperiment(state.row);
         experiments_.push_back(std::move(state));
     }
@@ -123,6 +141,16 @@ void JobRecorder::adopt(const std::vector<StoredExperiment>& stored) {
         if (stored[e].row.name != job_.experiments[e].problem.name)
             throw StoreError(store_.file().string() + " holds experiment '" + stored[e].row.name +
                              "' where the job has '" + job_.experiments[e].problem.name + "'");
+        const auto parameters = propertiesOf(job_.experiments[e]);
+        const auto differing = store_.propertiesDifferingFrom(stored[e].id, parameters);
+        if (!differing.empty()) {
+            std::string names;
+            for (const auto& name : differing) names += (names.empty() ? "" : ", ") + name;
+            throw StoreError(store_.file().string() + " holds experiment '" + stored[e].row.name +
+                             "' with parameters " + listed(stored[e].row.properties) +
+                             " where the job has " + listed(parameters) + " (they differ in " +
+                             names + ")");
+        }
         ExperimentState state;
         state.id = stored[e].id;
         state.row = stored[e].row;

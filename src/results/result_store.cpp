@@ -3,6 +3,7 @@
 #include <sqlite3.h>
 
 #include <limits>
+#include <set>
 #include <stdexcept>
 #include <utility>
 
@@ -17,20 +18,6 @@
 namespace bench_mpi {
 
 namespace {
-
-void bindExperiment(sqlite::Statement& statement, const ExperimentRow& row) {
-    statement.bind(1, row.name)
-        .bind(2, row.totalTime)
-        .bind(3, row.timeLimit)
-        .bind(4, row.memoryLimit)
-        .bind(5, static_cast<std::int64_t>(row.runCount))
-        .bind(6, row.version)
-        .bind(7, row.hostname)
-        .bind(8, row.cpuInfo)
-        .bind(9, row.date)
-        .bind(10, row.seed)
-        .bind(11, row.setup);
-}
 
 // SQLite's connection settings of every store.
 void setConnectionOptions(sqlite3* db) {
@@ -118,10 +105,12 @@ ResultStore ResultStore::open(const std::filesystem::path& file) {
 }
 
 std::vector<StoredExperiment> ResultStore::experiments() const {
-    sqlite::Statement select(
-        db(),
-        "SELECT id, name, totaltime, timelimit, memorylimit, runcount, version, "
-        "hostname, cpuinfo, date, seed, setup FROM experiments ORDER BY id");
+    const auto propertyColumns = detail::experimentPropertyColumns(db());
+    std::string columns = "id";
+    for (const auto& column : detail::experimentValueColumns()) columns += ", " + column;
+    for (const auto& column : propertyColumns)
+        columns += ", " + sqlite::quotedIdentifier(column.name);
+    sqlite::Statement select(db(), "SELECT " + columns + " FROM experiments ORDER BY id");
     std::vector<StoredExperiment> experiments;
     while (select.step()) {
         StoredExperiment& stored = experiments.emplace_back();
@@ -130,15 +119,46 @@ std::vector<StoredExperiment> ResultStore::experiments() const {
         stored.row.totalTime = realOrNan(select, 2);
         stored.row.timeLimit = realOrNan(select, 3);
         stored.row.memoryLimit = realOrNan(select, 4);
-        stored.row.runCount = static_cast<int>(select.columnInt(5));
+        stored.row.runCount = select.columnInt(5);
         stored.row.version = select.columnText(6);
         stored.row.hostname = select.columnText(7);
-        stored.row.cpuInfo = select.columnText(8);
+        if (!select.isNull(8)) stored.row.cpuInfo = select.columnText(8);
         stored.row.date = select.columnText(9);
         stored.row.seed = select.columnText(10);
         stored.row.setup = select.columnText(11);
+        for (std::size_t i = 0; i < propertyColumns.size(); ++i) {
+            const int column = 12 + static_cast<int>(i);
+            if (select.isNull(column)) continue;
+            stored.row.properties.push_back({propertyColumns[i].name,
+                                             propertyColumns[i].declaredType,
+                                             select.columnText(column)});
+        }
     }
     return experiments;
+}
+
+std::vector<std::string> ResultStore::propertiesDifferingFrom(
+    std::int64_t experimentId, const std::vector<ExperimentProperty>& properties) const {
+    // `value` stored in the experiment's `column`: SQLite applies the column's affinity to a
+    // text it compares with, as to a text it stores.
+    const auto holds = [&](const std::string& column, const std::optional<std::string>& value) {
+        sqlite::Statement same(db(), "SELECT " + sqlite::quotedIdentifier(column) +
+                                         " IS ? FROM experiments WHERE id = ?");
+        same.bind(1, value).bind(2, experimentId);
+        return same.step() && same.columnInt(0) == 1;
+    };
+    std::vector<std::string> differing;
+    std::set<std::string> compared;  // column keys
+    for (const auto& property : properties) {
+        compared.insert(detail::columnKey(property.name));
+        const auto value = detail::experimentPropertyField(property.value);
+        const std::string* column = tables_->findColumn("experiments", property.name);
+        if (column ? !holds(*column, value) : value.has_value()) differing.push_back(property.name);
+    }
+    for (const auto& column : detail::experimentPropertyColumns(db()))
+        if (!compared.count(detail::columnKey(column.name)) && !holds(column.name, std::nullopt))
+            differing.push_back(column.name);
+    return differing;
 }
 
 void ResultStore::forEachStoredTaskId(const std::function<void(std::uint64_t)>& visit) const {
@@ -174,20 +194,20 @@ std::vector<ExperimentNode> ResultStore::nodesOfExperiment(std::int64_t experime
 }
 
 std::int64_t ResultStore::addExperiment(const ExperimentRow& row) {
-    sqlite::Transaction transaction(db());
-    // The enums of the runs bench_mpi records: OMPL's status and the termination reason.
-    // Added with the first experiment rather than with the database, so that a database made
-    // only to import logs holds exactly the enums of its logs.
-    tables_->addEnum("status", plannerStatusNames());
-    tables_->addEnum("termination", terminationNames());
-    auto& insert = tables_->statement(
-        "INSERT INTO experiments (name, totaltime, timelimit, memorylimit, runcount, version, "
-        "hostname, cpuinfo, date, seed, setup) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
-    bindExperiment(insert, detail::storedExperiment(row));
-    insert.run();
-    const auto id = sqlite3_last_insert_rowid(db());
-    transaction.commit();
-    return id;
+    try {
+        sqlite::Transaction transaction(db());
+        // The enums of the runs bench_mpi records: OMPL's status and the termination reason.
+        // Added with the first experiment rather than with the database, so that a database
+        // made only to import logs holds exactly the enums of its logs.
+        tables_->addEnum("status", plannerStatusNames());
+        tables_->addEnum("termination", terminationNames());
+        const auto id = tables_->insertExperiment(detail::storedExperiment(row));
+        transaction.commit();
+        return id;
+    } catch (...) {
+        tables_->forget();  // the rollback undid columns the cache holds
+        throw;
+    }
 }
 
 void ResultStore::updateExperiment(std::int64_t experimentId, const ExperimentRow& row) {
@@ -195,7 +215,7 @@ void ResultStore::updateExperiment(std::int64_t experimentId, const ExperimentRo
         "UPDATE experiments SET name = ?, totaltime = ?, timelimit = ?, memorylimit = ?, "
         "runcount = ?, version = ?, hostname = ?, cpuinfo = ?, date = ?, seed = ?, setup = ? "
         "WHERE id = ?");
-    bindExperiment(update, detail::storedExperiment(row));
+    detail::bindExperimentFields(update, detail::storedExperiment(row));
     update.bind(12, experimentId).run();
     if (sqlite3_changes(db()) == 0)
         throw StoreError(file_.string() + ": no experiment with id " +

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "bench_mpi/sqlite.hpp"
+#include "property_column.hpp"
 
 namespace bench_mpi::detail {
 
@@ -115,6 +116,17 @@ const std::vector<std::string>& experimentValueColumns() {
         "name",     "totaltime", "timelimit", "memorylimit", "runcount", "version",
         "hostname", "cpuinfo",   "date",      "seed",        "setup"};
     return columns;
+}
+
+std::vector<sqlite::TableColumn> experimentPropertyColumns(sqlite3* db) {
+    const auto& fixed = experimentValueColumns();
+    std::vector<sqlite::TableColumn> properties;
+    for (auto& column : sqlite::tableColumns(db, "experiments")) {
+        const auto key = columnKey(column.name);
+        if (key != "id" && std::find(fixed.begin(), fixed.end(), key) == fixed.end())
+            properties.push_back(std::move(column));
+    }
+    return properties;
 }
 
 }  // namespace bench_mpi::detail

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "bench_mpi/sqlite.hpp"
+
 namespace bench_mpi::detail {
 
 // Creates the tables a database lacks: all of them in a new store, the bench_ tables in a
@@ -21,5 +23,9 @@ void rebuildOmplViews(sqlite3* db);
 
 // The experiments columns after id that the log's preamble fills, in table order.
 const std::vector<std::string>& experimentValueColumns();
+
+// The columns of experiments after id and the fixed ones (the experiment properties of OMPL's
+// logs), in table order.
+std::vector<sqlite::TableColumn> experimentPropertyColumns(sqlite3* db);
 
 }  // namespace bench_mpi::detail

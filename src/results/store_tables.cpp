@@ -2,6 +2,8 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
+
 #include "bench_mpi/results.hpp"
 #include "property_column.hpp"
 #include "schema.hpp"
@@ -89,6 +91,33 @@ void StoreTables::addEnum(const std::string& name, const std::vector<std::string
             .run();
 }
 
+std::int64_t StoreTables::insertExperiment(const ExperimentRow& row) {
+    const auto& fixed = experimentValueColumns();
+    std::vector<const ExperimentProperty*> properties;
+    for (const auto& property : row.properties) properties.push_back(&property);
+    std::sort(properties.begin(), properties.end(),
+              [](const auto* a, const auto* b) { return a->name < b->name; });
+    std::set<std::string> keys;
+    auto columns = fixed;
+    for (const auto* property : properties) {
+        const auto key = columnKey(property->name);
+        if (key == "id" || std::find(fixed.begin(), fixed.end(), key) != fixed.end())
+            throw RecordError(std::string(sqlite3_db_filename(db_, "main")) +
+                              ": an experiment property cannot be named " + property->name +
+                              ", a column of every experiment");
+        if (!keys.insert(key).second)
+            throw RecordError(std::string(sqlite3_db_filename(db_, "main")) +
+                              ": two experiment properties name column " + property->name);
+        columns.push_back(findOrAddColumn("experiments", property->name, property->type));
+    }
+    auto& insert = statement(insertSql("INSERT", "experiments", columns));
+    bindExperimentFields(insert, row);
+    int index = static_cast<int>(fixed.size());
+    for (const auto* property : properties) insert.bind(++index, property->value);
+    insert.run();
+    return sqlite3_last_insert_rowid(db_);
+}
+
 std::int64_t StoreTables::findOrAddNode(const NodeRecord& node) {
     auto& find = statement(
         "SELECT id FROM bench_nodes WHERE hostname = ? AND cpuinfo = ? AND scheduler_job_id = ?");
@@ -101,15 +130,9 @@ std::int64_t StoreTables::findOrAddNode(const NodeRecord& node) {
     statement(
         "INSERT INTO bench_nodes (hostname, cpuinfo, cores, memory_bytes, os, ompl_version, "
         "bench_mpi_version, scheduler_job_id, isolation) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)")
-        .bind(1, node.hostname)
-        .bind(2, node.cpuInfo)
-        .bind(3, static_cast<std::int64_t>(node.cores))
-        .bind(4, static_cast<std::int64_t>(node.memoryBytes))
-        .bind(5, node.os)
-        .bind(6, node.omplVersion)
-        .bind(7, node.benchMpiVersion)
-        .bind(8, node.schedulerJobId)
-        .bind(9, node.isolation)
+        .bindAll(node.hostname, node.cpuInfo, static_cast<std::int64_t>(node.cores),
+                 static_cast<std::int64_t>(node.memoryBytes), node.os, node.omplVersion,
+                 node.benchMpiVersion, node.schedulerJobId, node.isolation)
         .run();
     return sqlite3_last_insert_rowid(db_);
 }
@@ -130,6 +153,11 @@ void StoreTables::recordPlannerProperty(std::int64_t experimentId, std::int64_t 
 void StoreTables::forget() {
     columnsByTable_.clear();
     recordedNames_.clear();
+}
+
+void bindExperimentFields(sqlite::Statement& statement, const ExperimentRow& row) {
+    statement.bindAll(row.name, row.totalTime, row.timeLimit, row.memoryLimit, row.runCount,
+                      row.version, row.hostname, row.cpuInfo, row.date, row.seed, row.setup);
 }
 
 std::string insertSql(const std::string& verb, const std::string& table,

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "bench_mpi/records.hpp"
+#include "bench_mpi/results.hpp"
 #include "bench_mpi/sqlite.hpp"
 #include "schema.hpp"
 
@@ -49,6 +50,13 @@ class StoreTables {
     // that name already, as ompl_benchmark_statistics adds a log's enum lines.
     void addEnum(const std::string& name, const std::vector<std::string>& descriptions);
     bool hasEnum(const std::string& name);
+
+    // Inserts an experiments row as it is (the caller made its fields stored values: the live
+    // store by storedExperiment, the log reader by reading them as the script reads them),
+    // adding its properties' columns the table lacks first, in sorted order, as
+    // ompl_benchmark_statistics adds them. Returns its id. Throws RecordError for a property
+    // that names id or a fixed column, or two that name one column.
+    std::int64_t insertExperiment(const ExperimentRow& row);
 
     // The bench_nodes id of this machine, inserting the row if there is none: a row with the
     // same hostname, cpuinfo and scheduler job id is reused.
@@ -92,6 +100,10 @@ auto addInBulk(StoreTables& tables, Add add) {
         throw;
     }
 }
+
+// The fixed fields of an experiments row (all but id), bound as parameters 1 to 11 in table
+// order (experimentValueColumns).
+void bindExperimentFields(sqlite::Statement& statement, const ExperimentRow& row);
 
 // "<verb> INTO table (c1, c2) VALUES (?, ?)" with every identifier quoted.
 std::string insertSql(const std::string& verb, const std::string& table,

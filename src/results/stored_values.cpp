@@ -78,6 +78,18 @@ std::string blockField(const std::string& text) {
     return block;
 }
 
+std::optional<std::string> experimentPropertyField(const std::optional<std::string>& value) {
+    if (!value) return std::nullopt;
+    const auto withoutTrailingSpace = [](std::string text) {
+        while (!text.empty() && isLogWhitespace(text.back())) text.pop_back();
+        return text;
+    };
+    auto field = withoutTrailingSpace(oneLineField(*value));
+    field = withoutTrailingSpace(field.substr(0, field.find(" = ")));
+    if (field.empty()) return std::nullopt;
+    return field;
+}
+
 // What the log makes of the experiment's fields (see log_text.hpp); the store keeps exactly
 // that, so that the database and its log agree.
 ExperimentRow storedExperiment(const ExperimentRow& row) {
@@ -88,10 +100,12 @@ ExperimentRow storedExperiment(const ExperimentRow& row) {
     // The log's first line is "OMPL version <v>"; the reader stores "OMPL " + its last word.
     stored.version = "OMPL " + oneWordField(version, "version");
     stored.hostname = oneWordField(row.hostname, "UNKNOWN");
-    stored.cpuInfo = blockField(row.cpuInfo);
+    stored.cpuInfo = blockField(row.cpuInfo.value_or(""));
     stored.date = dateField(row.date);
     stored.seed = oneWordField(row.seed, "0");
     stored.setup = blockField(row.setup);
+    for (auto& property : stored.properties)
+        property.value = experimentPropertyField(property.value);
     return stored;
 }
 

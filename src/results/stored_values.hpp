@@ -40,7 +40,14 @@ std::string dateField(const std::string& text);
 // and non-empty text ends with a newline (else "|>>>" would not start a line).
 std::string blockField(const std::string& text);
 
-// The experiments row as the store keeps it: each field as the log's reader reads it back.
+// An experiment property's value as the reader reads back its "name TYPE = value" line (spec
+// 1.2, 1.7): line breaks become spaces; the reader strips the line and ends the value before a
+// " = " in it, so the value ends there, without trailing whitespace; nullopt (NULL) for a value
+// that leaves nothing, which the log cannot carry.
+std::optional<std::string> experimentPropertyField(const std::optional<std::string>& value);
+
+// The experiments row as the store keeps it: each field as the log's reader reads it back (a
+// missing CPU text as the empty block the log writes).
 ExperimentRow storedExperiment(const ExperimentRow& row);
 
 // The planner configuration as the store keeps it: a line break would split the name or a

@@ -1,7 +1,8 @@
 // ompl_roundtrip_check OUR.db LOG [LOG...]
 //
 // Loads the logs with OMPL's own /usr/bin/ompl_benchmark_statistics into a fresh database and
-// compares it with OUR.db: experiments (matched by name, every fixed column, reals exactly),
+// compares it with OUR.db: experiments (matched by name, every fixed column and every
+// experiment property column both have, reals exactly),
 // planner configurations, enums, the columns of runs and progress (name and declared type),
 // and for each experiment and planner configuration the multiset of runs, each with its
 // progress samples. Prints every difference. Exit status: 0 identical, 1 different, 2 the
@@ -140,7 +141,8 @@ PropertyColumns propertyColumns(const Database& db, const std::string& table,
 // Everything compared, loaded from one database. Runs are compared over `runColumns` and
 // `progressColumns`, the columns both databases have (their differences are reported apart).
 struct Content {
-    std::map<std::string, std::vector<std::string>> experiments;  // by name: the fixed fields
+    // By name: the fixed fields, then the experiment properties' values.
+    std::map<std::string, std::vector<std::string>> experiments;
     std::set<std::string> plannerConfigs;        // "name | settings" of configs with runs
     std::set<std::string> unusedPlannerConfigs;  // configs no run refers to
     std::set<std::string> enums;
@@ -151,21 +153,23 @@ struct Content {
     std::size_t progressCount = 0;
 };
 
-Content load(const Database& db, const PropertyColumns& runColumns,
-             const PropertyColumns& progressColumns) {
+Content load(const Database& db, const PropertyColumns& experimentColumns,
+             const PropertyColumns& runColumns, const PropertyColumns& progressColumns) {
     Content content;
 
     // Experiments are matched by name; a repeated name gets "#2", "#3", ... in id order.
     std::map<std::int64_t, std::string> experimentKey;
     std::string fields;
     for (const char* field : experimentFields) fields += std::string(", ") + field;
+    for (const auto& column : experimentColumns) fields += ", " + quoted(column.first);
     db.query("SELECT id" + fields + " FROM experiments ORDER BY id", [&](sqlite3_stmt* row) {
         std::string key = Database::text(row, 1);
         for (int n = 2; content.experiments.count(key); ++n)
             key = Database::text(row, 1) + " #" + std::to_string(n);
         experimentKey[sqlite3_column_int64(row, 0)] = key;
         auto& values = content.experiments[key];
-        for (int i = 1; i <= static_cast<int>(std::size(experimentFields)); ++i)
+        for (int i = 1;
+             i <= static_cast<int>(std::size(experimentFields) + experimentColumns.size()); ++i)
             values.push_back(Database::typedValue(row, i));
     });
 
@@ -258,7 +262,10 @@ PropertyColumns commonColumns(const PropertyColumns& ours, const PropertyColumns
     return common;
 }
 
-void compareExperiments(Report& report, const Content& ours, const Content& theirs) {
+void compareExperiments(Report& report, const Content& ours, const Content& theirs,
+                        const PropertyColumns& experimentColumns) {
+    std::vector<std::string> fields(std::begin(experimentFields), std::end(experimentFields));
+    for (const auto& column : experimentColumns) fields.push_back(column.first);
     for (const auto& [name, values] : ours.experiments) {
         const auto found = theirs.experiments.find(name);
         if (found == theirs.experiments.end()) {
@@ -267,8 +274,8 @@ void compareExperiments(Report& report, const Content& ours, const Content& thei
         }
         for (std::size_t i = 0; i < values.size(); ++i)
             if (values[i] != found->second[i])
-                report.difference("experiment " + name + " " + experimentFields[i] + ": ours " +
-                                  values[i] + ", logs " + found->second[i]);
+                report.difference("experiment " + name + " " + fields[i] + ": ours " + values[i] +
+                                  ", logs " + found->second[i]);
     }
     for (const auto& entry : theirs.experiments)
         if (!ours.experiments.count(entry.first))
@@ -377,6 +384,11 @@ int check(const std::filesystem::path& ourFile, const std::vector<std::string>& 
     for (auto& column : ourDb.columns("experiments")) ourExperimentColumns.insert(column);
     for (auto& column : theirDb.columns("experiments")) theirExperimentColumns.insert(column);
     compareColumns(report, "experiments", ourExperimentColumns, theirExperimentColumns);
+    std::set<std::string> experimentKeys(std::begin(experimentFields), std::end(experimentFields));
+    experimentKeys.insert("id");
+    const auto experimentColumns =
+        commonColumns(propertyColumns(ourDb, "experiments", experimentKeys),
+                      propertyColumns(theirDb, "experiments", experimentKeys));
 
     const auto ourRunColumns = propertyColumns(ourDb, "runs", {"id", "experimentid", "plannerid"});
     const auto theirRunColumns =
@@ -388,10 +400,10 @@ int check(const std::filesystem::path& ourFile, const std::vector<std::string>& 
 
     const auto runColumns = commonColumns(ourRunColumns, theirRunColumns);
     const auto progressColumns = commonColumns(ourProgressColumns, theirProgressColumns);
-    const auto ours = load(ourDb, runColumns, progressColumns);
-    const auto theirs = load(theirDb, runColumns, progressColumns);
+    const auto ours = load(ourDb, experimentColumns, runColumns, progressColumns);
+    const auto theirs = load(theirDb, experimentColumns, runColumns, progressColumns);
 
-    compareExperiments(report, ours, theirs);
+    compareExperiments(report, ours, theirs, experimentColumns);
     report.compareSets("planner config", ours.plannerConfigs, theirs.plannerConfigs);
     for (const auto& config : ours.unusedPlannerConfigs)
         report.note("planner config without runs (no log can hold it): " + config);

@@ -121,6 +121,37 @@ TEST(JobRecorder, StoresRunsWithTheirWorkerAndNodeAndWritesEveryLog) {
     }
 }
 
+// A job's experiment parameters (`parameter.NAME`, problem sweeps) are the experiments'
+// columns after the fixed ones, and a job that resumes must have the stored ones.
+TEST(JobRecorder, StoresTheExperimentParametersAndResumesOnlyWithTheSame) {
+    TwoExperiments study;
+    auto& [dir, job, files, matrix, tasks] = study;
+    job.experiments[0].parameters = {{"goal_theta", "REAL", "1.5708", {"study.cfg", 4}},
+                                     {"num_obstacles", "INTEGER", "3", {"study.cfg", 5}}};
+    job.experiments[1].parameters = {{"goal_theta", "REAL", "0", {"study.cfg", 9}}};
+    { JobRecorder recorder(job, 9, files, ResultStore::create(files.database)); }
+    EXPECT_EQ(query(files.database,
+                    "SELECT name, type FROM pragma_table_info('experiments') WHERE cid >= 12"),
+              "goal_theta|REAL\nnum_obstacles|INTEGER\n");
+    EXPECT_EQ(query(files.database,
+                    "SELECT name, goal_theta, typeof(num_obstacles), num_obstacles FROM "
+                    "experiments ORDER BY id"),
+              "maze|1.5708|integer|3\nforest|0.0|null|NULL\n");
+
+    EXPECT_NO_THROW(JobRecorder(job, 9, files, ResultStore::open(files.database)));
+    job.experiments[0].parameters[1].value = "4";
+    try {
+        JobRecorder resumed(job, 9, files, ResultStore::open(files.database));
+        ADD_FAILURE() << "a job with other parameters took the stored experiments";
+    } catch (const StoreError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  files.database.string() +
+                      " holds experiment 'maze' with parameters goal_theta = 1.5708, "
+                      "num_obstacles = 3 where the job has goal_theta = 1.5708, num_obstacles = 4 "
+                      "(they differ in num_obstacles)");
+    }
+}
+
 // Workers announce in any order; the hosts are named in the order of their ranks.
 TEST(JobRecorder, NamesTheNodesInTheOrderOfTheirRanks) {
     const TwoExperiments study;

@@ -54,11 +54,18 @@ Study storeStudy(ResultStore& store) {
     Study study;
     auto first = experimentRow("maze_se2", "Properties of the state space\n  - dimension: 3\n");
     first.totalTime = 0;
+    // A job's experiment parameters; the second experiment lacks some and adds one.
+    first.properties = {{"goal_theta", "REAL", "1.5708"},
+                        {"num_obstacles", "INTEGER", "3"},
+                        {"world", "STRING", "alpha-1.0.dae"},
+                        {"label", "STRING", "two\nlines "}};
     study.experiments.push_back(store.addExperiment(first));
     first.totalTime = 1.71463;  // known at the end, as the master knows it
     store.updateExperiment(study.experiments[0], first);
-    study.experiments.push_back(store.addExperiment(
-        experimentRow("second maze", "no final newline\n|>>> and a line like a block end")));
+    auto secondMaze =
+        experimentRow("second maze", "no final newline\n|>>> and a line like a block end");
+    secondMaze.properties = {{"goal_theta", "REAL", "0"}, {"passage_width", "REAL", "0.25"}};
+    study.experiments.push_back(store.addExperiment(secondMaze));
 
     const PlannerRecord connect{"geometric_RRTConnect",
                                 {{"intermediate_states", "0"}, {"range", "0.879845"}}};
@@ -140,6 +147,19 @@ TEST(ResultStoreRoundTrip, TheScriptReadsTheLogsBackIntoTheSameDatabase) {
         check.output.find("identical: 2 experiments, 3 planner configs, 7 runs, 7 progress rows"),
         std::string::npos)
         << check.output;
+    // The experiments' parameters are the logs' experiment properties, column for column.
+    EXPECT_NE(test::readFile(logs[0]).find("\n4 experiment properties\ngoal_theta REAL = 1.5708\n"
+                                           "label STRING = two lines\nnum_obstacles INTEGER = 3\n"
+                                           "world STRING = alpha-1.0.dae\nRunning on "),
+              std::string::npos)
+        << test::readFile(logs[0]);
+    const auto theirs = test::scriptDatabase("theirs.db", logs, scratch);
+    const std::string columns =
+        "SELECT cid, name, type FROM pragma_table_info('experiments') WHERE cid >= 12";
+    EXPECT_EQ(test::typedRows(theirs, columns), test::typedRows(file, columns));
+    const std::string values =
+        "SELECT goal_theta, label, num_obstacles, world, passage_width FROM experiments";
+    EXPECT_EQ(test::typedRows(theirs, values), test::typedRows(file, values));
 }
 
 TEST(ResultStoreRoundTrip, TheCheckerReportsAChangedValue) {
@@ -157,6 +177,9 @@ TEST(ResultStoreRoundTrip, TheCheckerReportsAChangedValue) {
     const auto at = text.find("0.000390128; ");
     ASSERT_NE(at, std::string::npos) << text;
     text.replace(at, 11, "0.000390129");
+    const auto property = text.find("num_obstacles INTEGER = 3\n");
+    ASSERT_NE(property, std::string::npos) << text;
+    text.replace(property, 25, "num_obstacles INTEGER = 4");
     std::ofstream(logs[0]) << text;
 
     const auto check = test::runRoundTripCheck(file, logs, scratch);
@@ -165,6 +188,9 @@ TEST(ResultStoreRoundTrip, TheCheckerReportsAChangedValue) {
               std::string::npos)
         << check.output;
     EXPECT_NE(check.output.find("time=r:0.000390129"), std::string::npos) << check.output;
+    EXPECT_NE(check.output.find("experiment maze_se2 num_obstacles: ours i:3, logs i:4"),
+              std::string::npos)
+        << check.output;
 }
 
 }  // namespace

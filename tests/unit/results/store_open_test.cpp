@@ -227,6 +227,55 @@ TEST(ResultStoreExperiments, ReadsBackEveryFixedColumn) {
     EXPECT_EQ(stored.setup, "setup\n");
 }
 
+TEST(ResultStoreExperiments, ReadsBackThePropertiesItHolds) {
+    ScratchDir scratch;
+    auto store = ResultStore::create(scratch.path() / "results.db");
+    auto row = experimentRow("maze");
+    row.properties = {{"width", "REAL", "0.50"}, {"world", "STRING", "alpha"}};
+    store.addExperiment(row);
+    row.properties = {{"count", "INTEGER", "7"}};
+    store.addExperiment(row);
+    const auto experiments = store.experiments();
+    ASSERT_EQ(experiments.size(), 2u);
+    const auto shown = [](const std::vector<ExperimentProperty>& properties) {
+        std::vector<std::string> texts;
+        for (const auto& property : properties)
+            texts.push_back(property.name + " " + property.type + " = " + property.value.value());
+        return texts;
+    };
+    EXPECT_EQ(shown(experiments[0].row.properties),
+              (std::vector<std::string>{"width REAL = 0.5", "world STRING = alpha"}));
+    EXPECT_EQ(shown(experiments[1].row.properties),
+              (std::vector<std::string>{"count INTEGER = 7"}));
+}
+
+TEST(ResultStoreExperiments, SaysWhichPropertiesDifferFromTheGivenOnes) {
+    ScratchDir scratch;
+    auto store = ResultStore::create(scratch.path() / "results.db");
+    auto row = experimentRow("maze");
+    row.properties = {{"width", "REAL", "0.5"}, {"world", "STRING", "alpha"}};
+    const auto maze = store.addExperiment(row);
+    row.properties = {{"count", "INTEGER", "7"}};
+    const auto forest = store.addExperiment(row);
+
+    // Compared as stored: "0.50" is the REAL 0.5; the other experiment's column is NULL here.
+    EXPECT_EQ(store.propertiesDifferingFrom(
+                  maze, {{"world", "STRING", "alpha"}, {"width", "REAL", "0.50"}}),
+              std::vector<std::string>{});
+    EXPECT_EQ(store.propertiesDifferingFrom(maze, {{"width", "REAL", "0.25"},
+                                                   {"world", "STRING", "alpha"},
+                                                   {"count", "INTEGER", "1"}}),
+              (std::vector<std::string>{"width", "count"}));
+    EXPECT_EQ(store.propertiesDifferingFrom(maze, {{"width", "REAL", "0.5"}}),
+              std::vector<std::string>{"world"});
+    EXPECT_EQ(store.propertiesDifferingFrom(
+                  forest, {{"count", "INTEGER", "7"}, {"depth", "INTEGER", std::nullopt}}),
+              std::vector<std::string>{});
+    EXPECT_EQ(store.propertiesDifferingFrom(forest,
+                                            {{"count", "INTEGER", "7"}, {"depth", "INTEGER", "3"}}),
+              std::vector<std::string>{"depth"});
+}
+
 TEST(ResultStoreExperiments, StoredTaskIdsSkipsRunsWithoutOne) {
     ScratchDir scratch;
     auto store = ResultStore::create(scratch.path() / "results.db");

@@ -258,6 +258,77 @@ TEST(ResultStoreExperiments, StoresFieldsAsTheLogWillReadThemBack) {
     EXPECT_THROW(store.updateExperiment(id + 1, row), StoreError);
 }
 
+// As ompl_benchmark_statistics adds a log's experiment properties (spec 1.5, 2.2).
+TEST(ResultStoreExperiments, PropertiesBecomeColumnsOfTheirTypesAndNullWhereAnExperimentHasNone) {
+    ScratchDir scratch;
+    const auto file = scratch.path() / "results.db";
+    auto store = ResultStore::create(file);
+    auto maze = experimentRow("maze");
+    // Unsorted: the columns are added in sorted order.
+    maze.properties = {
+        {"world", "STRING", "alpha-1.0.dae"}, {"width", "REAL", "0.50"}, {"count", "INTEGER", "3"}};
+    const auto mazeId = store.addExperiment(maze);
+    auto forest = experimentRow("forest");
+    // The column's type is its first creator's; a new property adds a column.
+    forest.properties = {{"width", "INTEGER", "2"}, {"seeded", "BOOLEAN", "1"}};
+    store.addExperiment(forest);
+    using Rows = std::vector<std::vector<std::string>>;
+    EXPECT_EQ(
+        queryRows(file, "SELECT name, type FROM pragma_table_info('experiments') WHERE cid >= 12"),
+        (Rows{
+            {"count", "INTEGER"}, {"width", "REAL"}, {"world", "STRING"}, {"seeded", "BOOLEAN"}}));
+    EXPECT_EQ(
+        test::typedRows(file, "SELECT count, width, world, seeded FROM experiments ORDER BY id"),
+        (Rows{{"i:3", "r:0.5", "t:'alpha-1.0.dae'", "NULL"}, {"NULL", "r:2", "NULL", "i:1"}}));
+
+    // updateExperiment changes the fixed columns only.
+    maze.properties.clear();
+    maze.totalTime = 9;
+    store.updateExperiment(mazeId, maze);
+    EXPECT_EQ(test::typedRows(file, "SELECT totaltime, count, width FROM experiments WHERE id = " +
+                                        std::to_string(mazeId)),
+              (Rows{{"r:9", "i:3", "r:0.5"}}));
+}
+
+TEST(ResultStoreExperiments, PropertyValuesAreStoredAsTheLogWillReadThemBack) {
+    ScratchDir scratch;
+    const auto file = scratch.path() / "results.db";
+    auto store = ResultStore::create(file);
+    auto row = experimentRow("maze");
+    // The reader strips the line and ends the value at a " = "; a value that leaves nothing
+    // cannot be written, so it is NULL.
+    row.properties = {{"note", "STRING", "two\nlines  = cut here"},
+                      {"blank", "STRING", " \t "},
+                      {"unset", "REAL", std::nullopt},
+                      {"padded", "STRING", "  inner spaces stay "}};
+    store.addExperiment(row);
+    EXPECT_EQ(test::typedRows(file, "SELECT note, blank, unset, padded FROM experiments"),
+              (std::vector<std::vector<std::string>>{
+                  {"t:'two lines'", "NULL", "NULL", "t:'  inner spaces stay'"}}));
+}
+
+TEST(ResultStoreExperiments,
+     RefusesPropertiesThatNameAFixedColumnOrOneColumnTwiceAndStoresNothing) {
+    ScratchDir scratch;
+    const auto file = scratch.path() / "results.db";
+    auto store = ResultStore::create(file);
+    for (const auto& properties : std::vector<std::vector<ExperimentProperty>>{
+             {{"Seed", "INTEGER", "1"}},
+             {{"id", "INTEGER", "1"}},
+             {{"width", "REAL", "1"}, {"Width", "REAL", "2"}}}) {
+        auto row = experimentRow("maze");
+        row.properties = properties;
+        EXPECT_THROW(store.addExperiment(row), RecordError) << properties[0].name;
+    }
+    EXPECT_EQ(queryValue(file, "SELECT COUNT(*) FROM experiments"), "0");
+    EXPECT_EQ(queryValue(file, "SELECT COUNT(*) FROM pragma_table_info('experiments')"), "12");
+    // The cache forgot the rolled-back column: the next experiment adds it again.
+    auto row = experimentRow("maze");
+    row.properties = {{"width", "REAL", "1"}};
+    store.addExperiment(row);
+    EXPECT_EQ(queryValue(file, "SELECT width FROM experiments"), "1.0");
+}
+
 TEST(ResultStoreJob, KeepsOneValuePerKey) {
     ScratchDir scratch;
     auto store = ResultStore::create(scratch.path() / "results.db");
