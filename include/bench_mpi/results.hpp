@@ -9,7 +9,6 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
-#include <iosfwd>
 #include <memory>
 #include <optional>
 #include <string>
@@ -24,6 +23,7 @@ namespace bench_mpi {
 
 namespace detail {
 class DiskReserve;
+class StoreAccess;
 class StoreTables;
 class WriterLock;
 }  // namespace detail
@@ -77,9 +77,6 @@ struct StoredExperiment {
     std::int64_t id = 0;
     ExperimentRow row;
 };
-
-struct ImportedLog;
-struct MergedDatabase;
 
 class ResultStore {
   public:
@@ -151,10 +148,8 @@ class ResultStore {
 
   private:
     // The log's writer and reader (ompl_log.hpp) and the merge (merge.hpp) add rows through the
-    // store's own tables, in its transactions.
-    friend void writeLog(const ResultStore& store, std::int64_t experimentId, std::ostream& out);
-    friend ImportedLog importLog(ResultStore& store, const std::filesystem::path& log);
-    friend MergedDatabase mergeDatabase(ResultStore& store, const std::filesystem::path& other);
+    // store's own tables, in its transactions (src/results/store_access.hpp).
+    friend class detail::StoreAccess;
 
     ResultStore(std::filesystem::path file, sqlite::Database database,
                 std::unique_ptr<detail::WriterLock> lock);

@@ -14,7 +14,7 @@
 #include "bench_mpi/merge.hpp"
 #include "results/property_column.hpp"
 #include "results/schema.hpp"
-#include "results/store_tables.hpp"
+#include "results/store_access.hpp"
 #include "results/stored_values.hpp"
 
 namespace bench_mpi {
@@ -290,7 +290,7 @@ MergedDatabase mergeDatabase(ResultStore& store, const std::filesystem::path& ot
     std::error_code error;
     if (!std::filesystem::is_regular_file(other, error))
         throw StoreError("database " + other.string() + " does not exist");
-    if (std::filesystem::equivalent(other, store.file_, error))
+    if (std::filesystem::equivalent(other, store.file(), error))
         throw StoreError("cannot merge database " + other.string() + " into itself");
     const auto database = sqlite::Database::open(other, sqlite::Database::Access::ReadOnly);
     sqlite3* source = database.handle();
@@ -304,10 +304,10 @@ MergedDatabase mergeDatabase(ResultStore& store, const std::filesystem::path& ot
         throw;
     }
 
-    return detail::addInBulk(*store.tables_, [&] {
+    detail::StoreTables& tables = detail::StoreAccess::tables(store);
+    return detail::addInBulk(tables, [&] {
         sqlite::execute(source, "BEGIN");  // one snapshot of the other, if it is written
-        return DatabaseMerge(*store.tables_, source, std::filesystem::absolute(other).string())
-            .run();
+        return DatabaseMerge(tables, source, std::filesystem::absolute(other).string()).run();
     });
 }
 

@@ -25,7 +25,7 @@
 #include "results/property_column.hpp"
 #include "results/run_rows.hpp"
 #include "results/schema.hpp"
-#include "results/store_tables.hpp"
+#include "results/store_access.hpp"
 
 namespace bench_mpi {
 
@@ -497,9 +497,9 @@ class ForeignKeysOff {
 
 ImportedLog importLog(ResultStore& store, const std::filesystem::path& log) {
     detail::LogLines lines(log);
-    const ForeignKeysOff foreignKeysOff(store.db());
-    return detail::addInBulk(*store.tables_,
-                             [&] { return LogImport(*store.tables_, lines).read(); });
+    detail::StoreTables& tables = detail::StoreAccess::tables(store);
+    const ForeignKeysOff foreignKeysOff(tables.db());
+    return detail::addInBulk(tables, [&] { return LogImport(tables, lines).read(); });
 }
 
 }  // namespace bench_mpi

@@ -19,6 +19,7 @@
 #include "results/log_text.hpp"
 #include "results/property_column.hpp"
 #include "results/schema.hpp"
+#include "results/store_access.hpp"
 #include "results/stored_values.hpp"
 
 namespace bench_mpi {
@@ -446,15 +447,16 @@ void writePlannerBlock(sqlite3* db, std::int64_t experimentId, const PlannerRuns
 }  // namespace
 
 void writeLog(const ResultStore& store, std::int64_t experimentId, std::ostream& stream) {
-    const sqlite::ReadTransaction transaction(store.db());
-    LogOutput out(store.db(), stream);
+    sqlite3* const db = detail::StoreAccess::db(store);
+    const sqlite::ReadTransaction transaction(db);
+    LogOutput out(db, stream);
     sqlite::Statement experiment(
-        store.db(),
+        db,
         "SELECT name, totaltime, timelimit, memorylimit, runcount, version, "
         "hostname, cpuinfo, date, seed, setup FROM experiments WHERE id = ?");
     experiment.bind(1, experimentId);
     if (!experiment.step())
-        throw StoreError(store.file_.string() + ": no experiment with id " +
+        throw StoreError(store.file().string() + ": no experiment with id " +
                          std::to_string(experimentId));
 
     // The store keeps these fields as the log needs them (see storedExperiment), and the
@@ -463,7 +465,7 @@ void writeLog(const ResultStore& store, std::int64_t experimentId, std::ostream&
     if (version.substr(0, 5) == "OMPL ") version.remove_prefix(5);
     out.write(line::version, version);
     out.write(line::experiment, experiment.columnView(0));
-    writeExperimentProperties(store.db(), experimentId, out);
+    writeExperimentProperties(db, experimentId, out);
     out.write(line::host, experiment.columnView(6));
     out << line::date.before;
     out.value(experiment, 8);
@@ -476,17 +478,17 @@ void writeLog(const ResultStore& store, std::int64_t experimentId, std::ostream&
     out.write(line::runCount, experiment.columnInt(4));
     out.write(line::totalTime, preambleNumber(experiment, 1));
     experiment.restartUnbound();
-    writeEnums(store.db(), out);
+    writeEnums(db, out);
 
     // Runs in task order when bench_mpi recorded task ids, else in the order they arrived.
     std::string runOrder = "id";
-    for (const auto& column : sqlite::tableColumns(store.db(), "runs"))
+    for (const auto& column : sqlite::tableColumns(db, "runs"))
         if (detail::columnKey(column.name) == "task_id")
             runOrder = sqlite::quotedIdentifier(column.name) + ", id";
 
     // Every planner's count and id bounds in one pass over the runs.
     sqlite::Statement planners(
-        store.db(),
+        db,
         "SELECT plannerid, COUNT(*), MIN(id), MAX(id) FROM runs WHERE experimentid "
         "= ? GROUP BY plannerid ORDER BY plannerid");
     planners.bind(1, experimentId);
@@ -496,10 +498,10 @@ void writeLog(const ResultStore& store, std::int64_t experimentId, std::ostream&
                                planners.columnInt(3)});
     out.write(line::plannerCount, plannerRuns.size());
     for (const PlannerRuns& planner : plannerRuns)
-        writePlannerBlock(store.db(), experimentId, planner, runOrder, out);
+        writePlannerBlock(db, experimentId, planner, runOrder, out);
     out.finish();
     if (!stream)
-        throw StoreError(store.file_.string() + ": cannot write the log of experiment " +
+        throw StoreError(store.file().string() + ": cannot write the log of experiment " +
                          std::to_string(experimentId));
 }
 

@@ -121,39 +121,47 @@ void MultiRowInsert::insert(std::size_t rows, const std::vector<std::int64_t>& k
     }
 }
 
+PropertyRows::PropertyRows(StoreTables& tables, const Table& table, std::int64_t experimentId,
+                           std::int64_t plannerId, const PropertyList& properties)
+    : insert_(tables, table.verb, table.name,
+              insertColumns(tables, table.name, table.keys, experimentId, plannerId, table.kind,
+                            properties),
+              table.rowsPerInsert),
+      keyCount_(table.keys.size()),
+      rule_(table.rule) {}
+
+BoundValue PropertyRows::prepare(std::size_t property, std::string_view value,
+                                 std::string& rewritten) const {
+    return insert_.prepare(property + keyCount_, rule_(value, rewritten));
+}
+
 RunRows::RunRows(StoreTables& tables, std::int64_t experimentId, std::int64_t plannerId,
                  const PropertyList& properties)
-    : db_(tables.db()),
+    : PropertyRows(
+          tables,
+          {"INSERT", "runs", {"experimentid", "plannerid"}, storedRunValue, "run", runsPerInsert},
+          experimentId, plannerId, properties),
+      db_(tables.db()),
       experimentId_(experimentId),
-      plannerId_(plannerId),
-      insert_(tables, "INSERT", "runs",
-              insertColumns(tables, "runs", {"experimentid", "plannerid"}, experimentId, plannerId,
-                            "run", properties),
-              runsPerInsert) {}
-
-BoundValue RunRows::prepare(std::size_t property, std::string_view value,
-                            std::string& rewritten) const {
-    return insert_.prepare(property + 2, storedRunValue(value, rewritten));
-}
+      plannerId_(plannerId) {}
 
 std::int64_t RunRows::insert(std::size_t count, const BoundValue* values) {
     insert_.insert(count, {experimentId_, plannerId_}, values);
     return sqlite3_last_insert_rowid(db_) - static_cast<std::int64_t>(count) + 1;
 }
 
+// A repeated (runid, time) is skipped, as the script skips it: the primary key is the only
+// constraint of progress that OR IGNORE can meet.
 ProgressRows::ProgressRows(StoreTables& tables, std::int64_t experimentId, std::int64_t plannerId,
                            const PropertyList& properties)
-    // A repeated (runid, time) is skipped, as the script skips it: the primary key is the only
-    // constraint of progress that OR IGNORE can meet.
-    : insert_(tables, "INSERT OR IGNORE", "progress",
-              insertColumns(tables, "progress", {"runid"}, experimentId, plannerId, "progress",
-                            properties),
-              samplesPerInsert) {}
-
-BoundValue ProgressRows::prepare(std::size_t property, std::string_view value,
-                                 std::string& rewritten) const {
-    return insert_.prepare(property + 1, storedProgressValue(value, rewritten));
-}
+    : PropertyRows(tables,
+                   {"INSERT OR IGNORE",
+                    "progress",
+                    {"runid"},
+                    storedProgressValue,
+                    "progress",
+                    samplesPerInsert},
+                   experimentId, plannerId, properties) {}
 
 void ProgressRows::insert(std::int64_t runId, std::size_t samples, const BoundValue* values) {
     insert_.insert(samples, {runId}, values);

@@ -12,6 +12,7 @@
 
 #include "property_column.hpp"
 #include "store_tables.hpp"
+#include "stored_values.hpp"
 
 namespace bench_mpi::detail {
 
@@ -48,8 +49,37 @@ class MultiRowInsert {
     std::vector<BoundValue> statementValues_;  // one statement's, keys included
 };
 
-// Prepare() may run on another thread than insert(): it reads only what the constructor set.
-class RunRows {
+// The rows of one planner configuration's properties in one experiment, in a table after its
+// key columns. prepare() may run on another thread than insert(): it reads only what the
+// constructor set.
+class PropertyRows {
+  public:
+    // Property `property`'s value as the log has it, through the table's rule ('', nan and
+    // inf are NULL; see storedRunValue, storedProgressValue); its text may be in `rewritten`.
+    BoundValue prepare(std::size_t property, std::string_view value, std::string& rewritten) const;
+
+  protected:
+    // What tells the tables apart: their key columns, their values' rule, the name their
+    // properties are recorded by in bench_planner_properties.
+    struct Table {
+        const char* verb;
+        const char* name;
+        std::vector<std::string> keys;
+        StoredText rule;
+        const char* kind;
+        std::size_t rowsPerInsert;
+    };
+    PropertyRows(StoreTables& tables, const Table& table, std::int64_t experimentId,
+                 std::int64_t plannerId, const PropertyList& properties);
+
+    MultiRowInsert insert_;
+
+  private:
+    std::size_t keyCount_;
+    StoredText rule_;
+};
+
+class RunRows : public PropertyRows {
   public:
     // Runs inserted per statement (27 parameters each for OMPL's 25 properties, far below
     // SQLite's limit of 32766).
@@ -57,9 +87,6 @@ class RunRows {
 
     RunRows(StoreTables& tables, std::int64_t experimentId, std::int64_t plannerId,
             const PropertyList& properties);
-    // Property `property`'s value as the log has it ('', nan and inf are NULL; see
-    // storedRunValue); its text may be in `rewritten`.
-    BoundValue prepare(std::size_t property, std::string_view value, std::string& rewritten) const;
     // `count` runs of prepared values, one value per property in the list's order, one run
     // after the other. Returns the runs.id of the first: the others follow it (AUTOINCREMENT,
     // in one transaction).
@@ -68,24 +95,18 @@ class RunRows {
   private:
     sqlite3* db_;
     std::int64_t experimentId_, plannerId_;
-    MultiRowInsert insert_;
 };
 
-class ProgressRows {
+class ProgressRows : public PropertyRows {
   public:
     static constexpr std::size_t samplesPerInsert = 64;
 
     ProgressRows(StoreTables& tables, std::int64_t experimentId, std::int64_t plannerId,
                  const PropertyList& properties);
-    // As RunRows::prepare, for a progress value (see storedProgressValue).
-    BoundValue prepare(std::size_t property, std::string_view value, std::string& rewritten) const;
     // `samples` samples of one run: one prepared value per property for each sample, one
     // sample after the other. A sample whose time the run already has is skipped, as the
     // script skips it.
     void insert(std::int64_t runId, std::size_t samples, const BoundValue* values);
-
-  private:
-    MultiRowInsert insert_;
 };
 
 }  // namespace bench_mpi::detail
