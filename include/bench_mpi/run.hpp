@@ -87,10 +87,12 @@ class TaskRunner {
 
 // A worker's runs of one job in its own process (--in-process: no sandbox, no hard limits):
 // the job parsed from what the master sent, its planners (with their plugins) and a TaskRunner.
+// The sandbox helper is one too: it forks each run from the runner.
 class InProcessRuns {
   public:
     explicit InProcessRuns(const JobSource& job);
     RunRecord run(const Task& task) { return runner_.run(task); }
+    TaskRunner& runner() { return runner_; }
 
   private:
     Job job_;

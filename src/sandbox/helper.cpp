@@ -73,12 +73,8 @@ int answerTasks(TaskRunner& runner) {
 int runSandboxHelper() {
     detachFromWorker();
     try {
-        const JobSource source = readJob();
-        const Job job = parseJob(source.text, source.file);
-        const PlannerRegistry registry =
-            plannerRegistryFor(job, {source.plugins.begin(), source.plugins.end()});
-        TaskRunner runner(job, registry);
-        return answerTasks(runner);
+        InProcessRuns job(readJob());
+        return answerTasks(job.runner());
     } catch (const std::exception& e) {
         try {
             answer(sandbox::HelperMessage::JobFailure, encode(std::string(e.what())));

@@ -221,136 +221,201 @@ bool drain(int fd, const std::function<void(const char*, std::size_t)>& sink) {
     }
 }
 
+Clock::time_point secondsAfter(Clock::time_point from, double seconds) {
+    return from +
+           std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+}
+
 // Watches the child until it has reported its whole record (it is then ended without waiting
 // for its exit: tearing down an address space takes milliseconds) or is gone.
-void watch(pid_t child, const ChildLimits& limits, int resultFd, int outputFd,
-           std::size_t baselineRss, RunCgroup* cgroup, Observation& seen) {
-    const auto start = Clock::now();
-    const auto after = [](Clock::time_point from, double seconds) {
-        return from +
-               std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
-    };
-    // solve() has until time_limit + grace; once it has returned, simplifying and measuring
-    // have measurement_limit of their own.
-    const auto deadline = [&] {
-        return seen.solveReturnedAt ? after(*seen.solveReturnedAt, limits.measurementLimit)
-                                    : after(start, limits.timeLimit + limits.grace);
-    };
-    const std::uint64_t cap = static_cast<std::uint64_t>(limits.memoryLimit * 1024 * 1024);
-    FrameReader frames(kResultFrameLimit);
-    bool resultOpen = true, outputOpen = true;
-    std::optional<Clock::time_point> exitedAt;
-    auto stop = [&](Termination reason) {
-        if (!seen.killedFor) seen.killedFor = reason;
-        killDescendants();
-    };
-    auto lastLook = start;
-    while (!seen.final) {
-        if (!exitedAt && wait4(child, &seen.waitStatus, WNOHANG, &seen.usage) == child) {
-            seen.reaped = true;
-            exitedAt = Clock::now();
-            seen.seconds = std::chrono::duration<double>(*exitedAt - start).count();
+class ChildWatch {
+  public:
+    ChildWatch(pid_t child, const ChildLimits& limits, int resultFd, int outputFd,
+               std::size_t baselineRss, RunCgroup* cgroup, Observation& seen)
+        : child_(child),
+          limits_(limits),
+          resultFd_(resultFd),
+          outputFd_(outputFd),
+          baselineRss_(baselineRss),
+          cgroup_(cgroup),
+          seen_(seen) {}
+
+    void run() {
+        while (!seen_.final) {
+            reapIfExited();
+            // Gone: what it started goes with it (every pass, for those forked meanwhile), so
+            // that pipes they hold close; take what is still in them.
+            if (exitedAt_) killDescendants();
+            if (exitedAt_ &&
+                ((!resultOpen_ && !outputOpen_) || Clock::now() - *exitedAt_ > kDrainAfterExit))
+                break;
+            waitForBytes();
+            if (!readResults()) break;
+            readConsole();
+            if (!exitedAt_) enforceLimits();
         }
-        // Gone: what it started goes with it (every pass, for those forked meanwhile), so
-        // that pipes they hold close; take what is still in them.
-        if (exitedAt) killDescendants();
-        if (exitedAt &&
-            ((!resultOpen && !outputOpen) || Clock::now() - *exitedAt > kDrainAfterExit))
-            break;
+        if (seen_.final) killDescendants();  // it is done; its exit is reaped later
+        if (cgroup_) noteCgroup();
+    }
+
+  private:
+    void reapIfExited() {
+        if (exitedAt_ || wait4(child_, &seen_.waitStatus, WNOHANG, &seen_.usage) != child_) return;
+        seen_.reaped = true;
+        exitedAt_ = Clock::now();
+        seen_.seconds = std::chrono::duration<double>(*exitedAt_ - start_).count();
+    }
+
+    void waitForBytes() {
         pollfd fds[2];
         nfds_t count = 0;
-        if (resultOpen) fds[count++] = {resultFd, POLLIN, 0};
-        if (outputOpen) fds[count++] = {outputFd, POLLIN, 0};
+        if (resultOpen_) fds[count++] = {resultFd_, POLLIN, 0};
+        if (outputOpen_) fds[count++] = {outputFd_, POLLIN, 0};
         if (count > 0)
             poll(fds, count, static_cast<int>(kWatchInterval.count()));
         else
             std::this_thread::sleep_for(std::chrono::milliseconds(1));
-        if (resultOpen) {
-            try {
-                resultOpen = drain(resultFd, [&](const char* bytes, std::size_t size) {
-                    for (const Frame& frame : frames.append(bytes, size)) seen.take(frame);
-                });
-            } catch (const std::exception& e) {  // bytes no run of ours writes
-                if (seen.final) break;           // what came after its record is ignored
-                seen.malformed = e.what();
-                resultOpen = false;
-                stop(Termination::MalformedResult);
-            }
-        }
-        if (outputOpen)
-            outputOpen = drain(outputFd, [&](const char* bytes, std::size_t size) {
-                seen.console.append(bytes, size);
+    }
+
+    // False: stop watching (the run sent bytes that are no result after its record).
+    bool readResults() {
+        if (!resultOpen_) return true;
+        try {
+            resultOpen_ = drain(resultFd_, [&](const char* bytes, std::size_t size) {
+                for (const Frame& frame : frames_.append(bytes, size)) seen_.take(frame);
             });
+        } catch (const std::exception& e) {  // bytes no run of ours writes
+            if (seen_.final) return false;   // what came after its record is ignored
+            seen_.malformed = e.what();
+            resultOpen_ = false;
+            stop(Termination::MalformedResult);
+        }
+        return true;
+    }
+
+    void readConsole() {
+        if (outputOpen_)
+            outputOpen_ = drain(outputFd_, [&](const char* bytes, std::size_t size) {
+                seen_.console.append(bytes, size);
+            });
+    }
+
+    // Every kWatchInterval: the clock, the cgroup's OOM kills, the run's resident memory.
+    void enforceLimits() {
         const auto now = Clock::now();
-        if (exitedAt || now - lastLook < kWatchInterval) continue;
-        lastLook = now;
+        if (now - lastLook_ < kWatchInterval) return;
+        lastLook_ = now;
         if (now >= deadline())
-            stop(seen.solveReturnedAt ? Termination::MeasurementTimeout : Termination::HardTimeout);
-        if (cgroup) {
-            cgroup->sample();
-            if (cgroup->oomKilled()) stop(Termination::MemoryLimit);
+            stop(seen_.solveReturnedAt ? Termination::MeasurementTimeout
+                                       : Termination::HardTimeout);
+        if (cgroup_) {
+            cgroup_->sample();
+            if (cgroup_->oomKilled()) stop(Termination::MemoryLimit);
         }
         // The backstop where a cgroup caps memory: a run as root can move its processes out.
-        if (descendantsResidentBytes(baselineRss) > cap) stop(Termination::MemoryLimit);
+        const auto cap = static_cast<std::uint64_t>(limits_.memoryLimit * 1024 * 1024);
+        if (descendantsResidentBytes(baselineRss_) > cap) stop(Termination::MemoryLimit);
     }
-    if (seen.final) killDescendants();  // it is done; its exit is reaped later
-    if (!cgroup) return;
-    // The kernel killed a process of the run (the run's own, say) before the helper looked.
-    if (!seen.final && !seen.killedFor && cgroup->oomKilled())
-        seen.killedFor = Termination::MemoryLimit;
-    cgroup->sample();
-    seen.cgroupPeakBytes = cgroup->peakBytes();
-}
 
-// One record from what was seen, with a truthful status and termination reason.
-RunRecord recordOf(const Task& task, Observation& seen) {
+    // solve() has until time_limit + grace; once it has returned, simplifying and measuring
+    // have measurement_limit of their own.
+    Clock::time_point deadline() const {
+        return seen_.solveReturnedAt
+                   ? secondsAfter(*seen_.solveReturnedAt, limits_.measurementLimit)
+                   : secondsAfter(start_, limits_.timeLimit + limits_.grace);
+    }
+
+    void stop(Termination reason) {
+        if (!seen_.killedFor) seen_.killedFor = reason;
+        killDescendants();
+    }
+
+    void noteCgroup() {
+        // The kernel killed a process of the run (the run's own, say) before the helper looked.
+        if (!seen_.final && !seen_.killedFor && cgroup_->oomKilled())
+            seen_.killedFor = Termination::MemoryLimit;
+        cgroup_->sample();
+        seen_.cgroupPeakBytes = cgroup_->peakBytes();
+    }
+
+    const pid_t child_;
+    const ChildLimits& limits_;
+    const int resultFd_, outputFd_;
+    const std::size_t baselineRss_;
+    RunCgroup* const cgroup_;
+    Observation& seen_;
+    const Clock::time_point start_ = Clock::now();
+    Clock::time_point lastLook_ = start_;
+    std::optional<Clock::time_point> exitedAt_;
+    FrameReader frames_{kResultFrameLimit};
+    bool resultOpen_ = true, outputOpen_ = true;
+};
+
+// What the run had reported of itself (its record, or what it had measured), with the task's
+// id and seed and the progress it streamed.
+RunRecord reportedRecord(const Task& task, Observation& seen) {
     RunRecord record;
     if (seen.final)
         record = std::move(*seen.final);
     else if (seen.measured)
         record.properties = *seen.measured;
-    PropertyMap& properties = record.properties;
     record.taskId = task.id;
-    properties["task id INTEGER"] = std::to_string(task.id);
-    properties["run seed INTEGER"] = std::to_string(task.seed);
+    record.properties["task id INTEGER"] = std::to_string(task.id);
+    record.properties["run seed INTEGER"] = std::to_string(task.seed);
     record.progressNames = seen.progressNames;
     record.progress = std::move(seen.progress);
+    return record;
+}
 
-    Termination termination = Termination::Completed;
-    if (seen.killedFor) {
-        termination = *seen.killedFor;
-    } else if (seen.final) {
-        termination = reportedTermination(record);
-    } else if (WIFSIGNALED(seen.waitStatus)) {
-        termination = Termination::Signal;
+// What ended the run: the helper's kill, else the run's own record, else its exit.
+Termination terminationOf(const Observation& seen, const RunRecord& record) {
+    if (seen.killedFor) return *seen.killedFor;
+    if (seen.final) return reportedTermination(record);
+    if (WIFSIGNALED(seen.waitStatus)) return Termination::Signal;
+    if (seen.failure) return Termination::Exception;
+    return Termination::ExitWithoutResult;
+}
+
+void markTermination(PropertyMap& properties, Termination termination, const Observation& seen) {
+    if (termination == Termination::Signal)
         properties["termination signal INTEGER"] = std::to_string(WTERMSIG(seen.waitStatus));
-    } else if (seen.failure) {
-        termination = Termination::Exception;
-    } else {
-        termination = Termination::ExitWithoutResult;
-    }
     // A run that sent bytes that are no result is a crash, whatever it said before.
     const bool solveReturned = seen.measured && termination != Termination::MalformedResult;
     if (termination != Termination::Completed && !seen.final)
         markUnfinished(properties, termination, solveReturned, seen.seconds);
     else
         properties["termination ENUM"] = std::to_string(static_cast<int>(termination));
-    // The run process's peak resident set and its CPU time: what it measured of itself at
-    // its end, or what wait4 reports of it when it did not get there.
+}
+
+// The run process's peak resident set and its CPU time: what it measured of itself at its
+// end, or what wait4 reports of it when it did not get there. In a cgroup, the peak is the
+// most its processes held at once, beyond what they share with the helper.
+void markResourceUse(PropertyMap& properties, const Observation& seen) {
     if (!seen.final) {
         properties["memory REAL"] = formatReal(seen.usage.ru_maxrss / 1024.0);
         properties["cpu time REAL"] = formatReal(cpuSeconds(seen.usage));
     }
-    // In a cgroup: the most its processes held at once, beyond what they share with the helper.
     if (seen.cgroupPeakBytes)
         properties["memory REAL"] = formatReal(*seen.cgroupPeakBytes / (1024.0 * 1024.0));
-    if (termination != Termination::Completed) {
-        record.consoleTail += seen.console.text();
-        if (seen.failure) record.consoleTail += "\nbench_mpi: " + *seen.failure + "\n";
-        if (seen.malformed)
-            record.consoleTail += "\nbench_mpi: the run's process sent a malformed result (" +
-                                  *seen.malformed + "); it was killed\n";
-    }
+}
+
+// For a run that did not complete: what it printed last and what went wrong.
+std::string whyItEnded(const Observation& seen) {
+    std::string why = seen.console.text();
+    if (seen.failure) why += "\nbench_mpi: " + *seen.failure + "\n";
+    if (seen.malformed)
+        why += "\nbench_mpi: the run's process sent a malformed result (" + *seen.malformed +
+               "); it was killed\n";
+    return why;
+}
+
+// One record from what was seen, with a truthful status and termination reason.
+RunRecord recordOf(const Task& task, Observation& seen) {
+    RunRecord record = reportedRecord(task, seen);
+    const Termination termination = terminationOf(seen, record);
+    markTermination(record.properties, termination, seen);
+    markResourceUse(record.properties, seen);
+    if (termination != Termination::Completed) record.consoleTail += whyItEnded(seen);
     return record;
 }
 
@@ -421,8 +486,9 @@ RunRecord IsolatedRuns::run(TaskRunner& runner, const Task& task) {
     fcntl(result.read, F_SETFL, O_NONBLOCK);
     fcntl(output.read, F_SETFL, O_NONBLOCK);
     Observation seen;
-    watch(child, limits, result.read, output.read, inheritedRss, cgroup_ ? &*cgroup_ : nullptr,
-          seen);
+    ChildWatch(child, limits, result.read, output.read, inheritedRss, cgroup_ ? &*cgroup_ : nullptr,
+               seen)
+        .run();
     close(result.read);
     close(output.read);
     if (seen.reaped) finish();  // else it had reported: it is reaped at the next run's start

@@ -128,16 +128,68 @@ class HelperJobFailure : public std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+// What a helper's answer says: the task's record, or why it is none.
+struct HelperAnswer {
+    std::optional<RunRecord> record;
+    std::string failure;
+    bool helperEnded = false;  // its failure was its last word
+};
+
+// Throws HelperJobFailure for a job error the helper met; throws on a malformed payload.
+HelperAnswer decodeAnswer(const Frame& frame, const Task& task) {
+    switch (static_cast<sandbox::HelperMessage>(frame.kind)) {
+        case sandbox::HelperMessage::JobFailure:
+            throw HelperJobFailure(decode<std::string>(frame.payload));
+        case sandbox::HelperMessage::HelperFailure:
+            return {
+                std::nullopt,
+                "the sandbox helper could not run it (" + decode<std::string>(frame.payload) + ")",
+                true};
+        case sandbox::HelperMessage::Result: {
+            RunRecord record = decode<RunRecord>(frame.payload);
+            if (record.taskId != task.id)
+                return {std::nullopt,
+                        "the sandbox helper answered for task " + std::to_string(record.taskId) +
+                            ", not " + std::to_string(task.id),
+                        false};
+            return {std::move(record), {}, false};
+        }
+        default:
+            return {std::nullopt,
+                    "the sandbox helper answered with a frame of unknown kind " +
+                        std::to_string(frame.kind),
+                    false};
+    }
+}
+
+HelperAnswer answerIn(const Frame& frame, const Task& task) {
+    try {
+        return decodeAnswer(frame, task);
+    } catch (const HelperJobFailure&) {
+        throw;
+    } catch (const std::exception& e) {
+        return {std::nullopt,
+                "the sandbox helper's answer was malformed (" + std::string(e.what()) + ")", false};
+    }
+}
+
+// poll()'s answer for `fd` becoming readable within `seconds` (interruptions retried): 0 if
+// it did not.
+int pollReadable(int fd, double seconds) {
+    pollfd readable{fd, POLLIN, 0};
+    int ready;
+    do ready = poll(&readable, 1, static_cast<int>(seconds * 1000));
+    while (ready < 0 && errno == EINTR);
+    return ready;
+}
+
 constexpr double kHelperEndSeconds = 10;
 
 // Whether the child ends (and is reaped) within `seconds`, and its wait status.
 bool endsWithin(pid_t child, double seconds, int& status) {
     const int pidfd = static_cast<int>(syscall(SYS_pidfd_open, child, 0));
     if (pidfd < 0) return false;
-    pollfd ended{pidfd, POLLIN, 0};
-    int ready;
-    do ready = poll(&ended, 1, static_cast<int>(seconds * 1000));
-    while (ready < 0 && errno == EINTR);
+    const int ready = pollReadable(pidfd, seconds);
     close(pidfd);
     return ready > 0 && waitpid(child, &status, WNOHANG) == child;
 }
@@ -281,11 +333,7 @@ Sandbox::Attempt Sandbox::runOnHelper(const Task& task, double answerWithinSecon
         return failedHelper(
             "the sandbox helper could not be given the task (" + std::string(e.what()) + ")", true);
     }
-    pollfd result{helper_->resultFd, POLLIN, 0};
-    int ready;
-    do ready = poll(&result, 1, static_cast<int>(answerWithinSeconds * 1000));
-    while (ready < 0 && errno == EINTR);
-    if (ready == 0) {
+    if (pollReadable(helper_->resultFd, answerWithinSeconds) == 0) {
         Attempt stalled = failedHelper(notAnsweredWithin(answerWithinSeconds), false);
         stalled.stalled = true;
         return stalled;
@@ -298,34 +346,9 @@ Sandbox::Attempt Sandbox::runOnHelper(const Task& task, double answerWithinSecon
             "the sandbox helper's answer could not be read (" + std::string(e.what()) + ")", false);
     }
     if (!frame) return failedHelper("the sandbox helper ended before it answered", true);
-    try {
-        switch (static_cast<sandbox::HelperMessage>(frame->kind)) {
-            case sandbox::HelperMessage::JobFailure:
-                throw HelperJobFailure(decode<std::string>(frame->payload));
-            case sandbox::HelperMessage::HelperFailure:
-                return failedHelper("the sandbox helper could not run it (" +
-                                        decode<std::string>(frame->payload) + ")",
-                                    true);
-            case sandbox::HelperMessage::Result: {
-                RunRecord record = decode<RunRecord>(frame->payload);
-                if (record.taskId != task.id)
-                    return failedHelper("the sandbox helper answered for task " +
-                                            std::to_string(record.taskId) + ", not " +
-                                            std::to_string(task.id),
-                                        false);
-                return Attempt{std::move(record), false, {}};
-            }
-            default:
-                return failedHelper("the sandbox helper answered with a frame of unknown kind " +
-                                        std::to_string(frame->kind),
-                                    false);
-        }
-    } catch (const HelperJobFailure&) {
-        throw;
-    } catch (const std::exception& e) {
-        return failedHelper(
-            "the sandbox helper's answer was malformed (" + std::string(e.what()) + ")", false);
-    }
+    HelperAnswer answer = answerIn(*frame, task);
+    if (!answer.record) return failedHelper(answer.failure, answer.helperEnded);
+    return Attempt{std::move(answer.record), false, {}};
 }
 
 Sandbox::Attempt Sandbox::failedHelper(const std::string& what, bool hasEnded) {

@@ -9,39 +9,19 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
-#include <vector>
 
 #include "memory_cgroup.hpp"
+#include "step_timing.hpp"
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using bench_mpi::perf::timeEach;
+using bench_mpi::perf::Timing;
 using bench_mpi::sandbox::RunCgroup;
 using bench_mpi::sandbox::RunCgroups;
-
-struct Timing {
-    double median = 0, mean = 0;
-};
-
-template <class Step>
-Timing time(int runs, Step&& step) {
-    std::vector<double> seconds;
-    for (int i = 0; i < runs; ++i) {
-        const auto start = Clock::now();
-        step();
-        seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
-    }
-    Timing timing;
-    for (double s : seconds) timing.mean += s / seconds.size();
-    std::nth_element(seconds.begin(), seconds.begin() + seconds.size() / 2, seconds.end());
-    timing.median = seconds[seconds.size() / 2];
-    return timing;
-}
 
 void forkAndReap(const RunCgroup* cgroup) {
     const pid_t child = fork();
@@ -72,15 +52,16 @@ int main(int argc, char** argv) {
                 cgroups->version() == bench_mpi::sandbox::CgroupVersion::V1 ? "v1" : "v2",
                 cgroups->parent().c_str(), runs);
     std::printf("%-44s %10s %10s\n", "", "median ms", "mean ms");
-    const Timing plain = time(runs, [] { forkAndReap(nullptr); });
-    const Timing inCgroup = time(runs, [&] {
+    const Timing plain = timeEach(runs, [](std::size_t) { forkAndReap(nullptr); });
+    const Timing inCgroup = timeEach(runs, [&](std::size_t) {
         RunCgroup cgroup = cgroups->create(limit);
         forkAndReap(&cgroup);
     });
-    const Timing makeAndRemove = time(runs, [&] { RunCgroup cgroup = cgroups->create(limit); });
+    const Timing makeAndRemove =
+        timeEach(runs, [&](std::size_t) { RunCgroup cgroup = cgroups->create(limit); });
     const Timing joinOnly = [&] {
         RunCgroup cgroup = cgroups->create(limit);
-        return time(runs, [&] { forkAndReap(&cgroup); });
+        return timeEach(runs, [&](std::size_t) { forkAndReap(&cgroup); });
     }();
     print("fork, exit, reap", plain);
     print("the same in a cgroup made and removed for it", inCgroup);

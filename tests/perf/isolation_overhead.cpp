@@ -22,31 +22,14 @@
 #include "bench_mpi/planners.hpp"
 #include "bench_mpi/run.hpp"
 #include "bench_mpi/sandbox.hpp"
+#include "step_timing.hpp"
 #include "test_support.hpp"
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-struct Timing {
-    double median = 0, mean = 0;
-};
-
-template <class Run>
-Timing time(const bench_mpi::TaskMatrix& matrix, Run&& run) {
-    std::vector<double> seconds;
-    for (std::uint64_t position = 0; position < matrix.size(); ++position) {
-        const bench_mpi::Task task = matrix.at(position);
-        const auto start = Clock::now();
-        run(task);
-        seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
-    }
-    Timing timing;
-    for (double s : seconds) timing.mean += s / seconds.size();
-    std::nth_element(seconds.begin(), seconds.begin() + seconds.size() / 2, seconds.end());
-    timing.median = seconds[seconds.size() / 2];
-    return timing;
-}
+using bench_mpi::perf::timeEach;
+using bench_mpi::perf::Timing;
 
 // bugtrap.cfg with one 1 ms rrtconnect instance, `runs` runs, no simplification.
 std::string bugtrapJob(const std::filesystem::path& cfg, int runs) {
@@ -93,16 +76,12 @@ double copyOnWriteFaultMicroseconds() {
 // The floor of any fork-per-run design here: fork this process (the problem loaded, as the
 // helper holds it), let the child exit at once, reap it. Median over `times`.
 double bareForkMilliseconds(int times) {
-    std::vector<double> seconds;
-    for (int i = 0; i < times; ++i) {
-        const auto start = Clock::now();
+    const auto forkAndReap = [](std::size_t) {
         const pid_t child = fork();
         if (child == 0) _exit(0);
         waitpid(child, nullptr, 0);
-        seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
-    }
-    std::nth_element(seconds.begin(), seconds.begin() + seconds.size() / 2, seconds.end());
-    return seconds[seconds.size() / 2] * 1e3;
+    };
+    return timeEach(times, forkAndReap).median * 1e3;
 }
 
 }  // namespace
@@ -123,20 +102,23 @@ int main(int argc, char** argv) {
     const bench_mpi::JobSource source{cfg.string(), bugtrapJob(cfg, runs), {}};
     const bench_mpi::Job job = bench_mpi::parseJob(source.text, source.file);
     const bench_mpi::TaskMatrix matrix(job, 1, bench_mpi::TaskOrder::Ompl);
+    std::vector<bench_mpi::Task> tasks;
+    for (std::uint64_t position = 0; position < matrix.size(); ++position)
+        tasks.push_back(matrix.at(position));
 
     const auto registry = bench_mpi::PlannerRegistry::builtin();
     bench_mpi::TaskRunner runner(job, registry);
     runner.problem(0);  // both columns start with the problem loaded
-    const Timing inProcess = time(matrix, [&](const bench_mpi::Task& task) { runner.run(task); });
+    const Timing inProcess = timeEach(tasks.size(), [&](std::size_t i) { runner.run(tasks[i]); });
 
     Timing isolated;
     const long faultsBefore = childPageFaults();
     {
         bench_mpi::Sandbox sandbox(argv[1], source);
-        const double answerWithin = 60;           // seconds; the runs here take milliseconds
-        sandbox.run(matrix.at(0), answerWithin);  // the helper loads the problem once
+        const double answerWithin = 60;          // seconds; the runs here take milliseconds
+        sandbox.run(tasks.at(0), answerWithin);  // the helper loads the problem once
         isolated =
-            time(matrix, [&](const bench_mpi::Task& task) { sandbox.run(task, answerWithin); });
+            timeEach(tasks.size(), [&](std::size_t i) { sandbox.run(tasks[i], answerWithin); });
     }
     // The helper has been reaped, and with it the counts of the runs it reaped.
     const double faultsPerRun = double(childPageFaults() - faultsBefore) / (runs + 1);
