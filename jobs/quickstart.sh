@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # From a fresh Debian 12 machine: installs what bench_mpi needs, builds it, and runs the
-# default job (jobs/quick2d.cfg) under mpirun: a master and two workers, and writes the HTML
-# report of its database.
+# default job (jobs/quick2d.cfg) under mpirun: a master and two workers (the job ends with its
+# summary tables), and writes the HTML report of its database.
 #   bash jobs/quickstart.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -19,9 +19,5 @@ mkdir -p build/quickstart
 mpirun -n 3 "${flags[@]}" build/release/bench_mpi --out "$out" jobs/quick2d.cfg
 echo
 echo "Results: $out.db (SQLite, ompl_benchmark_statistics' schema) and $out.log (OMPL log)."
-sqlite3 -column -header "$out.db" \
-    "SELECT plannerConfigs.name AS planner, COUNT(*) AS runs, SUM(solved) AS solved,
-            ROUND(AVG(time), 4) AS mean_time_s
-     FROM runs JOIN plannerConfigs ON plannerConfigs.id = runs.plannerid GROUP BY plannerid"
 build/release/bench_mpi report "$out.db"
 echo "Open $out.html in a browser: every plot of the study, with its statistics."

@@ -102,18 +102,9 @@ expect_output "No significant regression."
 # seed) and then solves a short hop as RRTConnect. Base and noise differ in the seed only
 # (their times are two samples of one distribution: p = 0.92 for these seeds); slow adds 0.3 s.
 delayed_job() {  # delayed_job NAME SEED DELAY
-    cat >"$SCRATCH/$1.cfg" <<EOF
-[problem]
-name = corridor
-robot = $SOURCE_DIR/jobs/meshes/block2d_robot.ply
-world = $SOURCE_DIR/jobs/meshes/maze2d_world.obj
-start.x = -15
-start.y = -15
-start.theta = 0
-goal.x = -14
-goal.y = -15
-goal.theta = 0
-
+    {
+        maze_problem corridor -14 -15 0
+        cat <<EOF
 [benchmark]
 time_limit = 5
 mem_limit = 1000
@@ -124,6 +115,7 @@ seed = $2
 delayed.delay = $3
 delayed.jitter = 0.2
 EOF
+    } >"$SCRATCH/$1.cfg"
     expect_exit 0 run_mpi 2 "$BENCH_MPI" --plugin "$PLUGIN" --out "$SCRATCH/$1" "$SCRATCH/$1.cfg"
 }
 delayed_job base_delayed 3 0

@@ -34,6 +34,23 @@ sql() {
     sqlite3 -batch -noheader "$1" "$2"
 }
 
+# maze_problem NAME GOAL_X GOAL_Y GOAL_THETA: the [problem] section of a job a test writes, in
+# the 2D maze of jobs/meshes: the block robot from (-15, -15, 0) to the goal.
+maze_problem() {
+    cat <<CFG
+[problem]
+name = $1
+robot = $SOURCE_DIR/jobs/meshes/block2d_robot.ply
+world = $SOURCE_DIR/jobs/meshes/maze2d_world.obj
+start.x = -15
+start.y = -15
+start.theta = 0
+goal.x = $2
+goal.y = $3
+goal.theta = $4
+CFG
+}
+
 # skip MESSAGE: CTest treats exit 77 as skipped (SKIP_RETURN_CODE).
 skip() {
     echo "SKIPPED: $*"
@@ -64,6 +81,20 @@ mpi_cleanup_start() {
 mpi_cleanup_end() {
     ls -d /tmp/ompi.* /dev/shm/vader_segment.* 2>/dev/null | sort >"$SCRATCH/mpi_after" || true
     comm -13 "$SCRATCH/mpi_before" "$SCRATCH/mpi_after" | xargs -r rm -rf
+}
+# mpi_cleanup_on_exit: mpi_cleanup_start now, mpi_cleanup_end (and the scratch folder's
+# removal) when the script exits.
+mpi_cleanup_on_exit() {
+    mpi_cleanup_start
+    trap 'mpi_cleanup_end; rm -rf "$SCRATCH"' EXIT
+}
+
+# farm_in_background JOB OUT: mpirun -n 3 of JOB writing OUT.db and OUT.log, in the background
+# with its output in $SCRATCH/out. It sets pid to mpirun's own (no subshell between them), so
+# that a signal sent to it reaches mpirun.
+farm_in_background() {
+    mpirun -n 3 "${MPIRUN_FLAGS[@]}" "$BENCH_MPI" --out "$2" "$1" >"$SCRATCH/out" 2>&1 &
+    pid=$!
 }
 
 # The rows a run of clock-independent planners must reproduce exactly.

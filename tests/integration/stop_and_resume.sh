@@ -7,13 +7,10 @@
 source "$(dirname "$0")/lib.sh"
 job="$SOURCE_DIR/tests/data/resume.cfg"
 runs=120
-mpi_cleanup_start
-trap 'mpi_cleanup_end; rm -rf "$SCRATCH"' EXIT
+mpi_cleanup_on_exit
 
 out="$SCRATCH/farm"
-# mpirun itself in the background (not a subshell), so that the signal reaches it.
-mpirun -n 3 "${MPIRUN_FLAGS[@]}" "$BENCH_MPI" --out "$out" "$job" >"$SCRATCH/out" 2>&1 &
-pid=$!
+farm_in_background "$job" "$out"
 # Stopped once runs are being stored, so that some are and some are not.
 wait_until 120 "a first stored run" has_runs "$out.db" 1
 kill -TERM "$pid"

@@ -8,17 +8,9 @@
 source "$(dirname "$0")/lib.sh"
 runs=120
 job="$SCRATCH/disk_full.cfg"
-cat >"$job" <<CFG
-[problem]
-name = maze2d_disk_full
-robot = $SOURCE_DIR/jobs/meshes/block2d_robot.ply
-world = $SOURCE_DIR/jobs/meshes/maze2d_world.obj
-start.x = -15
-start.y = -15
-start.theta = 0
-goal.x = 15
-goal.y = 15
-goal.theta = 1.5708
+{
+    maze_problem maze2d_disk_full 15 15 1.5708
+    cat <<CFG
 [benchmark]
 time_limit = 10
 mem_limit = 1000
@@ -28,6 +20,7 @@ seed = 42
 rrtconnect =
 kpiece =
 CFG
+} >"$job"
 
 out="$SCRATCH/unwritable_log"
 mkdir -p "$out.log"  # a folder where the log goes

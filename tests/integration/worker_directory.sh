@@ -4,8 +4,7 @@
 # absolute path. mpirun starts the master in the job's folder, given the job as a relative path,
 # and the worker in an empty folder.
 source "$(dirname "$0")/lib.sh"
-mpi_cleanup_start
-trap 'mpi_cleanup_end; rm -rf "$SCRATCH"' EXIT
+mpi_cleanup_on_exit
 mkdir -p "$SCRATCH/job/meshes" "$SCRATCH/elsewhere"
 cp "$SOURCE_DIR"/jobs/meshes/{block2d_robot.ply,maze2d_world.obj} "$SCRATCH/job/meshes/"
 sed -e 's|\.\./\.\./jobs/meshes/|meshes/|' "$SOURCE_DIR/tests/data/deterministic.cfg" >"$SCRATCH/job/job.cfg"

@@ -4,12 +4,9 @@
 source "$(dirname "$0")/lib.sh"
 job="$SOURCE_DIR/tests/data/resume.cfg"
 runs=120
-mpi_cleanup_start
-trap 'mpi_cleanup_end; rm -rf "$SCRATCH"' EXIT
+mpi_cleanup_on_exit
 out="$SCRATCH/farm"
-# mpirun itself in the background (not a subshell), so that the signal reaches it.
-mpirun -n 3 "${MPIRUN_FLAGS[@]}" "$BENCH_MPI" --out "$out" "$job" >"$SCRATCH/out" 2>&1 &
-pid=$!
+farm_in_background "$job" "$out"
 # Killed once the farm is under way: rank 1 has joined and runs are being stored.
 worker_at_work() {
     has_runs "$out.db" 6 || return 1

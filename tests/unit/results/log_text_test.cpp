@@ -16,18 +16,10 @@ using test::makeRun;
 TEST(ResultStoreLog, WritesTheOmplLogTextExactly) {
     test::ScratchDir scratch;
     auto store = ResultStore::create(scratch.path() / "results.db");
-    ExperimentRow row;
-    row.name = "tiny";
-    row.totalTime = 1.5;
+    ExperimentRow row = test::mazeExperimentRow("node1");
+    row.totalTime = 1.5;  // times that are not whole seconds
     row.timeLimit = 0.3;
-    row.memoryLimit = 1000;
-    row.runCount = 2;
-    row.version = "OMPL 1.5.2";
-    row.hostname = "node1";
     row.cpuInfo = "Architecture: x86_64";  // the log adds the missing final newline
-    row.date = "2024-01-31 14:05:09";
-    row.seed = "42";
-    row.setup = "setup line\n";
     const auto experiment = store.addExperiment(row);
     const auto connect = store.plannerConfigId({"geometric_RRTConnect", {{"range", "0.5"}}});
     const auto star =
@@ -50,20 +42,20 @@ TEST(ResultStoreLog, WritesTheOmplLogTextExactly) {
     std::ostringstream log;
     writeLog(store, experiment, log);
     EXPECT_EQ(log.str(), R"(OMPL version 1.5.2
-Experiment tiny
+Experiment maze
 0 experiment properties
 Running on node1
 Starting at 2024-01-31 14:05:09
 <<<|
-setup line
+setup
 |>>>
 <<<|
 Architecture: x86_64
 |>>>
-42 is the random seed
+11 is the random seed
 0.3 seconds per run
 1000 MB per run
-2 runs per planner
+3 runs per planner
 1.5 seconds spent to collect the data
 2 enum type
 status|Unknown status|Invalid start|Invalid goal|Unrecognized goal type|Timeout|Approximate solution|Exact solution|Crash|Unknown status

@@ -42,6 +42,17 @@ def size(rng):
     return rng.choice([rng.randint(0, 10), rng.randint(1, 30), rng.randint(1, 300)])
 
 
+def samples_of(rng, kind, *empty_results):
+    """300 samples of random sizes: an empty one is written as the case with empty_results,
+    the others are yielded."""
+    for _ in range(300):
+        values = sample(rng, size(rng))
+        if values:
+            yield values
+        else:
+            emit(kind, "-", *empty_results)
+
+
 def wilson_cases(rng):
     for _ in range(300):
         n = size(rng)
@@ -54,11 +65,7 @@ def wilson_cases(rng):
 
 
 def median_cases(rng):
-    for _ in range(300):
-        values = sample(rng, size(rng))
-        if not values:
-            emit("median", "-", "none", "none", "none")
-            continue
+    for values in samples_of(rng, "median", "none", "none", "none"):
         m = len(values)
         # The largest j with P(B <= j-1) <= 0.025, B ~ Binomial(m, 1/2), counted up.
         j = 0
@@ -70,11 +77,7 @@ def median_cases(rng):
 
 
 def mean_cases(rng):
-    for _ in range(300):
-        values = sample(rng, size(rng))
-        if not values:
-            emit("mean", "-", "none", "none", "none")
-            continue
+    for values in samples_of(rng, "mean", "none", "none", "none"):
         mean = float(numpy.mean(values))
         if len(values) < 2:
             emit("mean", numbers(values), repr(mean), "none", "none")
@@ -88,13 +91,9 @@ def mean_cases(rng):
 
 
 def box_cases(rng):
-    for _ in range(300):
-        values = sample(rng, size(rng))
-        if rng.random() < 0.3 and values:
+    for values in samples_of(rng, "box", "none"):
+        if rng.random() < 0.3:
             values[rng.randrange(len(values))] *= 20  # an outlier
-        if not values:
-            emit("box", "-", "none")
-            continue
         q1, median, q3 = numpy.percentile(values, [25, 50, 75])
         reach = 1.5 * (q3 - q1)
         inside = [v for v in values if q1 - reach <= v <= q3 + reach]
