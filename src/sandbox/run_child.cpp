@@ -84,41 +84,55 @@ void dropTracingCapability() {
     syscall(SYS_capset, &header, data);
 }
 
-// The child: never returns.
-[[noreturn]] void runChild(TaskRunner& runner, const Task& task, int resultPipe, int outputPipe,
-                           const RunCgroup* cgroup) {
+// The run's process cut off from the helper's: its own process group and descriptors, no
+// tracing, the default crash signals. Returns the errno of joining its cgroup (0: joined).
+int isolateRunProcess(int resultPipe, int outputPipe, const RunCgroup* cgroup) {
     // Before anything is allocated: all of the run's memory is charged to its cgroup.
     const int joinError = cgroup ? cgroup->join() : 0;
     setpgid(0, 0);
     prctl(PR_SET_PDEATHSIG, SIGKILL);  // a run never outlives its helper
     keepOnlyTheRunsDescriptors(resultPipe, outputPipe);
     dropTracingCapability();
-    const int resultFd = kRunResultFd;
     // A crash ends the run with its own signal: handlers the process inherited (Open MPI's
     // backtrace printer, a sanitizer's report) would turn it into an exit with a status.
     for (int crash : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) signal(crash, SIG_DFL);
+    return joinError;
+}
+
+// Runs the task, streaming its progress samples and measurements to `resultFd` as they come;
+// its record, with this process's peak memory and CPU time.
+RunRecord runStreaming(TaskRunner& runner, const Task& task, int resultFd) {
+    RunRequest request = runner.request(task);
+    request.onProgressSample = [resultFd](const std::vector<std::string>& names,
+                                          const std::vector<std::string>& values) {
+        writeFrame(resultFd, static_cast<int>(ChildMessage::ProgressSample),
+                   encode(ProgressSample{names, values}));
+    };
+    request.onMeasured = [resultFd](const PropertyMap& properties) {
+        writeFrame(resultFd, static_cast<int>(ChildMessage::Measured), encode(properties));
+    };
+    RunRecord record = runPlanner(runner.problem(task.experiment), runner.registry(),
+                                  runner.planner(task), request);
+    record.progress.clear();  // already streamed
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    record.properties["memory REAL"] = formatReal(usage.ru_maxrss / 1024.0);
+    record.properties["cpu time REAL"] = formatReal(cpuSeconds(usage));
+    return record;
+}
+
+// The child: never returns.
+[[noreturn]] void runChild(TaskRunner& runner, const Task& task, int resultPipe, int outputPipe,
+                           const RunCgroup* cgroup) {
+    const int joinError = isolateRunProcess(resultPipe, outputPipe, cgroup);
+    const int resultFd = kRunResultFd;
     int status = 0;
     try {
         if (joinError != 0) {
             errno = joinError;
             throw systemError("the run's process cannot join its memory cgroup");
         }
-        RunRequest request = runner.request(task);
-        request.onProgressSample = [resultFd](const std::vector<std::string>& names,
-                                              const std::vector<std::string>& values) {
-            writeFrame(resultFd, static_cast<int>(ChildMessage::ProgressSample),
-                       encode(ProgressSample{names, values}));
-        };
-        request.onMeasured = [resultFd](const PropertyMap& properties) {
-            writeFrame(resultFd, static_cast<int>(ChildMessage::Measured), encode(properties));
-        };
-        RunRecord record = runPlanner(runner.problem(task.experiment), runner.registry(),
-                                      runner.planner(task), request);
-        record.progress.clear();  // already streamed
-        rusage usage{};
-        getrusage(RUSAGE_SELF, &usage);
-        record.properties["memory REAL"] = formatReal(usage.ru_maxrss / 1024.0);
-        record.properties["cpu time REAL"] = formatReal(cpuSeconds(usage));
+        const RunRecord record = runStreaming(runner, task, resultFd);
         writeFrame(resultFd, static_cast<int>(ChildMessage::Final), encode(record));
     } catch (const std::exception& e) {
         try {
