@@ -433,6 +433,37 @@ RunRecord recordOf(const Task& task, Observation& seen) {
     return record;
 }
 
+// A run's process, forked from this one, and the helper's (non-blocking) ends of its pipes.
+struct RunProcess {
+    pid_t pid;
+    int resultFd, outputFd;
+    std::uint64_t inheritedRss;
+};
+
+RunProcess forkRun(TaskRunner& runner, const Task& task, const RunCgroup* cgroup) {
+    const Pipe result = makePipe();
+    const Pipe output = makePipe();
+    std::cout.flush();
+    std::fflush(nullptr);  // nothing of the helper's buffers may be printed twice
+    const pid_t child = fork();
+    if (child < 0) throw systemError("fork");
+    if (child == 0) {
+        close(result.read);
+        close(output.read);
+        runChild(runner, task, result.write, output.write, cgroup);
+    }
+    setpgid(child, child);  // also here, so that a kill never races the child's own call
+    // What the run inherited: the child's own resident set just after fork (the pages whose
+    // mappings fork copied), not the helper's, which also holds file pages the child has not
+    // mapped yet and would let a run take that much more than its cap.
+    const std::uint64_t inheritedRss = residentBytes(child);
+    close(result.write);
+    close(output.write);
+    fcntl(result.read, F_SETFL, O_NONBLOCK);
+    fcntl(output.read, F_SETFL, O_NONBLOCK);
+    return {child, result.read, output.read, inheritedRss};
+}
+
 }  // namespace
 
 void markUnfinished(PropertyMap& properties, Termination termination, bool solveReturned,
@@ -479,32 +510,13 @@ RunRecord IsolatedRuns::run(TaskRunner& runner, const Task& task) {
     if (cgroups_)
         cgroup_.emplace(
             cgroups_->create(static_cast<std::uint64_t>(limits.memoryLimit * 1024 * 1024)));
-    const Pipe result = makePipe();
-    const Pipe output = makePipe();
-    std::cout.flush();
-    std::fflush(nullptr);  // nothing of the helper's buffers may be printed twice
-    const pid_t child = fork();
-    if (child < 0) throw systemError("fork");
-    if (child == 0) {
-        close(result.read);
-        close(output.read);
-        runChild(runner, task, result.write, output.write, cgroup_ ? &*cgroup_ : nullptr);
-    }
-    setpgid(child, child);  // also here, so that a kill never races the child's own call
-    // What the run inherited: the child's own resident set just after fork (the pages whose
-    // mappings fork copied), not the helper's, which also holds file pages the child has not
-    // mapped yet and would let a run take that much more than its cap.
-    const std::uint64_t inheritedRss = residentBytes(child);
-    close(result.write);
-    close(output.write);
-    fcntl(result.read, F_SETFL, O_NONBLOCK);
-    fcntl(output.read, F_SETFL, O_NONBLOCK);
+    RunCgroup* const cgroup = cgroup_ ? &*cgroup_ : nullptr;
+    const RunProcess child = forkRun(runner, task, cgroup);
     Observation seen;
-    ChildWatch(child, limits, result.read, output.read, inheritedRss, cgroup_ ? &*cgroup_ : nullptr,
-               seen)
+    ChildWatch(child.pid, limits, child.resultFd, child.outputFd, child.inheritedRss, cgroup, seen)
         .run();
-    close(result.read);
-    close(output.read);
+    close(child.resultFd);
+    close(child.outputFd);
     if (seen.reaped) finish();  // else it had reported: it is reaped at the next run's start
     return recordOf(task, seen);
 }
