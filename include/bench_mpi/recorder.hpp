@@ -38,12 +38,19 @@ struct ExperimentSummary {
     double computeSeconds = 0;  // the runs' own times, summed
 };
 
+// A new database for the job (ResultStore::create), which holds from its first moment the
+// job's experiments rows (their setup text and planners come with recordSetup) and what a
+// resume checks in bench_job (the job's text, the seed, the bench_mpi version): killed at any
+// instant, a job leaves no database or one it resumes. Throws StoreError as create does.
+ResultStore createJobStore(const Job& job, std::uint64_t jobSeed,
+                           const std::filesystem::path& database);
+
 class JobRecorder : public ResultSink {
   public:
-    // Creates the experiments rows (their setup text and planners come with recordSetup); or, when
-    // the store already holds the job's (a job that resumes), takes them over, with the time
-    // spent on them so far. Throws StoreError if the store's experiments are not the job's.
-    JobRecorder(const Job& job, std::uint64_t jobSeed, OutputFiles files, ResultStore store);
+    // Takes over the job's experiments rows in a store made by createJobStore (or reopened to
+    // resume), with the time spent on them so far. Throws StoreError if the store's experiments
+    // are not the job's.
+    JobRecorder(const Job& job, OutputFiles files, ResultStore store);
 
     // The tasks already stored (in a job that resumes), for task ids below `taskCount`.
     StoredTasks storedTasks(std::uint64_t taskCount) const;

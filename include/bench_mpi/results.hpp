@@ -68,15 +68,20 @@ struct MergedDatabase;
 
 class ResultStore {
   public:
-    // Creates a new database with OMPL's schema. Throws StoreError if `file` already exists
-    // (a database is never silently overwritten) or cannot be created. The store holds the
-    // database's writer lock (see open) for as long as it lives.
-    static ResultStore create(const std::filesystem::path& file);
+    // Creates a new database with OMPL's schema and the rows `firstRows` adds to it, which
+    // appear at once: the database is made under a hidden name in its folder (".<name>.creating")
+    // and renamed to `file` when they are committed, so a process killed while creating it
+    // leaves no database; the next create() removes what it left. Throws StoreError if `file`
+    // already exists (a database is never silently overwritten) or cannot be created. The store
+    // holds the database's writer lock (see open), from before the hidden file is made, for as
+    // long as it lives.
+    static ResultStore create(const std::filesystem::path& file,
+                              const std::function<void(ResultStore&)>& firstRows = {});
 
     // Opens an existing database to add to it (resuming a job, importing logs, merging).
     // Takes the writer lock: a second bench_mpi writing the same database is refused with a
-    // StoreError naming the process that holds it. Throws StoreError if the file is missing or
-    // is not a database of OMPL's schema.
+    // StoreError naming the process that holds it. Throws StoreError if the file is missing, has
+    // no tables at all (an empty file: remove it) or is not a database of OMPL's schema.
     static ResultStore open(const std::filesystem::path& file);
 
     // The experiments rows, in id order.

@@ -66,7 +66,7 @@ ResultStore openStore(const OutputFiles& files, const Job& job, bool resume, std
     try {
         if (!std::filesystem::exists(files.database)) {
             seed = job.seed ? *job.seed : chooseSeed();
-            return ResultStore::create(files.database);
+            return createJobStore(job, seed, files.database);
         }
         if (!resume)
             throw JobError({}, "database " + db +
@@ -150,7 +150,7 @@ void openJob(const CommandLine& commandLine, OpenedJob& opened) {
     opened.files = outputFilesFor(job, commandLine.outPrefix);
     ResultStore store = openStore(opened.files, job, commandLine.resume, opened.seed);
     try {
-        opened.recorder.emplace(job, opened.seed, opened.files, std::move(store));
+        opened.recorder.emplace(job, opened.files, std::move(store));
     } catch (const StoreError& e) {
         throw JobError({}, e.what());
     }

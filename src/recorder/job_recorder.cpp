@@ -88,31 +88,31 @@ OutputFiles outputFilesFor(const Job& job, const std::optional<std::filesystem::
     return files;
 }
 
-JobRecorder::JobRecorder(const Job& job, std::uint64_t jobSeed, OutputFiles files,
-                         ResultStore store)
+ResultStore createJobStore(const Job& job, std::uint64_t jobSeed,
+                           const std::filesystem::path& database) {
+    return ResultStore::create(database, [&](ResultStore& store) {
+        const std::string date = localTimeNow();
+        for (const ExperimentSpec& spec : job.experiments) {
+            ExperimentRow row;
+            row.name = spec.problem.name;
+            row.timeLimit = spec.benchmark.timeLimit;
+            row.memoryLimit = spec.benchmark.memLimit;
+            row.runCount = static_cast<int>(spec.benchmark.runCount);
+            row.version = std::string("OMPL ") + BENCH_MPI_OMPL_VERSION;
+            row.date = date;
+            row.seed = std::to_string(jobSeed);
+            store.addExperiment(row);
+        }
+        store.setJobValue("bench_mpi version", BENCH_MPI_VERSION);
+        store.setJobValue("job file", job.file.string());
+        store.setJobValue("job text", job.text);
+        store.setJobValue("seed", std::to_string(jobSeed));
+    });
+}
+
+JobRecorder::JobRecorder(const Job& job, OutputFiles files, ResultStore store)
     : job_(job), files_(std::move(files)), store_(std::move(store)) {
-    const std::vector<StoredExperiment> stored = store_.experiments();
-    if (!stored.empty()) {
-        adopt(stored);
-        return;
-    }
-    const std::string date = localTimeNow();
-    for (const ExperimentSpec& spec : job.experiments) {
-        ExperimentState state;
-        state.row.name = spec.problem.name;
-        state.row.timeLimit = spec.benchmark.timeLimit;
-        state.row.memoryLimit = spec.benchmark.memLimit;
-        state.row.runCount = static_cast<int>(spec.benchmark.runCount);
-        state.row.version = std::string("OMPL ") + BENCH_MPI_OMPL_VERSION;
-        state.row.date = date;
-        state.row.seed = std::to_string(jobSeed);
-        state.id = store_.addExperiment(state.row);
-        experiments_.push_back(std::move(state));
-    }
-    store_.setJobValue("bench_mpi version", BENCH_MPI_VERSION);
-    store_.setJobValue("job file", job.file.string());
-    store_.setJobValue("job text", job.text);
-    store_.setJobValue("seed", std::to_string(jobSeed));
+    adopt(store_.experiments());
 }
 
 void JobRecorder::adopt(const std::vector<StoredExperiment>& stored) {

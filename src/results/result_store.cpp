@@ -43,6 +43,40 @@ double realOrNan(const sqlite::Statement& row, int column) {
                                                  : row.columnDouble(column);
 }
 
+void refuseExisting(const std::filesystem::path& file) {
+    std::error_code ignored;
+    if (std::filesystem::exists(file, ignored))
+        throw StoreError("database " + file.string() +
+                         " already exists; bench_mpi never overwrites a database");
+}
+
+// Where create() makes a database: a hidden file beside it, renamed to the database's name once
+// it holds its tables and first rows, so that the database appears complete or not at all.
+std::filesystem::path unfinishedFile(const std::filesystem::path& file) {
+    return file.parent_path() / ("." + file.filename().string() + ".creating");
+}
+
+// The journal files SQLite keeps beside a database. Those of a database that is gone would be
+// applied to the next file of its name.
+void removeJournals(const std::filesystem::path& file) {
+    std::error_code ignored;
+    for (const char* suffix : {"-journal", "-wal", "-shm"})
+        std::filesystem::remove(file.string() + suffix, ignored);
+}
+
+void removeUnfinished(const std::filesystem::path& unfinished) {
+    std::error_code ignored;
+    std::filesystem::remove(unfinished, ignored);
+    removeJournals(unfinished);
+}
+
+// A file with no table at all: what a creation killed before its tables were committed left
+// (bench_mpi made them in place before it made them under a hidden name), or an empty file.
+bool hasNoTables(sqlite3* db) {
+    sqlite::Statement count(db, "SELECT COUNT(*) FROM sqlite_master");
+    return count.step() && count.columnInt(0) == 0;
+}
+
 }  // namespace
 
 ResultStore::ResultStore(std::filesystem::path file, sqlite::Database database,
@@ -66,30 +100,37 @@ ResultStore& ResultStore::operator=(ResultStore&& other) noexcept {
 
 ResultStore::~ResultStore() = default;
 
-ResultStore ResultStore::create(const std::filesystem::path& file) {
-    std::error_code ignored;
-    if (std::filesystem::exists(file, ignored))
-        throw StoreError("database " + file.string() +
-                         " already exists; bench_mpi never overwrites a database");
-    auto database = sqlite::Database::open(file, sqlite::Database::Access::Create);
-    // Should the lock be another's, the file is the lock holder's: only our connection closes.
+ResultStore ResultStore::create(const std::filesystem::path& file,
+                                const std::function<void(ResultStore&)>& firstRows) {
+    refuseExisting(file);
     auto lock = std::make_unique<detail::WriterLock>(file);
-    // Another create() may have made and filled the file between our check and our lock.
-    if (std::filesystem::file_size(file, ignored) != 0)
-        throw StoreError("database " + file.string() +
-                         " already exists; bench_mpi never overwrites a database");
+    refuseExisting(file);  // another create() may have made it between our check and our lock
+    // With the lock ours, an unfinished file is what a create() killed before its rename left.
+    const std::filesystem::path unfinished = unfinishedFile(file);
+    removeUnfinished(unfinished);
     try {
-        setConnectionOptions(database.handle());
-        sqlite::Transaction transaction(database.handle());
-        detail::createMissingTables(database.handle());
-        transaction.commit();
-    } catch (const StoreError&) {
-        // A half-made database would make the next attempt fail with "already exists".
-        { const sqlite::Database closing = std::move(database); }  // the connection first
-        for (const char* suffix : {"", "-wal", "-shm"})
-            std::filesystem::remove(file.string() + suffix, ignored);
-        throw;
+        {
+            // In a rollback journal, so that each commit is in the file itself when it is renamed.
+            ResultStore building(
+                unfinished, sqlite::Database::open(unfinished, sqlite::Database::Access::Create),
+                nullptr);
+            sqlite::execute(building.db(), "PRAGMA foreign_keys=ON");
+            sqlite::Transaction transaction(building.db());
+            detail::createMissingTables(building.db());
+            transaction.commit();
+            if (firstRows) firstRows(building);
+        }
+        removeJournals(file);
+        std::error_code error;
+        std::filesystem::rename(unfinished, file, error);
+        if (error)
+            throw StoreError("cannot rename " + unfinished.string() + ": " + error.message());
+    } catch (const std::exception& e) {
+        removeUnfinished(unfinished);
+        throw StoreError("cannot create database " + file.string() + ": " + e.what());
     }
+    auto database = sqlite::Database::open(file, sqlite::Database::Access::ReadWrite);
+    setConnectionOptions(database.handle());
     return ResultStore(file, std::move(database), std::move(lock));
 }
 
@@ -102,6 +143,11 @@ ResultStore ResultStore::open(const std::filesystem::path& file) {
     auto database = sqlite::Database::open(file, sqlite::Database::Access::ReadWrite);
     try {
         // The first read is where SQLite learns whether the file is a database at all.
+        if (hasNoTables(database.handle()))
+            throw StoreError("database " + file.string() +
+                             " has no tables, so it holds no results (an empty file, or one "
+                             "left by an older bench_mpi killed while creating it): remove it "
+                             "to start afresh");
         if (!sqlite::hasTable(database.handle(), "experiments"))
             throw StoreError("database " + file.string() +
                              " is not one of OMPL's benchmark schema: it has no experiments table");

@@ -82,11 +82,30 @@ TEST(OutputFiles, FollowOmplAppNamesOrThePrefix) {
     EXPECT_EQ(prefixed.logs, std::vector<std::filesystem::path>{"/tmp/run7.log"});
 }
 
+// What a resume checks is in the database from the moment it has its name: a kill at any
+// instant leaves no database or one that resumes.
+TEST(JobStore, HoldsTheExperimentsAndWhatAResumeChecksFromItsFirstMoment) {
+    const TwoExperiments study;
+    const auto& [dir, job, files, matrix, tasks] = study;
+    Job described = job;
+    described.text = "[problem]\nname = maze\n";
+    const ResultStore store = createJobStore(described, 9, files.database);
+    EXPECT_EQ(query(files.database, "SELECT id, name, runcount, seed FROM experiments"),
+              "1|maze|2|9\n2|forest|2|9\n");
+    EXPECT_EQ(query(files.database,
+                    "SELECT key, value FROM bench_job WHERE key IN ('job text', 'seed') "
+                    "ORDER BY key"),
+              "job text|[problem]\nname = maze\n\nseed|9\n");
+    EXPECT_EQ(
+        query(files.database, "SELECT COUNT(*) FROM bench_job WHERE key = 'bench_mpi version'"),
+        "1\n");
+}
+
 TEST(JobRecorder, StoresRunsWithTheirWorkerAndNodeAndWritesEveryLog) {
     const TwoExperiments study;
     const auto& [dir, job, files, matrix, tasks] = study;
     {
-        JobRecorder recorder(job, 9, files, ResultStore::create(files.database));
+        JobRecorder recorder(job, files, createJobStore(job, 9, files.database));
         recorder.recordWorker(1, 100, nodeNamed("alpha"));
         recorder.recordWorker(2, 200, nodeNamed("beta"));
         recorder.recordWorker(3, 300, nodeNamed("alpha"));
@@ -125,7 +144,7 @@ TEST(JobRecorder, StoresRunsWithTheirWorkerAndNodeAndWritesEveryLog) {
 TEST(JobRecorder, NamesTheNodesInTheOrderOfTheirRanks) {
     const TwoExperiments study;
     const auto& [dir, job, files, matrix, tasks] = study;
-    JobRecorder recorder(job, 9, files, ResultStore::create(files.database));
+    JobRecorder recorder(job, files, createJobStore(job, 9, files.database));
     recorder.recordWorker(2, 200, nodeNamed("beta"));
     recorder.recordWorker(1, 100, nodeNamed("alpha"));
     recorder.recordSetup(setupOf(0));
@@ -142,14 +161,14 @@ TEST(JobRecorder, AResumedExperimentNamesTheNodesOfEverySession) {
     const TwoExperiments study;
     const auto& [dir, job, files, matrix, tasks] = study;
     {
-        JobRecorder first(job, 9, files, ResultStore::create(files.database));
+        JobRecorder first(job, files, createJobStore(job, 9, files.database));
         first.recordWorker(1, 100, nodeNamed("alpha"));
         first.recordSetup(setupOf(0));
         first.taskStarted(tasks[0]);
         first.recordRun(tasks[0], runOf(tasks[0]), 1);
     }
     {
-        JobRecorder resumed(job, 9, files, ResultStore::open(files.database));
+        JobRecorder resumed(job, files, ResultStore::open(files.database));
         const StoredTasks stored = resumed.storedTasks(matrix.size());
         EXPECT_EQ(stored.count, 1u);
         EXPECT_EQ(stored.byId, (std::vector<bool>{true, false, false, false}));
@@ -175,7 +194,7 @@ TEST(JobRecorder, BestPathKeepsOnlyTheCheapestFileNamedByItsRun) {
     job.experiments[0].benchmark.runCount = 3;
     const OutputFiles files = outputFilesFor(job, std::nullopt);
     const TaskMatrix matrix(job, 9, TaskOrder::Ompl);
-    JobRecorder recorder(job, 9, files, ResultStore::create(files.database));
+    JobRecorder recorder(job, files, createJobStore(job, 9, files.database));
     recorder.recordWorker(1, 1, nodeNamed("alpha"));
     recorder.recordSetup(setupOf(0));
     const double costs[] = {5, 3, 4};
@@ -215,7 +234,7 @@ TEST(JobRecorder, TotalTimeSumsEverySessionOfAResumedJob) {
     };
     double firstMaze = 0, firstForest = 0;
     {
-        JobRecorder first(job, 9, files, ResultStore::create(files.database));
+        JobRecorder first(job, files, createJobStore(job, 9, files.database));
         startSession(first);
         recordTask(first, 0);  // maze
         recordTask(first, 2);  // forest
@@ -224,7 +243,7 @@ TEST(JobRecorder, TotalTimeSumsEverySessionOfAResumedJob) {
         firstForest = totalTimeOf(files.database, "forest");
     }
     ASSERT_GT(firstMaze, 0);
-    JobRecorder resumed(job, 9, files, ResultStore::open(files.database));
+    JobRecorder resumed(job, files, ResultStore::open(files.database));
     startSession(resumed);
     recordTask(resumed, 1);  // maze only: forest's time stays the first session's
     const std::vector<ExperimentSummary> summaries = resumed.finish();
@@ -243,7 +262,7 @@ TEST(JobRecorder, BestPathIsDecidedOverEverySession) {
     const TaskMatrix matrix(job, 9, TaskOrder::Ompl);
     auto session = [&](ResultStore store,
                        const std::vector<std::pair<std::uint32_t, double>>& runs) {
-        JobRecorder recorder(job, 9, files, std::move(store));
+        JobRecorder recorder(job, files, std::move(store));
         recorder.recordWorker(1, 1, nodeNamed("alpha"));
         recorder.recordSetup(setupOf(0));
         for (const auto& [run, cost] : runs) {
@@ -254,7 +273,7 @@ TEST(JobRecorder, BestPathIsDecidedOverEverySession) {
     const auto pathOf = [&](int run) {
         return dir.path() / ("maze_geometric_RRT_" + std::to_string(run) + ".path");
     };
-    session(ResultStore::create(files.database), {{0, 3}});
+    session(createJobStore(job, 9, files.database), {{0, 3}});
     session(ResultStore::open(files.database), {{1, 4}});  // worse than the first session's
     EXPECT_TRUE(std::filesystem::exists(pathOf(0)));
     EXPECT_FALSE(std::filesystem::exists(pathOf(1)));
@@ -267,7 +286,7 @@ TEST(JobRecorder, AStoppedJobKeepsItsReasonUntilItRunsAgain) {
     const test::ScratchDir dir;
     const Job job = twoExperimentJob(dir.path());
     const OutputFiles files = outputFilesFor(job, std::nullopt);
-    JobRecorder recorder(job, 9, files, ResultStore::create(files.database));
+    JobRecorder recorder(job, files, createJobStore(job, 9, files.database));
     recorder.markStopped("cannot write: No space left on device");
     EXPECT_EQ(query(files.database,
                     "SELECT key, value FROM bench_job WHERE key LIKE 'st%' "
@@ -287,7 +306,7 @@ TEST(JobRecorder, TellsTheFarmARefusedRunFromAFailedStore) {
     files.pathsDir = dir.path() / "a file, not a folder";
     std::ofstream(files.pathsDir) << "x";
     const TaskMatrix matrix(job, 9, TaskOrder::Ompl);
-    JobRecorder recorder(job, 9, files, ResultStore::create(files.database));
+    JobRecorder recorder(job, files, createJobStore(job, 9, files.database));
     recorder.recordWorker(1, 1, nodeNamed("alpha"));
     recorder.recordSetup(setupOf(0));
     const Task task = matrix.byId(0);

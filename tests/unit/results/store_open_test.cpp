@@ -127,6 +127,24 @@ TEST(ResultStoreOpen, RefusesADatabaseWithoutOmplsTables) {
     EXPECT_EQ(queryValue(file, "SELECT COUNT(*) FROM sqlite_master"), "1");
 }
 
+// What a create() killed before its tables were committed left, when it made them in place (as
+// bench_mpi did before it made them under a hidden name): a WAL database without a table; and an
+// empty file. Neither holds anything to resume, and neither is overwritten.
+TEST(ResultStoreOpen, RefusesAFileWithoutTablesSayingToRemoveIt) {
+    ScratchDir scratch;
+    const auto tableless = scratch.write("tableless.db", "");
+    queryRows(tableless, "PRAGMA journal_mode=WAL");
+    const auto size = std::filesystem::file_size(tableless);
+    const auto empty = scratch.write("empty.db", "");
+    for (const auto& file : {tableless, empty})
+        EXPECT_EQ(openError(file), "database " + file.string() +
+                                       " has no tables, so it holds no results (an empty file, "
+                                       "or one left by an older bench_mpi killed while creating "
+                                       "it): remove it to start afresh");
+    EXPECT_EQ(std::filesystem::file_size(tableless), size);
+    EXPECT_EQ(std::filesystem::file_size(empty), 0u);
+}
+
 TEST(ResultStoreLock, ASecondWriterIsRefusedWhileTheFirstLivesAndWelcomeAfter) {
     ScratchDir scratch;
     const auto file = scratch.path() / "results.db";

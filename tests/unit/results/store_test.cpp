@@ -5,6 +5,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <csignal>
 #include <fstream>
 #include <sstream>
 
@@ -53,7 +55,7 @@ TEST(ResultStoreCreate, RefusesAnExistingFileAndLeavesItAlone) {
     EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "precious");
 }
 
-TEST(ResultStoreCreate, ReportsAnUncreatableFileWithSqlitesMessage) {
+TEST(ResultStoreCreate, ReportsAnUncreatableFileNamingIt) {
     ScratchDir scratch;
     const auto file = scratch.path() / "no such folder" / "results.db";
     try {
@@ -61,8 +63,8 @@ TEST(ResultStoreCreate, ReportsAnUncreatableFileWithSqlitesMessage) {
         FAIL() << "create() succeeded in a missing folder";
     } catch (const StoreError& error) {
         const std::string message = error.what();
-        EXPECT_NE(message.find(file.string()), std::string::npos) << message;
-        EXPECT_NE(message.find("unable to open database file"), std::string::npos) << message;
+        EXPECT_NE(message.find("database " + file.string()), std::string::npos) << message;
+        EXPECT_NE(message.find("No such file or directory"), std::string::npos) << message;
     }
 }
 
@@ -72,6 +74,102 @@ TEST(ResultStoreCreate, UsesWriteAheadLogging) {
     auto store = ResultStore::create(file);
     EXPECT_EQ(queryValue(file, "PRAGMA journal_mode"), "wal");
     EXPECT_EQ(store.file(), file);
+}
+
+// The files in a folder, by name.
+std::vector<std::string> filesIn(const std::filesystem::path& folder) {
+    std::vector<std::string> names;
+    for (const auto& entry : std::filesystem::directory_iterator(folder))
+        names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+using Names = std::vector<std::string>;
+using Rows = std::vector<std::vector<std::string>>;
+
+TEST(ResultStoreCreate, TheDatabaseAppearsOnlyOnceItHoldsItsFirstRows) {
+    ScratchDir scratch;
+    const auto file = scratch.path() / "results.db";
+    auto store = ResultStore::create(file, [&](ResultStore& building) {
+        EXPECT_EQ(filesIn(scratch.path()), (Names{".results.db.creating", "results.db.lock"}));
+        building.addExperiment(experimentRow("maze"));
+        building.setJobValue("seed", "42");
+    });
+    EXPECT_EQ(store.file(), file);
+    EXPECT_EQ(queryRows(file, "SELECT name FROM experiments"), (Rows{{"maze"}}));
+    EXPECT_EQ(store.jobValue("seed"), "42");
+    EXPECT_EQ(queryValue(file, "PRAGMA journal_mode"), "wal");
+    EXPECT_FALSE(std::filesystem::exists(scratch.path() / ".results.db.creating"));
+}
+
+// The moment that must be atomic: killed with its first rows half written, create() leaves no
+// database, and the next create() starts afresh.
+TEST(ResultStoreCreate, AKillWhileCreatingLeavesNoDatabaseAndDoesNotBlockTheNext) {
+    ScratchDir scratch;
+    const auto file = scratch.path() / "results.db";
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        ResultStore::create(file, [](ResultStore& building) {
+            building.addExperiment(experimentRow("maze"));
+            kill(getpid(), SIGKILL);  // before the job's values: no destructor, no rename
+        });
+        _exit(1);
+    }
+    int status = 0;
+    waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status));
+    EXPECT_FALSE(std::filesystem::exists(file));
+    EXPECT_TRUE(std::filesystem::exists(scratch.path() / ".results.db.creating"));
+    auto store = ResultStore::create(file);
+    EXPECT_TRUE(store.experiments().empty());
+    EXPECT_FALSE(std::filesystem::exists(scratch.path() / ".results.db.creating"));
+}
+
+// As a kill inside the tables' transaction leaves it: a half-written file and its hot journal.
+TEST(ResultStoreCreate, RemovesAHalfCreatedFileAndItsJournal) {
+    ScratchDir scratch;
+    scratch.write(".results.db.creating", std::string(1024, 'x'));
+    scratch.write(".results.db.creating-journal", std::string(512, 'y'));
+    auto store = ResultStore::create(scratch.path() / "results.db");
+    EXPECT_EQ(filesIn(scratch.path()), (Names{"results.db", "results.db.lock"}));
+    EXPECT_EQ(queryValue(scratch.path() / "results.db", "PRAGMA integrity_check"), "ok");
+}
+
+TEST(ResultStoreCreate, LeavesNothingWhenItsFirstRowsFail) {
+    ScratchDir scratch;
+    const auto file = scratch.path() / "results.db";
+    try {
+        ResultStore::create(file, [](ResultStore&) { throw StoreError("no room"); });
+        FAIL() << "create() succeeded";
+    } catch (const StoreError& error) {
+        EXPECT_EQ(std::string(error.what()),
+                  "cannot create database " + file.string() + ": no room");
+    }
+    EXPECT_TRUE(std::filesystem::is_empty(scratch.path()));
+}
+
+// A database removed by hand leaves its -wal and -shm when its writer was killed: SQLite would
+// replay that log into the next database of the name.
+TEST(ResultStoreCreate, DoesNotTakeTheLogOfADatabaseThatIsGone) {
+    ScratchDir scratch;
+    const auto file = scratch.path() / "results.db";
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        auto store = ResultStore::create(file);
+        store.addExperiment(experimentRow("old"));
+        kill(getpid(), SIGKILL);  // the experiment is committed to the -wal only
+    }
+    int status = 0;
+    waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status));
+    ASSERT_GT(std::filesystem::file_size(file.string() + "-wal"), 0u);
+    std::filesystem::remove(file);
+    auto store = ResultStore::create(file);
+    EXPECT_TRUE(store.experiments().empty());
+    EXPECT_EQ(queryValue(file, "PRAGMA integrity_check"), "ok");
 }
 
 TEST(ResultStoreRuns, ARunIsVisibleToAnotherConnectionOnceAddRunReturns) {
