@@ -40,6 +40,10 @@ void execute(sqlite3* db, const std::string& sql);
 // the connection on every call is left out).
 class Database {
   public:
+    // ReadOnly: no statement writes (query_only). The connection can still fold a WAL into the
+    // database when it closes as its last one, as any SQLite connection does, and so removes
+    // the -wal and -shm files reading made, or a killed writer left: reading leaves nothing
+    // beside the database, and the database holds the same rows.
     enum class Access { ReadOnly, ReadWrite, Create };
 
     // Throws StoreError("cannot open database <file>: <why>"), "cannot create ..." for Create.

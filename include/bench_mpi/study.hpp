@@ -161,7 +161,8 @@ struct AbnormalRuns {
 // An open database, read-only, inside one read transaction: every answer is of the same
 // snapshot, and a job that writes the database (WAL) is never blocked or disturbed. Keep it
 // for as long as the answers are needed, not longer: while it lives, the writer's WAL cannot
-// be checkpointed past its snapshot and grows.
+// be checkpointed past its snapshot and grows. Once no one writes the database, closing it
+// leaves nothing beside it (no -wal, no -shm: see sqlite::Database::Access::ReadOnly).
 class Study {
   public:
     // Throws StudyError naming the file if it is missing, unreadable, not an SQLite database

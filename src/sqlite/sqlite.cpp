@@ -27,9 +27,11 @@ void execute(sqlite3* db, const std::string& sql) {
 }
 
 Database Database::open(const std::filesystem::path& file, Access access) {
-    const int flags = access == Access::ReadOnly    ? SQLITE_OPEN_READONLY
-                      : access == Access::ReadWrite ? SQLITE_OPEN_READWRITE
-                                                    : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+    // A reader opens read-write too (SQLite falls back to read-only for a write-protected file)
+    // and forbids itself every write: the last connection to close a WAL database removes its
+    // -wal and -shm files, which a read-only connection cannot, and so would leave them behind.
+    const int flags = access == Access::Create ? SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE
+                                               : SQLITE_OPEN_READWRITE;
     sqlite3* db = nullptr;
     const int rc = sqlite3_open_v2(file.c_str(), &db, flags | SQLITE_OPEN_NOMUTEX, nullptr);
     Database opened(db);
@@ -37,6 +39,7 @@ Database Database::open(const std::filesystem::path& file, Access access) {
         throw StoreError(std::string(access == Access::Create ? "cannot create" : "cannot open") +
                          " database " + file.string() + ": " +
                          (db ? sqlite3_errmsg(db) : sqlite3_errstr(rc)));
+    if (access == Access::ReadOnly) execute(db, "PRAGMA query_only=ON");
     sqlite3_busy_timeout(db, 10000);
     return opened;
 }

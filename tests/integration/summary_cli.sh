@@ -124,6 +124,11 @@ expect_output "experiment maze2d_deterministic (OMPL "
 expect_output "): 8 runs, time limit 10 s"
 expect_rows "$SCRATCH/job.db" 1
 [ "$(grep -c ' 2 completed$' "$SCRATCH/squeezed")" -eq 4 ] || fail "the job's endings"
+# Reading a finished job's database leaves nothing beside it (no -wal, no -shm).
+expect_exit 0 "$BENCH_MPI" summary "$SCRATCH/job.db"
+expect_exit 0 "$BENCH_MPI" report "$SCRATCH/job.db"
+left=$(cd "$SCRATCH" && ls -A job.*)
+[ "$left" = "$(printf 'job.cfg\njob.db\njob.html\njob.log')" ] || fail "beside the database: $left"
 
 # Errors name the file or the flag.
 expect_exit 1 "$BENCH_MPI" summary "$SCRATCH/absent.db"

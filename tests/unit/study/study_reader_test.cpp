@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <optional>
 
 #include "bench_mpi/merge.hpp"
 #include "bench_mpi/ompl_log.hpp"
@@ -179,6 +180,55 @@ TEST(StudyReader, ReadsARunningJobsDatabaseWithoutBlockingItsWriter) {
     EXPECT_EQ(study.runGroups({}).at(0).runs, 1u);
     EXPECT_EQ(Study::open(file).runGroups({}).at(0).runs, 2u);
     EXPECT_EQ(queryValue(file, "PRAGMA journal_mode"), "wal");
+}
+
+std::vector<std::string> filesIn(const std::filesystem::path& folder) {
+    std::vector<std::string> names;
+    for (const auto& entry : std::filesystem::directory_iterator(folder))
+        names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+using Names = std::vector<std::string>;
+
+// A read-only SQLite connection to a WAL database makes its -wal and -shm and cannot remove
+// them; a Study leaves the folder and the database as it found them.
+TEST(StudyReader, LeavesNothingBesideAFinishedDatabase) {
+    const ScratchDir scratch;
+    const auto file = benchDatabase(scratch);
+    ASSERT_EQ(queryValue(file, "PRAGMA journal_mode"), "wal");
+    ASSERT_EQ(filesIn(scratch.path()), Names{"bench.db"});
+    const std::string before = test::readFile(file);
+    {
+        const Study study = Study::open(file);
+        EXPECT_EQ(study.runGroups({}).size(), 2u);
+        EXPECT_EQ(filesIn(scratch.path()), (Names{"bench.db", "bench.db-shm", "bench.db-wal"}));
+    }
+    EXPECT_EQ(filesIn(scratch.path()), Names{"bench.db"});
+    EXPECT_EQ(test::readFile(file), before);
+}
+
+// The job ends while a reader holds its snapshot, so its writer cannot remove its -wal: the
+// reader, closing last, does, and the database holds every run the writer committed.
+TEST(StudyReader, AReaderThatOutlivesTheWriterLeavesNothingBesideTheDatabase) {
+    const ScratchDir scratch;
+    const auto file = scratch.path() / "running.db";
+    std::optional<Study> study;
+    {
+        auto store = ResultStore::create(file);
+        const auto experiment = store.addExperiment(test::mazeExperimentRow("node1"));
+        const auto planner = store.plannerConfigId({"geometric_RRTConnect", {}});
+        store.addRun(experiment, planner, makeRun(runProperties("0.25", "1", "6", "0", 1)));
+        study.emplace(Study::open(file));
+        store.addRun(experiment, planner, makeRun(runProperties("0.5", "1", "6", "0", 1)));
+    }
+    EXPECT_EQ(filesIn(scratch.path()), (Names{"running.db", "running.db-shm", "running.db-wal"}));
+    EXPECT_EQ(study->runGroups({}).at(0).runs, 1u);
+    study.reset();
+    EXPECT_EQ(filesIn(scratch.path()), Names{"running.db"});
+    EXPECT_EQ(Study::open(file).runGroups({}).at(0).runs, 2u);
+    EXPECT_EQ(filesIn(scratch.path()), Names{"running.db"});
 }
 
 // maze_se2_example.log, read by hand: RRTConnect solved 1 of 2 (times 0.000390128 and
