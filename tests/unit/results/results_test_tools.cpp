@@ -2,6 +2,7 @@
 
 #include <sqlite3.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -128,6 +129,26 @@ std::vector<std::string> differencesFrom(const std::filesystem::path& ours,
     const auto ourViews = schemaObjects(ours, "view"), theirViews = schemaObjects(theirs, "view");
     if (ourViews != theirViews) differences.push_back("the views differ");
     return differences;
+}
+
+std::vector<std::string> filesIn(const std::filesystem::path& folder) {
+    std::vector<std::string> names;
+    for (const auto& entry : std::filesystem::directory_iterator(folder))
+        names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+bool diesOfASignal(const std::function<void()>& work) {
+    const pid_t child = fork();
+    if (child < 0) throw std::runtime_error("cannot fork");
+    if (child == 0) {
+        work();
+        _exit(0);
+    }
+    int status = 0;
+    waitpid(child, &status, 0);
+    return WIFSIGNALED(status);
 }
 
 std::filesystem::path testData(const std::string& name) {

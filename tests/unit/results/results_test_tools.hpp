@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,13 @@ std::string databaseDump(const std::filesystem::path& database);
 // PRAGMA table_info) and rows (typed, in rowid order, so ids included), and its views' SQL.
 std::vector<std::string> differencesFrom(const std::filesystem::path& ours,
                                          const std::filesystem::path& theirs);
+
+// The names of the files in a folder, sorted.
+std::vector<std::string> filesIn(const std::filesystem::path& folder);
+
+// Runs `work` in a forked child, which `work` ends by SIGKILLing itself (no destructor runs, as
+// for a process killed at that instant); true if the child died of a signal.
+bool diesOfASignal(const std::function<void()>& work);
 
 // A file of tests/data, and a file's text.
 std::filesystem::path testData(const std::string& name);

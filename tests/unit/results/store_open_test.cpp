@@ -15,6 +15,7 @@
 namespace bench_mpi {
 namespace {
 
+using test::diesOfASignal;
 using test::makeRun;
 using test::queryRows;
 using test::queryValue;
@@ -207,15 +208,10 @@ TEST(ResultStoreLock, HoldsAgainstOtherProcesses) {
 TEST(ResultStoreLock, AKilledWritersLockFileDoesNotBlock) {
     ScratchDir scratch;
     const auto file = scratch.path() / "results.db";
-    const pid_t child = fork();
-    ASSERT_GE(child, 0);
-    if (child == 0) {
+    ASSERT_TRUE(diesOfASignal([&] {
         auto store = ResultStore::create(file);
         kill(getpid(), SIGKILL);  // no destructor: the lock file stays
-    }
-    int status = 0;
-    waitpid(child, &status, 0);
-    ASSERT_TRUE(WIFSIGNALED(status));
+    }));
     ASSERT_TRUE(std::filesystem::exists(file.string() + ".lock"));
     EXPECT_NO_THROW(ResultStore::open(file));
 }

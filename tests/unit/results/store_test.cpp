@@ -2,10 +2,8 @@
 // from another connection.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <csignal>
 #include <fstream>
 #include <sstream>
@@ -17,6 +15,8 @@
 namespace bench_mpi {
 namespace {
 
+using test::diesOfASignal;
+using test::filesIn;
 using test::makeRun;
 using test::queryRows;
 using test::queryValue;
@@ -76,15 +76,6 @@ TEST(ResultStoreCreate, UsesWriteAheadLogging) {
     EXPECT_EQ(store.file(), file);
 }
 
-// The files in a folder, by name.
-std::vector<std::string> filesIn(const std::filesystem::path& folder) {
-    std::vector<std::string> names;
-    for (const auto& entry : std::filesystem::directory_iterator(folder))
-        names.push_back(entry.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-}
-
 using Names = std::vector<std::string>;
 using Rows = std::vector<std::vector<std::string>>;
 
@@ -108,18 +99,12 @@ TEST(ResultStoreCreate, TheDatabaseAppearsOnlyOnceItHoldsItsFirstRows) {
 TEST(ResultStoreCreate, AKillWhileCreatingLeavesNoDatabaseAndDoesNotBlockTheNext) {
     ScratchDir scratch;
     const auto file = scratch.path() / "results.db";
-    const pid_t child = fork();
-    ASSERT_GE(child, 0);
-    if (child == 0) {
+    ASSERT_TRUE(diesOfASignal([&] {
         ResultStore::create(file, [](ResultStore& building) {
             building.addExperiment(experimentRow("maze"));
-            kill(getpid(), SIGKILL);  // before the job's values: no destructor, no rename
+            kill(getpid(), SIGKILL);  // inside its first rows: no destructor, no rename
         });
-        _exit(1);
-    }
-    int status = 0;
-    waitpid(child, &status, 0);
-    ASSERT_TRUE(WIFSIGNALED(status));
+    }));
     EXPECT_FALSE(std::filesystem::exists(file));
     EXPECT_TRUE(std::filesystem::exists(scratch.path() / ".results.db.creating"));
     auto store = ResultStore::create(file);
@@ -155,16 +140,11 @@ TEST(ResultStoreCreate, LeavesNothingWhenItsFirstRowsFail) {
 TEST(ResultStoreCreate, DoesNotTakeTheLogOfADatabaseThatIsGone) {
     ScratchDir scratch;
     const auto file = scratch.path() / "results.db";
-    const pid_t child = fork();
-    ASSERT_GE(child, 0);
-    if (child == 0) {
+    ASSERT_TRUE(diesOfASignal([&] {
         auto store = ResultStore::create(file);
         store.addExperiment(experimentRow("old"));
         kill(getpid(), SIGKILL);  // the experiment is committed to the -wal only
-    }
-    int status = 0;
-    waitpid(child, &status, 0);
-    ASSERT_TRUE(WIFSIGNALED(status));
+    }));
     ASSERT_GT(std::filesystem::file_size(file.string() + "-wal"), 0u);
     std::filesystem::remove(file);
     auto store = ResultStore::create(file);
@@ -188,19 +168,14 @@ TEST(ResultStoreRuns, ARunIsVisibleToAnotherConnectionOnceAddRunReturns) {
 TEST(ResultStoreRuns, AKilledMasterLeavesEveryStoredRunInTheDatabase) {
     ScratchDir scratch;
     const auto file = scratch.path() / "results.db";
-    const pid_t child = fork();
-    ASSERT_GE(child, 0);
-    if (child == 0) {
+    ASSERT_TRUE(diesOfASignal([&] {
         auto store = ResultStore::create(file);
         const auto experiment = store.addExperiment(experimentRow("maze"));
         const auto planner = store.plannerConfigId(rrtConnect);
         for (int i = 0; i < 3; ++i)
             store.addRun(experiment, planner, makeRun({{"time REAL", std::to_string(i)}}));
         kill(getpid(), SIGKILL);  // no destructor, no checkpoint: the WAL holds the runs
-    }
-    int status = 0;
-    waitpid(child, &status, 0);
-    ASSERT_TRUE(WIFSIGNALED(status));
+    }));
     EXPECT_EQ(queryValue(file, "SELECT group_concat(time, ' ') FROM runs ORDER BY id"),
               "0.0 1.0 2.0");
 }

@@ -18,6 +18,7 @@
 namespace bench_mpi {
 namespace {
 
+using test::filesIn;
 using test::makeRun;
 using test::queryValue;
 using test::ScratchDir;
@@ -180,14 +181,6 @@ TEST(StudyReader, ReadsARunningJobsDatabaseWithoutBlockingItsWriter) {
     EXPECT_EQ(study.runGroups({}).at(0).runs, 1u);
     EXPECT_EQ(Study::open(file).runGroups({}).at(0).runs, 2u);
     EXPECT_EQ(queryValue(file, "PRAGMA journal_mode"), "wal");
-}
-
-std::vector<std::string> filesIn(const std::filesystem::path& folder) {
-    std::vector<std::string> names;
-    for (const auto& entry : std::filesystem::directory_iterator(folder))
-        names.push_back(entry.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
 }
 
 using Names = std::vector<std::string>;
