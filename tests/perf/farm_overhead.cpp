@@ -105,7 +105,7 @@ int main(int argc, char** argv) {
     const auto database =
         std::filesystem::temp_directory_path() / ("perf_farm_" + std::to_string(getpid()) + ".db");
     const bench_mpi::OutputFiles files{database, {database.string() + ".log"}, "."};
-    bench_mpi::JobRecorder recorder(job, 1, files, bench_mpi::ResultStore::create(database));
+    bench_mpi::JobRecorder recorder(job, files, bench_mpi::createJobStore(job, 1, database));
     bench_mpi::ExperimentSetupRecord setup;
     setup.setupText = "synthetic\n";
     setup.planners.push_back({"geometric_Spin", {{"spin", std::to_string(runSeconds)}}});

@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
     const auto database = std::filesystem::temp_directory_path() /
                           ("perf_master_" + std::to_string(getpid()) + ".db");
     const bench_mpi::OutputFiles files{database, {}, "."};
-    bench_mpi::JobRecorder recorder(job, 1, files, bench_mpi::ResultStore::create(database));
+    bench_mpi::JobRecorder recorder(job, files, bench_mpi::createJobStore(job, 1, database));
     for (unsigned e = 0; e < kExperiments; ++e) {
         bench_mpi::ExperimentSetupRecord setup;
         setup.experiment = e;

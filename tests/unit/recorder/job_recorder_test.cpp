@@ -148,7 +148,7 @@ TEST(JobRecorder, StoresTheExperimentParametersAndResumesOnlyWithTheSame) {
     job.experiments[0].parameters = {{"goal_theta", "REAL", "1.5708", {"study.cfg", 4}},
                                      {"num_obstacles", "INTEGER", "3", {"study.cfg", 5}}};
     job.experiments[1].parameters = {{"goal_theta", "REAL", "0", {"study.cfg", 9}}};
-    { JobRecorder recorder(job, 9, files, ResultStore::create(files.database)); }
+    { JobRecorder recorder(job, files, createJobStore(job, 9, files.database)); }
     EXPECT_EQ(query(files.database,
                     "SELECT name, type FROM pragma_table_info('experiments') WHERE cid >= 12"),
               "goal_theta|REAL\nnum_obstacles|INTEGER\n");
@@ -157,10 +157,10 @@ TEST(JobRecorder, StoresTheExperimentParametersAndResumesOnlyWithTheSame) {
                     "experiments ORDER BY id"),
               "maze|1.5708|integer|3\nforest|0.0|null|NULL\n");
 
-    EXPECT_NO_THROW(JobRecorder(job, 9, files, ResultStore::open(files.database)));
+    EXPECT_NO_THROW(JobRecorder(job, files, ResultStore::open(files.database)));
     job.experiments[0].parameters[1].value = "4";
     try {
-        JobRecorder resumed(job, 9, files, ResultStore::open(files.database));
+        JobRecorder resumed(job, files, ResultStore::open(files.database));
         ADD_FAILURE() << "a job with other parameters took the stored experiments";
     } catch (const StoreError& e) {
         EXPECT_EQ(std::string(e.what()),
