@@ -82,11 +82,30 @@ TEST(OutputFiles, FollowOmplAppNamesOrThePrefix) {
     EXPECT_EQ(prefixed.logs, std::vector<std::filesystem::path>{"/tmp/run7.log"});
 }
 
+// What a resume checks is in the database from the moment it has its name: a kill at any
+// instant leaves no database or one that resumes.
+TEST(JobStore, HoldsTheExperimentsAndWhatAResumeChecksFromItsFirstMoment) {
+    const TwoExperiments study;
+    const auto& [dir, job, files, matrix, tasks] = study;
+    Job described = job;
+    described.text = "[problem]\nname = maze\n";
+    const ResultStore store = createJobStore(described, 9, files.database);
+    EXPECT_EQ(query(files.database, "SELECT id, name, runcount, seed FROM experiments"),
+              "1|maze|2|9\n2|forest|2|9\n");
+    EXPECT_EQ(query(files.database,
+                    "SELECT key, value FROM bench_job WHERE key IN ('job text', 'seed') "
+                    "ORDER BY key"),
+              "job text|[problem]\nname = maze\n\nseed|9\n");
+    EXPECT_EQ(
+        query(files.database, "SELECT COUNT(*) FROM bench_job WHERE key = 'bench_mpi version'"),
+        "1\n");
+}
+
 TEST(JobRecorder, StoresRunsWithTheirWorkerAndNodeAndWritesEveryLog) {
     const TwoExperiments study;
     const auto& [dir, job, files, matrix, tasks] = study;
     {
-        JobRecorder recorder(job, 9, files, ResultStore::create(files.database));
+        JobRecorder recorder(job, files, createJobStore(job, 9, files.database));
         recorder.recordWorker(1, 100, nodeNamed("alpha"));
         recorder.recordWorker(2, 200, nodeNamed("beta"));
         recorder.recordWorker(3, 300, nodeNamed("alpha"));
@@ -129,7 +148,7 @@ TEST(JobRecorder, StoresTheExperimentParametersAndResumesOnlyWithTheSame) {
     job.experiments[0].parameters = {{"goal_theta", "REAL", "1.5708", {"study.cfg", 4}},
                                      {"num_obstacles", "INTEGER", "3", {"study.cfg", 5}}};
     job.experiments[1].parameters = {{"goal_theta", "REAL", "0", {"study.cfg", 9}}};
-    { JobRecorder recorder(job, 9, files, ResultStore::create(files.database)); }
+    { JobRecorder recorder(job, files, createJobStore(job, 9, files.database)); }
     EXPECT_EQ(query(files.database,
                     "SELECT name, type FROM pragma_table_info('experiments') WHERE cid >= 12"),
               "goal_theta|REAL\nnum_obstacles|INTEGER\n");
@@ -138,10 +157,10 @@ TEST(JobRecorder, StoresTheExperimentParametersAndResumesOnlyWithTheSame) {
                     "experiments ORDER BY id"),
               "maze|1.5708|integer|3\nforest|0.0|null|NULL\n");
 
-    EXPECT_NO_THROW(JobRecorder(job, 9, files, ResultStore::open(files.database)));
+    EXPECT_NO_THROW(JobRecorder(job, files, ResultStore::open(files.database)));
     job.experiments[0].parameters[1].value = "4";
     try {
-        JobRecorder resumed(job, 9, files, ResultStore::open(files.database));
+        JobRecorder resumed(job, files, ResultStore::open(files.database));
         ADD_FAILURE() << "a job with other parameters took the stored experiments";
     } catch (const StoreError& e) {
         EXPECT_EQ(std::string(e.what()),
@@ -156,7 +175,7 @@ TEST(JobRecorder, StoresTheExperimentParametersAndResumesOnlyWithTheSame) {
 TEST(JobRecorder, NamesTheNodesInTheOrderOfTheirRanks) {
     const TwoExperiments study;
     const auto& [dir, job, files, matrix, tasks] = study;
-    JobRecorder recorder(job, 9, files, ResultStore::create(files.database));
+    JobRecorder recorder(job, files, createJobStore(job, 9, files.database));
     recorder.recordWorker(2, 200, nodeNamed("beta"));
     recorder.recordWorker(1, 100, nodeNamed("alpha"));
     recorder.recordSetup(setupOf(0));
@@ -173,14 +192,14 @@ TEST(JobRecorder, AResumedExperimentNamesTheNodesOfEverySession) {
     const TwoExperiments study;
     const auto& [dir, job, files, matrix, tasks] = study;
     {
-        JobRecorder first(job, 9, files, ResultStore::create(files.database));
+        JobRecorder first(job, files, createJobStore(job, 9, files.database));
         first.recordWorker(1, 100, nodeNamed("alpha"));
         first.recordSetup(setupOf(0));
         first.taskStarted(tasks[0]);
         first.recordRun(tasks[0], runOf(tasks[0]), 1);
     }
     {
-        JobRecorder resumed(job, 9, files, ResultStore::open(files.database));
+        JobRecorder resumed(job, files, ResultStore::open(files.database));
         const StoredTasks stored = resumed.storedTasks(matrix.size());
         EXPECT_EQ(stored.count, 1u);
         EXPECT_EQ(stored.byId, (std::vector<bool>{true, false, false, false}));
@@ -206,7 +225,7 @@ TEST(JobRecorder, BestPathKeepsOnlyTheCheapestFileNamedByItsRun) {
     job.experiments[0].benchmark.runCount = 3;
     const OutputFiles files = outputFilesFor(job, std::nullopt);
     const TaskMatrix matrix(job, 9, TaskOrder::Ompl);
-    JobRecorder recorder(job, 9, files, ResultStore::create(files.database));
+    JobRecorder recorder(job, files, createJobStore(job, 9, files.database));
     recorder.recordWorker(1, 1, nodeNamed("alpha"));
     recorder.recordSetup(setupOf(0));
     const double costs[] = {5, 3, 4};
@@ -246,7 +265,7 @@ TEST(JobRecorder, TotalTimeSumsEverySessionOfAResumedJob) {
     };
     double firstMaze = 0, firstForest = 0;
     {
-        JobRecorder first(job, 9, files, ResultStore::create(files.database));
+        JobRecorder first(job, files, createJobStore(job, 9, files.database));
         startSession(first);
         recordTask(first, 0);  // maze
         recordTask(first, 2);  // forest
@@ -255,7 +274,7 @@ TEST(JobRecorder, TotalTimeSumsEverySessionOfAResumedJob) {
         firstForest = totalTimeOf(files.database, "forest");
     }
     ASSERT_GT(firstMaze, 0);
-    JobRecorder resumed(job, 9, files, ResultStore::open(files.database));
+    JobRecorder resumed(job, files, ResultStore::open(files.database));
     startSession(resumed);
     recordTask(resumed, 1);  // maze only: forest's time stays the first session's
     const std::vector<ExperimentSummary> summaries = resumed.finish();
@@ -274,7 +293,7 @@ TEST(JobRecorder, BestPathIsDecidedOverEverySession) {
     const TaskMatrix matrix(job, 9, TaskOrder::Ompl);
     auto session = [&](ResultStore store,
                        const std::vector<std::pair<std::uint32_t, double>>& runs) {
-        JobRecorder recorder(job, 9, files, std::move(store));
+        JobRecorder recorder(job, files, std::move(store));
         recorder.recordWorker(1, 1, nodeNamed("alpha"));
         recorder.recordSetup(setupOf(0));
         for (const auto& [run, cost] : runs) {
@@ -285,7 +304,7 @@ TEST(JobRecorder, BestPathIsDecidedOverEverySession) {
     const auto pathOf = [&](int run) {
         return dir.path() / ("maze_geometric_RRT_" + std::to_string(run) + ".path");
     };
-    session(ResultStore::create(files.database), {{0, 3}});
+    session(createJobStore(job, 9, files.database), {{0, 3}});
     session(ResultStore::open(files.database), {{1, 4}});  // worse than the first session's
     EXPECT_TRUE(std::filesystem::exists(pathOf(0)));
     EXPECT_FALSE(std::filesystem::exists(pathOf(1)));
@@ -298,7 +317,7 @@ TEST(JobRecorder, AStoppedJobKeepsItsReasonUntilItRunsAgain) {
     const test::ScratchDir dir;
     const Job job = twoExperimentJob(dir.path());
     const OutputFiles files = outputFilesFor(job, std::nullopt);
-    JobRecorder recorder(job, 9, files, ResultStore::create(files.database));
+    JobRecorder recorder(job, files, createJobStore(job, 9, files.database));
     recorder.markStopped("cannot write: No space left on device");
     EXPECT_EQ(query(files.database,
                     "SELECT key, value FROM bench_job WHERE key LIKE 'st%' "
@@ -318,7 +337,7 @@ TEST(JobRecorder, TellsTheFarmARefusedRunFromAFailedStore) {
     files.pathsDir = dir.path() / "a file, not a folder";
     std::ofstream(files.pathsDir) << "x";
     const TaskMatrix matrix(job, 9, TaskOrder::Ompl);
-    JobRecorder recorder(job, 9, files, ResultStore::create(files.database));
+    JobRecorder recorder(job, files, createJobStore(job, 9, files.database));
     recorder.recordWorker(1, 1, nodeNamed("alpha"));
     recorder.recordSetup(setupOf(0));
     const Task task = matrix.byId(0);

@@ -2,9 +2,9 @@
 // from another connection.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <fstream>
 #include <sstream>
 
@@ -15,6 +15,8 @@
 namespace bench_mpi {
 namespace {
 
+using test::diesOfASignal;
+using test::filesIn;
 using test::makeRun;
 using test::queryRows;
 using test::queryValue;
@@ -53,7 +55,7 @@ TEST(ResultStoreCreate, RefusesAnExistingFileAndLeavesItAlone) {
     EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "precious");
 }
 
-TEST(ResultStoreCreate, ReportsAnUncreatableFileWithSqlitesMessage) {
+TEST(ResultStoreCreate, ReportsAnUncreatableFileNamingIt) {
     ScratchDir scratch;
     const auto file = scratch.path() / "no such folder" / "results.db";
     try {
@@ -61,8 +63,8 @@ TEST(ResultStoreCreate, ReportsAnUncreatableFileWithSqlitesMessage) {
         FAIL() << "create() succeeded in a missing folder";
     } catch (const StoreError& error) {
         const std::string message = error.what();
-        EXPECT_NE(message.find(file.string()), std::string::npos) << message;
-        EXPECT_NE(message.find("unable to open database file"), std::string::npos) << message;
+        EXPECT_NE(message.find("database " + file.string()), std::string::npos) << message;
+        EXPECT_NE(message.find("No such file or directory"), std::string::npos) << message;
     }
 }
 
@@ -72,6 +74,82 @@ TEST(ResultStoreCreate, UsesWriteAheadLogging) {
     auto store = ResultStore::create(file);
     EXPECT_EQ(queryValue(file, "PRAGMA journal_mode"), "wal");
     EXPECT_EQ(store.file(), file);
+}
+
+using Names = std::vector<std::string>;
+using Rows = std::vector<std::vector<std::string>>;
+
+TEST(ResultStoreCreate, TheDatabaseAppearsOnlyOnceItHoldsItsFirstRows) {
+    ScratchDir scratch;
+    const auto file = scratch.path() / "results.db";
+    auto store = ResultStore::create(file, [&](ResultStore& building) {
+        EXPECT_EQ(filesIn(scratch.path()), (Names{".results.db.creating", "results.db.lock"}));
+        building.addExperiment(experimentRow("maze"));
+        building.setJobValue("seed", "42");
+    });
+    EXPECT_EQ(store.file(), file);
+    EXPECT_EQ(queryRows(file, "SELECT name FROM experiments"), (Rows{{"maze"}}));
+    EXPECT_EQ(store.jobValue("seed"), "42");
+    EXPECT_EQ(queryValue(file, "PRAGMA journal_mode"), "wal");
+    EXPECT_FALSE(std::filesystem::exists(scratch.path() / ".results.db.creating"));
+}
+
+// The moment that must be atomic: killed with its first rows half written, create() leaves no
+// database, and the next create() starts afresh.
+TEST(ResultStoreCreate, AKillWhileCreatingLeavesNoDatabaseAndDoesNotBlockTheNext) {
+    ScratchDir scratch;
+    const auto file = scratch.path() / "results.db";
+    ASSERT_TRUE(diesOfASignal([&] {
+        ResultStore::create(file, [](ResultStore& building) {
+            building.addExperiment(experimentRow("maze"));
+            kill(getpid(), SIGKILL);  // inside its first rows: no destructor, no rename
+        });
+    }));
+    EXPECT_FALSE(std::filesystem::exists(file));
+    EXPECT_TRUE(std::filesystem::exists(scratch.path() / ".results.db.creating"));
+    auto store = ResultStore::create(file);
+    EXPECT_TRUE(store.experiments().empty());
+    EXPECT_FALSE(std::filesystem::exists(scratch.path() / ".results.db.creating"));
+}
+
+// As a kill inside the tables' transaction leaves it: a half-written file and its hot journal.
+TEST(ResultStoreCreate, RemovesAHalfCreatedFileAndItsJournal) {
+    ScratchDir scratch;
+    scratch.write(".results.db.creating", std::string(1024, 'x'));
+    scratch.write(".results.db.creating-journal", std::string(512, 'y'));
+    auto store = ResultStore::create(scratch.path() / "results.db");
+    EXPECT_EQ(filesIn(scratch.path()), (Names{"results.db", "results.db.lock"}));
+    EXPECT_EQ(queryValue(scratch.path() / "results.db", "PRAGMA integrity_check"), "ok");
+}
+
+TEST(ResultStoreCreate, LeavesNothingWhenItsFirstRowsFail) {
+    ScratchDir scratch;
+    const auto file = scratch.path() / "results.db";
+    try {
+        ResultStore::create(file, [](ResultStore&) { throw StoreError("no room"); });
+        FAIL() << "create() succeeded";
+    } catch (const StoreError& error) {
+        EXPECT_EQ(std::string(error.what()),
+                  "cannot create database " + file.string() + ": no room");
+    }
+    EXPECT_TRUE(std::filesystem::is_empty(scratch.path()));
+}
+
+// A database removed by hand leaves its -wal and -shm when its writer was killed: SQLite would
+// replay that log into the next database of the name.
+TEST(ResultStoreCreate, DoesNotTakeTheLogOfADatabaseThatIsGone) {
+    ScratchDir scratch;
+    const auto file = scratch.path() / "results.db";
+    ASSERT_TRUE(diesOfASignal([&] {
+        auto store = ResultStore::create(file);
+        store.addExperiment(experimentRow("old"));
+        kill(getpid(), SIGKILL);  // the experiment is committed to the -wal only
+    }));
+    ASSERT_GT(std::filesystem::file_size(file.string() + "-wal"), 0u);
+    std::filesystem::remove(file);
+    auto store = ResultStore::create(file);
+    EXPECT_TRUE(store.experiments().empty());
+    EXPECT_EQ(queryValue(file, "PRAGMA integrity_check"), "ok");
 }
 
 TEST(ResultStoreRuns, ARunIsVisibleToAnotherConnectionOnceAddRunReturns) {
@@ -90,19 +168,14 @@ TEST(ResultStoreRuns, ARunIsVisibleToAnotherConnectionOnceAddRunReturns) {
 TEST(ResultStoreRuns, AKilledMasterLeavesEveryStoredRunInTheDatabase) {
     ScratchDir scratch;
     const auto file = scratch.path() / "results.db";
-    const pid_t child = fork();
-    ASSERT_GE(child, 0);
-    if (child == 0) {
+    ASSERT_TRUE(diesOfASignal([&] {
         auto store = ResultStore::create(file);
         const auto experiment = store.addExperiment(experimentRow("maze"));
         const auto planner = store.plannerConfigId(rrtConnect);
         for (int i = 0; i < 3; ++i)
             store.addRun(experiment, planner, makeRun({{"time REAL", std::to_string(i)}}));
         kill(getpid(), SIGKILL);  // no destructor, no checkpoint: the WAL holds the runs
-    }
-    int status = 0;
-    waitpid(child, &status, 0);
-    ASSERT_TRUE(WIFSIGNALED(status));
+    }));
     EXPECT_EQ(queryValue(file, "SELECT group_concat(time, ' ') FROM runs ORDER BY id"),
               "0.0 1.0 2.0");
 }
