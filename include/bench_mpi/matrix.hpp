@@ -26,9 +26,15 @@ struct Task {
 // modulo 2147483563, so larger seeds alias smaller ones. Run seeds stay below that.
 constexpr std::uint32_t kMaxRunSeed = 2147483562u;
 
-// The seed of one run: a hash of (job seed, experiment, planner) plus the run index, so the
-// runs of one planner instance never share a seed (up to kMaxRunSeed runs).
-std::uint32_t runSeed(std::uint64_t jobSeed, std::uint32_t experiment, std::uint32_t planner,
+// The identity of an experiment or a planner instance in its runs' seeds: its declared index
+// when it sweeps nothing (so a job without sweeps keeps the seeds it always had), else that
+// index mixed with a hash of its swept values' text, so that the runs of one value keep their
+// seeds when a sweep gains or loses other values.
+std::uint64_t seedIdentity(std::uint32_t declared, const std::vector<SweptValue>& swept);
+
+// The seed of one run: a hash of (job seed, experiment identity, planner identity) plus the
+// run index, so the runs of one planner instance never share a seed (up to kMaxRunSeed runs).
+std::uint32_t runSeed(std::uint64_t jobSeed, std::uint64_t experiment, std::uint64_t planner,
                       std::uint32_t run);
 
 enum class TaskOrder {
@@ -54,6 +60,8 @@ class TaskMatrix {
         std::uint32_t index = 0;  // into Job::experiments
         std::uint32_t planners = 0;
         std::uint32_t runs = 0;
+        std::uint64_t identity = 0;                    // seedIdentity of the experiment
+        std::vector<std::uint64_t> plannerIdentities;  // and of each of its planner instances
     };
     // Round robin: a stretch of run indices in which the same planner instances take part (those
     // of experiments with more runs than firstRun), each run index handing out one task of each.

@@ -1,6 +1,7 @@
 #include "bench_mpi/matrix.hpp"
 
 #include <algorithm>
+#include <string_view>
 
 namespace bench_mpi {
 namespace {
@@ -13,12 +14,30 @@ std::uint64_t mix(std::uint64_t x) {
     return x ^ (x >> 31);
 }
 
+// FNV-1a, 64 bits: a hash of text that is the same on every machine and in every build.
+std::uint64_t fnv1a(std::uint64_t hash, std::string_view text) {
+    for (const char c : text) hash = (hash ^ static_cast<unsigned char>(c)) * 0x100000001b3ull;
+    return hash;
+}
+
+std::uint64_t rotateLeft32(std::uint64_t x) { return (x << 32) | (x >> 32); }
+
 }  // namespace
 
-std::uint32_t runSeed(std::uint64_t jobSeed, std::uint32_t experiment, std::uint32_t planner,
+std::uint64_t seedIdentity(std::uint32_t declared, const std::vector<SweptValue>& swept) {
+    if (swept.empty()) return declared;
+    std::uint64_t hash = 0xcbf29ce484222325ull;
+    for (const SweptValue& value : swept)  // "key=value\n" each
+        hash = fnv1a(fnv1a(fnv1a(fnv1a(hash, value.key), "="), value.value), "\n");
+    // The top bit set: never the identity of an instance that sweeps nothing (below 2^32).
+    return mix(hash ^ declared) | (1ull << 63);
+}
+
+std::uint32_t runSeed(std::uint64_t jobSeed, std::uint64_t experiment, std::uint64_t planner,
                       std::uint32_t run) {
-    const std::uint64_t base =
-        mix(mix(mix(jobSeed) ^ experiment) ^ (static_cast<std::uint64_t>(planner) << 32));
+    // Rotated so that every bit of the planner's identity counts; for one below 2^32 (a planner
+    // that sweeps nothing) that is a shift by 32, the seeds jobs without sweeps always had.
+    const std::uint64_t base = mix(mix(mix(jobSeed) ^ experiment) ^ rotateLeft32(planner));
     // Consecutive runs step through [1, kMaxRunSeed] so one instance's runs never collide.
     return static_cast<std::uint32_t>(1 + (base + run) % kMaxRunSeed);
 }
@@ -31,7 +50,12 @@ TaskMatrix::TaskMatrix(const Job& job, std::uint64_t jobSeed, TaskOrder order)
         const ExperimentSpec& spec = job.experiments[e];
         const auto planners = static_cast<std::uint32_t>(spec.planners.size());
         if (planners == 0 || spec.benchmark.runCount == 0) continue;
-        experiments_.push_back({size_, e, planners, spec.benchmark.runCount});
+        Experiment experiment{
+            size_, e, planners, spec.benchmark.runCount, seedIdentity(spec.declared, spec.swept),
+            {}};
+        for (const PlannerSpec& planner : spec.planners)
+            experiment.plannerIdentities.push_back(seedIdentity(planner.declared, planner.swept));
+        experiments_.push_back(std::move(experiment));
         size_ += static_cast<std::uint64_t>(planners) * spec.benchmark.runCount;
         runCounts.push_back(spec.benchmark.runCount);
     }
@@ -61,7 +85,8 @@ TaskMatrix::TaskMatrix(const Job& job, std::uint64_t jobSeed, TaskOrder order)
 Task TaskMatrix::taskOf(const Experiment& experiment, std::uint32_t planner,
                         std::uint32_t run) const {
     return Task{experiment.firstId + static_cast<std::uint64_t>(planner) * experiment.runs + run,
-                experiment.index, planner, run, runSeed(jobSeed_, experiment.index, planner, run)};
+                experiment.index, planner, run,
+                runSeed(jobSeed_, experiment.identity, experiment.plannerIdentities[planner], run)};
 }
 
 Task TaskMatrix::byId(std::uint64_t id) const {
