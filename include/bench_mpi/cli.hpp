@@ -41,6 +41,8 @@ struct CommandLine {
     bool verbose = false;                            // --verbose: OMPL's own messages too
     bool resume = false;     // --resume: go on with the job its database holds
     bool inProcess = false;  // --in-process: runs in the worker process, no hard limits
+    // --allow-large-sweep: a job may expand past kDefaultMaxPlannerInstances planner instances.
+    bool allowLargeSweep = false;
     // --plugin PATH, repeatable: planner plugins on top of the job's own, in the order given.
     // Made absolute when parsed, so that they mean the same on every rank.
     std::vector<std::filesystem::path> plugins;

@@ -95,6 +95,17 @@ MAZE_2D = walls_2d(20, 1, 2) + [
 # A 3 x 1.2 car-like block, 1 high: its reference point (vertex mean) is (0, 0, 0.5).
 ROBOT_2D = [((-1.5, -0.6, 0), (1.5, 0.6, 1))]
 
+
+def passage_2d(gap):
+    """The 40 x 40 room split at y = 0 by a wall 2 thick with a gap `gap` wide at its middle."""
+    g = gap / 2
+    return walls_2d(20, 1, 2) + [((-20, -1, 0), (-g, 1, 2)), ((g, -1, 0), (20, 1, 2))]
+
+
+# The passage widths of jobs/sweep.cfg: the robot (3 long, 1.2 wide) passes the widest as it
+# is, the others only turned across the wall, the narrowest with 0.2 to spare on each side.
+PASSAGE_GAPS_2D = [1.6, 2.4, 4]
+
 # 3D: a closed 40^3 room split by a wall with a 7 x 7 window.
 ROOM_3D = [
     ((-21, -21, -21), (21, 21, -20)), ((-21, -21, 20), (21, 21, 21)),
@@ -112,6 +123,9 @@ ROBOT_3D = [((-4, -0.5, -0.5), (4, 0.5, 0.5)), ((3, 0.5, -0.5), (4, 3.5, 0.5))]
 def main():
     write_obj(HERE / "maze2d_world.obj", MAZE_2D, "2D maze: 40 x 40 room, two baffles")
     write_ply(HERE / "block2d_robot.ply", ROBOT_2D, "2D robot: 3 x 1.2 x 1 block")
+    for gap in PASSAGE_GAPS_2D:
+        write_obj(HERE / f"passage2d_{gap:g}_world.obj", passage_2d(gap),
+                  f"2D room split by a wall with a passage {gap:g} wide")
     write_obj(HERE / "window3d_world.obj", ROOM_3D + WINDOW_WALL_3D,
               "3D room split by a wall with a 7 x 7 window")
     write_stl(HERE / "ell3d_robot.stl", ROBOT_3D, "ell3d_robot")

@@ -20,7 +20,7 @@ void printState(const StateCheck& state) {
 }  // namespace
 
 int checkJob(const CommandLine& commandLine) {
-    const Job job = parseJobFile(commandLine.jobFile);
+    const Job job = parseJobFile(commandLine.jobFile, parseOptionsFor(commandLine));
     if (commandLine.pathFile && job.experiments.size() != 1)
         throw JobError({job.file.string(), 0},
                        "--path needs a job with one experiment; this one has " +

@@ -50,6 +50,8 @@ class CommandParser {
     void setRunUsage();
     void addRunFlags();
     void addCheck();
+    // The run, --dry-run and check parse the job; the others take no job.
+    void addAllowLargeSweep(CLI::App& command);
     // import and merge: DB, then the files that go into it.
     CLI::App* addDatabaseCommand(const std::string& name, const std::string& description,
                                  const std::string& inputs, const std::string& inputsHelp,
@@ -130,7 +132,8 @@ void CommandParser::setRunUsage() {
         names += (names.empty() ? "" : "|") + command->get_name();
     formatter_->setUsage(&app_,
                          "Usage: bench_mpi [OPTIONS] JOB.cfg\n"
-                         "       bench_mpi --dry-run [--plugin LIB.so]... JOB.cfg\n"
+                         "       bench_mpi --dry-run [--plugin LIB.so]... [--allow-large-sweep] "
+                         "JOB.cfg\n"
                          "       bench_mpi --list-planners [--plugin LIB.so]...\n"
                          "       bench_mpi " +
                              names + " ...  (bench_mpi SUBCOMMAND --help)\n");
@@ -186,6 +189,7 @@ void CommandParser::addRunFlags() {
         "--in-process", [this](std::int64_t) { commandLine_.inProcess = true; },
         "run planners in the worker process, without the per-run sandbox\n"
         "and its hard limits (for debugging a planner)");
+    addAllowLargeSweep(app_);
     dryRun_ =
         app_.add_flag("--dry-run", "print the experiment x planner x run matrix, run nothing");
     listPlanners_ = app_.add_flag("--list-planners", "print the planner names a job can use");
@@ -194,7 +198,8 @@ void CommandParser::addRunFlags() {
 
 void CommandParser::addCheck() {
     check_ = app_.add_subcommand("check", "check the problem of a job (and a .path file)");
-    formatter_->setUsage(check_, "Usage: bench_mpi check JOB.cfg [--path FILE] [--verbose]\n");
+    formatter_->setUsage(
+        check_, "Usage: bench_mpi check JOB.cfg [--path FILE] [--verbose] [--allow-large-sweep]\n");
     check_->footer("Exit status: 0 valid; 1 invalid states or motions; 2 a usage or job error.");
     check_
         ->add_option_function<std::string>(
@@ -208,6 +213,14 @@ void CommandParser::addCheck() {
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
     check_->add_flag_function(
         "--verbose", [this](std::int64_t) { setVerbose(); }, "show OMPL's own messages");
+    addAllowLargeSweep(*check_);
+}
+
+void CommandParser::addAllowLargeSweep(CLI::App& command) {
+    command.add_flag_function(
+        "--allow-large-sweep", [this](std::int64_t) { commandLine_.allowLargeSweep = true; },
+        "let the job's sweeps expand past " + std::to_string(kDefaultMaxPlannerInstances) +
+            " planner instances");
 }
 
 CLI::App* CommandParser::addDatabaseCommand(const std::string& name, const std::string& description,

@@ -1,4 +1,7 @@
 #include <iostream>
+#include <map>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "prepared_job.hpp"
@@ -33,10 +36,65 @@ const char* problemKindText(const ProblemSpec& problem) {
     return "SE2";
 }
 
+// "key = value, ..." of the values a sweep gave an experiment.
+std::string sweptText(const std::vector<SweptValue>& swept) {
+    std::string text;
+    for (const SweptValue& value : swept)
+        text += (text.empty() ? "" : ", ") + value.key + " = " + value.value + " (" +
+                value.where.str() + ")";
+    return text;
+}
+
+// The experiment's parameters as the log's experiment properties: "name TYPE = value, ...".
+std::string parametersText(const std::vector<ExperimentParameter>& parameters) {
+    std::string text;
+    for (const ExperimentParameter& parameter : parameters)
+        text += (text.empty() ? "" : ", ") + parameter.name + " " + parameter.type + " = " +
+                parameter.value;
+    return text;
+}
+
+// The settings in which `planner` differs from `first`: "key = value, ...".
+std::string differences(const PropertyMap& planner, const PropertyMap& first) {
+    std::string text;
+    for (const auto& [key, value] : planner) {
+        const auto same = first.find(key);
+        if (same != first.end() && same->second == value) continue;
+        text += (text.empty() ? "" : ", ") + key + " = " + value;
+    }
+    for (const auto& [key, value] : first)
+        if (planner.count(key) == 0) text += (text.empty() ? "" : ", ") + key + " unset";
+    return text;
+}
+
+// The experiment's planner instances, one line each. The first instance a declared one expands
+// into shows all its settings; its sweep's other instances (one line each, so that a sweep of
+// a thousand values stays readable) only the settings in which they differ from it.
+void printPlanners(const ExperimentSpec& experiment, const ExperimentSetupRecord& setup) {
+    std::map<std::uint32_t, const PlannerRecord*> firstOfDeclared;
+    for (std::size_t p = 0; p < experiment.planners.size(); ++p) {
+        const PlannerSpec& spec = experiment.planners[p];
+        const PlannerRecord& planner = setup.planners[p];
+        std::cout << "  " << planner.name << "  (" << spec.shortName << ", " << spec.where.str()
+                  << ")";
+        const auto [first, isFirst] = firstOfDeclared.emplace(spec.declared, &planner);
+        if (!isFirst) {
+            const std::string changed =
+                differences(planner.commonProperties, first->second->commonProperties);
+            std::cout << ": as " << first->second->name
+                      << (changed.empty() ? "" : " but " + changed) << "\n";
+            continue;
+        }
+        std::cout << "\n";
+        for (const auto& [key, value] : planner.commonProperties)
+            std::cout << "      " << key << " = " << value << "\n";
+    }
+}
+
 }  // namespace
 
 int printDryRun(const CommandLine& commandLine) {
-    const auto prepared = prepareJob(commandLine.jobFile, commandLine.plugins);
+    const auto prepared = prepareJob(commandLine);
     const Job& job = prepared->job;
     std::cout << "job " << job.file.string() << ", seed "
               << (job.seed ? std::to_string(*job.seed) : "chosen at start") << "\n";
@@ -51,14 +109,11 @@ int printDryRun(const CommandLine& commandLine) {
                   << experiment.planners.size() << " planner instances x " << limits.runCount
                   << " runs = " << runs << " runs, at most " << limits.timeLimit << " s and "
                   << limits.memLimit << " MB per run\n";
-        const ExperimentSetupRecord& setup = prepared->setups[e];
-        for (std::size_t p = 0; p < experiment.planners.size(); ++p) {
-            const PlannerRecord& planner = setup.planners[p];
-            std::cout << "  " << planner.name << "  (" << experiment.planners[p].shortName << ", "
-                      << experiment.planners[p].where.str() << ")\n";
-            for (const auto& [key, value] : planner.commonProperties)
-                std::cout << "      " << key << " = " << value << "\n";
-        }
+        if (!experiment.swept.empty())
+            std::cout << "  swept: " << sweptText(experiment.swept) << "\n";
+        if (!experiment.parameters.empty())
+            std::cout << "  parameters: " << parametersText(experiment.parameters) << "\n";
+        printPlanners(experiment, prepared->setups[e]);
         totalRuns += runs;
         totalInstances += experiment.planners.size();
         worstCase += runs * limits.timeLimit;

@@ -17,13 +17,17 @@ void requireValid(const StateCheck& check, const Pose& pose) {
 
 }  // namespace
 
-std::unique_ptr<PreparedJob> prepareJob(const std::filesystem::path& jobFile,
-                                        const std::vector<std::filesystem::path>& extraPlugins) {
+ParseOptions parseOptionsFor(const CommandLine& commandLine) {
+    if (commandLine.allowLargeSweep) return ParseOptions{};
+    return ParseOptions{kDefaultMaxPlannerInstances};
+}
+
+std::unique_ptr<PreparedJob> prepareJob(const CommandLine& commandLine) {
     auto prepared = std::make_unique<PreparedJob>();
-    prepared->job = parseJobFile(jobFile);
+    prepared->job = parseJobFile(commandLine.jobFile, parseOptionsFor(commandLine));
     for (const std::string& warning : prepared->job.warnings)
         std::cerr << "warning: " << warning << "\n";
-    prepared->registry = plannerRegistryFor(prepared->job, extraPlugins);
+    prepared->registry = plannerRegistryFor(prepared->job, commandLine.plugins);
     prepared->runner = std::make_unique<TaskRunner>(prepared->job, prepared->registry);
     for (std::uint32_t e = 0; e < prepared->job.experiments.size(); ++e) {
         const ProblemSpec& problem = prepared->job.experiments[e].problem;

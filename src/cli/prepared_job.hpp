@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "bench_mpi/cli.hpp"
 #include "bench_mpi/config.hpp"
 #include "bench_mpi/planners.hpp"
 #include "bench_mpi/records.hpp"
@@ -20,9 +21,12 @@ struct PreparedJob {
     std::vector<ExperimentSetupRecord> setups;
 };
 
-// Throws JobError for the first problem found. Prints the job's warnings to stderr.
-// `extraPlugins` (--plugin) as for plannerRegistryFor.
-std::unique_ptr<PreparedJob> prepareJob(const std::filesystem::path& jobFile,
-                                        const std::vector<std::filesystem::path>& extraPlugins);
+// How the command line has the job parsed: its sweeps bounded to kDefaultMaxPlannerInstances
+// unless --allow-large-sweep. (Workers parse the job the master accepted without the bound.)
+ParseOptions parseOptionsFor(const CommandLine& commandLine);
+
+// The job of a run or --dry-run, parsed with parseOptionsFor. Throws JobError for the first
+// problem found. Prints the job's warnings to stderr. --plugin as for plannerRegistryFor.
+std::unique_ptr<PreparedJob> prepareJob(const CommandLine& commandLine);
 
 }  // namespace bench_mpi

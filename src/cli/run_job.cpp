@@ -145,7 +145,7 @@ struct OpenedJob {
 
 // Throws JobError for the job or a store that is not the job's.
 void openJob(const CommandLine& commandLine, OpenedJob& opened) {
-    opened.prepared = prepareJob(commandLine.jobFile, commandLine.plugins);
+    opened.prepared = prepareJob(commandLine);
     const Job& job = opened.prepared->job;
     opened.files = outputFilesFor(job, commandLine.outPrefix);
     ResultStore store = openStore(opened.files, job, commandLine.resume, opened.seed);

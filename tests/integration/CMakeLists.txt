@@ -24,6 +24,7 @@ endfunction()
 
 bench_mpi_script_test(cli_errors cli_errors.sh)
 bench_mpi_script_test(dry_run dry_run.sh)
+bench_mpi_script_test(sweep_job sweep_job.sh)
 bench_mpi_script_test(compare_cli compare_cli.sh)
 bench_mpi_script_test(quick2d_roundtrip job_roundtrip.sh quick2d.cfg 30)
 bench_mpi_script_test(window3d_roundtrip job_roundtrip.sh window3d.cfg 15)

@@ -108,6 +108,24 @@ TEST(Run, TopLevelHelpListsTheOptionsAndTheSubcommands) {
     EXPECT_EQ(help.find("--path"), std::string::npos);
 }
 
+// The run, --dry-run and check parse the job, bounded unless --allow-large-sweep.
+TEST(Run, AllowLargeSweepForTheRunTheDryRunAndCheck) {
+    EXPECT_FALSE(parseCommandLine({"job.cfg"}).allowLargeSweep);
+    EXPECT_FALSE(parseCommandLine({"check", "job.cfg"}).allowLargeSweep);
+    EXPECT_TRUE(parseCommandLine({"--allow-large-sweep", "job.cfg"}).allowLargeSweep);
+    const CommandLine dryRun = parseCommandLine({"--dry-run", "job.cfg", "--allow-large-sweep"});
+    EXPECT_EQ(dryRun.command, Command::DryRun);
+    EXPECT_TRUE(dryRun.allowLargeSweep);
+    const CommandLine check = parseCommandLine({"check", "job.cfg", "--allow-large-sweep"});
+    EXPECT_EQ(check.command, Command::Check);
+    EXPECT_TRUE(check.allowLargeSweep);
+    EXPECT_TRUE(parseCommandLine({"--allow-large-sweep", "check", "job.cfg"}).allowLargeSweep);
+    EXPECT_NE(usageText().find("--allow-large-sweep"), std::string::npos);
+    expectUsageError({"summary", "a.db", "--allow-large-sweep"},
+                     "--allow-large-sweep is an option of 'bench_mpi', not of 'bench_mpi summary'",
+                     "Usage: bench_mpi summary DB");
+}
+
 TEST(Check, JobAndPath) {
     const CommandLine commandLine = parseCommandLine({"check", "job.cfg", "--path", "p.path"});
     EXPECT_EQ(commandLine.command, Command::Check);
