@@ -13,6 +13,7 @@
 #include <set>
 
 #include "bench_mpi/config.hpp"
+#include "bench_mpi/run.hpp"
 #include "bench_mpi/sandbox.hpp"
 #include "test_support.hpp"
 
@@ -270,6 +271,21 @@ TEST(SandboxHelper, AHelperThatDiedBeforeItsTaskIsReplacedWithoutSigpipe) {
                                        0),
               0u)
         << record.consoleTail;
+}
+
+// The master bounds a job's sweeps (unless --allow-large-sweep); the helper and the in-process
+// runner parse the job it accepted without the bound, or a confirmed large sweep would fail on
+// every worker.
+TEST(SandboxHelper, RunsAJobPastTheSweepBoundThatTheMasterAccepted) {
+    test::ScratchDir dir;
+    const JobSource source =
+        mazeJob(dir, "rrt =\nrrt.range = sweep(1 .. 10000 step 1)\nrrtconnect =\n");
+    EXPECT_THROW(parseJob(source.text, source.file, ParseOptions{kDefaultMaxPlannerInstances}),
+                 JobError);
+    Sandbox sandbox(BENCH_MPI_EXECUTABLE, source);
+    const RunRecord record = sandbox.run(taskOf(source, "rrtconnect"), 30.0);
+    EXPECT_EQ(terminationOf(record), "completed") << record.consoleTail;
+    EXPECT_NO_THROW(InProcessRuns{source});
 }
 
 }  // namespace
