@@ -6,6 +6,7 @@
 #include <string>
 
 #include "bench_mpi/matrix.hpp"
+#include "test_support.hpp"
 
 namespace bench_mpi {
 namespace {
@@ -109,6 +110,18 @@ TEST(RunSeed, OfATaskWithoutSweepsIsWhatItWasBeforeSweeps) {
     const TaskMatrix matrix(jobWith({{1, 1}, {3, 4}}), 42, TaskOrder::Ompl);
     // Experiment 1, planner 2, run 3: 1 task before experiment 1, then 2 x 4.
     EXPECT_EQ(matrix.byId(1 + 2 * 4 + 3).seed, 1002953524u);
+}
+
+// A parsed job without sweeps: its tasks' seeds are those it had before sweeps (computed with
+// that code: runSeed(11, experiment, planner, run)).
+TEST(TaskMatrix, AShippedJobWithoutSweepsKeepsItsSeeds) {
+    const Job job = parseJobFile(test::sourceDir() / "jobs" / "multi.cfg");
+    ASSERT_EQ(job.seed, 11u);
+    const TaskMatrix matrix(job, *job.seed, TaskOrder::Ompl);
+    ASSERT_EQ(matrix.size(), 30u);  // 3 experiments x 2 planners x 5 runs
+    EXPECT_EQ(matrix.byId(0).seed, 898088762u);
+    EXPECT_EQ(matrix.byId(1 * 10 + 1 * 5 + 2).seed, 1710891986u);
+    EXPECT_EQ(matrix.byId(2 * 10 + 1 * 5 + 4).seed, 1670508938u);
 }
 
 SweptValue swept(const std::string& key, const std::string& value) {
