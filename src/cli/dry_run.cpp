@@ -36,12 +36,16 @@ const char* problemKindText(const ProblemSpec& problem) {
     return "SE2";
 }
 
-// "key = value, ..." of the values a sweep gave an experiment.
+// Adds an item to a list written "a, b, c".
+void addListed(std::string& list, const std::string& item) {
+    list += (list.empty() ? "" : ", ") + item;
+}
+
+// "key = value (file:line), ..." of the values the sweeps gave an experiment.
 std::string sweptText(const std::vector<SweptValue>& swept) {
     std::string text;
     for (const SweptValue& value : swept)
-        text += (text.empty() ? "" : ", ") + value.key + " = " + value.value + " (" +
-                value.where.str() + ")";
+        addListed(text, value.key + " = " + value.value + " (" + value.where.str() + ")");
     return text;
 }
 
@@ -49,8 +53,7 @@ std::string sweptText(const std::vector<SweptValue>& swept) {
 std::string parametersText(const std::vector<ExperimentParameter>& parameters) {
     std::string text;
     for (const ExperimentParameter& parameter : parameters)
-        text += (text.empty() ? "" : ", ") + parameter.name + " " + parameter.type + " = " +
-                parameter.value;
+        addListed(text, parameter.name + " " + parameter.type + " = " + parameter.value);
     return text;
 }
 
@@ -59,11 +62,10 @@ std::string differences(const PropertyMap& planner, const PropertyMap& first) {
     std::string text;
     for (const auto& [key, value] : planner) {
         const auto same = first.find(key);
-        if (same != first.end() && same->second == value) continue;
-        text += (text.empty() ? "" : ", ") + key + " = " + value;
+        if (same == first.end() || same->second != value) addListed(text, key + " = " + value);
     }
     for (const auto& [key, value] : first)
-        if (planner.count(key) == 0) text += (text.empty() ? "" : ", ") + key + " unset";
+        if (planner.count(key) == 0) addListed(text, key + " unset");
     return text;
 }
 
