@@ -37,6 +37,9 @@ struct Attribute {
     AttributeKind kind = AttributeKind::Text;
     // Enum: the label of each value, from the enums rows of that name (enumLabels[value]).
     std::vector<std::string> enumLabels;
+    // "s" for a time (a REAL column `time` or ending in `_time`, as OMPL and MoveIt name
+    // them: seconds), else "".
+    std::string unit;
 
     bool numeric() const { return kind == AttributeKind::Real || kind == AttributeKind::Integer; }
 };
@@ -57,6 +60,10 @@ struct Experiment {
     std::string setup;
     // The value (as text) of each of Study::experimentParameters(), in order; nullopt: NULL.
     std::vector<std::optional<std::string>> parameters;
+    // The name without the values a problem sweep appended to it: each "_KEY=VALUE" (or
+    // " KEY=VALUE") whose KEY, '.' read as '_', is a parameter this row has a value of
+    // ("narrow" of "narrow_world=passage-1.5.obj"). The name itself when there is none.
+    std::string baseName;
 };
 
 struct PlannerConfig {
@@ -69,6 +76,11 @@ struct Planner {
     std::string name;                    // plannerConfigs.name: "geometric_RRTConnect"
     std::string displayName;             // without geometric_ / control_: "RRTConnect"
     std::vector<PlannerConfig> configs;  // in id order
+    // A planner sweep names each instance by its values: "RRT range=2 goal_bias=0.05" is
+    // sweepBase "RRT" with {range, 2}, {goal_bias, 0.05}. A name that is not of that form
+    // ("RRT", "RRT*  fast") has no values and its displayName as sweepBase.
+    std::string sweepBase;
+    std::vector<std::pair<std::string, std::string>> sweptValues;
 };
 
 // A machine of bench_mpi's node table (bench_nodes).
@@ -118,6 +130,36 @@ struct NodeDistribution {
     std::size_t planner = 0;
     std::optional<std::int64_t> nodeId;  // nullopt: runs without a node (imported ones)
     Distribution values;
+};
+
+// Values swept over experiments rows, found by Study::sweeps.
+enum class SweepSource {
+    ExperimentParameter,  // a numeric column of experiments after the twelfth
+    PlannerName,          // a key of planner names "<base> key=value ..." with numeric values
+};
+
+// The runs of one line of a sweep at one value, pooled.
+struct SweepPoint {
+    double value = 0;
+    std::uint64_t runs = 0;
+    std::vector<Distribution> attributes;  // as the RunGroups' attributes, pooled
+};
+
+struct SweepLine {
+    // An experiment parameter's sweep: the planner's displayName. A planner sweep: its
+    // sweepBase with the values of its other keys ("RRT goal_bias=0.05").
+    std::string name;
+    std::vector<SweepPoint> points;  // by value, ascending
+};
+
+struct Sweep {
+    SweepSource source = SweepSource::ExperimentParameter;
+    std::string key;    // the experiments column ("passage") or the planner names' key ("range")
+    std::string label;  // the column's label ("goal theta"), the planner key as written
+    // An experiment parameter's sweep: the other parameters (labels) that take several values
+    // among the rows of one value, whose runs are pooled there. Empty for a planner sweep.
+    std::vector<std::string> pooledOver;
+    std::vector<SweepLine> lines;  // in order of the first planner of each
 };
 
 // Each run's time and whether it solved, for time to solve (Kaplan-Meier): the pairs that
@@ -210,6 +252,13 @@ class Study {
                                const std::function<void(const ProgressSample&)>& visit) const;
     // The runs that did not end normally, with their console tails: the first `limit`.
     AbnormalRuns abnormalRuns(std::size_t limit) const;
+    // The values swept over these experiments rows (indices into experiments()), with two
+    // distinct numbers or more: each numeric experiment parameter (rows without a number in
+    // it left out), then each key of the planner names, in order of first appearance. The
+    // points pool `groups`, runGroups() of these rows (those of other rows are ignored); no
+    // pass over runs.
+    std::vector<Sweep> sweeps(const std::vector<std::size_t>& rows,
+                              const std::vector<const RunGroup*>& groups) const;
 
   private:
     explicit Study(std::unique_ptr<detail::StudyData> data);
@@ -218,5 +267,8 @@ class Study {
 
 // Planner Arena's display name: "geometric_RRTConnect" -> "RRTConnect".
 std::string plannerDisplayName(const std::string& name);
+
+// The runs of several groups as one distribution (values sorted, counts summed per value).
+Distribution pooledDistribution(const std::vector<const Distribution*>& parts);
 
 }  // namespace bench_mpi

@@ -25,6 +25,16 @@ function formatNumber(value) {
   return Number(value.toPrecision(4)).toString();
 }
 
+// An attribute's name on an axis, with its unit: "time (s)".
+function titleOf(attribute) {
+  return attribute.unit ? `${attribute.label} (${attribute.unit})` : attribute.label;
+}
+
+// "low – high", or "–" for no interval.
+function interval(low, high) {
+  return low === null || low === undefined ? "\u2013" : formatNumber(low) + " \u2013 " + formatNumber(high);
+}
+
 function numberCell(value, attributes) {
   return element("td", Object.assign({ class: "number", text: formatNumber(value) }, attributes));
 }
@@ -160,6 +170,7 @@ function chooseVersion() {
 function drawAll() {
   const group = currentGroup();
   drawPerformance(group);
+  drawSweep(group);
   drawSuccess(group);
   drawSurvival(group);
   drawComparisons(group);
@@ -228,7 +239,7 @@ function drawPerformance(group) {
       element("td", { text: name }), numberCell(summary.runs, { "data-field": "runs" }),
       numberCell(summary.present, { "data-field": "present" }),
       numberCell(summary.missing, { "data-field": "missing" })])));
-  const yaxis = { title: attribute.label, type: $("log-scale").checked ? "log" : "linear" };
+  const yaxis = { title: titleOf(attribute), type: $("log-scale").checked ? "log" : "linear" };
   if (attribute.kind === "counts") {
     const labels = [...new Set(summaries.flatMap((s) => s.counts.map(([label]) => label)))];
     const countOf = (summary, label) => (summary.counts.find(([l]) => l === label) || [label, 0])[1];
@@ -240,7 +251,7 @@ function drawPerformance(group) {
     draw("performance-plot", series.map(([name, summary]) => ({
       type: "scatter", mode: "lines", name, x: summary.ecdf.x, y: summary.ecdf.p,
       line: { shape: "hv", color: colourOf(series.find(([n]) => n === name)[2]) },
-    })), { xaxis: { title: attribute.label, type: yaxis.type }, yaxis: { title: "cumulative probability" } },
+    })), { xaxis: { title: titleOf(attribute), type: yaxis.type }, yaxis: { title: "cumulative probability" } },
     () => [["planner", attribute.column, "cumulative probability"],
       ...series.flatMap(([name, s]) => s.ecdf.x.map((x, k) => [name, x, s.ecdf.p[k]]))]);
   } else {
@@ -253,6 +264,86 @@ function drawPerformance(group) {
   }
 }
 
+// ---- sweep: an attribute's median against a swept value ----
+
+function sweepId(sweep) {
+  return sweep.source + ":" + sweep.key;
+}
+
+// Error bars from the point's value to an interval's ends (none where there is no interval).
+function errorBars(values, lows, highs) {
+  return { type: "data", symmetric: false, array: values.map((v, k) => (highs[k] === null ? 0 : highs[k] - v)),
+    arrayminus: values.map((v, k) => (lows[k] === null ? 0 : v - lows[k])) };
+}
+
+function drawSweep(group) {
+  const none = group.sweeps.length === 0;
+  $("sweep-content").style.display = none ? "none" : "";
+  $("sweep-none").textContent = none ? "No swept values in this experiment. A sweep is a numeric experiment " +
+    "parameter with two values or more among the experiments of one name (a problem sweep's experiments are " +
+    "together under their base name), or planners named by their values (\u201cRRT range=2\u201d, " +
+    "\u201cRRT range=4\u201d)." : "";
+  if (none) {
+    for (const id of ["sweep-plot", "sweep-success-plot"]) message(id, "No swept values.");
+    $("sweep-table").replaceChildren();
+    return;
+  }
+  const inAddress = group.sweeps.find((s) => s.key === chosenInAddress.get("sweep"));
+  setOptions($("sweep-axis"), group.sweeps.map(sweepId), group.sweeps.map((s) =>
+    s.label + (s.source === "planner" ? " (planner parameter)" : " (experiment parameter)")),
+  inAddress ? sweepId(inAddress) : null);
+  const sweep = group.sweeps.find((s) => sweepId(s) === $("sweep-axis").value);
+  const numeric = group.attributes.filter((a) => a.kind === "numbers");
+  setOptions($("sweep-attribute"), numeric.map((a) => a.column), numeric.map((a) => a.label),
+    chosenInAddress.get("sweep-attribute") || group.time);
+  const index = group.attributes.findIndex((a) => a.column === $("sweep-attribute").value);
+  const attribute = group.attributes[index];
+  // A parameter's sweep has a line per planner (the ticked ones); a planner sweep a line per
+  // base name and other values, all of them.
+  const lines = sweep.source === "planner" ? sweep.lines : sweep.lines.filter((l) => state.planners.has(l.name));
+  const positive = sweep.lines.every((l) => l.points.every((p) => p.x > 0));
+  $("sweep-log-choice").style.display = positive ? "" : "none";
+  const xaxis = { title: sweep.label, type: positive && $("sweep-log-x").checked ? "log" : "linear" };
+  $("sweep-note").textContent = "The median of the runs at each value with its distribution-free 95% interval " +
+    "(none under 6 values); below, the success rate with its Wilson 95% interval. " +
+    (sweep.source === "planner" ? "A line per planner name without the swept value, whatever planners are ticked."
+      : "A line per ticked planner." + (sweep.pooledOver.length ? " Experiments that differ only in " +
+        sweep.pooledOver.join(", ") + " are pooled at each value." : ""));
+  const medianTraces = [];
+  const successTraces = [];
+  for (const line of lines) {
+    const withMedian = line.points.filter((p) => p.medians[index] !== null);
+    const medians = withMedian.map((p) => p.medians[index]);
+    medianTraces.push({ type: "scatter", mode: "lines+markers", name: line.name, x: withMedian.map((p) => p.x),
+      y: medians.map((m) => m[0]), error_y: errorBars(medians.map((m) => m[0]), medians.map((m) => m[1]),
+        medians.map((m) => m[2])), line: { color: colourOf(line.name) } });
+    const withSolved = line.points.filter((p) => p.withSolved > 0);
+    const rates = withSolved.map((p) => p.solved / p.withSolved);
+    successTraces.push({ type: "scatter", mode: "lines+markers", name: line.name, x: withSolved.map((p) => p.x),
+      y: rates, error_y: errorBars(rates, withSolved.map((p) => p.successLow), withSolved.map((p) => p.successHigh)),
+      line: { color: colourOf(line.name) }, showlegend: false });
+  }
+  const rows = lines.flatMap((line) => line.points.map((p) => [line, p]));
+  Object.assign($("sweep-table").dataset, { experiment: group.experiment, version: group.version,
+    sweepSource: sweep.source, sweepKey: sweep.key, attribute: attribute.column });
+  table($("sweep-table"), ["line", sweep.label, "runs", "median " + titleOf(attribute), "95% interval",
+    "solved", "success rate", "95% interval"], rows.map(([line, p]) => {
+    const m = p.medians[index] || [null, null, null, 0];
+    return element("tr", { "data-line": line.name, "data-x": String(p.x) }, [
+      element("td", { text: line.name }), numberCell(p.x),
+      numberCell(p.runs, { "data-field": "runs" }),
+      numberCell(m[0], { "data-field": "median", "data-value": String(m[0]) }),
+      element("td", { text: interval(m[1], m[2]) }), numberCell(p.solved, { "data-field": "solved" }),
+      numberCell(p.withSolved ? p.solved / p.withSolved : null), element("td", { text: interval(p.successLow, p.successHigh) })]);
+  }));
+  draw("sweep-plot", medianTraces, { xaxis, yaxis: { title: "median " + titleOf(attribute) } },
+    () => [["line", sweep.key, "runs", "median", "low", "high", "values"], ...rows.map(([line, p]) =>
+      [line.name, p.x, p.runs, ...(p.medians[index] || [null, null, null, 0])])]);
+  draw("sweep-success-plot", successTraces, { xaxis, yaxis: { title: "success rate", range: [0, 1.05] } },
+    () => [["line", sweep.key, "runs with solved", "solved", "low", "high"], ...rows.map(([line, p]) =>
+      [line.name, p.x, p.withSolved, p.solved, p.successLow, p.successHigh])]);
+}
+
 // ---- success rate and median time ----
 
 function drawSuccess(group) {
@@ -260,7 +351,6 @@ function drawSuccess(group) {
   $("success-table").dataset.experiment = group.experiment;
   $("success-table").dataset.version = group.version;
   const endings = [...new Set(group.success.flatMap((s) => s.endings.map(([label]) => label)))];
-  const interval = (low, high) => low === null ? "\u2013" : formatNumber(low) + " \u2013 " + formatNumber(high);
   table($("success-table"), ["planner", "runs", "solved", "success rate", "95% interval", "median time (s)",
     "95% interval", ...endings.map((e) => e), "best cost at the end (median)"],
   chosenPlanners(group).map(([name, i]) => {
@@ -358,7 +448,7 @@ function drawRegression() {
   const groups = groupsOf($("experiment").value);
   const numeric = new Map();
   for (const group of groups)
-    for (const a of group.attributes) if (a.kind === "numbers") numeric.set(a.column, a.label);
+    for (const a of group.attributes) if (a.kind === "numbers") numeric.set(a.column, titleOf(a));
   setOptions($("regression-attribute"), [...numeric.keys()], [...numeric.values()], groups[0].time);
   const column = $("regression-attribute").value;
   const rows = [];
@@ -371,7 +461,7 @@ function drawRegression() {
       error_y: { type: "data", symmetric: false, array: means.map((m) => (m.high === null ? 0 : m.high - m.value)),
         arrayminus: means.map((m) => (m.low === null ? 0 : m.value - m.low)) } };
   });
-  draw("regression-plot", traces, { barmode: "group", yaxis: { title: (numeric.get(column) || "") + " (mean)" },
+  draw("regression-plot", traces, { barmode: "group", yaxis: { title: "mean " + (numeric.get(column) || "") },
     title: { text: groups.length < 2 ? "One version only: run another version or pass several databases" : "",
       font: { size: 12 } } },
   () => [["version", "planner", "mean", "low", "high"], ...rows]);
@@ -453,10 +543,11 @@ async function start() {
   for (const id of ["attribute", "parameters", "as-cdf", "hide-outliers", "log-scale", "simplified"])
     $(id).onchange = () => drawPerformance(currentGroup());
   for (const id of ["progress-attribute", "progress-samples"]) $(id).onchange = () => drawProgress(currentGroup());
+  for (const id of ["sweep-axis", "sweep-attribute", "sweep-log-x"]) $(id).onchange = () => drawSweep(currentGroup());
   $("regression-attribute").onchange = drawRegression;
   // Options in the address too: #parameters=separate&as-cdf=1&simplified=1...
   if (chosenInAddress.get("parameters") === "separate") $("parameters").value = "separate";
-  for (const id of ["as-cdf", "hide-outliers", "log-scale", "simplified", "progress-samples"])
+  for (const id of ["as-cdf", "hide-outliers", "log-scale", "simplified", "progress-samples", "sweep-log-x"])
     $(id).checked = chosenInAddress.get(id) === "1";
   chooseExperiment();
   document.body.dataset.rendered = "yes";

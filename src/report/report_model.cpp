@@ -57,28 +57,6 @@ std::vector<std::size_t> spreadIndices(std::size_t size, std::size_t count) {
     return indices;
 }
 
-// The runs of several experiments rows pooled: one distribution.
-Distribution pooled(const std::vector<const Distribution*>& parts) {
-    if (parts.size() == 1) return *parts.front();
-    Distribution all;
-    for (const Distribution* part : parts) {
-        all.missing += part->missing;
-        all.values.insert(all.values.end(), part->values.begin(), part->values.end());
-        for (const ValueCount& count : part->counts) {
-            auto same = std::find_if(all.counts.begin(), all.counts.end(),
-                                     [&](const ValueCount& c) { return c.value == count.value; });
-            if (same == all.counts.end())
-                all.counts.push_back(count);
-            else
-                same->count += count.count;
-        }
-    }
-    std::sort(all.values.begin(), all.values.end());
-    std::sort(all.counts.begin(), all.counts.end(),
-              [](const ValueCount& a, const ValueCount& b) { return a.value < b.value; });
-    return all;
-}
-
 std::uint64_t countOfValue(const Distribution& distribution, std::int64_t value) {
     for (const ValueCount& count : distribution.counts)
         if (count.value == value) return count.count;
@@ -184,7 +162,8 @@ class StudyModel {
     void writeSuccess(JsonWriter& json, const Group& group) const;
     void writeSurvival(JsonWriter& json, const Group& group) const;
     void writeComparisons(JsonWriter& json, const Group& group) const;
-    void writeProgress(JsonWriter& json, std::size_t groupIndex) const;
+    void writeProgress(JsonWriter& json, const Group& group) const;
+    void writeSweeps(JsonWriter& json, const Group& group) const;
     void writeNodes(JsonWriter& json, const Group& group) const;
 
     const Study& study_;
@@ -195,8 +174,9 @@ class StudyModel {
     std::map<std::pair<std::size_t, std::size_t>, std::vector<RunTime>> runTimes_;
     std::vector<NodeDistribution> nodeTimes_;
     std::string timeColumn_;  // time, or MoveIt's total_time; "" if there is neither
-    // Key: the first of the rows, the planner, the attribute.
-    mutable std::map<std::tuple<std::size_t, std::size_t, std::size_t>, Distribution> pooled_;
+    // Key: the rows, the planner, the attribute.
+    mutable std::map<std::tuple<std::vector<std::size_t>, std::size_t, std::size_t>, Distribution>
+        pooled_;
     std::uint64_t runs_ = 0;
 
     // Progress, binned while the samples stream by: per progress attribute, group, planner.
@@ -210,7 +190,7 @@ class StudyModel {
     struct ProgressOfAttribute {
         const Attribute* attribute;
         std::map<std::pair<std::size_t, std::size_t>, ProgressOfPlanner>
-            planners;  // group, planner
+            planners;  // experiments row, planner
         // The time between a run's samples, from the first kIntervalsMeasured pairs.
         std::vector<double> intervals;
         double samplingInterval = 0;  // their median
@@ -239,18 +219,23 @@ StudyModel::StudyModel(const Study& study,
         if (!study.nodes().empty()) nodeTimes_ = study.byNode(timeColumn_);
     }
 
+    // A group per experiment name and version, and one per base name of a problem sweep's
+    // experiments ("narrow" of "narrow_world=passage-1.5.obj", before them): a row can be in two.
     std::map<std::pair<std::string, std::string>, std::size_t> groupOf;
-    std::vector<std::size_t> groupOfExperiment(study.experiments().size());
-    for (std::size_t row = 0; row < study.experiments().size(); ++row) {
-        const Experiment& experiment = study.experiments()[row];
-        const auto key = std::make_pair(experiment.name, versionLabel(experiment));
-        auto found = groupOf.find(key);
+    const auto addToGroup = [&](const std::string& name, const std::string& version,
+                                std::size_t row) {
+        auto found = groupOf.find({name, version});
         if (found == groupOf.end()) {
-            found = groupOf.emplace(key, groups_.size()).first;
-            groups_.push_back({key.first, key.second, {}, {}});
+            found = groupOf.emplace(std::make_pair(name, version), groups_.size()).first;
+            groups_.push_back({name, version, {}, {}});
         }
         groups_[found->second].rows.push_back(row);
-        groupOfExperiment[row] = found->second;
+    };
+    for (std::size_t row = 0; row < study.experiments().size(); ++row) {
+        const Experiment& experiment = study.experiments()[row];
+        const std::string version = versionLabel(experiment);
+        if (experiment.baseName != experiment.name) addToGroup(experiment.baseName, version, row);
+        addToGroup(experiment.name, version, row);
     }
     for (Group& group : groups_)
         for (std::size_t planner = 0; planner < study.planners().size(); ++planner)
@@ -261,9 +246,6 @@ StudyModel::StudyModel(const Study& study,
     groups_.erase(std::remove_if(groups_.begin(), groups_.end(),
                                  [](const Group& group) { return group.planners.empty(); }),
                   groups_.end());
-    groupOf.clear();
-    for (std::size_t g = 0; g < groups_.size(); ++g)
-        for (const std::size_t row : groups_[g].rows) groupOfExperiment[row] = g;
 
     std::vector<std::string> progressColumns;
     for (const Attribute& attribute : study.progressAttributes()) {
@@ -273,11 +255,11 @@ StudyModel::StudyModel(const Study& study,
     }
     if (progressColumns.empty()) return;
     // One pass for every progress column; a run's samples come one after another, so the
-    // buckets of the last sample's group and planner are kept.
+    // buckets of the last sample's experiments row and planner are kept.
     std::vector<ProgressOfPlanner*> buckets(progress_.size(), nullptr);
     std::pair<std::size_t, std::size_t> bucketKey{SIZE_MAX, SIZE_MAX};
     study.forEachProgressSample(progressColumns, [&](const ProgressSample& sample) {
-        const std::pair key{groupOfExperiment[sample.experiment], sample.planner};
+        const std::pair key{sample.experiment, sample.planner};
         if (key != bucketKey) {
             bucketKey = key;
             std::fill(buckets.begin(), buckets.end(), nullptr);
@@ -330,9 +312,9 @@ const Distribution& StudyModel::distributionOf(const std::vector<std::size_t>& r
             parts.push_back(&group->attributes[attribute]);
     if (parts.empty()) return none;
     if (parts.size() == 1) return *parts.front();
-    const auto key = std::make_tuple(rows.front(), planner, attribute);
+    const auto key = std::make_tuple(rows, planner, attribute);
     auto found = pooled_.find(key);
-    if (found == pooled_.end()) found = pooled_.emplace(key, pooled(parts)).first;
+    if (found == pooled_.end()) found = pooled_.emplace(key, pooledDistribution(parts)).first;
     return found->second;
 }
 
@@ -364,13 +346,17 @@ void StudyModel::writeGroups(JsonWriter& json) const {
         for (const std::size_t planner : group.planners)
             json.value(study_.planners()[planner].displayName);
         json.endArray();
+        json.key("experimentIds").beginArray();
+        for (const std::size_t row : group.rows) json.value(study_.experiments()[row].id);
+        json.endArray();
         json.key("separate").value(group.rows.size() > 1);
         json.key("time").value(timeColumn_);
         writeAttributes(json, group);
         writeSuccess(json, group);
         writeSurvival(json, group);
         writeComparisons(json, group);
-        writeProgress(json, g);
+        writeProgress(json, group);
+        writeSweeps(json, group);
         writeNodes(json, group);
         json.endObject();
     }
@@ -383,6 +369,7 @@ void StudyModel::writeAttributes(JsonWriter& json, const Group& group) const {
         json.beginObject();
         json.key("column").value(attribute.column);
         json.key("label").value(attribute.label);
+        json.key("unit").value(attribute.unit);
         json.key("kind").value(attribute.numeric() ? "numbers" : "counts");
         if (columnIndex("simplified_" + attribute.column))
             json.key("simplified").value("simplified_" + attribute.column);
@@ -579,18 +566,28 @@ void StudyModel::writeComparisons(JsonWriter& json, const Group& group) const {
 
 // Per progress attribute and planner: the mean of the samples in each time bin with its 95%
 // interval, a bounded set of the samples, and runs per 1 s interval.
-void StudyModel::writeProgress(JsonWriter& json, std::size_t groupIndex) const {
-    const Group& group = groups_[groupIndex];
+void StudyModel::writeProgress(JsonWriter& json, const Group& group) const {
     json.key("progress").beginArray();
     for (const ProgressOfAttribute& progress : progress_) {
+        // Each planner's samples over the group's rows.
+        std::vector<ProgressOfPlanner> ofPlanners(group.planners.size());
         float end = 0;
         bool any = false;
-        for (const std::size_t planner : group.planners) {
-            const auto found = progress.planners.find({groupIndex, planner});
-            if (found == progress.planners.end()) continue;
-            any = true;
-            for (const auto& [time, value] : found->second.samples) end = std::max(end, time);
-        }
+        for (std::size_t i = 0; i < group.planners.size(); ++i)
+            for (const std::size_t row : group.rows) {
+                const auto found = progress.planners.find({row, group.planners[i]});
+                if (found == progress.planners.end()) continue;
+                any = true;
+                ProgressOfPlanner& pooled = ofPlanners[i];
+                const ProgressOfPlanner& part = found->second;
+                pooled.samples.insert(pooled.samples.end(), part.samples.begin(),
+                                      part.samples.end());
+                if (pooled.runsPerSecond.size() < part.runsPerSecond.size())
+                    pooled.runsPerSecond.resize(part.runsPerSecond.size());
+                for (std::size_t second = 0; second < part.runsPerSecond.size(); ++second)
+                    pooled.runsPerSecond[second] += part.runsPerSecond[second];
+                for (const auto& [time, value] : part.samples) end = std::max(end, time);
+            }
         if (!any) continue;
         // Bins centred on multiples of the sampling interval, so that the samples of one tick
         // of every run fall into one bin; at most kProgressBins + 1 of them.
@@ -602,11 +599,7 @@ void StudyModel::writeProgress(JsonWriter& json, std::size_t groupIndex) const {
         json.key("column").value(progress.attribute->column);
         json.key("label").value(progress.attribute->label);
         json.key("planners").beginArray();
-        for (const std::size_t planner : group.planners) {
-            const auto found = progress.planners.find({groupIndex, planner});
-            static const ProgressOfPlanner none;
-            const ProgressOfPlanner& samples =
-                found == progress.planners.end() ? none : found->second;
+        for (const ProgressOfPlanner& samples : ofPlanners) {
             std::vector<std::vector<double>> bins(binCount);
             for (const auto& [time, value] : samples.samples)
                 bins[std::min(binCount - 1,
@@ -637,6 +630,64 @@ void StudyModel::writeProgress(JsonWriter& json, std::size_t groupIndex) const {
             json.key("low").values(low).key("high").values(high).key("n").values(n);
             json.key("sampleT").values(sampleT).key("sampleV").values(sampleV);
             json.key("countT").values(countT).key("count").values(count).endObject();
+        }
+        json.endArray().endObject();
+    }
+    json.endArray();
+}
+
+// Per value swept over the group's rows, each line's runs, success rate with its Wilson
+// interval (of the runs with a `solved` value), and per attribute (as `attributes`: null for
+// one that is not a number) [median, low, high, values present] with the median's interval.
+void StudyModel::writeSweeps(JsonWriter& json, const Group& group) const {
+    std::vector<const RunGroup*> runGroups;
+    for (const std::size_t row : group.rows)
+        for (const std::size_t planner : group.planners)
+            if (const RunGroup* runs = runGroup(row, planner)) runGroups.push_back(runs);
+    const auto solved = columnIndex("solved");
+    json.key("sweeps").beginArray();
+    for (const Sweep& sweep : study_.sweeps(group.rows, runGroups)) {
+        json.beginObject();
+        json.key("source").value(sweep.source == SweepSource::PlannerName ? "planner"
+                                                                          : "parameter");
+        json.key("key").value(sweep.key).key("label").value(sweep.label);
+        json.key("pooledOver").beginArray();
+        for (const std::string& label : sweep.pooledOver) json.value(label);
+        json.endArray();
+        json.key("lines").beginArray();
+        for (const SweepLine& line : sweep.lines) {
+            json.beginObject().key("name").value(line.name).key("points").beginArray();
+            for (const SweepPoint& point : line.points) {
+                json.beginObject().key("x").value(point.value).key("runs").value(point.runs);
+                std::uint64_t withSolved = 0, solvedRuns = 0;
+                if (solved) {
+                    for (const ValueCount& count : point.attributes[*solved].counts)
+                        withSolved += count.count;
+                    solvedRuns = countOfValue(point.attributes[*solved], 1);
+                }
+                json.key("solved").value(solvedRuns).key("withSolved").value(withSolved);
+                const auto rate = wilsonInterval(solvedRuns, withSolved);
+                json.key("successLow").value(rate ? std::optional(rate->low) : std::nullopt);
+                json.key("successHigh").value(rate ? std::optional(rate->high) : std::nullopt);
+                json.key("medians").beginArray();
+                for (std::size_t a = 0; a < columns_.size(); ++a) {
+                    const std::vector<double>& values = point.attributes[a].values;
+                    const auto median =
+                        attributes_[a]->numeric() ? medianWithInterval(values) : std::nullopt;
+                    if (!median) {
+                        json.null();
+                        continue;
+                    }
+                    json.beginArray().value(median->median);
+                    json.value(median->interval ? std::optional(median->interval->low)
+                                                : std::nullopt);
+                    json.value(median->interval ? std::optional(median->interval->high)
+                                                : std::nullopt);
+                    json.value(std::uint64_t{values.size()}).endArray();
+                }
+                json.endArray().endObject();
+            }
+            json.endArray().endObject();
         }
         json.endArray().endObject();
     }
@@ -674,7 +725,7 @@ void StudyModel::writeNodes(JsonWriter& json, const Group& group) const {
         for (const std::size_t planner : group.planners) {
             const auto parts = planners.find(planner);
             const Distribution values =
-                parts == planners.end() ? Distribution{} : pooled(parts->second);
+                parts == planners.end() ? Distribution{} : pooledDistribution(parts->second);
             writeSummary(json, time, values.values.size() + values.missing, values);
         }
         json.endArray().endObject();

@@ -119,6 +119,27 @@ struct GroupAccumulators {
 
 }  // namespace
 
+Distribution pooledDistribution(const std::vector<const Distribution*>& parts) {
+    if (parts.size() == 1) return *parts.front();
+    Distribution all;
+    for (const Distribution* part : parts) {
+        all.missing += part->missing;
+        all.values.insert(all.values.end(), part->values.begin(), part->values.end());
+        for (const ValueCount& count : part->counts) {
+            auto same = std::find_if(all.counts.begin(), all.counts.end(),
+                                     [&](const ValueCount& c) { return c.value == count.value; });
+            if (same == all.counts.end())
+                all.counts.push_back(count);
+            else
+                same->count += count.count;
+        }
+    }
+    std::sort(all.values.begin(), all.values.end());
+    std::sort(all.counts.begin(), all.counts.end(),
+              [](const ValueCount& a, const ValueCount& b) { return a.value < b.value; });
+    return all;
+}
+
 std::vector<RunGroup> Study::runGroups(const std::vector<std::string>& attributeColumns) const {
     const detail::StudyData& data = *data_;
     std::vector<const Attribute*> attributes;

@@ -50,5 +50,11 @@ struct StudyData {
     std::size_t endingOf(sqlite3_value* terminationValue, sqlite3_value* statusValue) const;
 };
 
+// Experiment::baseName of a row whose parameters are read (sweeps.cpp).
+std::string sweepBaseName(const Experiment& experiment, const std::vector<Attribute>& parameters);
+// A Planner of that plannerConfigs.name, without configurations: its display name and the
+// values of a planner sweep's name (sweeps.cpp).
+Planner plannerOfName(const std::string& name);
+
 }  // namespace detail
 }  // namespace bench_mpi

@@ -74,6 +74,11 @@ std::vector<Attribute> attributesOf(const std::vector<sqlite::TableColumn>& colu
         attribute.kind = kindOf(columns[i].declaredType, labels != enums.end());
         if (labels != enums.end() && attribute.kind == AttributeKind::Enum)
             attribute.enumLabels = labels->second;
+        const std::string& column = attribute.column;
+        if (attribute.kind == AttributeKind::Real &&
+            (column == "time" ||
+             (column.size() > 5 && column.compare(column.size() - 5, 5, "_time") == 0)))
+            attribute.unit = "s";
         attributes.push_back(std::move(attribute));
     }
     return attributes;
@@ -84,7 +89,8 @@ std::optional<std::string> optionalText(const Statement& row, int column) {
     return row.columnText(column);
 }
 
-std::vector<Experiment> readExperiments(sqlite3* db, std::size_t parameterCount) {
+std::vector<Experiment> readExperiments(sqlite3* db, const std::vector<Attribute>& parameters) {
+    const std::size_t parameterCount = parameters.size();
     Statement rows(db, "SELECT * FROM experiments ORDER BY id");
     std::vector<Experiment> experiments;
     while (rows.step()) {
@@ -104,6 +110,7 @@ std::vector<Experiment> readExperiments(sqlite3* db, std::size_t parameterCount)
         for (std::size_t i = 0; i < parameterCount; ++i)
             e.parameters.push_back(
                 optionalText(rows, static_cast<int>(kFixedExperimentColumns + i)));
+        e.baseName = detail::sweepBaseName(e, parameters);
         experiments.push_back(std::move(e));
     }
     return experiments;
@@ -118,7 +125,7 @@ std::vector<Planner> readPlanners(sqlite3* db,
         auto planner = std::find_if(planners.begin(), planners.end(),
                                     [&](const Planner& p) { return p.name == name; });
         if (planner == planners.end()) {
-            planners.push_back({name, plannerDisplayName(name), {}});
+            planners.push_back(detail::plannerOfName(name));
             planner = planners.end() - 1;
         }
         planner->configs.push_back({rows.columnInt(0), rows.columnText(2)});
@@ -261,7 +268,7 @@ Study Study::open(const std::filesystem::path& file) {
         if (sqlite::hasTable(db, "progress"))
             data->progressAttributes =
                 attributesOf(sqlite::tableColumns(db, "progress"), kFixedProgressColumns, enums);
-        data->experiments = readExperiments(db, data->experimentParameters.size());
+        data->experiments = readExperiments(db, data->experimentParameters);
         for (std::size_t i = 0; i < data->experiments.size(); ++i)
             data->experimentIndex[data->experiments[i].id] = i;
         data->planners = readPlanners(db, data->plannerIndex);
