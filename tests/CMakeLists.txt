@@ -73,13 +73,23 @@ bench_mpi_unit_test(planners bench_mpi_problem bench_mpi_run bench_mpi_test_prob
 bench_mpi_unit_test(run SERIAL bench_mpi_test_problems)
 bench_mpi_unit_test(results SQLite::SQLite3 bench_mpi_ompl_log bench_mpi_merge)
 bench_mpi_unit_test(recorder bench_mpi_test_database)
-bench_mpi_unit_test(study bench_mpi_results bench_mpi_ompl_log bench_mpi_merge SQLite::SQLite3)
+# The sweeps' oracle: a database with sweeps and scipy's statistics of each swept value.
+set(BENCH_MPI_SWEEP_CASES_DATABASE ${CMAKE_CURRENT_BINARY_DIR}/study_sweep_cases.db)
+set(BENCH_MPI_SWEEP_CASES_EXPECTED ${CMAKE_CURRENT_BINARY_DIR}/study_sweep_cases.tsv)
+add_test(NAME study.sweep_cases COMMAND /usr/bin/python3
+    ${CMAKE_CURRENT_SOURCE_DIR}/unit/study/sweep_cases.py ${BENCH_MPI_SWEEP_CASES_DATABASE}
+    ${BENCH_MPI_SWEEP_CASES_EXPECTED})
+set_tests_properties(study.sweep_cases PROPERTIES LABELS unit FIXTURES_SETUP study_sweep_cases)
+bench_mpi_unit_test(study bench_mpi_results bench_mpi_ompl_log bench_mpi_merge bench_mpi_statistics
+    SQLite::SQLite3 PROPERTIES FIXTURES_REQUIRED study_sweep_cases)
 if(TARGET study_test)
     # The study tests make their databases with the results module and its test tools.
     target_sources(study_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/results/results_test_tools.cpp)
     target_include_directories(study_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/results)
     target_compile_definitions(study_test PRIVATE
         BENCH_MPI_ROUNDTRIP_CHECK="$<TARGET_FILE:ompl_roundtrip_check>"
+        BENCH_MPI_SWEEP_CASES_DATABASE="${BENCH_MPI_SWEEP_CASES_DATABASE}"
+        BENCH_MPI_SWEEP_CASES_EXPECTED="${BENCH_MPI_SWEEP_CASES_EXPECTED}"
         BENCH_MPI_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 endif()
 bench_mpi_unit_test(report)

@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # bench_mpi report in a real browser: pages of an optimizing job (progress), the kinodynamic job
-# (solution difference), an imported OMPL log, a merged database of two versions and a parameter
-# sweep (experiment parameters shown separate, with simplified values), each opened
-# from file:// by headless Chromium. Fails on an error of the page (in the browser's console or
-# recorded by the page), on a plot that was not drawn, or on a planner whose runs, solved count
-# or median time on the page differ from the database's. Saves a screenshot of each page in
-# the folder given (under the build folder), for a person to look at.
+# (solution difference), an imported OMPL log, a merged database of two versions, a parameter
+# sweep (experiment parameters shown separate, with simplified values), and imported logs of a
+# study with a problem sweep and a planner sweep (its Sweep plot over the planners' range, and
+# over the passage width), each opened from file:// by headless Chromium. Fails on an error of
+# the page (in the browser's console or recorded by the page), on a plot that was not drawn, on
+# a planner whose runs, solved count or median time on the page differ from the database's, on
+# an overall performance axis without its unit, or on a sweep line whose runs and medians per
+# value differ from the database's. Saves a screenshot of each page in the folder given (under
+# the build folder), for a person to look at.
 #   report_pages.sh SCREENSHOT_FOLDER
 source "$(dirname "$0")/lib.sh"
 screenshots=${1:?screenshot folder}
@@ -33,6 +36,13 @@ sql "$SCRATCH/sweep.db" "CREATE TEMP TABLE e AS SELECT * FROM experiments;
     UPDATE r SET id = id + 1000, experimentid = experimentid + 1000, time = time * 2;
     INSERT INTO runs SELECT * FROM r"
 
+# A study with sweeps, as a job with sweeps names its experiments and planners: logs made by
+# sweep_logs.py (a problem sweep of passage widths and goal angles, RRT's range over 2, 4, 8).
+expect_exit 0 /usr/bin/python3 "$(dirname "$0")/sweep_logs.py" "$SCRATCH/sweep_logs"
+expect_exit 0 "$BENCH_MPI" import "$SCRATCH/swept.db" "$SCRATCH"/sweep_logs/*.log
+cp "$SCRATCH/swept.db" "$SCRATCH/planner_sweep.db"
+cp "$SCRATCH/swept.db" "$SCRATCH/problem_sweep.db"
+
 # The default page name: next to the database.
 expect_exit 0 "$BENCH_MPI" report "$SCRATCH/imported.db"
 [ -f "$SCRATCH/imported.html" ] || fail "no imported.html next to imported.db"
@@ -40,11 +50,18 @@ expect_output "imported.html: 4 runs"
 
 # Each page with what its overall performance plot must show: time (the default), and for the
 # kinodynamic job the distance to the goal, chosen in the page's address.
+# The sweep pages: the problem sweep's base name (its experiments together), the line checked.
 declare -A address=([optimizing]="" [kinodynamic]="#attribute=solution_difference" [imported]=""
-    [merged]="" [sweep]="#parameters=separate&simplified=1&attribute=solution_length")
+    [merged]="" [sweep]="#parameters=separate&simplified=1&attribute=solution_length"
+    [planner_sweep]="#experiment=narrow&sweep=range"
+    [problem_sweep]="#experiment=narrow&sweep=passage&sweep-log-x=1")
 declare -A attribute=([optimizing]=time [kinodynamic]=solution_difference [imported]=time
-    [merged]=time [sweep]=solution_length)
-for name in optimizing kinodynamic imported merged sweep; do
+    [merged]=time [sweep]=solution_length [planner_sweep]=time [problem_sweep]=time)
+declare -A axis=([optimizing]="time (s)" [kinodynamic]="solution difference" [imported]="time (s)"
+    [merged]="time (s)" [sweep]="solution length" [planner_sweep]="time (s)"
+    [problem_sweep]="time (s)")
+declare -A sweep_line=([planner_sweep]="RRT" [problem_sweep]="RRT range=2")
+for name in optimizing kinodynamic imported merged sweep planner_sweep problem_sweep; do
     page="$SCRATCH/$name.html"
     expect_exit 0 "$BENCH_MPI" report "$SCRATCH/$name.db" -o "$page"
     url="file://$page${address[$name]}"
@@ -55,10 +72,15 @@ for name in optimizing kinodynamic imported merged sweep; do
     if grep -E 'CONSOLE' "$SCRATCH/$name.console" | grep -E 'Uncaught|TypeError|ReferenceError|Error'; then
         fail "$name: the page logged errors"
     fi
-    expect_exit 0 /usr/bin/python3 "$checker" "$SCRATCH/$name.dom" "$SCRATCH/$name.db"
-    expect_output "attribute ${attribute[$name]}"
+    expect_exit 0 /usr/bin/python3 "$checker" "$SCRATCH/$name.dom" "$SCRATCH/$name.db" \
+        ${sweep_line[$name]:+"${sweep_line[$name]}"}
+    expect_output "attribute ${attribute[$name]}; axis ${axis[$name]}"
+    [ -z "${sweep_line[$name]:-}" ] || expect_output "matches the database"
     cat "$SCRATCH/out"
     [ "$name" != merged ] || expect_output "maze2d_opt (OMPL 1.6.0)"  # the newest version first
+    # Without sweeps, the Sweep section says so.
+    [ "$name" != imported ] || grep -qF 'No swept values in this experiment' "$SCRATCH/$name.dom" ||
+        fail "imported: the Sweep section does not say that there are no swept values"
     if [ "$name" = sweep ]; then  # one box per parameter value, the simplified value beside it
         grep -qF 'data-planner="RRTConnect num obstacles=20 (simplified)"' "$SCRATCH/$name.dom" ||
             fail "sweep: no separate boxes with simplified values"
