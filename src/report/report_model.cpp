@@ -231,10 +231,17 @@ StudyModel::StudyModel(const Study& study,
         }
         groups_[found->second].rows.push_back(row);
     };
+    // A base name of one experiment only would repeat that experiment's group.
+    std::map<std::pair<std::string, std::string>, std::size_t> rowsOfBase;
+    for (const Experiment& experiment : study.experiments())
+        if (experiment.baseName != experiment.name)
+            ++rowsOfBase[{experiment.baseName, versionLabel(experiment)}];
     for (std::size_t row = 0; row < study.experiments().size(); ++row) {
         const Experiment& experiment = study.experiments()[row];
         const std::string version = versionLabel(experiment);
-        if (experiment.baseName != experiment.name) addToGroup(experiment.baseName, version, row);
+        if (experiment.baseName != experiment.name &&
+            rowsOfBase[{experiment.baseName, version}] > 1)
+            addToGroup(experiment.baseName, version, row);
         addToGroup(experiment.name, version, row);
     }
     for (Group& group : groups_)
