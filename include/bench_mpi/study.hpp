@@ -3,7 +3,8 @@
 // own, a running job's, imported OMPL and MoveIt logs, merged ones, ompl_benchmark_statistics'
 // own), read-only and the way Planner Arena reads it (columns by position, enums for labels,
 // planner names without geometric_/control_), and aggregated per experiment and planner in one
-// pass over the runs, so that a database of a million runs is never held in memory as rows.
+// pass over the runs, so that a database of a million runs is never held in memory as rows;
+// then per value of what a study sweeps (experiment parameters, planners named by their values).
 
 #include <cstdint>
 #include <filesystem>
@@ -78,7 +79,7 @@ struct Planner {
     std::vector<PlannerConfig> configs;  // in id order
     // A planner sweep names each instance by its values: "RRT range=2 goal_bias=0.05" is
     // sweepBase "RRT" with {range, 2}, {goal_bias, 0.05}. A name that is not of that form
-    // ("RRT", "RRT*  fast") has no values and its displayName as sweepBase.
+    // ("RRT", "RRT fast") has no values and its displayName as sweepBase.
     std::string sweepBase;
     std::vector<std::pair<std::string, std::string>> sweptValues;
 };
