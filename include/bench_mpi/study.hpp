@@ -153,7 +153,7 @@ struct SweepLine {
     std::vector<SweepPoint> points;  // by value, ascending
 };
 
-struct Sweep {
+struct StudySweep {
     SweepSource source = SweepSource::ExperimentParameter;
     std::string key;    // the experiments column ("passage") or the planner names' key ("range")
     std::string label;  // the column's label ("goal theta"), the planner key as written
@@ -258,8 +258,8 @@ class Study {
     // it left out), then each key of the planner names, in order of first appearance. The
     // points pool `groups`, runGroups() of these rows (those of other rows are ignored); no
     // pass over runs.
-    std::vector<Sweep> sweeps(const std::vector<std::size_t>& rows,
-                              const std::vector<const RunGroup*>& groups) const;
+    std::vector<StudySweep> sweeps(const std::vector<std::size_t>& rows,
+                                   const std::vector<const RunGroup*>& groups) const;
 
   private:
     explicit Study(std::unique_ptr<detail::StudyData> data);

@@ -653,7 +653,7 @@ void StudyModel::writeSweeps(JsonWriter& json, const Group& group) const {
             if (const RunGroup* runs = runGroup(row, planner)) runGroups.push_back(runs);
     const auto solved = columnIndex("solved");
     json.key("sweeps").beginArray();
-    for (const Sweep& sweep : study_.sweeps(group.rows, runGroups)) {
+    for (const StudySweep& sweep : study_.sweeps(group.rows, runGroups)) {
         json.beginObject();
         json.key("source").value(sweep.source == SweepSource::PlannerName ? "planner"
                                                                           : "parameter");

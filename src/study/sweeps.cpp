@@ -109,14 +109,14 @@ Planner detail::plannerOfName(const std::string& name) {
     return planner;
 }
 
-std::vector<Sweep> Study::sweeps(const std::vector<std::size_t>& rows,
-                                 const std::vector<const RunGroup*>& groups) const {
+std::vector<StudySweep> Study::sweeps(const std::vector<std::size_t>& rows,
+                                      const std::vector<const RunGroup*>& groups) const {
     const detail::StudyData& data = *data_;
     const std::set<std::size_t> chosen(rows.begin(), rows.end());
     std::vector<const RunGroup*> ofRows;
     for (const RunGroup* group : groups)
         if (chosen.count(group->experiment)) ofRows.push_back(group);
-    std::vector<Sweep> result;
+    std::vector<StudySweep> result;
 
     for (std::size_t p = 0; p < data.experimentParameters.size(); ++p) {
         const Attribute& parameter = data.experimentParameters[p];
@@ -133,7 +133,8 @@ std::vector<Sweep> Study::sweeps(const std::vector<std::size_t>& rows,
                            *group);
         }
         if (points.distinctValues() < 2) continue;
-        Sweep sweep{SweepSource::ExperimentParameter, parameter.column, parameter.label, {}, {}};
+        StudySweep sweep{
+            SweepSource::ExperimentParameter, parameter.column, parameter.label, {}, {}};
         // Another parameter is pooled over when the rows of one value differ in it.
         for (std::size_t q = 0; q < data.experimentParameters.size(); ++q) {
             if (q == p) continue;

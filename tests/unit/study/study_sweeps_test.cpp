@@ -64,7 +64,7 @@ void expectSame(const std::optional<double>& ours, const std::optional<double>& 
 // The study's run groups (time, solved) and the sweeps among these rows.
 struct Found {
     std::vector<RunGroup> groups;
-    std::vector<Sweep> sweeps;
+    std::vector<StudySweep> sweeps;
 };
 Found sweepsOf(const Study& study, const std::vector<std::size_t>& rows) {
     Found found{study.runGroups({"time", "solved"}), {}};
@@ -80,7 +80,7 @@ std::vector<std::size_t> allRows(const Study& study) {
     return rows;
 }
 
-std::vector<std::string> lineNames(const Sweep& sweep) {
+std::vector<std::string> lineNames(const StudySweep& sweep) {
     std::vector<std::string> names;
     for (const SweepLine& line : sweep.lines) names.push_back(line.name);
     return names;
@@ -92,11 +92,11 @@ TEST(StudySweeps, FindsNumericParametersAndPlannerKeysWithTwoValues) {
     // constant (one value), world (text), goal_theta (one value) and goal_bias (one value)
     // are not sweeps; KPIECE1's range=wide is not a number.
     ASSERT_EQ(found.sweeps.size(), 3u);
-    const Sweep& count = found.sweeps[0];
+    const StudySweep& count = found.sweeps[0];
     EXPECT_EQ(count.source, SweepSource::ExperimentParameter);
     EXPECT_EQ(count.key, "count");
     EXPECT_EQ(count.pooledOver, (std::vector<std::string>{"passage", "world"}));
-    const Sweep& passage = found.sweeps[1];
+    const StudySweep& passage = found.sweeps[1];
     EXPECT_EQ(passage.key, "passage");
     EXPECT_EQ(passage.pooledOver, std::vector<std::string>{"count"});  // world goes with it
     EXPECT_EQ(lineNames(passage),
@@ -106,7 +106,7 @@ TEST(StudySweeps, FindsNumericParametersAndPlannerKeysWithTwoValues) {
     ASSERT_EQ(passage.lines[0].points.size(), 3u);
     EXPECT_EQ(passage.lines[0].points[0].value, 1.5);
     EXPECT_EQ(passage.lines[0].points[2].value, 3);
-    const Sweep& range = found.sweeps[2];
+    const StudySweep& range = found.sweeps[2];
     EXPECT_EQ(range.source, SweepSource::PlannerName);
     EXPECT_EQ(range.key, "range");
     EXPECT_TRUE(range.pooledOver.empty());
@@ -119,7 +119,7 @@ TEST(StudySweeps, PoolsEachValuesRunsAsScipyCountsThem) {
     const auto expected = expectedPoints();
     ASSERT_FALSE(expected.empty());
     std::size_t compared = 0;
-    for (const Sweep& sweep : found.sweeps)
+    for (const StudySweep& sweep : found.sweeps)
         for (const SweepLine& line : sweep.lines)
             for (const SweepPoint& point : line.points) {
                 const std::string source =
