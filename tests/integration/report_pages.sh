@@ -54,7 +54,7 @@ expect_output "imported.html: 4 runs"
 declare -A address=([optimizing]="" [kinodynamic]="#attribute=solution_difference" [imported]=""
     [merged]="" [sweep]="#parameters=separate&simplified=1&attribute=solution_length"
     [planner_sweep]="#experiment=narrow&sweep=range"
-    [problem_sweep]="#experiment=narrow&sweep=passage&sweep-log-x=1")
+    [problem_sweep]="#experiment=narrow&sweep=passage&sweep-log-x=1&parameters=separate")
 declare -A attribute=([optimizing]=time [kinodynamic]=solution_difference [imported]=time
     [merged]=time [sweep]=solution_length [planner_sweep]=time [problem_sweep]=time)
 declare -A axis=([optimizing]="time (s)" [kinodynamic]="solution difference" [imported]="time (s)"
@@ -81,6 +81,11 @@ for name in optimizing kinodynamic imported merged sweep planner_sweep problem_s
     # Without sweeps, the Sweep section says so.
     [ "$name" != imported ] || grep -qF 'No swept values in this experiment' "$SCRATCH/$name.dom" ||
         fail "imported: the Sweep section does not say that there are no swept values"
+    # The base name's experiments separate, named by their parameters of three types.
+    if [ "$name" = problem_sweep ] && ! grep -qF \
+        'data-planner="RRT range=2 goal theta=1.5708, passage=2.0, world=passage-2.obj"' "$SCRATCH/$name.dom"; then
+        fail "problem_sweep: no separate boxes per experiment of the base name"
+    fi
     if [ "$name" = sweep ]; then  # one box per parameter value, the simplified value beside it
         grep -qF 'data-planner="RRTConnect num obstacles=20 (simplified)"' "$SCRATCH/$name.dom" ||
             fail "sweep: no separate boxes with simplified values"
