@@ -94,6 +94,8 @@ TEST(SweepRange, IncludesBothEndsWrittenWithTheirDecimals) {
     EXPECT_EQ(rangeValues("sweep(1 .. 10 step 3)"), (Lines{"1", "4", "7", "10"}));
     EXPECT_EQ(rangeValues("sweep(1e-3 .. 3e-3 step 1e-3)"), (Lines{"0.001", "0.002", "0.003"}));
     EXPECT_EQ(rangeValues("sweep(2 .. 2 step 5)"), (Lines{"2"}));
+    EXPECT_EQ(rangeValues("sweep(0e99999999999999999999 .. 2.5e1 step 12.5)"),
+              (Lines{"0", "12.5", "25"}));
 }
 
 TEST(SweepRange, WithoutStepCountsWholeNumbersByOne) {
@@ -304,6 +306,14 @@ TEST(ExperimentParameters, RefuseNamesThatCannotBeColumns) {
         EXPECT_EQ(parseError(problemJob("parameter." + name + " = 1\n")),
                   kAt + "2: parameter." + name + ": '" + name + "' " + why + rule);
     }
+    EXPECT_EQ(parseError(problemJob("parameter.a = 1\nparameter.a.type = REAL\n"
+                                    "parameter.a.type.type = STRING\n")),
+              kAt +
+                  "4: parameter.a.type.type: 'a.type' holds a character other than a letter, "
+                  "a digit or '_'" +
+                  rule);
+    EXPECT_EQ(described(parse(problemJob("parameter.type = 5\n")).experiments[0].parameters),
+              (Lines{"type INTEGER 5@2"}));
     EXPECT_EQ(parse(problemJob("parameter." + std::string(64, 'p') + " = 1\n"))
                   .experiments[0]
                   .parameters.size(),
@@ -370,6 +380,7 @@ TEST(ProblemSweeps, CrossKeysInFileOrderWithMeshesNamedByTheirFiles) {
     EXPECT_EQ(described(last.swept),
               (Lines{"world=meshes/b.dae@3", "longest_valid_segment_fraction=0.03@5"}));
     EXPECT_EQ(last.problem.world->asWritten, "meshes/b.dae");
+    EXPECT_EQ(last.problem.world->where.line, 3);  // a missing mesh names the sweep's line
     // The swept context key reaches the problem and every planner instance.
     ASSERT_EQ(last.problem.context.size(), 1u);
     EXPECT_EQ(last.problem.context[0].value, "0.03");
@@ -377,6 +388,8 @@ TEST(ProblemSweeps, CrossKeysInFileOrderWithMeshesNamedByTheirFiles) {
 }
 
 TEST(ProblemSweeps, OfAParameterNameTheExperimentByItsName) {
+    EXPECT_EQ(experimentNames(parse(problemJob("parameter.robot = sweep(a/b, c/d)\n"))),
+              (Lines{"NO_NAME_robot=a_b", "NO_NAME_robot=c_d"}));
     const Job job = parse(problemJob("name = gap\nparameter.width = sweep(1, 2.5)\n"));
     EXPECT_EQ(experimentNames(job), (Lines{"gap_width=1", "gap_width=2.5"}));
     EXPECT_EQ(described(job.experiments[0].parameters), (Lines{"width REAL 1@3"}));
@@ -459,6 +472,28 @@ TEST(ProblemSweeps, MakeNamesOfAllowedCharactersThatMustDiffer) {
                   "_threshold=0.1' that the sweeps make is 134 characters long; experiment names "
                   "become file names, so they may have at most 128 (give a shorter name, or "
                   "shorter values)");
+}
+
+// The example of docs/jobs.md, "Sweeps and experiment parameters".
+TEST(SweepDocs, ExampleExpandsAsDocumented) {
+    const Job job = parse(
+        "[problem]\nname = maze\nworld = sweep(meshes/maze-1.0.obj, meshes/maze-1.2.obj)\n"
+        "parameter.robot_size = 1\n" +
+        completed("", kProblemKeys, {}) + kBenchmark +
+        "[planner]\nrrtconnect =\nrrt.range = sweep(1, 2, 4, 8)\n"
+        "rrt.goal_bias = sweep(0.05 .. 0.25 step 0.05)\n");
+    EXPECT_EQ(experimentNames(job), (Lines{"maze_world=maze-1.0.obj", "maze_world=maze-1.2.obj"}));
+    std::size_t instances = 0;
+    for (const ExperimentSpec& e : job.experiments) {
+        instances += e.planners.size();
+        EXPECT_EQ(described(e.parameters).size(), 2u);
+        EXPECT_EQ(e.parameters.at(0).name + " " + e.parameters.at(0).type, "robot_size INTEGER");
+        EXPECT_EQ(e.parameters.at(1).name + " " + e.parameters.at(1).type, "world STRING");
+        EXPECT_EQ(described(e.planners.front().swept), (Lines{"range=1@18", "goal_bias=0.05@19"}));
+        EXPECT_EQ(described(e.planners.at(19).swept), (Lines{"range=8@18", "goal_bias=0.25@19"}));
+        EXPECT_EQ(e.planners.back().shortName, "rrtconnect");
+    }
+    EXPECT_EQ(instances, 42u);
 }
 
 TEST(SweepBound, RefusesAJobPastItBeforeExpandingIt) {
