@@ -3,7 +3,8 @@
 # (solution difference), an imported OMPL log, a merged database of two versions, a parameter
 # sweep (experiment parameters shown separate, with simplified values), and imported logs of a
 # study with a problem sweep and a planner sweep (its Sweep plot over the planners' range, and
-# over the passage width), each opened from file:// by headless Chromium. Fails on an error of
+# over the passage width), and a job under mpirun with both sweeps (over the goal's angle), each
+# opened from file:// by headless Chromium. Fails on an error of
 # the page (in the browser's console or recorded by the page), on a plot that was not drawn, on
 # a planner whose runs, solved count or median time on the page differ from the database's, on
 # an overall performance axis without its unit, or on a sweep line whose runs and medians per
@@ -16,9 +17,16 @@ mkdir -p "$screenshots"
 command -v chromium >/dev/null || skip "chromium is not installed"
 checker="$(dirname "$0")/report_page_numbers.py"
 
+# A job with a problem sweep (the goal's angle) and a planner sweep (RRT's range).
+sed -e 's/^goal.theta = .*/goal.theta = sweep(0, 1.5708)/' -e 's/^run_count = .*/run_count = 6/' \
+    -e 's/^time_limit = .*/time_limit = 0.5/' -e 's/^kpiece =$/rrt.range = sweep(2, 4, 8)/' \
+    -e 's|meshes/|'"$SOURCE_DIR"'/jobs/meshes/|' -e '/^prm =$/d' "$SOURCE_DIR/jobs/quick2d.cfg" \
+    >"$SCRATCH/sweep_job.cfg"
+
 mpi_cleanup_start
 expect_exit 0 run_mpi 2 "$BENCH_MPI" --out "$SCRATCH/optimizing" "$SOURCE_DIR/jobs/optimizing2d.cfg"
 expect_exit 0 run_mpi 2 "$BENCH_MPI" --out "$SCRATCH/kinodynamic" "$SOURCE_DIR/jobs/kinodynamic.cfg"
+expect_exit 0 run_mpi 2 "$BENCH_MPI" --out "$SCRATCH/job_sweep" "$SCRATCH/sweep_job.cfg"
 mpi_cleanup_end
 expect_exit 0 "$BENCH_MPI" import "$SCRATCH/imported.db" "$SOURCE_DIR/tests/data/maze_se2_example.log"
 # Two versions of one study: the optimizing job's database, and a copy of it labelled as the
@@ -54,14 +62,17 @@ expect_output "imported.html: 4 runs"
 declare -A address=([optimizing]="" [kinodynamic]="#attribute=solution_difference" [imported]=""
     [merged]="" [sweep]="#parameters=separate&simplified=1&attribute=solution_length"
     [planner_sweep]="#experiment=narrow&sweep=range"
-    [problem_sweep]="#experiment=narrow&sweep=passage&sweep-log-x=1&parameters=separate")
+    [problem_sweep]="#experiment=narrow&sweep=passage&sweep-log-x=1&parameters=separate"
+    [job_sweep]="#experiment=maze2d&sweep=goal_theta")
 declare -A attribute=([optimizing]=time [kinodynamic]=solution_difference [imported]=time
-    [merged]=time [sweep]=solution_length [planner_sweep]=time [problem_sweep]=time)
+    [merged]=time [sweep]=solution_length [planner_sweep]=time [problem_sweep]=time
+    [job_sweep]=time)
 declare -A axis=([optimizing]="time (s)" [kinodynamic]="solution difference" [imported]="time (s)"
     [merged]="time (s)" [sweep]="solution length" [planner_sweep]="time (s)"
-    [problem_sweep]="time (s)")
-declare -A sweep_line=([planner_sweep]="RRT" [problem_sweep]="RRT range=2")
-for name in optimizing kinodynamic imported merged sweep planner_sweep problem_sweep; do
+    [problem_sweep]="time (s)" [job_sweep]="time (s)")
+declare -A sweep_line=([planner_sweep]="RRT" [problem_sweep]="RRT range=2"
+    [job_sweep]="RRT range=4")
+for name in optimizing kinodynamic imported merged sweep planner_sweep problem_sweep job_sweep; do
     page="$SCRATCH/$name.html"
     expect_exit 0 "$BENCH_MPI" report "$SCRATCH/$name.db" -o "$page"
     url="file://$page${address[$name]}"
