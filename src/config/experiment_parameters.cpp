@@ -134,6 +134,13 @@ ParameterColumns::ParameterColumns(const std::vector<Setting>& problem,
         const std::string type =
             given != givenTypes.end() ? given->second->value : inferredType(values);
         for (const std::string& value : values) {
+            // The log's property line is "<name> <TYPE> = <value>", and the script splits it at
+            // the first " = ": the rest of the value would be lost.
+            if (value.find(" = ") != std::string::npos) {
+                throw JobError(setting.where, quotedSetting(setting) + ": '" + value +
+                                                  "' holds ' = ', which OMPL's log cannot hold "
+                                                  "in an experiment property's value");
+            }
             if (!typedValue(type, value)) {
                 throw JobError(setting.where,
                                quotedSetting(setting) + ": '" + value +

@@ -7,7 +7,8 @@ std::string SourceLocation::str() const {
 }
 
 JobError::JobError(SourceLocation where, const std::string& message)
-    : std::runtime_error(where.str() + ": " + message),
+    // An error of no file (an output folder, a database) is its message alone.
+    : std::runtime_error(where.file.empty() ? message : where.str() + ": " + message),
       where_(std::move(where)),
       message_(message) {}
 

@@ -333,6 +333,10 @@ TEST(ExperimentParameters, RefuseBadValuesAndTypes) {
                   "STRING");
     EXPECT_EQ(parseError(problemJob("parameter.w.type = REAL\n")),
               kAt + "2: parameter.w.type has no effect without parameter.w");
+    EXPECT_EQ(parseError(problemJob("parameter.w = a = b\n")),
+              kAt +
+                  "2: parameter.w = 'a = b': 'a = b' holds ' = ', which OMPL's log cannot hold "
+                  "in an experiment property's value");
     EXPECT_EQ(parseError(problemJob("parameter.w =\n")),
               kAt + "2: parameter.w is empty; give the parameter's value");
     EXPECT_EQ(parseError(problemJob("parameter.w = 1\nparameter.W = 2\n")),
