@@ -21,9 +21,11 @@
 
 namespace bench_mpi {
 
-// The farm's messages (src/mpi/protocol.hpp).
+// The farm's messages, private to the module (src/mpi/protocol.hpp).
+namespace mpi {
 enum class MessageKind : int;
 struct Envelope;
+}  // namespace mpi
 
 // This machine, as a worker announces it. Hostname and cpuinfo as OMPL's machine::getHostname
 // and getCPUInfo give them (lscpu's output; empty if lscpu is missing); `isolation` is left to
@@ -38,10 +40,10 @@ class Transport {
     virtual int rank() const = 0;
     virtual int workerCount() const = 0;
     // Never blocks on the receiver (a worker busy with a run must not stall the master).
-    virtual void send(int peer, MessageKind kind, std::string payload) = 0;
+    virtual void send(int peer, mpi::MessageKind kind, std::string payload) = 0;
     // The next message, or nothing after `timeout`. Waiting sleeps instead of spinning, so an
     // idle master costs next to no CPU even where MPI's own receives would busy-poll.
-    virtual std::optional<Envelope> receive(std::chrono::milliseconds timeout) = 0;
+    virtual std::optional<mpi::Envelope> receive(std::chrono::milliseconds timeout) = 0;
 };
 
 // True when this process was started by mpirun or srun (so MPI_Init must be called).
@@ -59,8 +61,8 @@ class MpiTransport : public Transport {
     ~MpiTransport() override;
     int rank() const override;
     int workerCount() const override;
-    void send(int peer, MessageKind kind, std::string payload) override;
-    std::optional<Envelope> receive(std::chrono::milliseconds timeout) override;
+    void send(int peer, mpi::MessageKind kind, std::string payload) override;
+    std::optional<mpi::Envelope> receive(std::chrono::milliseconds timeout) override;
     // Ends every rank at once (MPI_Abort), for a master that cannot go on.
     [[noreturn]] void abortAll(int status);
 

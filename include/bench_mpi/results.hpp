@@ -21,12 +21,12 @@ struct sqlite3;
 
 namespace bench_mpi {
 
-namespace detail {
+namespace results {
 class DiskReserve;
 class StoreAccess;
 class StoreTables;
 class WriterLock;
-}  // namespace detail
+}  // namespace results
 
 // A record the store refuses for what it holds (a property name without a type word, a progress
 // sample of the wrong size): the sender's fault, not the database's; nothing of it is stored.
@@ -154,19 +154,19 @@ class ResultStore {
   private:
     // The log's writer and reader (ompl_log.hpp) and the merge (merge.hpp) add rows through the
     // store's own tables, in its transactions (src/results/store_access.hpp).
-    friend class detail::StoreAccess;
+    friend class results::StoreAccess;
 
     ResultStore(std::filesystem::path file, sqlite::Database database,
-                std::unique_ptr<detail::WriterLock> lock);
+                std::unique_ptr<results::WriterLock> lock);
     sqlite3* db() const { return database_.handle(); }
 
     std::filesystem::path file_;
     // Destroyed in reverse order: the statements before the connection, the lock last (the
     // next writer may start once the connection is closed).
-    std::unique_ptr<detail::WriterLock> lock_;
-    std::unique_ptr<detail::DiskReserve> reserve_;
+    std::unique_ptr<results::WriterLock> lock_;
+    std::unique_ptr<results::DiskReserve> reserve_;
     sqlite::Database database_;
-    std::unique_ptr<detail::StoreTables> tables_;  // columns and statements (store_tables.hpp)
+    std::unique_ptr<results::StoreTables> tables_;  // columns and statements (store_tables.hpp)
 };
 
 }  // namespace bench_mpi

@@ -6,7 +6,7 @@
 #include "commands.hpp"
 #include "prepared_job.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::cli {
 namespace {
 
 void printState(const StateCheck& state) {
@@ -56,4 +56,4 @@ int checkJob(const CommandLine& commandLine) {
     return allValid ? 0 : 1;
 }
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::cli

@@ -10,7 +10,7 @@
 #include "bench_mpi/results.hpp"
 #include "bench_mpi/study.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::cli {
 
 int runJob(const CommandLine& commandLine);
 int printDryRun(const CommandLine& commandLine);
@@ -36,4 +36,4 @@ void printStudySummary(const Study& study, std::ostream& out,
 // The database of import and merge: opened if it exists, else created with bench_mpi's schema.
 ResultStore openOrCreateStore(const std::filesystem::path& database);
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::cli

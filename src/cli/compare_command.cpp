@@ -10,7 +10,7 @@
 #include "commands.hpp"
 #include "table.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::cli {
 namespace {
 
 // A run's final cost: its run property best_cost (OMPL copies the last value of the progress
@@ -242,4 +242,4 @@ int compareStudies(const CommandLine& commandLine) {
     return regression ? 1 : 0;
 }
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::cli

@@ -6,7 +6,7 @@
 #include "commands.hpp"
 #include "prepared_job.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::cli {
 namespace {
 
 const char* problemKindText(const ProblemSpec& problem) {
@@ -126,4 +126,4 @@ int printDryRun(const CommandLine& commandLine) {
     return 0;
 }
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::cli

@@ -3,7 +3,7 @@
 #include "bench_mpi/ompl_log.hpp"
 #include "commands.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::cli {
 
 ResultStore openOrCreateStore(const std::filesystem::path& database) {
     return std::filesystem::exists(database) ? ResultStore::open(database)
@@ -26,4 +26,4 @@ int importLogs(const CommandLine& commandLine) {
     return 0;
 }
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::cli

@@ -3,7 +3,7 @@
 #include "bench_mpi/merge.hpp"
 #include "commands.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::cli {
 
 int mergeDatabases(const CommandLine& commandLine) {
     ResultStore store = openOrCreateStore(commandLine.database);
@@ -15,4 +15,4 @@ int mergeDatabases(const CommandLine& commandLine) {
     return 0;
 }
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::cli

@@ -4,7 +4,7 @@
 
 #include "bench_mpi/problem.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::cli {
 namespace {
 
 void requireValid(const StateCheck& check, const Pose& pose) {
@@ -39,4 +39,4 @@ std::unique_ptr<PreparedJob> prepareJob(const CommandLine& commandLine) {
     return prepared;
 }
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::cli

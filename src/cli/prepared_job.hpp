@@ -12,7 +12,7 @@
 #include "bench_mpi/records.hpp"
 #include "bench_mpi/run.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::cli {
 
 struct PreparedJob {
     Job job;
@@ -29,4 +29,4 @@ ParseOptions parseOptionsFor(const CommandLine& commandLine);
 // problem found. Prints the job's warnings to stderr. --plugin as for plannerRegistryFor.
 std::unique_ptr<PreparedJob> prepareJob(const CommandLine& commandLine);
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::cli

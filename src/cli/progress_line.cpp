@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <string>
 
-namespace bench_mpi {
+namespace bench_mpi::cli {
 namespace {
 
 std::string duration(double seconds) {
@@ -59,4 +59,4 @@ void ProgressLine::print(bool final) {
         out_ << text << std::endl;
 }
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::cli

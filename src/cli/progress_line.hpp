@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <ostream>
 
-namespace bench_mpi {
+namespace bench_mpi::cli {
 
 class ProgressLine {
   public:
@@ -29,4 +29,4 @@ class ProgressLine {
     std::uint64_t done_ = 0, failed_ = 0;
 };
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::cli

@@ -4,7 +4,7 @@
 #include "bench_mpi/study.hpp"
 #include "commands.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::cli {
 
 int writeReportPage(const CommandLine& commandLine) {
     const std::filesystem::path page =
@@ -23,4 +23,4 @@ int writeReportPage(const CommandLine& commandLine) {
     }
 }
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::cli

@@ -9,6 +9,8 @@
 
 namespace bench_mpi {
 
+using namespace cli;  // the commands
+
 int runCommand(const CommandLine& commandLine) {
     ompl::msg::setLogLevel(commandLine.verbose ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
     try {

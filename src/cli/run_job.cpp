@@ -20,7 +20,7 @@
 #include "progress_line.hpp"
 #include "stop_signals.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::cli {
 namespace {
 
 std::uint64_t chooseSeed() {
@@ -351,4 +351,4 @@ int runJob(const CommandLine& commandLine) {
     return runLocally(commandLine, node);  // also `mpirun -n 1`: no worker rank
 }
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::cli

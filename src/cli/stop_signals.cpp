@@ -1,6 +1,6 @@
 #include "stop_signals.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::cli {
 namespace {
 
 constexpr int kStopSignals[] = {SIGTERM, SIGINT, SIGUSR1};
@@ -32,4 +32,4 @@ void ignoreStopSignals() {
     for (int number : kStopSignals) std::signal(number, SIG_IGN);
 }
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::cli

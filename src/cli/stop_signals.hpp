@@ -5,7 +5,7 @@
 
 #include <csignal>
 
-namespace bench_mpi {
+namespace bench_mpi::cli {
 
 // Catches the stop signals while it lives (the previous handlers come back after).
 class StopSignals {
@@ -22,4 +22,4 @@ class StopSignals {
 // For worker ranks: the stop signals do nothing.
 void ignoreStopSignals();
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::cli

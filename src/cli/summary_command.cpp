@@ -10,7 +10,7 @@
 #include "commands.hpp"
 #include "table.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::cli {
 
 namespace {
 
@@ -141,4 +141,4 @@ int summarizeStudy(const CommandLine& commandLine) {
     }
 }
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::cli

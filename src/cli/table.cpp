@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
-namespace bench_mpi {
+namespace bench_mpi::cli {
 
 void printTable(const TableRows& rows, ColumnAlignment alignment, std::ostream& out) {
     std::vector<std::size_t> widths;
@@ -36,4 +36,4 @@ std::string number(double value) { return formatted("%.4g", value); }
 
 std::string percent(double fraction) { return formatted("%.1f%%", 100 * fraction); }
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::cli

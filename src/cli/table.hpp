@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace bench_mpi {
+namespace bench_mpi::cli {
 
 using TableRows = std::vector<std::vector<std::string>>;
 
@@ -25,4 +25,4 @@ std::string number(double value);
 // A fraction as a percentage with one decimal, "12.5%".
 std::string percent(double fraction);
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::cli

@@ -7,7 +7,7 @@
 #include "setting_values.hpp"
 #include "sweep.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::config {
 namespace {
 
 const KeyList kRequiredKeys = {"time_limit", "mem_limit", "run_count"};
@@ -137,4 +137,4 @@ void readJobLevelKeys(const std::vector<Setting>& settings, const std::filesyste
     }
 }
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::config

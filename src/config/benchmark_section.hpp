@@ -7,7 +7,7 @@
 
 #include "bench_mpi/config.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::config {
 
 // Checks a [benchmark] key where it is written: it must be declared, and the job-level ones
 // may not be given inside an [experiment].
@@ -24,4 +24,4 @@ BenchmarkSpec readBenchmark(const std::vector<Setting>& settings, const SourceLo
 void readJobLevelKeys(const std::vector<Setting>& settings, const std::filesystem::path& jobFolder,
                       Job& job);
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::config

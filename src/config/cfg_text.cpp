@@ -4,7 +4,7 @@
 
 #include "setting_list.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::config {
 namespace {
 
 const KeyList kKnownSections = {"[problem]", "[benchmark]", "[planner]", "[experiment]"};
@@ -68,4 +68,4 @@ std::vector<CfgSection> readCfgSections(std::string_view text, const std::string
     return sections;
 }
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::config

@@ -8,7 +8,7 @@
 
 #include "bench_mpi/config.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::config {
 
 // One `[section]` header and the `key = value` lines under it, keys as written.
 struct CfgSection {
@@ -30,4 +30,4 @@ std::string_view trimmed(std::string_view text);
 // ASCII lower case: OMPL.app lower-cases the keys it does not declare.
 std::string lowerCase(std::string_view text);
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::config

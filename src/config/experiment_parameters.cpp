@@ -7,7 +7,7 @@
 #include "setting_list.hpp"
 #include "setting_values.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::config {
 namespace {
 
 constexpr std::string_view kTypeSuffix = ".type";
@@ -191,4 +191,4 @@ std::vector<ExperimentParameter> ParameterColumns::valuesIn(
     return parameters;
 }
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::config

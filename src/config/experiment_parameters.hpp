@@ -10,7 +10,7 @@
 #include "bench_mpi/config.hpp"
 #include "sweep.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::config {
 
 inline constexpr std::string_view kParameterPrefix = "parameter.";
 
@@ -38,4 +38,4 @@ class ParameterColumns {
     std::vector<Column> columns_;  // sorted by name
 };
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::config

@@ -16,7 +16,7 @@
 #include "setting_values.hpp"
 #include "sweep.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::config {
 namespace {
 
 // The keys of the sections before the first [experiment] (the shared part), or of one
@@ -284,9 +284,13 @@ void checkExperimentNames(const std::vector<DeclaredExperiment>& declared,
 }
 
 }  // namespace
+}  // namespace bench_mpi::config
+
+namespace bench_mpi {
 
 Job parseJob(std::string_view text, const std::filesystem::path& file,
              const ParseOptions& options) {
+    using namespace config;
     Job job;
     job.file = file;
     job.text = std::string(text);

@@ -8,7 +8,7 @@
 #include "setting_list.hpp"
 #include "setting_values.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::config {
 namespace {
 
 constexpr std::string_view kContextPrefix = "problem.";
@@ -235,4 +235,4 @@ std::vector<PlannerSpec> DeclaredPlanners::expanded(ProblemSpec& problem) const 
     return planners;
 }
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::config

@@ -9,7 +9,7 @@
 #include "bench_mpi/config.hpp"
 #include "sweep.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::config {
 
 // One planner instance as written.
 struct DeclaredInstance {
@@ -41,4 +41,4 @@ class DeclaredPlanners {
     std::optional<Setting> objective_;         // `problem.objective`
 };
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::config

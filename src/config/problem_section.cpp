@@ -8,7 +8,7 @@
 #include "setting_list.hpp"
 #include "setting_values.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::config {
 namespace {
 
 const KeyList kProblemKeys = {"name",
@@ -347,4 +347,4 @@ void checkObjectiveThresholds(const ProblemSpec& problem, const std::vector<Sett
     }
 }
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::config

@@ -9,7 +9,7 @@
 
 #include "bench_mpi/config.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::config {
 
 bool isDeclaredProblemKey(std::string_view key);
 
@@ -34,4 +34,4 @@ ObjectiveKind objectiveKind(const Setting& setting);
 void checkObjectiveThresholds(const ProblemSpec& problem, const std::vector<Setting>& settings,
                               const std::vector<PlannerSpec>& planners);
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::config

@@ -4,7 +4,7 @@
 
 #include "cfg_text.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::config {
 
 bool contains(const KeyList& keys, std::string_view key) {
     return std::find(keys.begin(), keys.end(), key) != keys.end();
@@ -51,4 +51,4 @@ void rejectMiscasedKey(const Setting& setting, const KeyList& declared) {
     }
 }
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::config

@@ -8,7 +8,7 @@
 
 #include "bench_mpi/config.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::config {
 
 using KeyList = std::vector<std::string_view>;
 
@@ -41,4 +41,4 @@ std::string joinedList(const Words& words) {
     return text;
 }
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::config

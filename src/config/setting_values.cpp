@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
-namespace bench_mpi {
+namespace bench_mpi::config {
 
 std::string quotedSetting(const Setting& setting) {
     std::string value;
@@ -100,4 +100,4 @@ std::filesystem::path pathValue(const Setting& setting, const std::filesystem::p
     return path.is_absolute() ? path : (folder / path).lexically_normal();
 }
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::config

@@ -9,7 +9,7 @@
 
 #include "bench_mpi/config.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::config {
 
 // The whole value as a finite double in the classic locale ("1e-6", "+2.5"; not "nan", "1x").
 double numberValue(const Setting& setting);
@@ -46,4 +46,4 @@ bool valueStartsWith(const Setting& setting, std::string_view prefix);
 // message stays one printable line).
 std::string quotedSetting(const Setting& setting);
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::config

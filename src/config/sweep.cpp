@@ -9,7 +9,7 @@
 #include "cfg_text.hpp"
 #include "setting_values.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::config {
 namespace {
 
 constexpr std::string_view kOpening = "sweep(";
@@ -200,4 +200,4 @@ std::uint64_t combinationCount(const std::vector<Sweep>& sweeps) {
     return count;
 }
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::config

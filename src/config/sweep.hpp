@@ -9,7 +9,7 @@
 
 #include "bench_mpi/config.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::config {
 
 // A setting whose whole value is `sweep(a, b, c)` or `sweep(start .. end [step s])`.
 class Sweep {
@@ -59,4 +59,4 @@ std::uint64_t combinationCount(const std::vector<Sweep>& sweeps);
 inline constexpr std::string_view kSweepsAllowed =
     "sweep() is allowed in [problem] keys, parameter.NAME and planner parameters";
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::config

@@ -35,7 +35,7 @@ struct CopiedColumns {
 
 class DatabaseMerge {
   public:
-    DatabaseMerge(detail::StoreTables& tables, sqlite3* source, std::string sourceName)
+    DatabaseMerge(results::StoreTables& tables, sqlite3* source, std::string sourceName)
         : tables_(tables), source_(source), sourceName_(std::move(sourceName)) {}
 
     MergedDatabase run() {
@@ -63,7 +63,7 @@ class DatabaseMerge {
     CopiedColumns copiedColumns(const std::string& table, const std::set<std::string>& keys) {
         CopiedColumns columns;
         for (const auto& column : sqlite::tableColumns(source_, table)) {
-            if (keys.count(detail::columnKey(column.name))) continue;
+            if (keys.count(results::columnKey(column.name))) continue;
             columns.theirs.push_back(column.name);
             columns.ours.push_back(
                 tables_.findOrAddColumn(table, column.name, column.declaredType));
@@ -95,7 +95,7 @@ class DatabaseMerge {
     void copyExperiments(const CopiedColumns& columns) {
         sqlite::Statement select(
             source_, "SELECT id" + columns.theirList() + " FROM experiments ORDER BY id");
-        auto& insert = tables_.statement(detail::insertSql("INSERT", "experiments", columns.ours));
+        auto& insert = tables_.statement(results::insertSql("INSERT", "experiments", columns.ours));
         while (select.step()) {
             insert.restartUnbound();
             for (std::size_t i = 0; i < columns.ours.size(); ++i)
@@ -177,11 +177,12 @@ class DatabaseMerge {
         // database has no such row: nothing here could say which machine it was).
         int nodeColumn = -1;
         for (std::size_t i = 0; i < columns.theirs.size(); ++i)
-            if (detail::columnKey(columns.theirs[i]) == "node_id") nodeColumn = static_cast<int>(i);
+            if (results::columnKey(columns.theirs[i]) == "node_id")
+                nodeColumn = static_cast<int>(i);
 
         auto ours = columns.ours;
         ours.insert(ours.begin(), {"id", "experimentid", "plannerid"});
-        auto& insert = tables_.statement(detail::insertSql("INSERT", "runs", ours));
+        auto& insert = tables_.statement(results::insertSql("INSERT", "runs", ours));
         sqlite::Statement runs(source_, "SELECT id, experimentid, plannerid" + columns.theirList() +
                                             " FROM runs ORDER BY id");
         while (runs.step()) {
@@ -190,7 +191,7 @@ class DatabaseMerge {
             bindMapped(insert, 3, runs, 2, planners_, "plannerConfigs");
             for (int i = 0; i < static_cast<int>(columns.theirs.size()); ++i) {
                 if (i != nodeColumn) {
-                    detail::bindStored(insert, i + 4, runs, i + 3, detail::storedRunValue);
+                    results::bindStored(insert, i + 4, runs, i + 3, results::storedRunValue);
                 } else if (runs.columnType(i + 3) != SQLITE_NULL) {
                     const auto node = nodes_.find(runs.columnInt(i + 3));
                     if (node != nodes_.end()) insert.bind(i + 4, node->second);
@@ -212,13 +213,13 @@ class DatabaseMerge {
     void copyProgress(const CopiedColumns& columns) {
         auto ours = columns.ours;
         ours.insert(ours.begin(), "runid");
-        auto& insert = tables_.statement(detail::insertSql("INSERT", "progress", ours));
+        auto& insert = tables_.statement(results::insertSql("INSERT", "progress", ours));
         sqlite::Statement samples(
             source_, "SELECT runid" + columns.theirList() + " FROM progress ORDER BY rowid");
         while (samples.step()) {
             bindRunId(insert.restartUnbound(), 1, samples, 0);
             for (int i = 0; i < static_cast<int>(columns.theirs.size()); ++i)
-                detail::bindStored(insert, i + 2, samples, i + 1, detail::storedProgressValue);
+                results::bindStored(insert, i + 2, samples, i + 1, results::storedProgressValue);
             insert.run();
             ++merged_.progressRows;
         }
@@ -276,7 +277,7 @@ class DatabaseMerge {
         }
     }
 
-    detail::StoreTables& tables_;
+    results::StoreTables& tables_;
     sqlite3* source_;
     std::string sourceName_;
     std::map<std::int64_t, std::int64_t> experiments_, planners_, nodes_;  // their id -> ours
@@ -304,8 +305,8 @@ MergedDatabase mergeDatabase(ResultStore& store, const std::filesystem::path& ot
         throw;
     }
 
-    detail::StoreTables& tables = detail::StoreAccess::tables(store);
-    return detail::addInBulk(tables, [&] {
+    results::StoreTables& tables = results::StoreAccess::tables(store);
+    return results::addInBulk(tables, [&] {
         sqlite::execute(source, "BEGIN");  // one snapshot of the other, if it is written
         return DatabaseMerge(tables, source, std::filesystem::absolute(other).string()).run();
     });

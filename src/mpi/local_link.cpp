@@ -7,6 +7,8 @@
 
 namespace bench_mpi {
 
+using namespace mpi;  // the protocol
+
 struct LocalLink::Queues {
     std::mutex mutex;
     std::condition_variable arrived;

@@ -9,6 +9,8 @@
 #include "protocol.hpp"
 
 namespace bench_mpi {
+
+using namespace mpi;  // the protocol
 namespace {
 
 using Clock = std::chrono::steady_clock;

@@ -9,6 +9,8 @@
 
 namespace bench_mpi {
 
+using namespace mpi;  // the protocol
+
 bool launchedByMpi() {
     // mpirun (Open MPI), and srun or other PMIx/PMI launchers.
     for (const char* variable : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})

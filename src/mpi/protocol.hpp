@@ -9,7 +9,7 @@
 #include "bench_mpi/mpi.hpp"
 #include "bench_mpi/wire.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::mpi {
 
 // Bumped whenever a message's layout changes; a worker of another version is refused.
 constexpr std::uint32_t kProtocolVersion = 1;
@@ -61,4 +61,4 @@ struct Envelope {
     std::string payload;
 };
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::mpi

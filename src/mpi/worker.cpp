@@ -5,6 +5,8 @@
 #include "protocol.hpp"
 
 namespace bench_mpi {
+
+using namespace mpi;  // the protocol
 namespace {
 
 // A worker's state between messages: the job's executor once it has arrived, the tasks it

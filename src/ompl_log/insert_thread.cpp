@@ -1,6 +1,6 @@
 #include "insert_thread.hpp"
 
-namespace bench_mpi::detail {
+namespace bench_mpi::ompl_log {
 
 namespace {
 
@@ -61,4 +61,4 @@ void InsertThread::loop() {
     }
 }
 
-}  // namespace bench_mpi::detail
+}  // namespace bench_mpi::ompl_log

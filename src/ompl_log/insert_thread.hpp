@@ -11,7 +11,7 @@
 #include <mutex>
 #include <thread>
 
-namespace bench_mpi::detail {
+namespace bench_mpi::ompl_log {
 
 class InsertThread {
   public:
@@ -40,4 +40,4 @@ class InsertThread {
     std::thread thread_;  // last: started once the rest is there
 };
 
-}  // namespace bench_mpi::detail
+}  // namespace bench_mpi::ompl_log

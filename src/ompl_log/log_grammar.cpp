@@ -5,10 +5,10 @@
 #include "results/log_text.hpp"
 #include "results/property_column.hpp"
 
-namespace bench_mpi::detail {
+namespace bench_mpi::ompl_log {
 
 ExperimentProperty experimentProperty(std::string_view line) {
-    line = stripped(line);
+    line = results::stripped(line);
     const auto equals = line.find(line::propertyValue);
     if (equals == std::string_view::npos)
         throw std::invalid_argument("an experiment property is 'name TYPE = value', not '" +
@@ -28,7 +28,7 @@ ExperimentProperty experimentProperty(std::string_view line) {
     if (property.name.empty())
         throw std::invalid_argument("experiment property '" + std::string(line) +
                                     "' needs a name before its type");
-    if (!isColumnType(property.type))
+    if (!results::isColumnType(property.type))
         throw std::invalid_argument("experiment property '" + std::string(line) +
                                     "' has type word '" + property.type +
                                     "'; a type is one word of letters, digits and '_' that is "
@@ -41,4 +41,4 @@ std::string experimentPropertyLine(const std::string& column, const std::string&
     return column + " " + type + std::string(line::propertyValue) + value;
 }
 
-}  // namespace bench_mpi::detail
+}  // namespace bench_mpi::ompl_log

@@ -13,7 +13,7 @@
 
 #include "bench_mpi/results.hpp"
 
-namespace bench_mpi::detail {
+namespace bench_mpi::ompl_log {
 
 struct ExpectedWord {
     int index;
@@ -107,4 +107,4 @@ ExperimentProperty experimentProperty(std::string_view line);
 std::string experimentPropertyLine(const std::string& column, const std::string& type,
                                    const std::string& value);
 
-}  // namespace bench_mpi::detail
+}  // namespace bench_mpi::ompl_log

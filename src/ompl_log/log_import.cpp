@@ -27,13 +27,8 @@
 #include "results/schema.hpp"
 #include "results/store_access.hpp"
 
-namespace bench_mpi {
-
+namespace bench_mpi::ompl_log {
 namespace {
-
-using detail::LogLines;
-
-namespace line = detail::line;
 
 // The script's line[:-1] for a line it knows to end in a line break (the last may not).
 std::string_view withoutLineBreak(std::string_view text) {
@@ -53,7 +48,7 @@ bool startsWith(std::string_view text, std::string_view prefix) {
 }
 
 // What a message calls a line of the planner block `of` names, or of its progress.
-std::string shownOf(const detail::LogLine& expected, const std::string& of) {
+std::string shownOf(const LogLine& expected, const std::string& of) {
     return std::string(expected.shown) + of;
 }
 
@@ -64,15 +59,15 @@ constexpr std::size_t rowsPerPost = 256;
 // Rows read but not yet inserted: their values, prepared, with their texts copied out of the
 // lines they were read from.
 struct ValueBatch {
-    std::string text;                        // the Text values' texts, one after the other
-    std::vector<detail::BoundValue> values;  // a Text value's text is set by seal()
-    std::vector<std::size_t> textEnds;       // per Text value, where its text ends in `text`
+    std::string text;                         // the Text values' texts, one after the other
+    std::vector<results::BoundValue> values;  // a Text value's text is set by seal()
+    std::vector<std::size_t> textEnds;        // per Text value, where its text ends in `text`
     std::size_t rows = 0;
 
     bool empty() const { return rows == 0; }
-    void add(const detail::BoundValue& value) {
+    void add(const results::BoundValue& value) {
         values.push_back(value);
-        if (value.kind != detail::BoundValue::Kind::Text) return;
+        if (value.kind != results::BoundValue::Kind::Text) return;
         text.append(value.text);
         textEnds.push_back(text.size());
     }
@@ -80,7 +75,7 @@ struct ValueBatch {
     void seal() {
         std::size_t begin = 0, next = 0;
         for (auto& value : values) {
-            if (value.kind != detail::BoundValue::Kind::Text) continue;
+            if (value.kind != results::BoundValue::Kind::Text) continue;
             const std::size_t end = textEnds[next++];
             value.text = std::string_view(text).substr(begin, end - begin);
             begin = end;
@@ -90,7 +85,7 @@ struct ValueBatch {
 
 class LogImport {
   public:
-    LogImport(detail::StoreTables& tables, LogLines& lines) : tables_(tables), lines_(lines) {}
+    LogImport(results::StoreTables& tables, LogLines& lines) : tables_(tables), lines_(lines) {}
 
     ImportedLog read() {
         ExperimentRow preamble;  // the fields as the script computes them
@@ -125,10 +120,10 @@ class LogImport {
     // positions are the expected words (checked in order); else the line is put back. A line
     // too short for a position fails, as the script fails (IndexError).
     // `what` names the line and what else may stand there.
-    std::optional<std::vector<std::string_view>> optionalWords(const detail::LogLine& expected,
+    std::optional<std::vector<std::string_view>> optionalWords(const LogLine& expected,
                                                                const std::string& what) {
         const auto text = requiredLine(what);
-        detail::logWords(text, words_);
+        results::logWords(text, words_);
         const auto size = static_cast<int>(words_.size());
         for (const auto& [index, word] : expected) {
             const int position = index < 0 ? size + index : index;
@@ -142,7 +137,7 @@ class LogImport {
         return words_;
     }
 
-    std::vector<std::string_view> requiredWords(const detail::LogLine& expected) {
+    std::vector<std::string_view> requiredWords(const LogLine& expected) {
         const std::string what(expected.shown);
         auto words = optionalWords(expected, what);
         if (!words) {
@@ -156,13 +151,13 @@ class LogImport {
     // The first word of a line that starts with a count ("3 runs"), as int() reads it.
     std::int64_t countLine(const std::string& what) {
         const auto line = requiredLine(what);
-        detail::logWords(line, words_);
+        results::logWords(line, words_);
         if (words_.empty()) lines_.fail("expected " + what + ", found an empty line");
         return count(words_[0], what);
     }
 
     std::int64_t integer(std::string_view word, const std::string& what) {
-        const auto value = detail::pythonInt(word);
+        const auto value = results::pythonInt(word);
         if (!value) lines_.fail(what + " '" + std::string(word) + "' is not an integer");
         return *value;
     }
@@ -176,7 +171,7 @@ class LogImport {
     }
 
     double real(std::string_view word, const std::string& what) {
-        const auto value = detail::pythonFloat(word);
+        const auto value = results::pythonFloat(word);
         if (!value) lines_.fail(what + " '" + std::string(word) + "' is not a number");
         return *value;
     }
@@ -219,7 +214,7 @@ class LogImport {
         const auto started = requiredLine(dateShown);
         if (!startsWith(started, line::datePrefix))
             lines_.fail("expected " + dateShown + ", found '" + shown(started) + "'");
-        detail::logWords(started, words_);
+        results::logWords(started, words_);
         for (std::size_t i = 2; i < words_.size(); ++i)
             preamble.date += (i > 2 ? " " : "") + std::string(words_[i]);
     }
@@ -227,14 +222,14 @@ class LogImport {
     void addExperimentProperty(std::string_view line) {
         ExperimentProperty property;
         try {
-            property = detail::experimentProperty(line);
+            property = experimentProperty(line);
         } catch (const std::invalid_argument& error) {
             lines_.fail(error.what());
         }
-        const auto key = detail::columnKey(property.name);
+        const auto key = results::columnKey(property.name);
         if (key == "id") lines_.fail("an experiment property cannot be named id");
         // The script's INSERT names a fixed column twice, and SQLite keeps the first.
-        const auto& fixed = detail::experimentValueColumns();
+        const auto& fixed = results::experimentValueColumns();
         if (std::find(fixed.begin(), fixed.end(), key) != fixed.end()) return;
         const auto [spelling, isNew] = experimentPropertyKeys_.emplace(key, property.name);
         if (!isNew && spelling->second != property.name)
@@ -250,7 +245,7 @@ class LogImport {
             "'" + std::string(line::blockStart) + "' opening the setup block";
         const auto text = requiredLine(opening);
         if (!startsWith(text, line::blockStart)) {
-            detail::logWords(text, words_);
+            results::logWords(text, words_);
             if (words_.empty() || words_[0] != line::goal.expected[0].word)
                 lines_.fail("expected " + opening + " (or " + std::string(line::goal.shown) +
                             "), found '" + shown(text) + "'");
@@ -283,7 +278,7 @@ class LogImport {
         if (!words) return;
         const auto enums = count((*words)[0], "enum types");
         for (std::int64_t i = 0; i < enums; ++i) {
-            detail::splitFields(
+            results::splitFields(
                 withoutLineBreak(requiredLine("enum line " + std::to_string(i + 1))),
                 line::enumSeparator, fields_);
             tables().addEnum(std::string(fields_[0]),
@@ -298,12 +293,12 @@ class LogImport {
     }
 
     // Property lines "<name words> <TYPE>": the words joined by single spaces.
-    detail::PropertyList readProperties(detail::PropertyList properties, std::int64_t count,
-                                        const std::string& what) {
+    results::PropertyList readProperties(results::PropertyList properties, std::int64_t count,
+                                         const std::string& what) {
         for (std::int64_t i = 0; i < count; ++i) {
             const auto line =
                 requiredLine(what + " " + std::to_string(i + 1) + " of " + std::to_string(count));
-            detail::logWords(line, words_);
+            results::logWords(line, words_);
             std::string name;
             for (const auto word : words_) name += (name.empty() ? "" : " ") + std::string(word);
             try {
@@ -323,7 +318,7 @@ class LogImport {
         const auto of = " of planner " + name;
         const auto plannerId = tables().findOrAddPlannerConfig(name, readCommonProperties(of));
         const auto runProperties =
-            readProperties(detail::PropertyList::forRuns(),
+            readProperties(results::PropertyList::forRuns(),
                            countLine(shownOf(line::runProperties, of)), "run property");
         const auto runs = countLine(shownOf(line::runs, of));
         const auto firstRunId = readRuns(experimentId, plannerId, runProperties, runs, of);
@@ -344,12 +339,12 @@ class LogImport {
 
     // The block's run lines; returns the runs.id of the first (0 if there is none).
     std::int64_t readRuns(std::int64_t experimentId, std::int64_t plannerId,
-                          const detail::PropertyList& properties, std::int64_t runs,
+                          const results::PropertyList& properties, std::int64_t runs,
                           const std::string& of) {
         // The inserts run on inserts_'s thread, which may still hold these when a bad line
         // ends the import.
         const auto runRows =
-            std::make_shared<detail::RunRows>(tables(), experimentId, plannerId, properties);
+            std::make_shared<results::RunRows>(tables(), experimentId, plannerId, properties);
         // Runs inserted one after another in one transaction get consecutive ids
         // (AUTOINCREMENT): run j of the block is firstRunId + j.
         const auto firstRunId = std::make_shared<std::int64_t>(0);
@@ -369,7 +364,7 @@ class LogImport {
             if (!lines_.next(text))
                 lines_.fail("the log ends where it should have run " + std::to_string(run + 1) +
                             " of " + std::to_string(runs) + of);
-            detail::splitFields(text, line::runValueEnd, fields_);
+            results::splitFields(text, line::runValueEnd, fields_);
             fields_.pop_back();
             if (fields_.size() != properties.size())
                 lines_.fail("run " + std::to_string(run + 1) + of + " has " +
@@ -390,26 +385,26 @@ class LogImport {
     void readPlannerEnd(std::int64_t experimentId, std::int64_t plannerId, const std::string& name,
                         std::int64_t firstRunId, std::int64_t runs) {
         const auto ending = "'" + std::string(line::plannerEnd) + "' ending planner " + name;
-        const auto end = detail::stripped(requiredLine(ending));
+        const auto end = results::stripped(requiredLine(ending));
         if (end == line::plannerEnd) return;
         const auto of = " of planner " + name;
-        detail::logWords(end, words_);
+        results::logWords(end, words_);
         if (words_.empty())
             lines_.fail("expected " + ending + " or its " +
                         std::string(line::progressProperties.shown) + ", found an empty line");
         const auto progressProperties =
-            readProperties(detail::PropertyList::forProgress(),
+            readProperties(results::PropertyList::forProgress(),
                            count(words_[0], "progress properties" + of), "progress property");
         readProgress(experimentId, plannerId, progressProperties, firstRunId, runs, of);
         requiredLine(ending);  // unchecked, as the script takes it
     }
 
     void readProgress(std::int64_t experimentId, std::int64_t plannerId,
-                      const detail::PropertyList& properties, std::int64_t firstRunId,
+                      const results::PropertyList& properties, std::int64_t firstRunId,
                       std::int64_t runs, const std::string& of) {
         const auto lines = countLine(std::string(line::runs.shown) + " of the progress" + of);
         const auto samples =
-            std::make_shared<detail::ProgressRows>(tables(), experimentId, plannerId, properties);
+            std::make_shared<results::ProgressRows>(tables(), experimentId, plannerId, properties);
         // Lines read but not yet posted: their values, and each line's run id and samples.
         ValueBatch batch;
         std::vector<std::pair<std::int64_t, std::size_t>> batchLines;
@@ -432,14 +427,14 @@ class LogImport {
             if (!lines_.next(text))
                 lines_.fail("the log ends where it should have progress line " +
                             std::to_string(line + 1) + " of " + std::to_string(lines) + of);
-            detail::splitFields(text, line::progressSampleEnd, samples_);
+            results::splitFields(text, line::progressSampleEnd, samples_);
             samples_.pop_back();
             // The script looks run j up only for a line with samples.
             if (!samples_.empty() && line >= runs)
                 lines_.fail("progress line " + std::to_string(line + 1) + of +
                             " has no run: the planner has " + std::to_string(runs) + " runs");
             for (const auto sample : samples_) {
-                detail::splitFields(sample, line::progressValueEnd, fields_);
+                results::splitFields(sample, line::progressValueEnd, fields_);
                 fields_.pop_back();
                 if (fields_.size() != properties.size())
                     lines_.fail("a progress sample" + of + " has " +
@@ -457,20 +452,20 @@ class LogImport {
     }
 
     // The store, once every insert posted has run: the reader's own use of the connection.
-    detail::StoreTables& tables() {
+    results::StoreTables& tables() {
         inserts_.idle();
         return tables_;
     }
 
-    detail::StoreTables& tables_;
+    results::StoreTables& tables_;
     LogLines& lines_;
     // By column name as the log spells it.
     std::map<std::string, ExperimentProperty> experimentProperties_;
     std::map<std::string, std::string> experimentPropertyKeys_;  // columnKey -> spelling
     // Reused for every line, so that reading allocates nothing per line.
     std::vector<std::string_view> words_, fields_, samples_;
-    std::string rewritten_;         // a value that must change, until ValueBatch::add copies it
-    detail::InsertThread inserts_;  // last: it stops first, before what its inserts use
+    std::string rewritten_;  // a value that must change, until ValueBatch::add copies it
+    InsertThread inserts_;   // last: it stops first, before what its inserts use
 };
 
 }  // namespace
@@ -495,11 +490,16 @@ class ForeignKeysOff {
 
 }  // namespace
 
+}  // namespace bench_mpi::ompl_log
+
+namespace bench_mpi {
+
 ImportedLog importLog(ResultStore& store, const std::filesystem::path& log) {
-    detail::LogLines lines(log);
-    detail::StoreTables& tables = detail::StoreAccess::tables(store);
+    using namespace ompl_log;
+    LogLines lines(log);
+    results::StoreTables& tables = results::StoreAccess::tables(store);
     const ForeignKeysOff foreignKeysOff(tables.db());
-    return detail::addInBulk(tables, [&] { return LogImport(tables, lines).read(); });
+    return results::addInBulk(tables, [&] { return LogImport(tables, lines).read(); });
 }
 
 }  // namespace bench_mpi

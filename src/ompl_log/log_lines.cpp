@@ -6,7 +6,7 @@
 
 #include "bench_mpi/ompl_log.hpp"
 
-namespace bench_mpi::detail {
+namespace bench_mpi::ompl_log {
 
 namespace {
 
@@ -131,4 +131,4 @@ void LogLines::fail(const std::string& what) const {
     throw LogError(file_.string() + ":" + std::to_string(lineNumber_) + ": " + what);
 }
 
-}  // namespace bench_mpi::detail
+}  // namespace bench_mpi::ompl_log

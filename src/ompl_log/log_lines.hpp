@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-namespace bench_mpi::detail {
+namespace bench_mpi::ompl_log {
 
 class LogLines {
   public:
@@ -48,4 +48,4 @@ class LogLines {
     std::size_t lineNumber_ = 0;
 };
 
-}  // namespace bench_mpi::detail
+}  // namespace bench_mpi::ompl_log

@@ -22,11 +22,8 @@
 #include "results/store_access.hpp"
 #include "results/stored_values.hpp"
 
-namespace bench_mpi {
-
+namespace bench_mpi::ompl_log {
 namespace {
-
-namespace line = detail::line;
 
 std::string shortestReal(double value) {
     char buffer[64];
@@ -150,7 +147,7 @@ class LogOutput {
 
     // A line of the log's grammar with its value.
     template <class Value>
-    void write(const detail::LogLine& line, const Value& value) {
+    void write(const LogLine& line, const Value& value) {
         *this << line.before << value << line.after << '\n';
     }
 
@@ -245,7 +242,7 @@ class LogOutput {
     // convert: only that thread uses it (no connection mutex on every bind and column call).
     sqlite::Database writerDatabase_ = sqlite::Database::inMemory();
     RealTexts writerRealTexts_;
-    detail::InsertThread writer_;  // last: stopped before what it uses goes
+    InsertThread writer_;  // last: stopped before what it uses goes
 };
 
 // One property column of a planner block: the name the header lists and the table column.
@@ -262,7 +259,7 @@ std::vector<LogColumn> plannerColumns(sqlite3* db, std::int64_t experimentId,
                                       const std::string& table) {
     std::map<std::string, sqlite::TableColumn> tableByKey;
     for (auto& column : sqlite::tableColumns(db, table))
-        tableByKey.emplace(detail::columnKey(column.name), column);
+        tableByKey.emplace(results::columnKey(column.name), column);
 
     sqlite::Statement names(db,
                             "SELECT name FROM bench_planner_properties WHERE experimentid = ? AND "
@@ -272,12 +269,12 @@ std::vector<LogColumn> plannerColumns(sqlite3* db, std::int64_t experimentId,
     while (names.step()) {
         const auto name = names.columnText(0);
         try {
-            const auto property = detail::propertyColumn(name);
-            const auto key = detail::columnKey(property.column);
+            const auto property = results::propertyColumn(name);
+            const auto key = results::columnKey(property.column);
             if (byKey.count(key)) continue;
             const auto& column = tableByKey.at(key);
             byKey.emplace(
-                key, LogColumn{detail::logPropertyName(property, column.name, column.declaredType),
+                key, LogColumn{results::logPropertyName(property, column.name, column.declaredType),
                                column.name});
         } catch (const std::exception&) {
             throw StoreError(std::string(sqlite3_db_filename(db, "main")) + ": property '" + name +
@@ -309,18 +306,17 @@ void writeHeader(LogOutput& out, const std::vector<LogColumn>& columns) {
 // the reader strips the line).
 void writeExperimentProperties(sqlite3* db, std::int64_t experimentId, LogOutput& out) {
     std::map<std::string, std::string> typeByName;
-    for (auto& column : detail::experimentPropertyColumns(db))
+    for (auto& column : results::experimentPropertyColumns(db))
         if (column.name.find_first_of(" -") == std::string::npos &&
-            detail::isColumnType(column.declaredType))
+            results::isColumnType(column.declaredType))
             typeByName.emplace(column.name, column.declaredType);
     std::vector<std::string> lines;
     for (const auto& [name, type] : typeByName) {
         sqlite::Statement value(
             db, "SELECT " + sqlite::quotedIdentifier(name) + " FROM experiments WHERE id = ?");
         value.bind(1, experimentId).step();
-        const auto valueText = detail::oneLineField(out.valueText(value, 0));
-        if (!valueText.empty())
-            lines.push_back(detail::experimentPropertyLine(name, type, valueText));
+        const auto valueText = results::oneLineField(out.valueText(value, 0));
+        if (!valueText.empty()) lines.push_back(experimentPropertyLine(name, type, valueText));
     }
     out.write(line::experimentProperties, lines.size());
     for (const auto& line : lines) out << line << '\n';
@@ -446,8 +442,13 @@ void writePlannerBlock(sqlite3* db, std::int64_t experimentId, const PlannerRuns
 
 }  // namespace
 
+}  // namespace bench_mpi::ompl_log
+
+namespace bench_mpi {
+
 void writeLog(const ResultStore& store, std::int64_t experimentId, std::ostream& stream) {
-    sqlite3* const db = detail::StoreAccess::db(store);
+    using namespace ompl_log;
+    sqlite3* const db = results::StoreAccess::db(store);
     const sqlite::ReadTransaction transaction(db);
     LogOutput out(db, stream);
     sqlite::Statement experiment(
@@ -483,7 +484,7 @@ void writeLog(const ResultStore& store, std::int64_t experimentId, std::ostream&
     // Runs in task order when bench_mpi recorded task ids, else in the order they arrived.
     std::string runOrder = "id";
     for (const auto& column : sqlite::tableColumns(db, "runs"))
-        if (detail::columnKey(column.name) == "task_id")
+        if (results::columnKey(column.name) == "task_id")
             runOrder = sqlite::quotedIdentifier(column.name) + ", id";
 
     // Every planner's count and id bounds in one pass over the runs.

@@ -12,7 +12,7 @@
 #include <ompl/control/planners/syclop/SyclopEST.h>
 #include <ompl/control/planners/syclop/SyclopRRT.h>
 
-namespace bench_mpi {
+namespace bench_mpi::planners {
 namespace {
 
 namespace ob = ompl::base;
@@ -93,4 +93,4 @@ void addControlPlanners(PlannerRegistry& registry) {
     registry.add(syclop<oc::SyclopEST>("syclopest", "SyclopEST"));
 }
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::planners

@@ -3,8 +3,8 @@
 
 #include "bench_mpi/planners.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::planners {
 
 void addControlPlanners(PlannerRegistry& registry);
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::planners

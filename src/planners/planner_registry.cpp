@@ -125,7 +125,7 @@ PlannerRegistry PlannerRegistry::builtin() {
     // OMPL's docs and OMPL.app's cubicles_opt.cfg say `aps`, which OMPL.app silently ignores.
     registry.add(geometric<og::AnytimePathShortening>("aps", "AnytimePathShortening"));
 
-    addControlPlanners(registry);
+    planners::addControlPlanners(registry);
     return registry;
 }
 

@@ -18,6 +18,8 @@
 
 namespace bench_mpi {
 
+using namespace problem;  // the module's internals
+
 namespace ob = ompl::base;
 namespace oc = ompl::control;
 

@@ -9,7 +9,7 @@
 #include <ompl/control/ODESolver.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 
-namespace bench_mpi {
+namespace bench_mpi::problem {
 
 namespace ob = ompl::base;
 namespace oc = ompl::control;
@@ -307,4 +307,4 @@ ob::ScopedState<> kinodynamicState(const KinodynamicSystem& system, const ob::St
     return state;
 }
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::problem

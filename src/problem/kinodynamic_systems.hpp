@@ -28,7 +28,7 @@
 
 #include "bench_mpi/config.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::problem {
 
 // One bounded coordinate of a velocity part or of the control vector.
 struct BoundedAxis {
@@ -85,4 +85,4 @@ ompl::base::ScopedState<> kinodynamicState(const KinodynamicSystem& system,
                                            const ompl::base::StateSpacePtr& space,
                                            const Pose& pose);
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::problem

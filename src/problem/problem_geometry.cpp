@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <limits>
 
-namespace bench_mpi {
+namespace bench_mpi::problem {
 
 Mesh loadMesh(const MeshFile& file) {
     try {
@@ -58,4 +58,4 @@ PositionBounds positionBounds(const ProblemSpec& problem, const Mesh* world) {
     return bounds;
 }
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::problem

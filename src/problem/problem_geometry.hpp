@@ -8,7 +8,7 @@
 #include "bench_mpi/config.hpp"
 #include "bench_mpi/geometry.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::problem {
 
 // Mesh::load, with a MeshError turned into a JobError at the mesh's cfg line.
 Mesh loadMesh(const MeshFile& file);
@@ -31,4 +31,4 @@ struct PositionBounds {
 // Bounds of the position part of the state space; `world` may be null.
 PositionBounds positionBounds(const ProblemSpec& problem, const Mesh* world);
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::problem

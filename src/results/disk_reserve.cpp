@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <string>
 
-namespace bench_mpi::detail {
+namespace bench_mpi::results {
 
 DiskReserve::DiskReserve(const std::filesystem::path& folder) {
     std::string name =
@@ -25,4 +25,4 @@ void DiskReserve::release() {
     descriptor_ = -1;
 }
 
-}  // namespace bench_mpi::detail
+}  // namespace bench_mpi::results

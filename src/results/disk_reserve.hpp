@@ -8,7 +8,7 @@
 
 #include <filesystem>
 
-namespace bench_mpi::detail {
+namespace bench_mpi::results {
 
 class DiskReserve {
   public:
@@ -25,4 +25,4 @@ class DiskReserve {
     int descriptor_ = -1;
 };
 
-}  // namespace bench_mpi::detail
+}  // namespace bench_mpi::results

@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <limits>
 
-namespace bench_mpi::detail {
+namespace bench_mpi::results {
 
 namespace {
 
@@ -139,4 +139,4 @@ std::optional<double> pythonFloat(std::string_view text) {
     return strtod_l(number.c_str(), nullptr, cLocale);
 }
 
-}  // namespace bench_mpi::detail
+}  // namespace bench_mpi::results

@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-namespace bench_mpi::detail {
+namespace bench_mpi::results {
 
 // The characters Python's str.split() (no argument) splits on, ASCII part; the reader splits
 // header lines and property names with it.
@@ -31,4 +31,4 @@ void splitFields(std::string_view text, std::string_view separator,
 std::optional<std::int64_t> pythonInt(std::string_view text);
 std::optional<double> pythonFloat(std::string_view text);
 
-}  // namespace bench_mpi::detail
+}  // namespace bench_mpi::results

@@ -7,7 +7,7 @@
 
 #include "log_text.hpp"
 
-namespace bench_mpi::detail {
+namespace bench_mpi::results {
 
 namespace {
 
@@ -80,4 +80,4 @@ void PropertyList::add(const std::string& propertyName) {
     columns_.push_back(std::move(property));
 }
 
-}  // namespace bench_mpi::detail
+}  // namespace bench_mpi::results

@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-namespace bench_mpi::detail {
+namespace bench_mpi::results {
 
 struct PropertyColumn {
     std::string column;                       // the words before the type, joined by '_'
@@ -58,4 +58,4 @@ class PropertyList {
     std::map<std::string, std::size_t> indexByKey_;
 };
 
-}  // namespace bench_mpi::detail
+}  // namespace bench_mpi::results

@@ -67,12 +67,12 @@ bool hasNoTables(sqlite3* db) {
 }  // namespace
 
 ResultStore::ResultStore(std::filesystem::path file, sqlite::Database database,
-                         std::unique_ptr<detail::WriterLock> lock)
+                         std::unique_ptr<results::WriterLock> lock)
     : file_(std::move(file)),
       lock_(std::move(lock)),
-      reserve_(std::make_unique<detail::DiskReserve>(file_.parent_path())),
+      reserve_(std::make_unique<results::DiskReserve>(file_.parent_path())),
       database_(std::move(database)),
-      tables_(std::make_unique<detail::StoreTables>(db())) {}
+      tables_(std::make_unique<results::StoreTables>(db())) {}
 
 ResultStore::ResultStore(ResultStore&&) noexcept = default;
 
@@ -90,7 +90,7 @@ ResultStore::~ResultStore() = default;
 ResultStore ResultStore::create(const std::filesystem::path& file,
                                 const std::function<void(ResultStore&)>& firstRows) {
     refuseExisting(file);
-    auto lock = std::make_unique<detail::WriterLock>(file);
+    auto lock = std::make_unique<results::WriterLock>(file);
     refuseExisting(file);  // another create() may have made it between our check and our lock
     // With the lock ours, an unfinished file is what a create() killed before its rename left.
     const std::filesystem::path unfinished = unfinishedFile(file);
@@ -103,7 +103,7 @@ ResultStore ResultStore::create(const std::filesystem::path& file,
                 nullptr);
             sqlite::execute(building.db(), "PRAGMA foreign_keys=ON");
             sqlite::Transaction transaction(building.db());
-            detail::createMissingTables(building.db());
+            results::createMissingTables(building.db());
             transaction.commit();
             if (firstRows) firstRows(building);
         }
@@ -126,7 +126,7 @@ ResultStore ResultStore::open(const std::filesystem::path& file) {
     if (!std::filesystem::is_regular_file(file, error))
         throw StoreError("database " + file.string() + " does not exist" +
                          (std::filesystem::exists(file, error) ? " (not a regular file)" : ""));
-    auto lock = std::make_unique<detail::WriterLock>(file);
+    auto lock = std::make_unique<results::WriterLock>(file);
     auto database = sqlite::Database::open(file, sqlite::Database::Access::ReadWrite);
     try {
         // The first read is where SQLite learns whether the file is a database at all.
@@ -140,7 +140,7 @@ ResultStore ResultStore::open(const std::filesystem::path& file) {
                              " is not one of OMPL's benchmark schema: it has no experiments table");
         setConnectionOptions(database.handle());
         sqlite::Transaction transaction(database.handle());
-        detail::createMissingTables(database.handle());
+        results::createMissingTables(database.handle());
         transaction.commit();
     } catch (const StoreError&) {
         if (database.lastErrorCode() == SQLITE_NOTADB)
@@ -151,9 +151,9 @@ ResultStore ResultStore::open(const std::filesystem::path& file) {
 }
 
 std::vector<StoredExperiment> ResultStore::experiments() const {
-    const auto propertyColumns = detail::experimentPropertyColumns(db());
+    const auto propertyColumns = results::experimentPropertyColumns(db());
     std::string columns = "id";
-    for (const auto& column : detail::experimentValueColumns()) columns += ", " + column;
+    for (const auto& column : results::experimentValueColumns()) columns += ", " + column;
     for (const auto& column : propertyColumns)
         columns += ", " + sqlite::quotedIdentifier(column.name);
     sqlite::Statement select(db(), "SELECT " + columns + " FROM experiments ORDER BY id");
@@ -196,13 +196,13 @@ std::vector<std::string> ResultStore::propertiesDifferingFrom(
     std::vector<std::string> differing;
     std::set<std::string> compared;  // column keys
     for (const auto& property : properties) {
-        compared.insert(detail::columnKey(property.name));
-        const auto value = detail::experimentPropertyField(property.value);
+        compared.insert(results::columnKey(property.name));
+        const auto value = results::experimentPropertyField(property.value);
         const std::string* column = tables_->findColumn("experiments", property.name);
         if (column ? !holds(*column, value) : value.has_value()) differing.push_back(property.name);
     }
-    for (const auto& column : detail::experimentPropertyColumns(db()))
-        if (!compared.count(detail::columnKey(column.name)) && !holds(column.name, std::nullopt))
+    for (const auto& column : results::experimentPropertyColumns(db()))
+        if (!compared.count(results::columnKey(column.name)) && !holds(column.name, std::nullopt))
             differing.push_back(column.name);
     return differing;
 }
@@ -247,7 +247,7 @@ std::int64_t ResultStore::addExperiment(const ExperimentRow& row) {
         // made only to import logs holds exactly the enums of its logs.
         tables_->addEnum("status", plannerStatusNames());
         tables_->addEnum("termination", terminationNames());
-        const auto id = tables_->insertExperiment(detail::storedExperiment(row));
+        const auto id = tables_->insertExperiment(results::storedExperiment(row));
         transaction.commit();
         return id;
     } catch (...) {
@@ -261,7 +261,7 @@ void ResultStore::updateExperiment(std::int64_t experimentId, const ExperimentRo
         "UPDATE experiments SET name = ?, totaltime = ?, timelimit = ?, memorylimit = ?, "
         "runcount = ?, version = ?, hostname = ?, cpuinfo = ?, date = ?, seed = ?, setup = ? "
         "WHERE id = ?");
-    detail::bindExperimentFields(update, detail::storedExperiment(row));
+    results::bindExperimentFields(update, results::storedExperiment(row));
     update.bind(12, experimentId).run();
     if (sqlite3_changes(db()) == 0)
         throw StoreError(file_.string() + ": no experiment with id " +
@@ -269,7 +269,7 @@ void ResultStore::updateExperiment(std::int64_t experimentId, const ExperimentRo
 }
 
 std::int64_t ResultStore::plannerConfigId(const PlannerRecord& planner) {
-    const PlannerRecord stored = detail::storedPlanner(planner);
+    const PlannerRecord stored = results::storedPlanner(planner);
     sqlite::Transaction transaction(db());
     const auto id = tables_->findOrAddPlannerConfig(stored.name, stored.settings());
     transaction.commit();
@@ -279,8 +279,8 @@ std::int64_t ResultStore::plannerConfigId(const PlannerRecord& planner) {
 std::int64_t ResultStore::addRun(std::int64_t experimentId, std::int64_t plannerId,
                                  const RunRecord& run) {
     // Every name is mapped before anything is written, so that a bad name stores nothing.
-    auto runProperties = detail::PropertyList::forRuns();
-    auto progressProperties = detail::PropertyList::forProgress();
+    auto runProperties = results::PropertyList::forRuns();
+    auto progressProperties = results::PropertyList::forProgress();
     try {
         for (const auto& entry : run.properties) runProperties.add(entry.first);
         for (const auto& name : run.progressNames) progressProperties.add(name);
@@ -298,16 +298,16 @@ std::int64_t ResultStore::addRun(std::int64_t experimentId, std::int64_t planner
         // Each value's text, where one must change (see storedRunValue); sized once, so that
         // the prepared values' views stay valid.
         std::vector<std::string> rewritten(run.properties.size());
-        std::vector<detail::BoundValue> values;
-        detail::RunRows runRows(*tables_, experimentId, plannerId, runProperties);
+        std::vector<results::BoundValue> values;
+        results::RunRows runRows(*tables_, experimentId, plannerId, runProperties);
         for (const auto& entry : run.properties)
             values.push_back(
                 runRows.prepare(values.size(), entry.second, rewritten[values.size()]));
         const auto runId = runRows.insert(1, values.data());
         if (!run.progressNames.empty()) {
             // The columns exist even before the first sample, as the log header will name them.
-            detail::ProgressRows progressRows(*tables_, experimentId, plannerId,
-                                              progressProperties);
+            results::ProgressRows progressRows(*tables_, experimentId, plannerId,
+                                               progressProperties);
             rewritten.assign(run.progress.size() * run.progressNames.size(), std::string());
             values.clear();
             for (const auto& sample : run.progress)
@@ -348,7 +348,7 @@ void ResultStore::addWorker(int rank, std::int64_t nodeId, long pid) {
 
 void ResultStore::rebuildViews() {
     sqlite::Transaction transaction(db());
-    detail::rebuildOmplViews(db());
+    results::rebuildOmplViews(db());
     transaction.commit();
 }
 

@@ -7,7 +7,7 @@
 
 #include "stored_values.hpp"
 
-namespace bench_mpi::detail {
+namespace bench_mpi::results {
 
 namespace {
 
@@ -167,4 +167,4 @@ void ProgressRows::insert(std::int64_t runId, std::size_t samples, const BoundVa
     insert_.insert(samples, {runId}, values);
 }
 
-}  // namespace bench_mpi::detail
+}  // namespace bench_mpi::results

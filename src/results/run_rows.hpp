@@ -14,7 +14,7 @@
 #include "store_tables.hpp"
 #include "stored_values.hpp"
 
-namespace bench_mpi::detail {
+namespace bench_mpi::results {
 
 // A value ready to be bound: NULL, an integer, or text.
 struct BoundValue {
@@ -109,4 +109,4 @@ class ProgressRows : public PropertyRows {
     void insert(std::int64_t runId, std::size_t samples, const BoundValue* values);
 };
 
-}  // namespace bench_mpi::detail
+}  // namespace bench_mpi::results

@@ -5,7 +5,7 @@
 #include "bench_mpi/sqlite.hpp"
 #include "property_column.hpp"
 
-namespace bench_mpi::detail {
+namespace bench_mpi::results {
 
 namespace {
 
@@ -129,4 +129,4 @@ std::vector<sqlite::TableColumn> experimentPropertyColumns(sqlite3* db) {
     return properties;
 }
 
-}  // namespace bench_mpi::detail
+}  // namespace bench_mpi::results

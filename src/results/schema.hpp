@@ -9,7 +9,7 @@
 
 #include "bench_mpi/sqlite.hpp"
 
-namespace bench_mpi::detail {
+namespace bench_mpi::results {
 
 // Creates the tables a database lacks: all of them in a new store, the bench_ tables in a
 // database the script made (it creates its own tables this way when it appends).
@@ -28,4 +28,4 @@ const std::vector<std::string>& experimentValueColumns();
 // logs), in table order.
 std::vector<sqlite::TableColumn> experimentPropertyColumns(sqlite3* db);
 
-}  // namespace bench_mpi::detail
+}  // namespace bench_mpi::results

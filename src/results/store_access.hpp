@@ -6,7 +6,7 @@
 #include "bench_mpi/results.hpp"
 #include "store_tables.hpp"
 
-namespace bench_mpi::detail {
+namespace bench_mpi::results {
 
 class StoreAccess {
   public:
@@ -14,4 +14,4 @@ class StoreAccess {
     static sqlite3* db(const ResultStore& store) { return store.database_.handle(); }
 };
 
-}  // namespace bench_mpi::detail
+}  // namespace bench_mpi::results

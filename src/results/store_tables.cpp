@@ -8,7 +8,7 @@
 #include "property_column.hpp"
 #include "schema.hpp"
 
-namespace bench_mpi::detail {
+namespace bench_mpi::results {
 
 sqlite::Statement& StoreTables::statement(const std::string& sql) {
     auto found = statements_.find(sql);
@@ -171,4 +171,4 @@ std::string insertSql(const std::string& verb, const std::string& table,
            placeholders + ")";
 }
 
-}  // namespace bench_mpi::detail
+}  // namespace bench_mpi::results

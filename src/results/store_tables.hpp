@@ -21,7 +21,7 @@
 #include "bench_mpi/sqlite.hpp"
 #include "schema.hpp"
 
-namespace bench_mpi::detail {
+namespace bench_mpi::results {
 
 class StoreTables {
   public:
@@ -109,4 +109,4 @@ void bindExperimentFields(sqlite::Statement& statement, const ExperimentRow& row
 std::string insertSql(const std::string& verb, const std::string& table,
                       const std::vector<std::string>& columns);
 
-}  // namespace bench_mpi::detail
+}  // namespace bench_mpi::results

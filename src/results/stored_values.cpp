@@ -6,7 +6,7 @@
 
 #include "log_text.hpp"
 
-namespace bench_mpi::detail {
+namespace bench_mpi::results {
 
 namespace {
 
@@ -127,4 +127,4 @@ void bindStored(sqlite::Statement& insert, int index, const sqlite::Statement& r
     insert.bind(index, stored ? std::optional<std::string>(*stored) : std::nullopt);
 }
 
-}  // namespace bench_mpi::detail
+}  // namespace bench_mpi::results

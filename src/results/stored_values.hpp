@@ -13,7 +13,7 @@
 #include "bench_mpi/results.hpp"
 #include "bench_mpi/sqlite.hpp"
 
-namespace bench_mpi::detail {
+namespace bench_mpi::results {
 
 // A run value as stored: std::nullopt for what the reader turns into NULL ("", "nan", "inf").
 // Run values are separated by "; ", so a ';' before a space becomes ','; line breaks become
@@ -62,4 +62,4 @@ using StoredText = std::optional<std::string_view> (*)(std::string_view value,
 void bindStored(sqlite::Statement& insert, int index, const sqlite::Statement& row, int column,
                 StoredText rule);
 
-}  // namespace bench_mpi::detail
+}  // namespace bench_mpi::results

@@ -11,7 +11,7 @@
 
 #include "bench_mpi/results.hpp"
 
-namespace bench_mpi::detail {
+namespace bench_mpi::results {
 
 namespace {
 
@@ -86,4 +86,4 @@ WriterLock::~WriterLock() {
     close(descriptor_);
 }
 
-}  // namespace bench_mpi::detail
+}  // namespace bench_mpi::results

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <string>
 
-namespace bench_mpi::detail {
+namespace bench_mpi::results {
 
 class WriterLock {
   public:
@@ -25,4 +25,4 @@ class WriterLock {
     long ownerPid_ = 0;  // a forked child that inherits the lock must not remove it
 };
 
-}  // namespace bench_mpi::detail
+}  // namespace bench_mpi::results

@@ -30,18 +30,19 @@ class FirstBatchWorker : public bench_mpi::Transport {
   public:
     int rank() const override { return 0; }
     int workerCount() const override { return 1; }
-    void send(int, bench_mpi::MessageKind kind, std::string) override {
-        if (kind == bench_mpi::MessageKind::Tasks && !firstTask) firstTask = Clock::now();
+    void send(int, bench_mpi::mpi::MessageKind kind, std::string) override {
+        if (kind == bench_mpi::mpi::MessageKind::Tasks && !firstTask) firstTask = Clock::now();
     }
-    std::optional<bench_mpi::Envelope> receive(std::chrono::milliseconds) override {
+    std::optional<bench_mpi::mpi::Envelope> receive(std::chrono::milliseconds) override {
         if (!helloSent) {
             helloSent = true;
-            return bench_mpi::Envelope{1, bench_mpi::MessageKind::Hello,
-                                       bench_mpi::encode(bench_mpi::WorkerHello{})};
+            return bench_mpi::mpi::Envelope{1, bench_mpi::mpi::MessageKind::Hello,
+                                            bench_mpi::encode(bench_mpi::mpi::WorkerHello{})};
         }
         if (!firstTask) return std::nullopt;
-        return bench_mpi::Envelope{1, bench_mpi::MessageKind::Failure,
-                                   bench_mpi::encode(bench_mpi::WorkerFailure{"measured"})};
+        return bench_mpi::mpi::Envelope{
+            1, bench_mpi::mpi::MessageKind::Failure,
+            bench_mpi::encode(bench_mpi::mpi::WorkerFailure{"measured"})};
     }
     std::optional<Clock::time_point> firstTask;
 

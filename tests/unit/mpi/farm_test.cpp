@@ -7,7 +7,7 @@
 #include "bench_mpi/mpi.hpp"
 #include "protocol.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::mpi {
 namespace {
 
 using std::chrono::milliseconds;
@@ -285,4 +285,4 @@ TEST(Farm, AHelloThatCannotBeReadFailsItsWorker) {
 }
 
 }  // namespace
-}  // namespace bench_mpi
+}  // namespace bench_mpi::mpi
