@@ -11,6 +11,8 @@ endif()
 
 option(BENCH_MPI_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(BENCH_MPI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(BENCH_MPI_ODR_CHECK
+       "Build bench_mpi_odr_check: a name two modules define differently fails the build (CI)" OFF)
 option(BUILD_TESTING "Build the tests" ON)
 include(GNUInstallDirs)
 

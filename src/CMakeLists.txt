@@ -10,6 +10,11 @@ function(bench_mpi_module name)
     target_include_directories(bench_mpi_${name} PUBLIC
         ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/generated)
     target_link_libraries(bench_mpi_${name} PUBLIC ${M_DEPENDS} PRIVATE bench_mpi_warnings)
+    if(BENCH_MPI_ODR_CHECK)
+        # Fat objects: everything links their machine code as without the option, but
+        # bench_mpi_odr_check, which links their GIMPLE (src/apps).
+        target_compile_options(bench_mpi_${name} PRIVATE -flto=auto -ffat-lto-objects)
+    endif()
 endfunction()
 
 # Bottom to top: each module depends only on modules listed before it.

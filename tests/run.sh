@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite, from a fresh Debian 12 machine: installs what is needed, builds with
-# warnings as errors and runs every test (unit, integration, MPI, format), then builds with
+# warnings as errors and the check that no two modules define one name (bench_mpi_odr_check,
+# docs/code.md), runs every test (unit, integration, MPI, format), then builds with
 # AddressSanitizer + UndefinedBehaviorSanitizer and runs the unit tests again.
 #   bash tests/run.sh
 set -euo pipefail
@@ -8,7 +9,7 @@ cd "$(dirname "$0")/.."
 bash cluster/install-debian-deps.sh
 
 parallel=$(nproc)
-cmake -S . -B build/test -DBENCH_MPI_WERROR=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
+cmake -S . -B build/test -DBENCH_MPI_WERROR=ON -DBENCH_MPI_ODR_CHECK=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
 cmake --build build/test -j"$parallel"
 (cd build/test && ctest --output-on-failure -j"$parallel")
 
