@@ -111,7 +111,7 @@ if(TARGET sandbox_test)
     add_dependencies(sandbox_test bench_mpi_fault_planners bench_mpi)
 endif()
 
-# No module includes one above it (DESIGN.md's order).
+# No module includes one above it (docs/code.md's order).
 add_test(NAME module_order
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/module_order.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(module_order PROPERTIES LABELS unit)

@@ -1,7 +1,7 @@
 #!/bin/bash
 # No module includes one above it: each module's header (include/bench_mpi/<module>.hpp) and
 # code (src/<module>/) include only the bench_mpi headers of the modules listed for it here.
-# The lists follow DESIGN.md's order, bottom to top (results beside mpi; the recorder joins
+# The lists follow docs/code.md's module table, bottom to top (results beside mpi; the recorder joins
 # the two), and hold only what each module uses: the farm needs no sandbox, say. A new module
 # (or a new use) is added here.
 #

@@ -1,5 +1,5 @@
 #pragma once
-// Meshes and collision queries, with OMPL.app 1.5.2's conventions (spec section 8): assimp
+// Meshes and collision queries, with OMPL.app 1.5.2's conventions (docs/geometry.md): assimp
 // reads the file with OMPL.app's post-processing flags and applies node transforms and the
 // COLLADA up-axis and unit conversion; FCL checks the robot's triangles against the world's.
 // No OMPL here: poses are plain rigid transforms.

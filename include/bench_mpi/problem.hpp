@@ -1,10 +1,11 @@
 #pragma once
 // An experiment's planning problem in OMPL terms, built from its ProblemSpec exactly as
-// OMPL.app 1.5.2 builds it (spec sections 4, 8 and 9): state space and bounds (given, or
-// inferred from the world and enlarged to hold start and goal), the mesh validity checker,
-// start, goal, threshold and objective. A `control =` problem gets a control::SpaceInformation:
-// the system's state and control spaces, its dynamics integrated by OMPL's ODE solver, and its
-// propagation step and control durations. Built once per experiment and reused for every run.
+// OMPL.app 1.5.2 builds it (docs/cfg-format.md, geometry.md, kinodynamic.md): state space and
+// bounds (given, or inferred from the world and enlarged to hold start and goal), the mesh validity
+// checker, start, goal, threshold and objective. A `control =` problem gets a
+// control::SpaceInformation: the system's state and control spaces, its dynamics integrated by
+// OMPL's ODE solver, and its propagation step and control durations. Built once per experiment and
+// reused for every run.
 
 #include <filesystem>
 #include <memory>
@@ -100,8 +101,8 @@ ProblemCheck checkProblem(Problem& problem);
 // and printAsMatrix styles both) and checks every state and every motion between consecutive
 // states with the problem's validity checker and motion validator. Yaw is wrapped into
 // [-pi, pi) and quaternions are renormalised, as readers of these files must.
-// A control problem reads the control path format (spec 10.1: the full state, the control and
-// its duration on each line; the first line is the start with zero controls and duration). A
+// A control problem reads the control path format (docs/path-files.md: the full state, the control
+// and its duration on each line; the first line is the start with zero controls and duration). A
 // motion is valid when its control is within the control bounds and propagating it from the
 // previous line's state, step by step as planners do, keeps every step valid and ends within
 // kControlPathTolerance × the space's maximum extent of the line's state. The files hold 6

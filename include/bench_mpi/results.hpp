@@ -1,7 +1,7 @@
 #pragma once
 // The live result database: the store a job writes as its runs arrive, and reads back when it
 // resumes. The database has exactly the tables and views ompl_benchmark_statistics 1.5.2
-// creates (spec section 2); bench_mpi's additions only add (tables prefixed bench_, extra run
+// creates (docs/schema.md); bench_mpi's additions only add (tables prefixed bench_, extra run
 // properties). Every run is committed the moment it is stored. SQL identifiers are always
 // quoted: property names come from planners. OMPL logs written from a store and read into one
 // are ompl_log.hpp; another database added to one is merge.hpp.
@@ -46,7 +46,7 @@ struct ExperimentProperty {
     std::optional<std::string> value;
 };
 
-// One experiments row (spec section 2.2): its fixed columns in table order, then its
+// One experiments row (docs/schema.md#tables): its fixed columns in table order, then its
 // properties.
 struct ExperimentRow {
     std::string name;

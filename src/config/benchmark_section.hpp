@@ -1,6 +1,6 @@
 #pragma once
-// [benchmark] (spec 4.3): limits and counts per experiment, plus the job-level keys `seed`,
-// `output` and `plugin`.
+// [benchmark] (docs/cfg-format.md#benchmark): limits and counts per experiment, plus the job-level
+// keys `seed`, `output` and `plugin`.
 
 #include <filesystem>
 #include <vector>

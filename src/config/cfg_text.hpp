@@ -1,5 +1,6 @@
 #pragma once
-// The lexical layer of a cfg file (Boost.Program_options' config-file syntax, spec 4.1):
+// The lexical layer of a cfg file (Boost.Program_options' config-file syntax,
+// docs/cfg-format.md#syntax):
 // `[section]` lines and `key = value` lines, with comments and blank lines removed.
 
 #include <string>

@@ -1,6 +1,6 @@
 #pragma once
-// [planner] (spec 4.4, 4.5): planner instances, their parameters and their own context, and
-// the instances their parameter sweeps expand into.
+// [planner] (docs/cfg-format.md#planner): planner instances, their parameters and their own
+// context, and the instances their parameter sweeps expand into.
 
 #include <cstdint>
 #include <optional>

@@ -1,6 +1,7 @@
 #pragma once
-// [problem] (spec 4.2): the robot, world, start, goal, bounds, objective and state space of
-// one experiment, plus the "context" keys OMPL.app passes on to the SpaceInformation.
+// [problem] (docs/cfg-format.md#problem): the robot, world, start, goal, bounds, objective and
+// state space of one experiment, plus the "context" keys OMPL.app passes on to the
+// SpaceInformation.
 
 #include <filesystem>
 #include <string>

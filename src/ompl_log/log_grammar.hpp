@@ -1,6 +1,6 @@
 #pragma once
-// The lines of an OMPL 1.5.2 log (spec 1.2), described once for the writer and the reader. The
-// writer writes a line as `before`, its value, `after`; the reader recognises it as
+// The lines of an OMPL 1.5.2 log (docs/log-format.md), described once for the writer and the
+// reader. The writer writes a line as `before`, its value, `after`; the reader recognises it as
 // ompl_benchmark_statistics does, by the words the script checks at fixed positions
 // (readLogValue: a negative position counts from the end), and names it in its messages as
 // `shown`. Lines with no expected words are read by position alone (the script takes the first

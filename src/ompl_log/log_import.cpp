@@ -1,6 +1,6 @@
 // importLog: an OMPL log read line by line as readBenchmarkLog() of
-// ompl_benchmark_statistics 1.5.2 reads it (spec 1.2-1.7), quirks included: optional lines that
-// are put back when their words do not match, the experiment name and hostname as the last
+// ompl_benchmark_statistics 1.5.2 reads it (docs/log-format.md), quirks included: optional lines
+// that are put back when their words do not match, the experiment name and hostname as the last
 // word of their lines, settings texts with their line breaks, run values split on "; " and the
 // last piece dropped, '' / nan / inf as NULL, progress line j attached to run j of its planner
 // block, the '.' after a progress section taken unchecked, everything after the announced

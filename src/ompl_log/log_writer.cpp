@@ -1,4 +1,4 @@
-// writeLog: one experiment as an OMPL 1.5.2 log (spec 1.2), written so that
+// writeLog: one experiment as an OMPL 1.5.2 log (docs/log-format.md), written so that
 // ompl_benchmark_statistics reads back exactly the rows of this database.
 
 #include <sqlite3.h>

@@ -244,7 +244,8 @@ void checkGeometricColumns(ProblemKind kind, const PathLine& line, const SourceL
                            (kind == ProblemKind::SE2 ? "3 (x y yaw)" : "7 (x y z qx qy qz qw)"));
 }
 
-// One line of a control path (spec 10.1): the state, then what led to it from the line before.
+// One line of a control path (docs/path-files.md): the state, then what led to it from the line
+// before.
 struct ControlLine {
     int line = 0;
     ob::ScopedState<> state;

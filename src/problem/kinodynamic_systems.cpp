@@ -22,7 +22,7 @@ constexpr double kPi = M_PI;
 constexpr double kThirtyDegrees = kPi * 30. / 180.;
 constexpr double kTwoDegrees = kPi * 2. / 180.;
 
-// The right-hand sides exactly as OMPL.app 1.5.2 codes them (spec 9.2-9.5), its constants
+// The right-hand sides exactly as OMPL.app 1.5.2 codes them (docs/kinodynamic.md), its constants
 // (car length 1, car mass 1, quadrotor mass 1 and damping 1) written out.
 
 void kinematicCarDynamics(const std::vector<double>& q, const double* u,
@@ -198,7 +198,7 @@ ob::StateSpacePtr makeStateSpace(const KinodynamicSystem& system,
     return space;
 }
 
-// The post-propagation rules of spec 9.2-9.5.
+// What each system does after a propagation step (docs/kinodynamic.md#the-systems).
 void afterStep(const KinodynamicSystem& system, const ob::StateSpace& space, ob::State* result) {
     ob::State* pose = poseOf(system, result);
     const ob::StateSpace& poseSpace =

@@ -1,5 +1,5 @@
 #pragma once
-// OMPL.app 1.5.2's four kinodynamic systems (`control =`, spec section 9), as its
+// OMPL.app 1.5.2's four kinodynamic systems (`control =`, docs/kinodynamic.md), as its
 // KinematicCarPlanning, DynamicCarPlanning, BlimpPlanning and QuadrotorPlanning build them.
 // Internal to the problem module.
 //

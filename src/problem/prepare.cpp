@@ -1,6 +1,6 @@
 // Problem::prepare: a planner instance's context applied as OMPL.app's planner-switch event
-// applies it (spec 4.5), on top of restored defaults, and strictly: a key or value OMPL.app
-// would ignore with a warning is an error here.
+// applies it (docs/cfg-format.md#context-keys), on top of restored defaults, and strictly: a key or
+// value OMPL.app would ignore with a warning is an error here.
 
 #include <charconv>
 #include <cmath>

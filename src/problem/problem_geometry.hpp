@@ -1,6 +1,6 @@
 #pragma once
 // Steps of building a Problem that `check` reports on too: loading a spec's meshes, and
-// OMPL.app's rules for the robot's reference point and the position bounds (spec 8.2, 8.4).
+// OMPL.app's rules for the robot's reference point and the position bounds (docs/geometry.md).
 // Internal to the problem module.
 
 #include <ompl/base/spaces/RealVectorBounds.h>

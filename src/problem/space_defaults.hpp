@@ -9,7 +9,7 @@
 namespace bench_mpi {
 
 namespace problem {
-// A control problem's propagation settings (spec 9.1).
+// A control problem's propagation settings (docs/kinodynamic.md).
 struct ControlDefaults {
     double propagationStepSize;
     unsigned minControlDuration, maxControlDuration;

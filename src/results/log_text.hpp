@@ -1,7 +1,7 @@
 #pragma once
-// Python's text rules as ompl_benchmark_statistics 1.5.2 applies them to the log's lines (spec
-// 1.2, 1.7): whitespace, words, strip, split, int() and float(). The log reader reads with them;
-// the store maps property names and stores values with them (stored_values.hpp).
+// Python's text rules as ompl_benchmark_statistics 1.5.2 applies them to the log's lines
+// (docs/log-format.md): whitespace, words, strip, split, int() and float(). The log reader reads
+// with them; the store maps property names and stores values with them (stored_values.hpp).
 
 #include <cstdint>
 #include <optional>

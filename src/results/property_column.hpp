@@ -1,5 +1,6 @@
 #pragma once
-// How ompl_benchmark_statistics turns a property name into a column (spec 1.5): the run or
+// How ompl_benchmark_statistics turns a property name into a column
+// (docs/log-format.md#property-types-and-columns): the run or
 // progress property "simplified solution length REAL" is column simplified_solution_length of
 // type REAL; the experiment property "num obstacles INTEGER = 10" is column numobstacles.
 

@@ -1,5 +1,5 @@
 #pragma once
-// The tables and views of ompl_benchmark_statistics 1.5.2 (spec 2.2, 2.7), in its own SQL text
+// The tables and views of ompl_benchmark_statistics 1.5.2 (docs/schema.md), in its own SQL text
 // so that sqlite_master reads the same, plus bench_mpi's additive tables.
 
 #include <sqlite3.h>

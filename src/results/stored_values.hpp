@@ -1,9 +1,9 @@
 #pragma once
 // The one place where a value becomes a stored value, whatever its way in: a run a worker sent
 // (ResultStore), a log's line (ompl_log) or another database's row (merge). The rules are what
-// ompl_benchmark_statistics makes of a log's text (spec 1.2, 1.7), applied when a value is
-// stored, so that the database already holds what a log written from it reads back as: the
-// log never has to alter a value, and a store, its log and the script's database agree.
+// ompl_benchmark_statistics makes of a log's text (docs/log-format.md#values), applied when a value
+// is stored, so that the database already holds what a log written from it reads back as: the log
+// never has to alter a value, and a store, its log and the script's database agree.
 
 #include <optional>
 #include <string>
@@ -40,10 +40,10 @@ std::string dateField(const std::string& text);
 // and non-empty text ends with a newline (else "|>>>" would not start a line).
 std::string blockField(const std::string& text);
 
-// An experiment property's value as the reader reads back its "name TYPE = value" line (spec
-// 1.2, 1.7): line breaks become spaces; the reader strips the line and ends the value before a
-// " = " in it, so the value ends there, without trailing whitespace; nullopt (NULL) for a value
-// that leaves nothing, which the log cannot carry.
+// An experiment property's value as the reader reads back its "name TYPE = value" line
+// (docs/log-format.md#experiment-properties): line breaks become spaces; the reader strips the line
+// and ends the value before a " = " in it, so the value ends there, without trailing whitespace;
+// nullopt (NULL) for a value that leaves nothing, which the log cannot carry.
 std::optional<std::string> experimentPropertyField(const std::optional<std::string>& value);
 
 // The experiments row as the store keeps it: each field as the log's reader reads it back (a

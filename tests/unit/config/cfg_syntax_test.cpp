@@ -1,4 +1,4 @@
-// The file syntax (spec 4.1), errors' form, and reading job files.
+// The file syntax (docs/cfg-format.md#syntax), errors' form, and reading job files.
 
 #include <gtest/gtest.h>
 

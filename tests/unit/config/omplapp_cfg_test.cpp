@@ -1,4 +1,4 @@
-// OMPL.app's own benchmark configs, and the annotated example of spec section 4.10.
+// OMPL.app's own benchmark configs, and the annotated example of docs/cfg-format.md.
 
 #include <gtest/gtest.h>
 

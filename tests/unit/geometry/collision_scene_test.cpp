@@ -1,4 +1,4 @@
-// Collision and clearance queries between a shifted robot and a fixed world (spec 8.2, 8.6).
+// Collision and clearance queries between a shifted robot and a fixed world (docs/geometry.md).
 
 #include <cmath>
 #include <thread>

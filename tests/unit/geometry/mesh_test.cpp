@@ -1,4 +1,4 @@
-// Mesh loading: OMPL.app's vertex lists and robot reference points (spec 8.1-8.3), the common
+// Mesh loading: OMPL.app's vertex lists and robot reference points (docs/geometry.md), the common
 // file formats, and the errors a user sees.
 
 #include <gtest/gtest.h>

@@ -1,4 +1,5 @@
-// checkPath on OMPL.app's shipped solution paths (spec 10.3) and on broken or malformed files.
+// checkPath on OMPL.app's shipped solution paths (docs/path-files.md) and on broken or malformed
+// files.
 
 #include <fstream>
 #include <iostream>
@@ -31,7 +32,7 @@ std::string joined(const std::vector<std::string>& lines) {
 class ShippedPathTest : public testing::TestWithParam<const char*> {};
 
 // Every state and motion of the shipped paths is valid under OMPL.app's conventions; a wrong
-// robot reference point or frame breaks some of them (spec 8.2).
+// robot reference point or frame breaks some of them (docs/geometry.md).
 TEST_P(ShippedPathTest, IsValid) {
     BENCH_MPI_REQUIRE_OMPLAPP(problems);
     const std::filesystem::path cfg = problems / (std::string(GetParam()) + ".cfg");
@@ -93,7 +94,7 @@ TEST(CheckPathTest, StateMovedIntoAWallIsReported) {
     test::ScratchDir dir;
     std::vector<std::string> lines = linesOf(problems / "2D/Maze_planar.path");
     ASSERT_GT(lines.size(), 20u);
-    lines[11] = "10 -0.15 0";  // in a wall (spec 8.3); file line 12
+    lines[11] = "10 -0.15 0";  // in a wall; file line 12
     const auto file = dir.write("broken.path", joined(lines));
     Problem problem(omplappExperiment(problems / "2D/Maze_planar.cfg"));
     const PathCheck check = checkPath(problem, file);

@@ -1,5 +1,5 @@
-// checkPath on control paths (spec 10.1): the file format OMPL's PathControl::printAsMatrix
-// writes, re-propagated control by control.
+// checkPath on control paths (docs/path-files.md): the file format OMPL's
+// PathControl::printAsMatrix writes, re-propagated control by control.
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
-// Kinodynamic problems (control =) built as OMPL.app 1.5.2 builds them: spec 9's state and
-// control spaces, its propagation numbers and quirks, and 9.7's derived settings.
+// Kinodynamic problems (control =) built as OMPL.app 1.5.2 builds them (docs/kinodynamic.md):
+// state and control spaces, propagation numbers and quirks, and the settings OMPL.app derives.
 
 #include <cmath>
 
@@ -121,7 +121,7 @@ TEST(KinodynamicProblem, StartAndGoalAreFullStatesAtRest) {
                   (std::vector<double>{5, 0, 0.5, 0, 0}));
     }
 
-    // The blimp keeps only the turn about z: spec 9.4's goal (axis z, angle 1), then a tilted
+    // The blimp keeps only the turn about z: a goal of axis z, angle 1, then a tilted
     // axis whose x part is dropped.
     ExperimentSpec blimp = freeSpaceExperiment(dir, ControlSystem::Blimp);
     blimp.problem.goal.theta = 1;
@@ -154,8 +154,8 @@ TEST(KinodynamicProblem, StartAndGoalAreFullStatesAtRest) {
     for (std::size_t i = 7; i < 13; ++i) EXPECT_EQ(start[i], 0) << i;
 }
 
-// Classic RK4 with steps of 0.01, the remainder of `duration` dropped (spec 9.1), for the
-// kinematic car's ODE: an independent check of what propagation integrates.
+// Classic RK4 with steps of 0.01, the remainder of `duration` dropped (docs/kinodynamic.md), for
+// the kinematic car's ODE: an independent check of what propagation integrates.
 std::vector<double> kinematicCarRk4(std::vector<double> q, double speed, double steering,
                                     double duration) {
     const auto f = [&](const std::vector<double>& s) {
@@ -425,7 +425,7 @@ TEST_P(OmplAppKinodynamicCfg, MatchesOmplAppsDerivedSettings) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    Spec97, OmplAppKinodynamicCfg,
+    OmplApp, OmplAppKinodynamicCfg,
     ::testing::Values(DerivedSettings{"Maze_kcar",
                                       "2D/Maze_kcar.cfg",
                                       nullptr,

@@ -70,7 +70,7 @@ TEST_F(PrepareTest, CellSizeFactorDoesNotCompound) {
     maze().prepare({});
     const std::vector<double> defaults = cellSizes(maze());
     ASSERT_EQ(defaults.size(), 2u);
-    EXPECT_DOUBLE_EQ(defaults[0], 5.5);  // spec 8.3: bounds extent / 20
+    EXPECT_DOUBLE_EQ(defaults[0], 5.5);  // the bounds' extent / 20
     for (int call = 0; call < 2; ++call) {
         maze().prepare({setting("projection.cellsize_factor", "4")});
         EXPECT_DOUBLE_EQ(cellSizes(maze())[0], 22.0) << "call " << call;

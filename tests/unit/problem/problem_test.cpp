@@ -1,5 +1,6 @@
-// Problems built as OMPL.app builds them: spec 8.3's validity and clearance tables, the bounds
-// rules of 8.4, the state spaces and their motion validators, and mesh errors.
+// Problems built as OMPL.app builds them: the validity and clearance OMPL.app's
+// own classes give for states of Easy and Maze_planar, the bounds rules (docs/geometry.md), the
+// state spaces and their motion validators, and mesh errors.
 
 #include <cmath>
 
@@ -115,7 +116,7 @@ TEST(ProblemTest, MazeMatchesOmplAppValidityAndClearance) {
     EXPECT_NEAR(si->getMaximumExtent(), 157.1342882, 1e-6);
 }
 
-// The 2D reference point has z = 0: the car stays on the floor (spec 8.3).
+// The 2D reference point has z = 0: the car stays on the floor (docs/geometry.md).
 TEST(ProblemTest, PlanarRobotPoseKeepsTheModelledHeight) {
     BENCH_MPI_REQUIRE_OMPLAPP(problems);
     Problem problem(omplappExperiment(problems / "2D/Maze_planar.cfg"));
@@ -167,7 +168,7 @@ TEST(ProblemTest, GivenBoundsAreEnlargedToo) {
     EXPECT_DOUBLE_EQ(bounds.high[1], 55);
 }
 
-// Easy's volume.* is its world's vertex box, so leaving it out changes nothing (spec 8.3).
+// Easy's volume.* is its world's vertex box, so leaving it out changes nothing.
 TEST(ProblemTest, EasyInfersItsCfgVolume) {
     BENCH_MPI_REQUIRE_OMPLAPP(problems);
     ExperimentSpec easy = omplappExperiment(problems / "3D/Easy.cfg");

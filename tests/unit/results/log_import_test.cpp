@@ -183,7 +183,7 @@ TEST(LogImport, LineBreaksAreReadAsPythonReadsThem) {
 
 TEST(LogImport, AnEnumIsAddedOnlyIfTheDatabaseHasNoneOfThatName) {
     BENCH_MPI_REQUIRE_STATISTICS_SCRIPT();
-    // The spec example's status enum has 9 values, the quirks log's 2: the first one stays.
+    // The example log's status enum has 9 values, the quirks log's 2: the first one stays.
     expectImportedAsTheScriptImports(
         {testData("maze_se2_example.log"), testData("script_quirks.log")});
     ScratchDir scratch;
@@ -220,7 +220,8 @@ TEST(LogImport, AMissingLogIsALogError) {
     }
 }
 
-// A malformed variant of the spec example: its lines (1-based) edited.
+// A malformed variant of the example log (tests/data/maze_se2_example.log): its lines (1-based)
+// edited.
 struct MalformedLog {
     std::string what;
     std::vector<std::pair<std::size_t, std::string>> replacedLines;  // "" removes the line

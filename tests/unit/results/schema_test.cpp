@@ -12,7 +12,7 @@ using test::queryRows;
 using test::queryValue;
 using Rows = std::vector<std::vector<std::string>>;
 
-// The script's database made from the example log of spec 1.6.
+// The script's database made from the example log (tests/data/maze_se2_example.log).
 std::filesystem::path scriptDatabase(const test::ScratchDir& scratch) {
     const auto database = scratch.path() / "from_script.db";
     const auto result = test::runStatisticsScript(

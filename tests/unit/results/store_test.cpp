@@ -331,7 +331,8 @@ TEST(ResultStoreExperiments, StoresFieldsAsTheLogWillReadThemBack) {
     EXPECT_THROW(store.updateExperiment(id + 1, row), StoreError);
 }
 
-// As ompl_benchmark_statistics adds a log's experiment properties (spec 1.5, 2.2).
+// As ompl_benchmark_statistics adds a log's experiment properties
+// (docs/log-format.md#experiment-properties).
 TEST(ResultStoreExperiments, PropertiesBecomeColumnsOfTheirTypesAndNullWhereAnExperimentHasNone) {
     ScratchDir scratch;
     const auto file = scratch.path() / "results.db";

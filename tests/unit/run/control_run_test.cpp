@@ -1,5 +1,6 @@
 // Runs of control planners on kinodynamic problems: the properties OMPL's Benchmark records for
-// control setups (spec 3.4), their log names, and save_paths output that `check --path` reads.
+// control setups (docs/output.md#what-a-run-records), their log names, and save_paths output that
+// `check --path` reads.
 
 #include <gtest/gtest.h>
 

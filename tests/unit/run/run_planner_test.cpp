@@ -22,8 +22,9 @@ TEST(RunPlanner, SolvedRunHasOmplsPropertiesWithTheirTypes) {
     request.taskId = 17;
     request.seed = 99;
     const RunRecord run = runOnce(test::easySE2Experiment(dir, "rrtconnect"), request);
-    // OMPL 1.5.2 Benchmark's geometric properties with simplification (spec 3.3), RRTConnect's
-    // PlannerData property, and bench_mpi's task id and seed.
+    // OMPL 1.5.2 Benchmark's geometric properties with simplification
+    // (docs/output.md#what-a-run-records), RRTConnect's PlannerData property, and bench_mpi's task
+    // id and seed.
     const std::set<std::string> expected = {"approx goal distance REAL",
                                             "approximate solution BOOLEAN",
                                             "correct solution BOOLEAN",
