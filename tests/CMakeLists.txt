@@ -29,6 +29,17 @@ target_link_libraries(bench_mpi_test_database PUBLIC bench_mpi_test_support PRIV
 add_library(bench_mpi_test_problems STATIC support/easy_problems.cpp)
 target_link_libraries(bench_mpi_test_problems PUBLIC bench_mpi_test_support bench_mpi_config)
 
+# What the tests of the store and of what writes and reads its databases (ompl_log, merge,
+# study) share: their databases read on a connection of their own, and the two outside
+# programs that check logs (OMPL's ompl_benchmark_statistics, our ompl_roundtrip_check).
+add_library(bench_mpi_test_store STATIC support/store_test_tools.cpp)
+target_link_libraries(bench_mpi_test_store PUBLIC bench_mpi_test_support bench_mpi_results
+    PRIVATE SQLite::SQLite3)
+target_compile_definitions(bench_mpi_test_store PRIVATE
+    BENCH_MPI_ROUNDTRIP_CHECK="$<TARGET_FILE:ompl_roundtrip_check>"
+    BENCH_MPI_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+add_dependencies(bench_mpi_test_store ompl_roundtrip_check)
+
 # One test program per module: tests/unit/<module>/*.cpp, labelled "unit" (the sanitizer
 # build runs exactly these). SERIAL: its tests time things and run alone.
 function(bench_mpi_unit_test module)
@@ -54,6 +65,7 @@ endfunction()
 
 bench_mpi_unit_test(records)
 bench_mpi_unit_test(sqlite)
+bench_mpi_unit_test(wire)
 # The statistics' oracle: Debian's python3-scipy (not a python3 that PATH may find first)
 # writes its cases once for all the statistics tests.
 set(BENCH_MPI_SCIPY_CASES_FILE ${CMAKE_CURRENT_BINARY_DIR}/statistics_scipy_cases.tsv)
@@ -71,7 +83,9 @@ bench_mpi_unit_test(geometry)
 bench_mpi_unit_test(problem)
 bench_mpi_unit_test(planners bench_mpi_problem bench_mpi_run bench_mpi_test_problems)
 bench_mpi_unit_test(run SERIAL bench_mpi_test_problems)
-bench_mpi_unit_test(results SQLite::SQLite3 bench_mpi_ompl_log bench_mpi_merge)
+bench_mpi_unit_test(results SQLite::SQLite3 bench_mpi_test_store)
+bench_mpi_unit_test(ompl_log SQLite::SQLite3 bench_mpi_test_store)
+bench_mpi_unit_test(merge SQLite::SQLite3 bench_mpi_ompl_log bench_mpi_test_store)
 bench_mpi_unit_test(recorder bench_mpi_test_database)
 # The sweeps' oracle: a database with sweeps and scipy's statistics of each swept value.
 set(BENCH_MPI_SWEEP_CASES_DATABASE ${CMAKE_CURRENT_BINARY_DIR}/study_sweep_cases.db)
@@ -80,17 +94,13 @@ add_test(NAME study.sweep_cases COMMAND /usr/bin/python3
     ${CMAKE_CURRENT_SOURCE_DIR}/unit/study/sweep_cases.py ${BENCH_MPI_SWEEP_CASES_DATABASE}
     ${BENCH_MPI_SWEEP_CASES_EXPECTED})
 set_tests_properties(study.sweep_cases PROPERTIES LABELS unit FIXTURES_SETUP study_sweep_cases)
+# The study tests make their databases with the results, ompl_log and merge modules.
 bench_mpi_unit_test(study bench_mpi_results bench_mpi_ompl_log bench_mpi_merge bench_mpi_statistics
-    SQLite::SQLite3 PROPERTIES FIXTURES_REQUIRED study_sweep_cases)
+    bench_mpi_test_store SQLite::SQLite3 PROPERTIES FIXTURES_REQUIRED study_sweep_cases)
 if(TARGET study_test)
-    # The study tests make their databases with the results module and its test tools.
-    target_sources(study_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/results/results_test_tools.cpp)
-    target_include_directories(study_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/results)
     target_compile_definitions(study_test PRIVATE
-        BENCH_MPI_ROUNDTRIP_CHECK="$<TARGET_FILE:ompl_roundtrip_check>"
         BENCH_MPI_SWEEP_CASES_DATABASE="${BENCH_MPI_SWEEP_CASES_DATABASE}"
-        BENCH_MPI_SWEEP_CASES_EXPECTED="${BENCH_MPI_SWEEP_CASES_EXPECTED}"
-        BENCH_MPI_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+        BENCH_MPI_SWEEP_CASES_EXPECTED="${BENCH_MPI_SWEEP_CASES_EXPECTED}")
 endif()
 bench_mpi_unit_test(report)
 if(TARGET report_test)

@@ -4,15 +4,6 @@
 add_executable(ompl_roundtrip_check ompl_roundtrip_check.cpp)
 target_link_libraries(ompl_roundtrip_check PRIVATE SQLite::SQLite3 bench_mpi_warnings)
 
-# The results unit tests run the checker on the logs they write, and read fixtures from
-# tests/data.
-if(TARGET results_test)
-    target_compile_definitions(results_test PRIVATE
-        BENCH_MPI_ROUNDTRIP_CHECK="$<TARGET_FILE:ompl_roundtrip_check>"
-        BENCH_MPI_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
-    add_dependencies(results_test ompl_roundtrip_check)
-endif()
-
 # bench_mpi_script_test(<name> <script> [args...]): a bash script under tests/integration,
 # labelled "integration"; exit 77 means skipped.
 function(bench_mpi_script_test name script)
@@ -61,10 +52,10 @@ if(BENCH_MPI_SANITIZE)
     target_sources(ompl_benchmark_log PRIVATE ${PROJECT_SOURCE_DIR}/tests/sanitizer/sanitizer_defaults.cpp)
 endif()
 target_link_libraries(ompl_benchmark_log PRIVATE bench_mpi_ompl bench_mpi_warnings)
-if(TARGET results_test)
-    target_compile_definitions(results_test PRIVATE
+if(TARGET ompl_log_test)
+    target_compile_definitions(ompl_log_test PRIVATE
         BENCH_MPI_OMPL_BENCHMARK_LOG="$<TARGET_FILE:ompl_benchmark_log>")
-    add_dependencies(results_test ompl_benchmark_log)
+    add_dependencies(ompl_log_test ompl_benchmark_log)
 endif()
 bench_mpi_script_test(import_merge_cli import_merge_cli.sh)
 bench_mpi_script_test(summary_cli summary_cli.sh)

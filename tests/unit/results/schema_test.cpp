@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "bench_mpi/results.hpp"
-#include "results_test_tools.hpp"
+#include "store_test_tools.hpp"
 
 namespace bench_mpi {
 namespace {
@@ -15,8 +15,8 @@ using Rows = std::vector<std::vector<std::string>>;
 // The script's database made from the example log (tests/data/maze_se2_example.log).
 std::filesystem::path scriptDatabase(const test::ScratchDir& scratch) {
     const auto database = scratch.path() / "from_script.db";
-    const auto result = test::runStatisticsScript(
-        database, {std::filesystem::path(BENCH_MPI_TEST_DATA) / "maze_se2_example.log"}, scratch);
+    const auto result =
+        test::runStatisticsScript(database, {test::testData("maze_se2_example.log")}, scratch);
     if (result.exitStatus != 0) throw std::runtime_error(result.output);
     return database;
 }

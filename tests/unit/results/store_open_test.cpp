@@ -10,33 +10,19 @@
 #include <fstream>
 
 #include "bench_mpi/results.hpp"
-#include "results_test_tools.hpp"
+#include "store_fixtures.hpp"
 
 namespace bench_mpi {
 namespace {
 
 using test::diesOfASignal;
+using test::experimentRow;
 using test::makeRun;
 using test::queryRows;
 using test::queryValue;
+using test::ResultStoreExperiments;
 using test::ScratchDir;
 using Rows = std::vector<std::vector<std::string>>;
-
-ExperimentRow experimentRow(const std::string& name) {
-    ExperimentRow row;
-    row.name = name;
-    row.totalTime = 2.5;
-    row.timeLimit = 1;
-    row.memoryLimit = 1000;
-    row.runCount = 3;
-    row.version = "OMPL 1.5.2";
-    row.hostname = "node1";
-    row.cpuInfo = "cpu\n";
-    row.date = "2024-01-31 14:05:09";
-    row.seed = "42";
-    row.setup = "setup\n";
-    return row;
-}
 
 std::string thisHost() {
     char name[256] = {};
@@ -216,9 +202,7 @@ TEST(ResultStoreLock, AKilledWritersLockFileDoesNotBlock) {
     EXPECT_NO_THROW(ResultStore::open(file));
 }
 
-TEST(ResultStoreExperiments, ReadsBackEveryFixedColumn) {
-    ScratchDir scratch;
-    auto store = ResultStore::create(scratch.path() / "results.db");
+TEST_F(ResultStoreExperiments, ReadsBackEveryFixedColumn) {
     auto row = experimentRow("first");
     row.timeLimit = std::nan("");  // stored as NULL
     const auto first = store.addExperiment(row);
@@ -241,9 +225,7 @@ TEST(ResultStoreExperiments, ReadsBackEveryFixedColumn) {
     EXPECT_EQ(stored.setup, "setup\n");
 }
 
-TEST(ResultStoreExperiments, ReadsBackThePropertiesItHolds) {
-    ScratchDir scratch;
-    auto store = ResultStore::create(scratch.path() / "results.db");
+TEST_F(ResultStoreExperiments, ReadsBackThePropertiesItHolds) {
     auto row = experimentRow("maze");
     row.properties = {{"width", "REAL", "0.50"}, {"world", "STRING", "alpha"}};
     store.addExperiment(row);
@@ -263,9 +245,7 @@ TEST(ResultStoreExperiments, ReadsBackThePropertiesItHolds) {
               (std::vector<std::string>{"count INTEGER = 7"}));
 }
 
-TEST(ResultStoreExperiments, SaysWhichPropertiesDifferFromTheGivenOnes) {
-    ScratchDir scratch;
-    auto store = ResultStore::create(scratch.path() / "results.db");
+TEST_F(ResultStoreExperiments, SaysWhichPropertiesDifferFromTheGivenOnes) {
     auto row = experimentRow("maze");
     row.properties = {{"width", "REAL", "0.5"}, {"world", "STRING", "alpha"}};
     const auto maze = store.addExperiment(row);
@@ -290,9 +270,7 @@ TEST(ResultStoreExperiments, SaysWhichPropertiesDifferFromTheGivenOnes) {
               std::vector<std::string>{"depth"});
 }
 
-TEST(ResultStoreExperiments, StoredTaskIdsSkipsRunsWithoutOne) {
-    ScratchDir scratch;
-    auto store = ResultStore::create(scratch.path() / "results.db");
+TEST_F(ResultStoreExperiments, StoredTaskIdsSkipsRunsWithoutOne) {
     EXPECT_TRUE(store.storedTaskIds().empty());
     const auto experiment = store.addExperiment(experimentRow("maze"));
     const auto planner = store.plannerConfigId({"geometric_RRT", {}});

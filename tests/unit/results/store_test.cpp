@@ -6,43 +6,40 @@
 
 #include <csignal>
 #include <fstream>
-#include <sstream>
 
-#include "bench_mpi/ompl_log.hpp"
 #include "bench_mpi/results.hpp"
-#include "results_test_tools.hpp"
+#include "store_fixtures.hpp"
 
 namespace bench_mpi {
 namespace {
 
 using test::diesOfASignal;
+using test::experimentRow;
 using test::filesIn;
 using test::makeRun;
+using test::NewStore;
 using test::queryRows;
 using test::queryValue;
+using test::ResultStoreExperiments;
 using test::ScratchDir;
-
-ExperimentRow experimentRow(const std::string& name) {
-    ExperimentRow row;
-    row.name = name;
-    row.totalTime = 2.5;
-    row.timeLimit = 1;
-    row.memoryLimit = 1000;
-    row.runCount = 1;
-    row.version = "OMPL 1.5.2";
-    row.hostname = "node1";
-    row.cpuInfo = "cpu\n";
-    row.date = "2024-01-31 14:05:09";
-    row.seed = "42";
-    row.setup = "setup\n";
-    return row;
-}
+using test::StoreFile;
 
 const PlannerRecord rrtConnect{"geometric_RRTConnect", {{"range", "0.5"}}};
 
-TEST(ResultStoreCreate, RefusesAnExistingFileAndLeavesItAlone) {
-    ScratchDir scratch;
-    const auto file = scratch.write("results.db", "precious");
+class ResultStoreCreate : public StoreFile {};
+class ResultStoreKilled : public StoreFile {};
+class ResultStorePlanners : public NewStore {};
+class ResultStoreJob : public NewStore {};
+
+// A new store with an experiment and a planner configuration to add runs to.
+class ResultStoreRuns : public NewStore {
+  protected:
+    const std::int64_t experiment = store.addExperiment(experimentRow("maze"));
+    const std::int64_t planner = store.plannerConfigId(rrtConnect);
+};
+
+TEST_F(ResultStoreCreate, RefusesAnExistingFileAndLeavesItAlone) {
+    scratch.write("results.db", "precious");
     try {
         ResultStore::create(file);
         FAIL() << "create() accepted an existing file";
@@ -55,22 +52,19 @@ TEST(ResultStoreCreate, RefusesAnExistingFileAndLeavesItAlone) {
     EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "precious");
 }
 
-TEST(ResultStoreCreate, ReportsAnUncreatableFileNamingIt) {
-    ScratchDir scratch;
-    const auto file = scratch.path() / "no such folder" / "results.db";
+TEST_F(ResultStoreCreate, ReportsAnUncreatableFileNamingIt) {
+    const auto missing = scratch.path() / "no such folder" / "results.db";
     try {
-        ResultStore::create(file);
+        ResultStore::create(missing);
         FAIL() << "create() succeeded in a missing folder";
     } catch (const StoreError& error) {
         const std::string message = error.what();
-        EXPECT_NE(message.find("database " + file.string()), std::string::npos) << message;
+        EXPECT_NE(message.find("database " + missing.string()), std::string::npos) << message;
         EXPECT_NE(message.find("No such file or directory"), std::string::npos) << message;
     }
 }
 
-TEST(ResultStoreCreate, UsesWriteAheadLogging) {
-    ScratchDir scratch;
-    const auto file = scratch.path() / "results.db";
+TEST_F(ResultStoreCreate, UsesWriteAheadLogging) {
     auto store = ResultStore::create(file);
     EXPECT_EQ(queryValue(file, "PRAGMA journal_mode"), "wal");
     EXPECT_EQ(store.file(), file);
@@ -79,9 +73,7 @@ TEST(ResultStoreCreate, UsesWriteAheadLogging) {
 using Names = std::vector<std::string>;
 using Rows = std::vector<std::vector<std::string>>;
 
-TEST(ResultStoreCreate, TheDatabaseAppearsOnlyOnceItHoldsItsFirstRows) {
-    ScratchDir scratch;
-    const auto file = scratch.path() / "results.db";
+TEST_F(ResultStoreCreate, TheDatabaseAppearsOnlyOnceItHoldsItsFirstRows) {
     auto store = ResultStore::create(file, [&](ResultStore& building) {
         EXPECT_EQ(filesIn(scratch.path()), (Names{".results.db.creating", "results.db.lock"}));
         building.addExperiment(experimentRow("maze"));
@@ -96,9 +88,7 @@ TEST(ResultStoreCreate, TheDatabaseAppearsOnlyOnceItHoldsItsFirstRows) {
 
 // The moment that must be atomic: killed with its first rows half written, create() leaves no
 // database, and the next create() starts afresh.
-TEST(ResultStoreCreate, AKillWhileCreatingLeavesNoDatabaseAndDoesNotBlockTheNext) {
-    ScratchDir scratch;
-    const auto file = scratch.path() / "results.db";
+TEST_F(ResultStoreCreate, AKillWhileCreatingLeavesNoDatabaseAndDoesNotBlockTheNext) {
     ASSERT_TRUE(diesOfASignal([&] {
         ResultStore::create(file, [](ResultStore& building) {
             building.addExperiment(experimentRow("maze"));
@@ -113,18 +103,15 @@ TEST(ResultStoreCreate, AKillWhileCreatingLeavesNoDatabaseAndDoesNotBlockTheNext
 }
 
 // As a kill inside the tables' transaction leaves it: a half-written file and its hot journal.
-TEST(ResultStoreCreate, RemovesAHalfCreatedFileAndItsJournal) {
-    ScratchDir scratch;
+TEST_F(ResultStoreCreate, RemovesAHalfCreatedFileAndItsJournal) {
     scratch.write(".results.db.creating", std::string(1024, 'x'));
     scratch.write(".results.db.creating-journal", std::string(512, 'y'));
-    auto store = ResultStore::create(scratch.path() / "results.db");
+    auto store = ResultStore::create(file);
     EXPECT_EQ(filesIn(scratch.path()), (Names{"results.db", "results.db.lock"}));
-    EXPECT_EQ(queryValue(scratch.path() / "results.db", "PRAGMA integrity_check"), "ok");
+    EXPECT_EQ(queryValue(file, "PRAGMA integrity_check"), "ok");
 }
 
-TEST(ResultStoreCreate, LeavesNothingWhenItsFirstRowsFail) {
-    ScratchDir scratch;
-    const auto file = scratch.path() / "results.db";
+TEST_F(ResultStoreCreate, LeavesNothingWhenItsFirstRowsFail) {
     try {
         ResultStore::create(file, [](ResultStore&) { throw StoreError("no room"); });
         FAIL() << "create() succeeded";
@@ -137,9 +124,7 @@ TEST(ResultStoreCreate, LeavesNothingWhenItsFirstRowsFail) {
 
 // A database removed by hand leaves its -wal and -shm when its writer was killed: SQLite would
 // replay that log into the next database of the name.
-TEST(ResultStoreCreate, DoesNotTakeTheLogOfADatabaseThatIsGone) {
-    ScratchDir scratch;
-    const auto file = scratch.path() / "results.db";
+TEST_F(ResultStoreCreate, DoesNotTakeTheLogOfADatabaseThatIsGone) {
     ASSERT_TRUE(diesOfASignal([&] {
         auto store = ResultStore::create(file);
         store.addExperiment(experimentRow("old"));
@@ -152,12 +137,7 @@ TEST(ResultStoreCreate, DoesNotTakeTheLogOfADatabaseThatIsGone) {
     EXPECT_EQ(queryValue(file, "PRAGMA integrity_check"), "ok");
 }
 
-TEST(ResultStoreRuns, ARunIsVisibleToAnotherConnectionOnceAddRunReturns) {
-    ScratchDir scratch;
-    const auto file = scratch.path() / "results.db";
-    auto store = ResultStore::create(file);
-    const auto experiment = store.addExperiment(experimentRow("maze"));
-    const auto planner = store.plannerConfigId(rrtConnect);
+TEST_F(ResultStoreRuns, ARunIsVisibleToAnotherConnectionOnceAddRunReturns) {
     const auto runId = store.addRun(experiment, planner,
                                     makeRun({{"time REAL", "0.25"}, {"solved BOOLEAN", "1"}}));
     EXPECT_EQ(queryRows(file, "SELECT id, time, typeof(time), solved, typeof(solved) FROM runs"),
@@ -165,9 +145,7 @@ TEST(ResultStoreRuns, ARunIsVisibleToAnotherConnectionOnceAddRunReturns) {
                   {std::to_string(runId), "0.25", "real", "1", "integer"}}));
 }
 
-TEST(ResultStoreRuns, AKilledMasterLeavesEveryStoredRunInTheDatabase) {
-    ScratchDir scratch;
-    const auto file = scratch.path() / "results.db";
+TEST_F(ResultStoreKilled, LeavesEveryStoredRunInTheDatabase) {
     ASSERT_TRUE(diesOfASignal([&] {
         auto store = ResultStore::create(file);
         const auto experiment = store.addExperiment(experimentRow("maze"));
@@ -180,12 +158,7 @@ TEST(ResultStoreRuns, AKilledMasterLeavesEveryStoredRunInTheDatabase) {
               "0.0 1.0 2.0");
 }
 
-TEST(ResultStoreRuns, ValuesAreConvertedByColumnAffinityAndNullFollowsTheScriptsRule) {
-    ScratchDir scratch;
-    const auto file = scratch.path() / "results.db";
-    auto store = ResultStore::create(file);
-    const auto experiment = store.addExperiment(experimentRow("maze"));
-    const auto planner = store.plannerConfigId(rrtConnect);
+TEST_F(ResultStoreRuns, ValuesAreConvertedByColumnAffinityAndNullFollowsTheScriptsRule) {
     store.addRun(experiment, planner,
                  makeRun({{"time REAL", "8.7646e-05"},
                           {"graph states INTEGER", "23"},
@@ -202,47 +175,23 @@ TEST(ResultStoreRuns, ValuesAreConvertedByColumnAffinityAndNullFollowsTheScripts
                                                 "NULL", "text", "killed, out of memory at 3 GB"}}));
 }
 
-TEST(ResultStoreRuns, QuotesPropertyNamesThatAreSqlKeywords) {
-    ScratchDir scratch;
-    const auto file = scratch.path() / "results.db";
-    auto store = ResultStore::create(file);
-    const auto experiment = store.addExperiment(experimentRow("maze"));
-    const auto planner = store.plannerConfigId(rrtConnect);
+TEST_F(ResultStoreRuns, QuotesPropertyNamesThatAreSqlKeywords) {
     store.addRun(experiment, planner,
                  makeRun({{"order INTEGER", "3"}, {"select REAL", "1.5"}, {"say \"hi\" REAL", "2"}},
                          {"group INTEGER", "time REAL"}, {{"7", "0.1"}}));
     EXPECT_EQ(queryRows(file, "SELECT \"order\", \"select\", \"say_\"\"hi\"\"\" FROM runs"),
               (std::vector<std::vector<std::string>>{{"3", "1.5", "2.0"}}));
     EXPECT_EQ(queryValue(file, "SELECT \"group\" FROM progress"), "7");
-    std::ostringstream log;
-    writeLog(store, experiment, log);
-    EXPECT_NE(log.str().find("\norder INTEGER\n"), std::string::npos) << log.str();
-    EXPECT_NE(log.str().find("\nselect REAL\n"), std::string::npos) << log.str();
 }
 
-TEST(ResultStoreRuns, ColumnsAreMatchedWithoutRegardToCase) {
-    ScratchDir scratch;
-    const auto file = scratch.path() / "results.db";
-    auto store = ResultStore::create(file);
-    const auto experiment = store.addExperiment(experimentRow("maze"));
-    const auto planner = store.plannerConfigId(rrtConnect);
+TEST_F(ResultStoreRuns, ColumnsAreMatchedWithoutRegardToCase) {
     store.addRun(experiment, planner, makeRun({{"Path Length REAL", "1"}}));
     store.addRun(experiment, planner, makeRun({{"path length REAL", "2"}}));
     EXPECT_EQ(queryValue(file, "SELECT group_concat(Path_Length, ' ') FROM runs"), "1.0 2.0");
-    std::ostringstream log;
-    writeLog(store, experiment, log);
-    // One header line, spelled as the column is: the reader compares names case-sensitively.
-    EXPECT_NE(log.str().find("\n1 properties for each run\nPath Length REAL\n2 runs\n"),
-              std::string::npos)
-        << log.str();
+    EXPECT_EQ(queryValue(file, "SELECT COUNT(*) FROM pragma_table_info('runs')"), "4");
 }
 
-TEST(ResultStoreRuns, RejectsPropertyNamesTheLogCannotCarryAndStoresNothing) {
-    ScratchDir scratch;
-    const auto file = scratch.path() / "results.db";
-    auto store = ResultStore::create(file);
-    const auto experiment = store.addExperiment(experimentRow("maze"));
-    const auto planner = store.plannerConfigId(rrtConnect);
+TEST_F(ResultStoreRuns, RejectsPropertyNamesTheLogCannotCarryAndStoresNothing) {
     for (const auto& properties : std::vector<PropertyMap>{
              {{"time", "1"}},                                      // no type word
              {{"time REAL--", "1"}},                               // type is not a plain word
@@ -260,12 +209,7 @@ TEST(ResultStoreRuns, RejectsPropertyNamesTheLogCannotCarryAndStoresNothing) {
     EXPECT_EQ(queryValue(file, "SELECT COUNT(*) FROM pragma_table_info('runs')"), "3");
 }
 
-TEST(ResultStoreRuns, AFailedRunLeavesNoColumnBehindAndTheNextRunAddsIt) {
-    ScratchDir scratch;
-    const auto file = scratch.path() / "results.db";
-    auto store = ResultStore::create(file);
-    const auto experiment = store.addExperiment(experimentRow("maze"));
-    const auto planner = store.plannerConfigId(rrtConnect);
+TEST_F(ResultStoreRuns, AFailedRunLeavesNoColumnBehindAndTheNextRunAddsIt) {
     const std::int64_t missingPlanner = planner + 100;
     try {
         store.addRun(experiment, missingPlanner, makeRun({{"fresh value REAL", "1"}}));
@@ -283,12 +227,7 @@ TEST(ResultStoreRuns, AFailedRunLeavesNoColumnBehindAndTheNextRunAddsIt) {
     EXPECT_EQ(queryValue(file, "SELECT fresh_value FROM runs"), "2.0");
 }
 
-TEST(ResultStoreRuns, ADuplicateProgressTimeIsSkippedAsTheScriptSkipsIt) {
-    ScratchDir scratch;
-    const auto file = scratch.path() / "results.db";
-    auto store = ResultStore::create(file);
-    const auto experiment = store.addExperiment(experimentRow("maze"));
-    const auto planner = store.plannerConfigId(rrtConnect);
+TEST_F(ResultStoreRuns, ADuplicateProgressTimeIsSkippedAsTheScriptSkipsIt) {
     const auto runId =
         store.addRun(experiment, planner,
                      makeRun({{"time REAL", "1"}}, {"best cost REAL", "time REAL"},
@@ -299,10 +238,7 @@ TEST(ResultStoreRuns, ADuplicateProgressTimeIsSkippedAsTheScriptSkipsIt) {
                                                      {std::to_string(runId), "0.3", "1 5"}}));
 }
 
-TEST(ResultStorePlanners, AConfigurationIsStoredOnceAcrossInstancesAndExperiments) {
-    ScratchDir scratch;
-    const auto file = scratch.path() / "results.db";
-    auto store = ResultStore::create(file);
+TEST_F(ResultStorePlanners, AConfigurationIsStoredOnceAcrossInstancesAndExperiments) {
     const auto first = store.plannerConfigId(rrtConnect);
     EXPECT_EQ(store.plannerConfigId(rrtConnect), first);
     const PlannerRecord otherRange{"geometric_RRTConnect", {{"range", "0.7"}}};
@@ -312,10 +248,7 @@ TEST(ResultStorePlanners, AConfigurationIsStoredOnceAcrossInstancesAndExperiment
                                                      {"geometric_RRTConnect", "range = 0.7\n;"}}));
 }
 
-TEST(ResultStoreExperiments, StoresFieldsAsTheLogWillReadThemBack) {
-    ScratchDir scratch;
-    const auto file = scratch.path() / "results.db";
-    auto store = ResultStore::create(file);
+TEST_F(ResultStoreExperiments, StoresFieldsAsTheLogWillReadThemBack) {
     auto row = experimentRow("my maze");
     row.hostname = "";
     row.setup = "first\n|>>> looks like an end\nlast";
@@ -333,10 +266,7 @@ TEST(ResultStoreExperiments, StoresFieldsAsTheLogWillReadThemBack) {
 
 // As ompl_benchmark_statistics adds a log's experiment properties
 // (docs/log-format.md#experiment-properties).
-TEST(ResultStoreExperiments, PropertiesBecomeColumnsOfTheirTypesAndNullWhereAnExperimentHasNone) {
-    ScratchDir scratch;
-    const auto file = scratch.path() / "results.db";
-    auto store = ResultStore::create(file);
+TEST_F(ResultStoreExperiments, PropertiesBecomeColumnsOfTheirTypesAndNullWhereAnExperimentHasNone) {
     auto maze = experimentRow("maze");
     // Unsorted: the columns are added in sorted order.
     maze.properties = {
@@ -364,10 +294,7 @@ TEST(ResultStoreExperiments, PropertiesBecomeColumnsOfTheirTypesAndNullWhereAnEx
               (Rows{{"r:9", "i:3", "r:0.5"}}));
 }
 
-TEST(ResultStoreExperiments, PropertyValuesAreStoredAsTheLogWillReadThemBack) {
-    ScratchDir scratch;
-    const auto file = scratch.path() / "results.db";
-    auto store = ResultStore::create(file);
+TEST_F(ResultStoreExperiments, PropertyValuesAreStoredAsTheLogWillReadThemBack) {
     auto row = experimentRow("maze");
     // The reader strips the line and ends the value at a " = "; a value that leaves nothing
     // cannot be written, so it is NULL.
@@ -381,11 +308,8 @@ TEST(ResultStoreExperiments, PropertyValuesAreStoredAsTheLogWillReadThemBack) {
                   {"t:'two lines'", "NULL", "NULL", "t:'  inner spaces stay'"}}));
 }
 
-TEST(ResultStoreExperiments,
-     RefusesPropertiesThatNameAFixedColumnOrOneColumnTwiceAndStoresNothing) {
-    ScratchDir scratch;
-    const auto file = scratch.path() / "results.db";
-    auto store = ResultStore::create(file);
+TEST_F(ResultStoreExperiments,
+       RefusesPropertiesThatNameAFixedColumnOrOneColumnTwiceAndStoresNothing) {
     for (const auto& properties : std::vector<std::vector<ExperimentProperty>>{
              {{"Seed", "INTEGER", "1"}},
              {{"id", "INTEGER", "1"}},
@@ -403,25 +327,13 @@ TEST(ResultStoreExperiments,
     EXPECT_EQ(queryValue(file, "SELECT width FROM experiments"), "1.0");
 }
 
-TEST(ResultStoreJob, KeepsOneValuePerKey) {
-    ScratchDir scratch;
-    auto store = ResultStore::create(scratch.path() / "results.db");
+TEST_F(ResultStoreJob, KeepsOneValuePerKey) {
     EXPECT_EQ(store.jobValue("seed"), std::nullopt);
     store.setJobValue("seed", "1");
     store.setJobValue("seed", "2");
     store.setJobValue("job file", "maze.cfg");
     EXPECT_EQ(store.jobValue("seed"), "2");
     EXPECT_EQ(store.jobValue("job file"), "maze.cfg");
-}
-
-TEST(ResultStoreLog, WritesAValidLogForAnExperimentWithoutRuns) {
-    ScratchDir scratch;
-    auto store = ResultStore::create(scratch.path() / "results.db");
-    const auto id = store.addExperiment(experimentRow("empty"));
-    std::ostringstream log;
-    writeLog(store, id, log);
-    EXPECT_NE(log.str().find("\n0 planners\n"), std::string::npos) << log.str();
-    EXPECT_THROW(writeLog(store, id + 1, log), StoreError);
 }
 
 }  // namespace

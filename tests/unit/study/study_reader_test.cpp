@@ -13,7 +13,7 @@
 #include "bench_mpi/ompl_log.hpp"
 #include "bench_mpi/results.hpp"
 #include "bench_mpi/study.hpp"
-#include "results_test_tools.hpp"
+#include "store_test_tools.hpp"
 
 namespace bench_mpi {
 namespace {

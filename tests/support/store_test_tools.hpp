@@ -1,7 +1,7 @@
 #pragma once
-// What the results tests share: a second connection to read a store's database, and the two
-// outside programs they check logs with (OMPL's ompl_benchmark_statistics and our
-// ompl_roundtrip_check).
+// What the tests of the store and of what writes and reads its databases (ompl_log, merge,
+// study) share: a second connection to read a database, and the two outside programs they check
+// logs with (OMPL's ompl_benchmark_statistics and our ompl_roundtrip_check).
 
 #include <gtest/gtest.h>
 

@@ -11,7 +11,7 @@
 
 #include "bench_mpi/ompl_log.hpp"
 #include "bench_mpi/results.hpp"
-#include "results_test_tools.hpp"
+#include "store_test_tools.hpp"
 
 namespace bench_mpi {
 namespace {
@@ -71,7 +71,7 @@ class OmplBenchmarkLogs : public ::testing::Test {
 std::unique_ptr<ScratchDir> OmplBenchmarkLogs::folder_;
 Paths OmplBenchmarkLogs::logs_;
 
-TEST(LogImport, TheSpecExampleGivesTheScriptsRows) {
+TEST(LogImport, TheExampleLogGivesTheScriptsRows) {
     BENCH_MPI_REQUIRE_STATISTICS_SCRIPT();
     expectImportedAsTheScriptImports({testData("maze_se2_example.log")});
 }

@@ -8,7 +8,7 @@
 
 #include "bench_mpi/ompl_log.hpp"
 #include "bench_mpi/results.hpp"
-#include "results_test_tools.hpp"
+#include "store_test_tools.hpp"
 
 namespace bench_mpi {
 namespace {
@@ -134,7 +134,7 @@ std::vector<std::filesystem::path> writeLogs(const ResultStore& store, const Stu
     return logs;
 }
 
-TEST(ResultStoreRoundTrip, TheScriptReadsTheLogsBackIntoTheSameDatabase) {
+TEST(LogRoundTrip, TheScriptReadsTheLogsBackIntoTheSameDatabase) {
     BENCH_MPI_REQUIRE_STATISTICS_SCRIPT();
     test::ScratchDir scratch;
     const auto file = scratch.path() / "results.db";
@@ -162,7 +162,7 @@ TEST(ResultStoreRoundTrip, TheScriptReadsTheLogsBackIntoTheSameDatabase) {
     EXPECT_EQ(test::typedRows(theirs, values), test::typedRows(file, values));
 }
 
-TEST(ResultStoreRoundTrip, TheCheckerReportsAChangedValue) {
+TEST(LogRoundTrip, TheCheckerReportsAChangedValue) {
     BENCH_MPI_REQUIRE_STATISTICS_SCRIPT();
     test::ScratchDir scratch;
     const auto file = scratch.path() / "results.db";

@@ -6,14 +6,14 @@
 
 #include "bench_mpi/ompl_log.hpp"
 #include "bench_mpi/results.hpp"
-#include "results_test_tools.hpp"
+#include "store_test_tools.hpp"
 
 namespace bench_mpi {
 namespace {
 
 using test::makeRun;
 
-TEST(ResultStoreLog, WritesTheOmplLogTextExactly) {
+TEST(LogText, WritesTheOmplLogTextExactly) {
     test::ScratchDir scratch;
     auto store = ResultStore::create(scratch.path() / "results.db");
     ExperimentRow row = test::mazeExperimentRow("node1");

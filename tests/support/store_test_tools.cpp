@@ -1,4 +1,4 @@
-#include "results_test_tools.hpp"
+#include "store_test_tools.hpp"
 
 #include <sqlite3.h>
 #include <sys/wait.h>

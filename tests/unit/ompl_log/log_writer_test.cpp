@@ -1,5 +1,6 @@
-// The log writer's ways to go fast keep the log's meaning: samples in the order they were
-// stored, and reals that SQLite reads back exactly, however many there are.
+// The log writer: its ways to go fast keep the log's meaning (samples in the order they were
+// stored, reals that SQLite reads back exactly, however many there are), property names as the
+// store's columns spell them, and a log of an experiment without runs.
 
 #include <gtest/gtest.h>
 #include <sqlite3.h>
@@ -12,16 +13,17 @@
 
 #include "bench_mpi/ompl_log.hpp"
 #include "bench_mpi/results.hpp"
-#include "results_test_tools.hpp"
+#include "store_test_tools.hpp"
 
 namespace bench_mpi {
 namespace {
 
 using test::makeRun;
 
-struct OneExperiment {
-    explicit OneExperiment(const test::ScratchDir& scratch)
-        : store(ResultStore::create(scratch.path() / "results.db")) {
+// A new store with one experiment and one planner configuration to add runs to.
+class LogWriter : public ::testing::Test {
+  protected:
+    LogWriter() {
         ExperimentRow row;
         row.name = "e";
         row.version = "OMPL 1.5.2";
@@ -33,23 +35,41 @@ struct OneExperiment {
         writeLog(store, experiment, text);
         return text.str();
     }
-    ResultStore store;
+
+    test::ScratchDir scratch;
+    ResultStore store = ResultStore::create(scratch.path() / "results.db");
     std::int64_t experiment = 0, planner = 0;
 };
 
-TEST(ResultStoreLog, WritesProgressSamplesInTheOrderTheyWereStored) {
-    test::ScratchDir scratch;
-    OneExperiment stored(scratch);
+TEST_F(LogWriter, WritesProgressSamplesInTheOrderTheyWereStored) {
     const std::vector<std::string> names = {"best cost REAL", "time REAL"};
-    stored.store.addRun(stored.experiment, stored.planner,
-                        makeRun({{"time REAL", "1"}}, names, {{"5", "0.1"}, {"4", "0.2"}}));
+    store.addRun(experiment, planner,
+                 makeRun({{"time REAL", "1"}}, names, {{"5", "0.1"}, {"4", "0.2"}}));
     // Not in time order: the log keeps the order of the database's rows.
-    stored.store.addRun(
-        stored.experiment, stored.planner,
-        makeRun({{"time REAL", "1"}}, names, {{"3", "0.3"}, {"2", "0.1"}, {"1", "0.2"}}));
-    const std::string log = stored.log();
-    EXPECT_NE(log.find("2 runs\n5,0.1,;4,0.2,;\n3,0.3,;2,0.1,;1,0.2,;\n.\n"), std::string::npos)
-        << log;
+    store.addRun(experiment, planner,
+                 makeRun({{"time REAL", "1"}}, names, {{"3", "0.3"}, {"2", "0.1"}, {"1", "0.2"}}));
+    const std::string text = log();
+    EXPECT_NE(text.find("2 runs\n5,0.1,;4,0.2,;\n3,0.3,;2,0.1,;1,0.2,;\n.\n"), std::string::npos)
+        << text;
+}
+
+// The reader makes a column of each property name as the script does, so a name is written
+// as the store's column has it: one line for columns that differ in case only, spelled as the
+// first, and names that are SQL keywords as they are.
+TEST_F(LogWriter, WritesEachColumnsPropertyNameOnceAsTheColumnSpellsIt) {
+    store.addRun(experiment, planner, makeRun({{"Path Length REAL", "1"}, {"order INTEGER", "3"}}));
+    store.addRun(experiment, planner, makeRun({{"path length REAL", "2"}, {"select REAL", "1.5"}}));
+    const std::string text = log();
+    EXPECT_NE(text.find("\n3 properties for each run\nPath Length REAL\norder INTEGER\n"
+                        "select REAL\n2 runs\n"),
+              std::string::npos)
+        << text;
+}
+
+TEST_F(LogWriter, WritesAValidLogForAnExperimentWithoutRuns) {
+    EXPECT_NE(log().find("\n0 planners\n"), std::string::npos) << log();
+    std::ostringstream other;
+    EXPECT_THROW(writeLog(store, experiment + 1, other), StoreError);
 }
 
 // How SQLite reads a text into a REAL column.
@@ -75,9 +95,7 @@ class RealReader {
     sqlite3_stmt* cast_ = nullptr;
 };
 
-TEST(ResultStoreLog, EveryRealReadsBackAsStored) {
-    test::ScratchDir scratch;
-    OneExperiment stored(scratch);
+TEST_F(LogWriter, EveryRealReadsBackAsStored) {
     RealReader readBack;
     std::mt19937_64 random(7);
     std::uniform_int_distribution<std::uint64_t> bits;
@@ -96,14 +114,14 @@ TEST(ResultStoreLog, EveryRealReadsBackAsStored) {
             properties["p" + std::to_string(p) + " REAL"] = text;
             values.push_back(readBack(text));  // what the database holds
         }
-        stored.store.addRun(stored.experiment, stored.planner, makeRun(properties));
+        store.addRun(experiment, planner, makeRun(properties));
     }
-    std::istringstream log(stored.log());
+    std::istringstream text(log());
     std::string line;
-    while (std::getline(log, line) && line != "300 runs") {
+    while (std::getline(text, line) && line != "300 runs") {
     }
     std::size_t checked = 0;
-    for (int run = 0; run < 300 && std::getline(log, line); ++run) {
+    for (int run = 0; run < 300 && std::getline(text, line); ++run) {
         std::istringstream fields(line);
         for (std::string field; std::getline(fields, field, ';');) {
             if (field.find_first_not_of(' ') == std::string::npos) continue;
