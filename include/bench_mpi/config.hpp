@@ -167,6 +167,19 @@ struct BenchmarkSpec {
     double measurementLimit = 10.0;
 };
 
+// A run's limits as the run and the sandbox keep them, in seconds and bytes. runLimits() is
+// the one place they are made from the job ([benchmark]'s time_limit, grace,
+// measurement_limit and mem_limit).
+struct RunLimits {
+    double timeSeconds = 0;         // the planner is asked to keep it
+    double graceSeconds = 0;        // beyond timeSeconds before the run's process is killed
+    double measurementSeconds = 0;  // once solve() has returned, to simplify and measure
+    std::uint64_t memoryBytes = 0;  // what the run may add to the memory it started with
+
+    double hardTimeSeconds() const { return timeSeconds + graceSeconds; }
+};
+RunLimits runLimits(const BenchmarkSpec& benchmark);
+
 struct ExperimentSpec {
     ProblemSpec problem;
     BenchmarkSpec benchmark;

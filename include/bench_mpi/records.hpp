@@ -6,8 +6,11 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
+
+struct rusage;
 
 namespace bench_mpi {
 
@@ -116,8 +119,38 @@ enum class Termination : int {
 };
 const std::vector<std::string>& terminationNames();  // by value: "completed", "hard timeout", ...
 
+// OMPL's PlannerStatus::StatusType, the value of "status ENUM" (src/run checks it against
+// OMPL's own).
+enum class PlannerStatusCode : int {
+    Unknown = 0,
+    InvalidStart = 1,
+    InvalidGoal = 2,
+    UnrecognizedGoalType = 3,
+    Timeout = 4,
+    ApproximateSolution = 5,
+    ExactSolution = 6,
+    Crash = 7,
+    Abort = 8,
+};
+std::string enumText(PlannerStatusCode status);  // as "status ENUM" holds it: "4"
+std::string enumText(Termination termination);   // as "termination ENUM" holds it: "1"
+
 // OMPL 1.5.2's status enum line, 0-based in this order (PlannerStatus::asString).
 const std::vector<std::string>& plannerStatusNames();
+
+// Marks a run that did not end by itself, or whose result was lost: `termination`, OMPL's
+// nearest status unless solve() had returned one (Timeout for a hard timeout, Crash for the
+// rest), not solved, and the seconds it had where known. What the properties already hold
+// (measured before it went wrong) is kept.
+void markUnfinished(PropertyMap& properties, Termination termination, bool solveReturned,
+                    std::optional<double> seconds);
+// The whole row of such a run of task `taskId` with `seed`, nothing measured: `why` is its
+// console tail.
+RunRecord unfinishedRun(std::uint64_t taskId, std::uint32_t seed, Termination termination,
+                        std::optional<double> seconds, const std::string& why);
+
+// User plus system CPU time of a getrusage() or wait4() answer, in seconds.
+double cpuSeconds(const ::rusage& usage);
 
 // Formats a double as OMPL's ompl::toString does: classic locale, 6 significant digits.
 std::string formatReal(double value);

@@ -1,7 +1,7 @@
 #pragma once
 // One run: one planner instance, one problem, one seed. Solves under the time and memory
 // limits and records the properties OMPL 1.5.2's Benchmark records, with the same names,
-// types and meaning (spec section 3), sampling progress properties while the planner runs.
+// types and meaning (docs/output.md), sampling progress properties while the planner runs.
 
 #include <sys/types.h>
 
@@ -19,8 +19,7 @@
 namespace bench_mpi {
 
 struct RunRequest {
-    double timeLimit = 5.0;       // seconds
-    double memoryLimit = 4096.0;  // MB that the run may add to the process's resident memory
+    RunLimits limits;  // the run itself keeps timeSeconds and memoryBytes
     bool simplify = true;
     double progressInterval = 0.05;  // seconds between progress samples
     SavePaths savePaths = SavePaths::None;

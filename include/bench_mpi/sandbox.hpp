@@ -12,7 +12,6 @@
 // process left behind. This header knows no OMPL.
 
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,6 +52,10 @@ constexpr const char* kNoPidNamespaceVariable = "BENCH_MPI_NO_PID_NAMESPACE";
 constexpr const char* kNoCgroupVariable = "BENCH_MPI_NO_CGROUP";
 SandboxIsolation sandboxIsolation();
 
+namespace sandbox {
+class HelperSupervisor;
+}
+
 // The worker's handle on its helper process. With ProcessIsolation::Subreaper it makes its
 // process a child subreaper, and ends every child of it that is not one of its helpers.
 class Sandbox {
@@ -75,40 +78,8 @@ class Sandbox {
     // not load there), or if no helper can be started: failures of the worker, not of a run.
     RunRecord run(const Task& task, double answerWithinSeconds);
 
-    // The isolation of its helpers: sandboxIsolation() when it was made, unless the kernel
-    // then refused a namespace. (Each helper finds its memory cgroups itself, where the
-    // worker found them: in the same cgroup, with the same privileges.)
-    SandboxIsolation isolation() const { return isolation_; }
-
   private:
-    struct Helper;
-    struct Attempt {                      // one try of a task on a helper
-        std::optional<RunRecord> record;  // its answer, or else
-        bool stalled = false;             // it gave none in time,
-        std::string failure;              // what went wrong (the helper has been replaced)
-    };
-    void startHelper();
-    void endHelper();
-    Attempt runOnHelper(const Task& task, double answerWithinSeconds);
-    // Replaces the helper after `what` went wrong with it; if it `hasEnded` (or is ending),
-    // it is reaped first and how it ended is added to `what`.
-    Attempt failedHelper(const std::string& what, bool hasEnded);
-    void replaceHelper();  // kills the helper (and its run) and starts a new one
-    void reapAbandoned();  // those of the killed helpers that have died
-    // Ends this process's children that are not its helpers: as a subreaper it adopts what
-    // the runs of a dead helper left. Reaps those that have died, or, if `untilNoneIsLeft`,
-    // waits for each and goes on until there is none.
-    void endOrphans(bool untilNoneIsLeft);
-    // Empties and removes the runs' memory cgroups of its killed helpers (the next helper's
-    // next run does it too, for those that had died by then).
-    void removeAbandonedRunCgroups();
-
-    std::string program_;
-    JobSource job_;
-    SandboxIsolation isolation_;
-    std::string cgroupParent_;  // where its helpers make runs' cgroups; empty: none
-    std::unique_ptr<Helper> helper_;
-    std::vector<int> abandoned_;  // pids of helpers killed for not answering
+    std::unique_ptr<sandbox::HelperSupervisor> helpers_;
 };
 
 // The argument that makes bench_mpi a sandbox helper, and the helper's whole life: reads the

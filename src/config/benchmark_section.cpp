@@ -52,15 +52,12 @@ SavePaths readSavePaths(const Setting& setting) {
 }
 
 // What boost::lexical_cast<bool> accepts, as OMPL.app reads it: 0 or 1, after any zeros.
-bool readSimplify(const Setting& setting) {
+// `choices` says what each means, for the message.
+bool readZeroOrOne(const Setting& setting, const std::string& choices) {
     const std::string& text = setting.value;
     const bool valid = !text.empty() && text.find_first_not_of('0') >= text.size() - 1 &&
                        (text.back() == '0' || text.back() == '1');
-    if (!valid) {
-        throw JobError(setting.where, quotedSetting(setting) +
-                                          " must be 0 (keep the path as found) or 1 (simplify "
-                                          "it)");
-    }
+    if (!valid) throw JobError(setting.where, quotedSetting(setting) + " must be " + choices);
     return text.back() == '1';
 }
 
@@ -114,7 +111,8 @@ BenchmarkSpec readBenchmark(const std::vector<Setting>& settings, const SourceLo
     benchmark.runCount = readRunCount(*findSetting(settings, "run_count"));
     if (const Setting* s = findSetting(settings, "save_paths"))
         benchmark.savePaths = readSavePaths(*s);
-    if (const Setting* s = findSetting(settings, "simplify")) benchmark.simplify = readSimplify(*s);
+    if (const Setting* s = findSetting(settings, "simplify"))
+        benchmark.simplify = readZeroOrOne(*s, "0 (keep the path as found) or 1 (simplify it)");
     if (const Setting* s = findSetting(settings, "progress_interval"))
         benchmark.progressInterval =
             numberWithin(*s, kMinProgressInterval, LowEnd::Included, kMaxSeconds, kSecondsUnit);
@@ -124,6 +122,15 @@ BenchmarkSpec readBenchmark(const std::vector<Setting>& settings, const SourceLo
     if (const Setting* s = findSetting(settings, "measurement_limit"))
         benchmark.measurementLimit = readSeconds(*s, LowEnd::Excluded);
     return benchmark;
+}
+
+RunLimits runLimits(const BenchmarkSpec& benchmark) {
+    RunLimits limits;
+    limits.timeSeconds = benchmark.timeLimit;
+    limits.graceSeconds = benchmark.grace;
+    limits.measurementSeconds = benchmark.measurementLimit;
+    limits.memoryBytes = static_cast<std::uint64_t>(benchmark.memLimit * 1024 * 1024);
+    return limits;
 }
 
 void readJobLevelKeys(const std::vector<Setting>& settings, const std::filesystem::path& jobFolder,

@@ -39,25 +39,14 @@ struct WorkerState {
 // The row of a task whose result the sink refused: status Crash, and the sink's reason as its
 // console tail.
 RunRecord malformedResultRow(const Task& task, const std::string& reason) {
-    constexpr int kStatusCrash = 7;  // OMPL's PlannerStatus::CRASH
-    RunRecord row;
-    row.taskId = task.id;
-    row.properties = {
-        {"task id INTEGER", std::to_string(task.id)},
-        {"run seed INTEGER", std::to_string(task.seed)},
-        {"status ENUM", std::to_string(kStatusCrash)},
-        {"termination ENUM", std::to_string(static_cast<int>(Termination::MalformedResult))},
-        {"solved BOOLEAN", "0"},
-    };
-    row.consoleTail = "bench_mpi: the worker's result could not be stored: " + reason + "\n";
-    return row;
+    return unfinishedRun(task.id, task.seed, Termination::MalformedResult, std::nullopt,
+                         "bench_mpi: the worker's result could not be stored: " + reason + "\n");
 }
 
-double cpuSeconds(int who) {
+double cpuSecondsOf(int who) {
     rusage usage{};
     getrusage(who, &usage);
-    auto seconds = [](const timeval& t) { return t.tv_sec + t.tv_usec / 1e6; };
-    return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+    return cpuSeconds(usage);
 }
 
 class Master {
@@ -76,8 +65,8 @@ class Master {
 
     MasterReport run() {
         const auto start = Clock::now();
-        const double threadCpuAtStart = cpuSeconds(RUSAGE_THREAD);
-        const double processCpuAtStart = cpuSeconds(RUSAGE_SELF);
+        const double threadCpuAtStart = cpuSecondsOf(RUSAGE_THREAD);
+        const double processCpuAtStart = cpuSecondsOf(RUSAGE_SELF);
         std::optional<Clock::time_point> stopBy;
         while (report_.runsStored + alreadyDone_ < matrix_.size()) {
             if (!stopBy && options_.stopRequested && options_.stopRequested()) {
@@ -104,8 +93,8 @@ class Master {
             for (int rank = 1; rank < static_cast<int>(workers_.size()); ++rank)
                 if (!workers_[rank].gone) transport_.send(rank, MessageKind::Stop, {});
         report_.wallSeconds = std::chrono::duration<double>(Clock::now() - start).count();
-        report_.threadCpuSeconds = cpuSeconds(RUSAGE_THREAD) - threadCpuAtStart;
-        report_.processCpuSeconds = cpuSeconds(RUSAGE_SELF) - processCpuAtStart;
+        report_.threadCpuSeconds = cpuSecondsOf(RUSAGE_THREAD) - threadCpuAtStart;
+        report_.processCpuSeconds = cpuSecondsOf(RUSAGE_SELF) - processCpuAtStart;
         return report_;
     }
 

@@ -1,5 +1,7 @@
 #include "bench_mpi/records.hpp"
 
+#include <sys/resource.h>
+
 #include <cmath>
 #include <locale>
 #include <sstream>
@@ -19,6 +21,39 @@ const std::vector<std::string>& plannerStatusNames() {
         "Unrecognized goal type", "Timeout",       "Approximate solution",
         "Exact solution",         "Crash",         "Unknown status"};
     return names;
+}
+
+std::string enumText(PlannerStatusCode status) { return std::to_string(static_cast<int>(status)); }
+
+std::string enumText(Termination termination) {
+    return std::to_string(static_cast<int>(termination));
+}
+
+void markUnfinished(PropertyMap& properties, Termination termination, bool solveReturned,
+                    std::optional<double> seconds) {
+    properties["termination ENUM"] = enumText(termination);
+    if (!solveReturned)
+        properties["status ENUM"] =
+            enumText(termination == Termination::HardTimeout ? PlannerStatusCode::Timeout
+                                                             : PlannerStatusCode::Crash);
+    properties.emplace("solved BOOLEAN", "0");
+    if (seconds) properties.emplace("time REAL", formatReal(*seconds));
+}
+
+RunRecord unfinishedRun(std::uint64_t taskId, std::uint32_t seed, Termination termination,
+                        std::optional<double> seconds, const std::string& why) {
+    RunRecord record;
+    record.taskId = taskId;
+    record.properties["task id INTEGER"] = std::to_string(taskId);
+    record.properties["run seed INTEGER"] = std::to_string(seed);
+    markUnfinished(record.properties, termination, false, seconds);
+    record.consoleTail = why;
+    return record;
+}
+
+double cpuSeconds(const ::rusage& usage) {
+    const auto seconds = [](const timeval& t) { return t.tv_sec + t.tv_usec / 1e6; };
+    return seconds(usage.ru_utime) + seconds(usage.ru_stime);
 }
 
 const std::vector<std::string>& terminationNames() {

@@ -22,10 +22,25 @@
 
 #include "bench_mpi/run.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::run {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// records.hpp's names for OMPL's status codes, which the sandbox and the farm store without
+// OMPL.
+using OmplStatus = ompl::base::PlannerStatus;
+static_assert(static_cast<int>(PlannerStatusCode::Unknown) == OmplStatus::UNKNOWN);
+static_assert(static_cast<int>(PlannerStatusCode::InvalidStart) == OmplStatus::INVALID_START);
+static_assert(static_cast<int>(PlannerStatusCode::InvalidGoal) == OmplStatus::INVALID_GOAL);
+static_assert(static_cast<int>(PlannerStatusCode::UnrecognizedGoalType) ==
+              OmplStatus::UNRECOGNIZED_GOAL_TYPE);
+static_assert(static_cast<int>(PlannerStatusCode::Timeout) == OmplStatus::TIMEOUT);
+static_assert(static_cast<int>(PlannerStatusCode::ApproximateSolution) ==
+              OmplStatus::APPROXIMATE_SOLUTION);
+static_assert(static_cast<int>(PlannerStatusCode::ExactSolution) == OmplStatus::EXACT_SOLUTION);
+static_assert(static_cast<int>(PlannerStatusCode::Crash) == OmplStatus::CRASH);
+static_assert(static_cast<int>(PlannerStatusCode::Abort) == OmplStatus::ABORT);
 
 double secondsSince(Clock::time_point start) {
     return std::chrono::duration<double>(Clock::now() - start).count();
@@ -99,11 +114,10 @@ class ProgressCollector {
 // Stops the planner at the time limit (checked on every call, so a planner that polls stops
 // within one iteration of it) or when the process has grown by the memory limit (checked
 // every 0.1 s from a thread, as reading /proc on every call would slow planners down).
-ompl::base::PlannerTerminationCondition limits(double timeLimit, double memoryLimitMb) {
-    const std::size_t memoryCap =
-        residentBytes(getpid()) + static_cast<std::size_t>(memoryLimitMb * 1024 * 1024);
+ompl::base::PlannerTerminationCondition terminationAt(const RunLimits& limits) {
+    const std::uint64_t memoryCap = residentBytes(getpid()) + limits.memoryBytes;
     return ompl::base::plannerOrTerminationCondition(
-        ompl::base::timedPlannerTerminationCondition(timeLimit),
+        ompl::base::timedPlannerTerminationCondition(limits.timeSeconds),
         ompl::base::PlannerTerminationCondition(
             [memoryCap] { return residentBytes(getpid()) >= memoryCap; }, 0.1));
 }
@@ -124,7 +138,7 @@ SolveOutcome solve(ompl::base::Planner& planner, const RunRequest& request, RunR
         planner.setup();
         start = Clock::now();
         ProgressCollector progress(planner.getPlannerProgressProperties(), request, record);
-        outcome.status = planner.solve(limits(request.timeLimit, request.memoryLimit));
+        outcome.status = planner.solve(terminationAt(request.limits));
         progress.stop();
     } catch (const std::bad_alloc&) {
         outcome.status = ompl::base::PlannerStatus::CRASH;
@@ -139,8 +153,8 @@ SolveOutcome solve(ompl::base::Planner& planner, const RunRequest& request, RunR
     return outcome;
 }
 
-// The solution properties of spec section 3.4: no smoothness, no strict check and no
-// simplification for control paths, whatever `simplify` says; the length is a duration.
+// The solution properties OMPL records for a control path (docs/output.md): no smoothness, no
+// strict check and no simplification, whatever `simplify` says; the length is a duration.
 void recordControlSolution(const ompl::base::ProblemDefinitionPtr& pdef, PropertyMap& properties) {
     const auto& path = static_cast<const ompl::control::PathControl&>(*pdef->getSolutionPath());
     properties["approximate solution BOOLEAN"] = toText(pdef->hasApproximateSolution());
@@ -151,7 +165,8 @@ void recordControlSolution(const ompl::base::ProblemDefinitionPtr& pdef, Propert
     properties["correct solution BOOLEAN"] = toText(path.check());
 }
 
-// The solution properties of spec section 3.3, simplifying the path in place as OMPL does.
+// The solution properties OMPL records for a geometric path (docs/output.md), simplifying the
+// path in place as OMPL does.
 // `measured` is called once the found path is measured, before simplification.
 void recordSolution(const ompl::base::SpaceInformationPtr& si,
                     const ompl::base::ProblemDefinitionPtr& pdef, bool simplify,
@@ -218,8 +233,8 @@ void recordPath(const ompl::base::SpaceInformationPtr& si,
     record.pathText = text.str();
 }
 
-// The column a run property becomes (spec 1.5: the words but the type, joined by '_'), in
-// lower case: SQLite's column names ignore ASCII case.
+// The column a run property becomes (the words but the type, joined by '_'; docs/output.md),
+// in lower case: SQLite's column names ignore ASCII case.
 std::string columnKey(const std::string& name) {
     std::istringstream words(name);
     std::vector<std::string> parts;
@@ -294,26 +309,29 @@ const std::vector<std::string>& measuredPropertyNames() {
 }
 
 }  // namespace
+}  // namespace bench_mpi::run
+
+namespace bench_mpi {
 
 void addPlannerProperties(const PropertyMap& plannerProperties, PropertyMap& properties,
                           std::string& notes) {
     std::set<std::string> taken;
-    for (const auto& name : measuredPropertyNames()) taken.insert(columnKey(name));
-    for (const auto& [name, value] : properties) taken.insert(columnKey(name));
+    for (const auto& name : run::measuredPropertyNames()) taken.insert(run::columnKey(name));
+    for (const auto& [name, value] : properties) taken.insert(run::columnKey(name));
     for (const auto& [name, value] : plannerProperties) {
         std::string stored = name;
-        while (taken.count(columnKey(stored))) stored = "planner " + stored;
+        while (taken.count(run::columnKey(stored))) stored = "planner " + stored;
         if (stored != name)
             notes += "bench_mpi: the planner's property '" + name + "' is stored as '" + stored +
                      "': bench_mpi measures '" + name.substr(0, name.find_last_of(' ')) + "'\n";
-        taken.insert(columnKey(stored));
-        if (readsAsItsType(typeWord(name), value)) {
+        taken.insert(run::columnKey(stored));
+        if (run::readsAsItsType(run::typeWord(name), value)) {
             properties[stored] = value;
             continue;
         }
         properties[stored] = "";  // stored as NULL
         notes += "bench_mpi: the planner's property '" + name + "' = '" + value +
-                 "' is not of type " + typeWord(name) + "; stored as NULL\n";
+                 "' is not of type " + run::typeWord(name) + "; stored as NULL\n";
     }
 }
 
@@ -324,6 +342,7 @@ std::uint64_t residentBytes(pid_t pid) {
     return resident * static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
 }
 
+namespace run {
 namespace {
 
 // The size of the planner's graph, and its own run properties (addPlannerProperties).
@@ -339,10 +358,11 @@ void recordPlannerData(const ompl::base::Planner& planner,
 }
 
 }  // namespace
+}  // namespace run
 
 RunRecord runPlanner(Problem& problem, const PlannerRegistry& registry, const PlannerSpec& spec,
                      const RunRequest& request) {
-    seedOmplRandomness(request.seed);
+    run::seedOmplRandomness(request.seed);
     RunRecord record;
     record.taskId = request.taskId;
     PropertyMap& properties = record.properties;
@@ -355,12 +375,12 @@ RunRecord runPlanner(Problem& problem, const PlannerRegistry& registry, const Pl
     planner->setProblemDefinition(pdef);
     si->getMotionValidator()->resetMotionCounter();
 
-    const SolveOutcome solved = solve(*planner, request, record);
-    properties["termination ENUM"] = std::to_string(static_cast<int>(solved.termination));
+    const run::SolveOutcome solved = run::solve(*planner, request, record);
+    properties["termination ENUM"] = enumText(solved.termination);
     properties["time REAL"] = formatReal(solved.seconds);
     properties["memory REAL"] = formatReal(residentBytes(getpid()) / (1024.0 * 1024.0));
     properties["status ENUM"] = std::to_string(solved.status);
-    properties["solved BOOLEAN"] = toText(pdef->hasExactSolution());
+    properties["solved BOOLEAN"] = run::toText(pdef->hasExactSolution());
     properties["valid segment fraction REAL"] =
         formatReal(si->getMotionValidator()->getValidMotionFraction());
     const auto measured = [&] {
@@ -370,16 +390,16 @@ RunRecord runPlanner(Problem& problem, const PlannerRegistry& registry, const Pl
 
     if (pdef->hasSolution()) {
         if (problem.isControl())
-            recordControlSolution(pdef, properties);
+            run::recordControlSolution(pdef, properties);
         else
-            recordSolution(si, pdef, request.simplify, properties, measured);
+            run::recordSolution(si, pdef, request.simplify, properties, measured);
         measured();
     }
 
-    recordPlannerData(*planner, si, record);
+    run::recordPlannerData(*planner, si, record);
     measured();
 
-    recordPath(si, pdef, request.savePaths, record);
+    run::recordPath(si, pdef, request.savePaths, record);
     return record;
 }
 

@@ -20,8 +20,7 @@ ExperimentSetupRecord TaskRunner::describe(std::uint32_t experiment) {
 RunRequest TaskRunner::request(const Task& task) const {
     const BenchmarkSpec& benchmark = job_.experiments.at(task.experiment).benchmark;
     RunRequest request;
-    request.timeLimit = benchmark.timeLimit;
-    request.memoryLimit = benchmark.memLimit;
+    request.limits = runLimits(benchmark);
     request.simplify = benchmark.simplify;
     request.progressInterval = benchmark.progressInterval;
     request.savePaths = benchmark.savePaths;

@@ -12,7 +12,7 @@
 #include "helper_protocol.hpp"
 #include "run_child.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::sandbox {
 namespace {
 
 void answer(sandbox::HelperMessage kind, const std::string& payload) {
@@ -69,15 +69,18 @@ int answerTasks(TaskRunner& runner) {
 }
 
 }  // namespace
+}  // namespace bench_mpi::sandbox
+
+namespace bench_mpi {
 
 int runSandboxHelper() {
-    detachFromWorker();
+    sandbox::detachFromWorker();
     try {
-        InProcessRuns job(readJob());
-        return answerTasks(job.runner());
+        InProcessRuns job(sandbox::readJob());
+        return sandbox::answerTasks(job.runner());
     } catch (const std::exception& e) {
         try {
-            answer(sandbox::HelperMessage::JobFailure, encode(std::string(e.what())));
+            sandbox::answer(sandbox::HelperMessage::JobFailure, encode(std::string(e.what())));
         } catch (...) {
         }
         return 1;

@@ -43,11 +43,6 @@ struct Pipe {
     int read = -1, write = -1;
 };
 
-double cpuSeconds(const rusage& usage) {
-    const auto seconds = [](const timeval& t) { return t.tv_sec + t.tv_usec / 1e6; };
-    return seconds(usage.ru_utime) + seconds(usage.ru_stime);
-}
-
 Pipe makePipe() {
     int fds[2];
     if (pipe2(fds, O_CLOEXEC) != 0) throw systemError("pipe");
@@ -101,8 +96,7 @@ int isolateRunProcess(int resultPipe, int outputPipe, const RunCgroup* cgroup) {
 
 // Runs the task, streaming its progress samples and measurements to `resultFd` as they come;
 // its record, with this process's peak memory and CPU time.
-RunRecord runStreaming(TaskRunner& runner, const Task& task, int resultFd) {
-    RunRequest request = runner.request(task);
+RunRecord runStreaming(TaskRunner& runner, const Task& task, RunRequest request, int resultFd) {
     request.onProgressSample = [resultFd](const std::vector<std::string>& names,
                                           const std::vector<std::string>& values) {
         writeFrame(resultFd, static_cast<int>(ChildMessage::ProgressSample),
@@ -122,8 +116,8 @@ RunRecord runStreaming(TaskRunner& runner, const Task& task, int resultFd) {
 }
 
 // The child: never returns.
-[[noreturn]] void runChild(TaskRunner& runner, const Task& task, int resultPipe, int outputPipe,
-                           const RunCgroup* cgroup) {
+[[noreturn]] void runChild(TaskRunner& runner, const Task& task, const RunRequest& request,
+                           int resultPipe, int outputPipe, const RunCgroup* cgroup) {
     const int joinError = isolateRunProcess(resultPipe, outputPipe, cgroup);
     const int resultFd = kRunResultFd;
     int status = 0;
@@ -132,7 +126,7 @@ RunRecord runStreaming(TaskRunner& runner, const Task& task, int resultFd) {
             errno = joinError;
             throw systemError("the run's process cannot join its memory cgroup");
         }
-        const RunRecord record = runStreaming(runner, task, resultFd);
+        const RunRecord record = runStreaming(runner, task, request, resultFd);
         writeFrame(resultFd, static_cast<int>(ChildMessage::Final), encode(record));
     } catch (const std::exception& e) {
         try {
@@ -170,9 +164,7 @@ Termination reportedTermination(const RunRecord& record) {
     const auto found = record.properties.find("termination ENUM");
     for (const Termination own :
          {Termination::Completed, Termination::MemoryLimit, Termination::Exception})
-        if (found != record.properties.end() &&
-            found->second == std::to_string(static_cast<int>(own)))
-            return own;
+        if (found != record.properties.end() && found->second == enumText(own)) return own;
     throw FrameError("a record whose termination is not one a run reports");
 }
 
@@ -244,7 +236,7 @@ Clock::time_point secondsAfter(Clock::time_point from, double seconds) {
 // for its exit: tearing down an address space takes milliseconds) or is gone.
 class ChildWatch {
   public:
-    ChildWatch(pid_t child, const ChildLimits& limits, int resultFd, int outputFd,
+    ChildWatch(pid_t child, const RunLimits& limits, int resultFd, int outputFd,
                std::size_t baselineRss, RunCgroup* cgroup, Observation& seen)
         : child_(child),
           limits_(limits),
@@ -327,16 +319,16 @@ class ChildWatch {
             if (cgroup_->oomKilled()) stop(Termination::MemoryLimit);
         }
         // The backstop where a cgroup caps memory: a run as root can move its processes out.
-        const auto cap = static_cast<std::uint64_t>(limits_.memoryLimit * 1024 * 1024);
-        if (descendantsResidentBytes(baselineRss_) > cap) stop(Termination::MemoryLimit);
+        if (descendantsResidentBytes(baselineRss_) > limits_.memoryBytes)
+            stop(Termination::MemoryLimit);
     }
 
     // solve() has until time_limit + grace; once it has returned, simplifying and measuring
     // have measurement_limit of their own.
     Clock::time_point deadline() const {
         return seen_.solveReturnedAt
-                   ? secondsAfter(*seen_.solveReturnedAt, limits_.measurementLimit)
-                   : secondsAfter(start_, limits_.timeLimit + limits_.grace);
+                   ? secondsAfter(*seen_.solveReturnedAt, limits_.measurementSeconds)
+                   : secondsAfter(start_, limits_.hardTimeSeconds());
     }
 
     void stop(Termination reason) {
@@ -353,7 +345,7 @@ class ChildWatch {
     }
 
     const pid_t child_;
-    const ChildLimits& limits_;
+    const RunLimits& limits_;
     const int resultFd_, outputFd_;
     const std::size_t baselineRss_;
     RunCgroup* const cgroup_;
@@ -398,7 +390,7 @@ void markTermination(PropertyMap& properties, Termination termination, const Obs
     if (termination != Termination::Completed && !seen.final)
         markUnfinished(properties, termination, solveReturned, seen.seconds);
     else
-        properties["termination ENUM"] = std::to_string(static_cast<int>(termination));
+        properties["termination ENUM"] = enumText(termination);
 }
 
 // The run process's peak resident set and its CPU time: what it measured of itself at its
@@ -440,7 +432,8 @@ struct RunProcess {
     std::uint64_t inheritedRss;
 };
 
-RunProcess forkRun(TaskRunner& runner, const Task& task, const RunCgroup* cgroup) {
+RunProcess forkRun(TaskRunner& runner, const Task& task, const RunRequest& request,
+                   const RunCgroup* cgroup) {
     const Pipe result = makePipe();
     const Pipe output = makePipe();
     std::cout.flush();
@@ -450,7 +443,7 @@ RunProcess forkRun(TaskRunner& runner, const Task& task, const RunCgroup* cgroup
     if (child == 0) {
         close(result.read);
         close(output.read);
-        runChild(runner, task, result.write, output.write, cgroup);
+        runChild(runner, task, request, result.write, output.write, cgroup);
     }
     setpgid(child, child);  // also here, so that a kill never races the child's own call
     // What the run inherited: the child's own resident set just after fork (the pages whose
@@ -465,28 +458,6 @@ RunProcess forkRun(TaskRunner& runner, const Task& task, const RunCgroup* cgroup
 }
 
 }  // namespace
-
-void markUnfinished(PropertyMap& properties, Termination termination, bool solveReturned,
-                    double seconds) {
-    properties["termination ENUM"] = std::to_string(static_cast<int>(termination));
-    // The planner's own status if solve() returned before things went wrong; else OMPL's
-    // nearest: Timeout for a hard timeout, Crash for everything else.
-    if (!solveReturned)
-        properties["status ENUM"] = termination == Termination::HardTimeout ? "4" : "7";
-    properties.emplace("solved BOOLEAN", "0");
-    properties.emplace("time REAL", formatReal(seconds));
-}
-
-RunRecord unansweredRecord(const Task& task, Termination termination, double seconds,
-                           const std::string& why) {
-    RunRecord record;
-    record.taskId = task.id;
-    record.properties["task id INTEGER"] = std::to_string(task.id);
-    record.properties["run seed INTEGER"] = std::to_string(task.seed);
-    markUnfinished(record.properties, termination, false, seconds);
-    record.consoleTail = why;
-    return record;
-}
 
 IsolatedRuns::IsolatedRuns() {
     // Whatever a run starts stays below this process, to be counted and ended with the run.
@@ -503,17 +474,14 @@ void IsolatedRuns::finish() {
 
 RunRecord IsolatedRuns::run(TaskRunner& runner, const Task& task) {
     finish();
-    const BenchmarkSpec& benchmark = runner.job().experiments.at(task.experiment).benchmark;
-    const ChildLimits limits{benchmark.timeLimit, benchmark.grace, benchmark.measurementLimit,
-                             benchmark.memLimit};
+    const RunRequest request = runner.request(task);
     runner.problem(task.experiment);  // built here, shared by every child
-    if (cgroups_)
-        cgroup_.emplace(
-            cgroups_->create(static_cast<std::uint64_t>(limits.memoryLimit * 1024 * 1024)));
+    if (cgroups_) cgroup_.emplace(cgroups_->create(request.limits.memoryBytes));
     RunCgroup* const cgroup = cgroup_ ? &*cgroup_ : nullptr;
-    const RunProcess child = forkRun(runner, task, cgroup);
+    const RunProcess child = forkRun(runner, task, request, cgroup);
     Observation seen;
-    ChildWatch(child.pid, limits, child.resultFd, child.outputFd, child.inheritedRss, cgroup, seen)
+    ChildWatch(child.pid, request.limits, child.resultFd, child.outputFd, child.inheritedRss,
+               cgroup, seen)
         .run();
     close(child.resultFd);
     close(child.outputFd);

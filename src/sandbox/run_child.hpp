@@ -28,24 +28,6 @@ struct ProgressSample {
     }
 };
 
-struct ChildLimits {
-    double timeLimit = 0;          // the run's own limit, which the planner is asked to keep
-    double grace = 1;              // seconds beyond it before the child is killed
-    double measurementLimit = 10;  // seconds after solve() returns, to simplify and measure
-    double memoryLimit = 0;        // MB the run may add to its resident memory
-};
-
-// What a run that did not end by itself records: its termination, OMPL's nearest status
-// unless solve() had returned one (then every property measured since is kept too) (Timeout for a
-// hard timeout, Crash for the rest), not solved, and the seconds it had.
-void markUnfinished(PropertyMap& properties, Termination termination, bool solveReturned,
-                    double seconds);
-
-// The record of a run whose helper gave no answer (it stalled, died, ...): `termination`,
-// the seconds it had, and a console tail that says why.
-RunRecord unansweredRecord(const Task& task, Termination termination, double seconds,
-                           const std::string& why);
-
 // Runs tasks, each in a fresh child process forked from this one (so the problems already
 // built here are shared copy-on-write), and watches each until it has reported or is gone.
 // Where this process can make memory cgroups (and kNoCgroupVariable is not set), each run is
@@ -65,11 +47,6 @@ class IsolatedRuns {
     // whatever it left behind, and removes its cgroup. Each run() starts with this; the
     // destructor ends with it.
     void finish();
-
-    // Where its runs' cgroups are; nullptr: the watchdog alone caps memory.
-    const RunCgroups* cgroups() const { return cgroups_ ? &*cgroups_ : nullptr; }
-    // The last run's cgroup, until finish(); nullptr without one.
-    const RunCgroup* lastCgroup() const { return cgroup_ ? &*cgroup_ : nullptr; }
 
   private:
     std::optional<RunCgroups> cgroups_;

@@ -27,7 +27,7 @@
 
 extern char** environ;
 
-namespace bench_mpi {
+namespace bench_mpi::sandbox {
 namespace {
 
 // What a helper that stalled did not do.
@@ -64,8 +64,7 @@ int launchInNamespace(void* argument) {
         _exit(127);
     }
     if (!launch.program) _exit(0);
-    if (dup2(launch.taskFd, sandbox::kHelperTaskFd) < 0 ||
-        dup2(launch.resultFd, sandbox::kHelperResultFd) < 0) {
+    if (dup2(launch.taskFd, kHelperTaskFd) < 0 || dup2(launch.resultFd, kHelperResultFd) < 0) {
         launch.error = errno;
         _exit(127);
     }
@@ -104,7 +103,7 @@ bool pidNamespacesWork() {
 // Writes a frame to the helper. A helper that is gone makes it an error (EPIPE), never the
 // worker's death: SIGPIPE is blocked in this thread for the write, and one it raised is taken
 // before the signal is unblocked.
-void writeToHelper(int fd, sandbox::HelperMessage kind, const std::string& payload) {
+void writeToHelper(int fd, HelperMessage kind, const std::string& payload) {
     sigset_t pipeSignal, old;
     sigemptyset(&pipeSignal);
     sigaddset(&pipeSignal, SIGPIPE);
@@ -137,15 +136,15 @@ struct HelperAnswer {
 
 // Throws HelperJobFailure for a job error the helper met; throws on a malformed payload.
 HelperAnswer decodeAnswer(const Frame& frame, const Task& task) {
-    switch (static_cast<sandbox::HelperMessage>(frame.kind)) {
-        case sandbox::HelperMessage::JobFailure:
+    switch (static_cast<HelperMessage>(frame.kind)) {
+        case HelperMessage::JobFailure:
             throw HelperJobFailure(decode<std::string>(frame.payload));
-        case sandbox::HelperMessage::HelperFailure:
+        case HelperMessage::HelperFailure:
             return {
                 std::nullopt,
                 "the sandbox helper could not run it (" + decode<std::string>(frame.payload) + ")",
                 true};
-        case sandbox::HelperMessage::Result: {
+        case HelperMessage::Result: {
             RunRecord record = decode<RunRecord>(frame.payload);
             if (record.taskId != task.id)
                 return {std::nullopt,
@@ -200,6 +199,9 @@ std::string describeExit(int status) {
 }
 
 }  // namespace
+}  // namespace bench_mpi::sandbox
+
+namespace bench_mpi {
 
 std::string isolationName(const SandboxIsolation& isolation) {
     std::string name =
@@ -212,7 +214,7 @@ std::string isolationName(const SandboxIsolation& isolation) {
 SandboxIsolation sandboxIsolation() {
     SandboxIsolation isolation;
     if (const char* off = std::getenv(kNoPidNamespaceVariable); !off || !*off) {
-        static const bool namespaces = pidNamespacesWork();
+        static const bool namespaces = sandbox::pidNamespacesWork();
         if (namespaces) isolation.processes = ProcessIsolation::PidNamespace;
     }
     if (!sandbox::cgroupsDisabled()) {
@@ -227,29 +229,71 @@ SandboxIsolation sandboxIsolation() {
     return isolation;
 }
 
-struct Sandbox::Helper {
-    pid_t pid = -1;
-    int taskFd = -1;    // write end
-    int resultFd = -1;  // read end
+}  // namespace bench_mpi
+
+namespace bench_mpi::sandbox {
+
+// Starts the worker's helper, hands it tasks, and replaces it when it fails.
+class HelperSupervisor {
+  public:
+    HelperSupervisor(const std::string& program, const JobSource& job);
+    ~HelperSupervisor();
+    HelperSupervisor(const HelperSupervisor&) = delete;
+    HelperSupervisor& operator=(const HelperSupervisor&) = delete;
+
+    RunRecord run(const Task& task, double answerWithinSeconds);
+
+  private:
+    struct Helper {
+        pid_t pid = -1;
+        int taskFd = -1;    // write end
+        int resultFd = -1;  // read end
+    };
+    struct Attempt {                      // one try of a task on a helper
+        std::optional<RunRecord> record;  // its answer, or else
+        bool stalled = false;             // it gave none in time,
+        std::string failure;              // what went wrong (the helper has been replaced)
+    };
+    void startHelper();
+    void endHelper();
+    Attempt runOnHelper(const Task& task, double answerWithinSeconds);
+    // Replaces the helper after `what` went wrong with it; if it `hasEnded` (or is ending),
+    // it is reaped first and how it ended is added to `what`.
+    Attempt replaceFailedHelper(const std::string& what, bool hasEnded);
+    void replaceHelper();  // kills the helper (and its run) and starts a new one
+    void reapAbandoned();  // those of the killed helpers that have died
+    // Ends this process's children that are not its helpers: as a subreaper it adopts what
+    // the runs of a dead helper left. Reaps those that have died, or, if `untilNoneIsLeft`,
+    // waits for each and goes on until there is none.
+    void endOrphans(bool untilNoneIsLeft);
+    // Empties and removes the runs' memory cgroups of its killed helpers (the next helper's
+    // next run does it too, for those that had died by then).
+    void removeAbandonedRunCgroups();
+
+    std::string program_;
+    JobSource job_;
+    SandboxIsolation isolation_;
+    std::string cgroupParent_;  // where its helpers make runs' cgroups; empty: none
+    Helper helper_;
+    std::vector<int> abandoned_;  // pids of helpers killed for not answering
 };
 
-Sandbox::Sandbox(const std::string& program, const JobSource& job)
+HelperSupervisor::HelperSupervisor(const std::string& program, const JobSource& job)
     : program_(program), job_(job), isolation_(sandboxIsolation()) {
     // What a dead helper's runs leave is adopted here, to be ended (a PID namespace's
     // processes die with its helper).
     if (isolation_.processes == ProcessIsolation::Subreaper) prctl(PR_SET_CHILD_SUBREAPER, 1);
     if (isolation_.memory != MemoryCap::Watchdog)
-        if (const auto cgroups = sandbox::RunCgroups::find())
-            cgroupParent_ = cgroups->parent().string();
+        if (const auto cgroups = RunCgroups::find()) cgroupParent_ = cgroups->parent().string();
     startHelper();
 }
 
-void Sandbox::removeAbandonedRunCgroups() {
+void HelperSupervisor::removeAbandonedRunCgroups() {
     if (!cgroupParent_.empty()) sandbox::removeAbandonedRunCgroups(cgroupParent_);
 }
 
-void Sandbox::startHelper() {
-    helper_ = std::make_unique<Helper>();
+void HelperSupervisor::startHelper() {
+    helper_ = Helper{};
     int tasks[2], results[2];
     if (pipe2(tasks, O_CLOEXEC) != 0 || pipe2(results, O_CLOEXEC) != 0) throw systemError("pipe");
     const int helperTasks = aboveHelperDescriptors(tasks[0]);
@@ -266,49 +310,49 @@ void Sandbox::startHelper() {
     if (isolation_.processes == ProcessIsolation::PidNamespace) {
         NamespaceLaunch launch{program_.c_str(), argv, environment.data(), helperTasks,
                                helperResults};
-        helper_->pid = cloneIntoNamespace(launch);
-        if (helper_->pid < 0) isolation_.processes = ProcessIsolation::Subreaper;
+        helper_.pid = cloneIntoNamespace(launch);
+        if (helper_.pid < 0) isolation_.processes = ProcessIsolation::Subreaper;
     }
     if (isolation_.processes == ProcessIsolation::Subreaper) {
         posix_spawn_file_actions_t actions;
         posix_spawn_file_actions_init(&actions);
-        posix_spawn_file_actions_adddup2(&actions, helperTasks, sandbox::kHelperTaskFd);
-        posix_spawn_file_actions_adddup2(&actions, helperResults, sandbox::kHelperResultFd);
-        failed = posix_spawn(&helper_->pid, program_.c_str(), &actions, nullptr, argv,
+        posix_spawn_file_actions_adddup2(&actions, helperTasks, kHelperTaskFd);
+        posix_spawn_file_actions_adddup2(&actions, helperResults, kHelperResultFd);
+        failed = posix_spawn(&helper_.pid, program_.c_str(), &actions, nullptr, argv,
                              environment.data());
         posix_spawn_file_actions_destroy(&actions);
     }
     close(helperTasks);
     close(helperResults);
-    helper_->taskFd = tasks[1];
-    helper_->resultFd = results[0];
+    helper_.taskFd = tasks[1];
+    helper_.resultFd = results[0];
     if (failed != 0) {
         errno = failed;
         throw systemError("cannot start the sandbox helper " + program_);
     }
-    writeToHelper(helper_->taskFd, sandbox::HelperMessage::Job, encode(job_));
+    writeToHelper(helper_.taskFd, HelperMessage::Job, encode(job_));
 }
 
-void Sandbox::endHelper() {
-    close(helper_->taskFd);  // the helper ends at the end of its task pipe
-    close(helper_->resultFd);
-    if (helper_->pid > 0) waitpid(helper_->pid, nullptr, 0);
+void HelperSupervisor::endHelper() {
+    close(helper_.taskFd);  // the helper ends at the end of its task pipe
+    close(helper_.resultFd);
+    if (helper_.pid > 0) waitpid(helper_.pid, nullptr, 0);
 }
 
-Sandbox::~Sandbox() {
+HelperSupervisor::~HelperSupervisor() {
     endHelper();
     reapAbandoned();
     endOrphans(true);
     removeAbandonedRunCgroups();
 }
 
-void Sandbox::endOrphans(bool untilNoneIsLeft) {
+void HelperSupervisor::endOrphans(bool untilNoneIsLeft) {
     if (isolation_.processes != ProcessIsolation::Subreaper) return;  // none: see the constructor
     bool found = true;
     while (found) {
         found = false;
-        for (const pid_t child : sandbox::childrenOf(getpid())) {
-            if (child == helper_->pid ||
+        for (const pid_t child : childrenOf(getpid())) {
+            if (child == helper_.pid ||
                 std::find(abandoned_.begin(), abandoned_.end(), child) != abandoned_.end())
                 continue;
             found = true;
@@ -319,46 +363,48 @@ void Sandbox::endOrphans(bool untilNoneIsLeft) {
     }
 }
 
-void Sandbox::reapAbandoned() {
+void HelperSupervisor::reapAbandoned() {
     std::vector<pid_t> left;
     for (const pid_t pid : abandoned_)
         if (waitpid(pid, nullptr, WNOHANG) == 0) left.push_back(pid);
     abandoned_ = std::move(left);
 }
 
-Sandbox::Attempt Sandbox::runOnHelper(const Task& task, double answerWithinSeconds) {
+HelperSupervisor::Attempt HelperSupervisor::runOnHelper(const Task& task,
+                                                        double answerWithinSeconds) {
     try {
-        writeToHelper(helper_->taskFd, sandbox::HelperMessage::Task, encode(task));
+        writeToHelper(helper_.taskFd, HelperMessage::Task, encode(task));
     } catch (const std::runtime_error& e) {
-        return failedHelper(
+        return replaceFailedHelper(
             "the sandbox helper could not be given the task (" + std::string(e.what()) + ")", true);
     }
-    if (pollReadable(helper_->resultFd, answerWithinSeconds) == 0) {
-        Attempt stalled = failedHelper(notAnsweredWithin(answerWithinSeconds), false);
+    if (pollReadable(helper_.resultFd, answerWithinSeconds) == 0) {
+        Attempt stalled = replaceFailedHelper(notAnsweredWithin(answerWithinSeconds), false);
         stalled.stalled = true;
         return stalled;
     }
     std::optional<Frame> frame;
     try {
-        frame = readFrame(helper_->resultFd, kResultFrameLimit);
+        frame = readFrame(helper_.resultFd, kResultFrameLimit);
     } catch (const std::exception& e) {
-        return failedHelper(
+        return replaceFailedHelper(
             "the sandbox helper's answer could not be read (" + std::string(e.what()) + ")", false);
     }
-    if (!frame) return failedHelper("the sandbox helper ended before it answered", true);
+    if (!frame) return replaceFailedHelper("the sandbox helper ended before it answered", true);
     HelperAnswer answer = answerIn(*frame, task);
-    if (!answer.record) return failedHelper(answer.failure, answer.helperEnded);
+    if (!answer.record) return replaceFailedHelper(answer.failure, answer.helperEnded);
     return Attempt{std::move(answer.record), false, {}};
 }
 
-Sandbox::Attempt Sandbox::failedHelper(const std::string& what, bool hasEnded) {
+HelperSupervisor::Attempt HelperSupervisor::replaceFailedHelper(const std::string& what,
+                                                                bool hasEnded) {
     std::string told = what;
     // Gone or going (the pipe's end, or its own last word): its status says how it ended.
     // Waited for a while only: a process stuck in the kernel can take long to end.
     int status = 0;
-    if (hasEnded && endsWithin(helper_->pid, kHelperEndSeconds, status)) {
+    if (hasEnded && endsWithin(helper_.pid, kHelperEndSeconds, status)) {
         told += "; it " + describeExit(status);
-        helper_->pid = -1;
+        helper_.pid = -1;
     }
     replaceHelper();
     Attempt attempt;
@@ -366,20 +412,20 @@ Sandbox::Attempt Sandbox::failedHelper(const std::string& what, bool hasEnded) {
     return attempt;
 }
 
-void Sandbox::replaceHelper() {
+void HelperSupervisor::replaceHelper() {
     // Its run goes with it: the run's process dies with its helper (PR_SET_PDEATHSIG), and in
     // a PID namespace everything in it dies with the helper, its init.
     // It is not waited for: a process stuck in the kernel can take long to die of SIGKILL.
-    if (helper_->pid > 0) {
-        kill(helper_->pid, SIGKILL);
-        abandoned_.push_back(helper_->pid);
+    if (helper_.pid > 0) {
+        kill(helper_.pid, SIGKILL);
+        abandoned_.push_back(helper_.pid);
     }
-    close(helper_->taskFd);
-    close(helper_->resultFd);
+    close(helper_.taskFd);
+    close(helper_.resultFd);
     startHelper();
 }
 
-RunRecord Sandbox::run(const Task& task, double answerWithinSeconds) {
+RunRecord HelperSupervisor::run(const Task& task, double answerWithinSeconds) {
     reapAbandoned();
     endOrphans(false);
     Attempt first = runOnHelper(task, answerWithinSeconds);
@@ -399,15 +445,28 @@ RunRecord Sandbox::run(const Task& task, double answerWithinSeconds) {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (first.stalled && second.stalled)
-        return sandbox::unansweredRecord(
-            task, Termination::HardTimeout, seconds,
+        return unfinishedRun(
+            task.id, task.seed, Termination::HardTimeout, seconds,
             "bench_mpi: " + notAnsweredWithin(answerWithinSeconds) +
                 " (time_limit + grace + margin), twice: each time it was killed with this run "
                 "and replaced\n");
-    return sandbox::unansweredRecord(task, Termination::SandboxFailure, seconds,
-                                     "bench_mpi: the sandbox helper failed twice on this run, and "
-                                     "each time it was replaced. First: " +
-                                         first.failure + ". Then: " + second.failure + ".\n");
+    return unfinishedRun(task.id, task.seed, Termination::SandboxFailure, seconds,
+                         "bench_mpi: the sandbox helper failed twice on this run, and "
+                         "each time it was replaced. First: " +
+                             first.failure + ". Then: " + second.failure + ".\n");
+}
+
+}  // namespace bench_mpi::sandbox
+
+namespace bench_mpi {
+
+Sandbox::Sandbox(const std::string& program, const JobSource& job)
+    : helpers_(std::make_unique<sandbox::HelperSupervisor>(program, job)) {}
+
+Sandbox::~Sandbox() = default;
+
+RunRecord Sandbox::run(const Task& task, double answerWithinSeconds) {
+    return helpers_->run(task, answerWithinSeconds);
 }
 
 }  // namespace bench_mpi

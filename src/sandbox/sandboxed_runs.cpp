@@ -3,7 +3,7 @@
 
 #include "bench_mpi/sandbox.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::sandbox {
 namespace {
 
 // This process's executable, the helper every Sandbox starts (/proc/self/exe).
@@ -20,17 +20,21 @@ std::string currentExecutable() {
 std::vector<double> answerWindows(const JobSource& job) {
     std::vector<double> seconds;
     for (const ExperimentSpec& experiment : parseJob(job.text, job.file).experiments) {
-        const BenchmarkSpec& limits = experiment.benchmark;
-        seconds.push_back(limits.timeLimit + limits.grace + limits.measurementLimit +
+        const RunLimits limits = runLimits(experiment.benchmark);
+        seconds.push_back(limits.hardTimeSeconds() + limits.measurementSeconds +
                           SandboxedRuns::kHelperMarginSeconds);
     }
     return seconds;
 }
 
 }  // namespace
+}  // namespace bench_mpi::sandbox
+
+namespace bench_mpi {
 
 SandboxedRuns::SandboxedRuns(const JobSource& job)
-    : answerWithinSeconds_(answerWindows(job)), sandbox_(currentExecutable(), job) {}
+    : answerWithinSeconds_(sandbox::answerWindows(job)),
+      sandbox_(sandbox::currentExecutable(), job) {}
 
 RunRecord SandboxedRuns::run(const Task& task) {
     return sandbox_.run(task, answerWithinSeconds_.at(task.experiment));

@@ -40,7 +40,7 @@ std::vector<double> benchMpiTimes(bench_mpi::Problem& problem, const bench_mpi::
     std::vector<double> times;
     for (int i = 0; i < runs; ++i) {
         bench_mpi::RunRequest request;
-        request.timeLimit = limit;
+        request.limits = bench_mpi::test::easyRunLimits(limit);
         request.seed = static_cast<std::uint32_t>(i + 1);
         const auto run = bench_mpi::runPlanner(problem, registry, spec, request);
         times.push_back(std::stod(run.properties.at("time REAL")));

@@ -84,4 +84,11 @@ ExperimentSpec unsolvableSE2Experiment(const ScratchDir& dir, const std::string&
                           {6.5, -1.5, 0, 7, 1.5, 2}});
 }
 
+RunLimits easyRunLimits(double timeLimit) {
+    const ScratchDir dir;
+    BenchmarkSpec benchmark = easySE2Experiment(dir).benchmark;
+    benchmark.timeLimit = timeLimit;
+    return runLimits(benchmark);
+}
+
 }  // namespace bench_mpi::test

@@ -24,4 +24,8 @@ ExperimentSpec unsolvableSE2Experiment(const ScratchDir& dir,
 ExperimentSpec easyControlExperiment(const ScratchDir& dir, const std::string& planner = "kpiece",
                                      ControlSystem system = ControlSystem::KinematicCar);
 
+// The limits of a run of these experiments asked to stop at `timeLimit` seconds: their
+// [benchmark] section's, with that time_limit.
+RunLimits easyRunLimits(double timeLimit);
+
 }  // namespace bench_mpi::test

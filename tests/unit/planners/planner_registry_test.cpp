@@ -100,7 +100,7 @@ TEST_P(EachPlanner, BuildsAcceptsItsParametersAndSolvesAnEasyProblem) {
     EXPECT_NO_THROW(makePlanner(registry, withParams, problem.spaceInformation()));
 
     RunRequest request;
-    request.timeLimit = 3;  // LBTRRT and LazyLBTRRT always run to the limit
+    request.limits = test::easyRunLimits(3);  // LBTRRT and LazyLBTRRT always run to the limit
     request.seed = 5;
     const RunRecord run = runPlanner(problem, registry, withParams, request);
     EXPECT_EQ(run.properties.at("solved BOOLEAN"), "1") << GetParam();
@@ -140,7 +140,7 @@ TEST_P(EachControlPlanner, BuildsAcceptsItsParametersAndFindsASolution) {
     EXPECT_NO_THROW(makePlanner(registry, withParams, problem.spaceInformation()));
 
     RunRequest request;
-    request.timeLimit = 1 * kPlanningSlowdown;
+    request.limits = test::easyRunLimits(1 * kPlanningSlowdown);
     request.seed = 5;
     const RunRecord run = runPlanner(problem, registry, withParams, request);
     const int status = std::stoi(run.properties.at("status ENUM"));
@@ -167,7 +167,7 @@ TEST(ControlPlanners, SyclopPlansInThreeDimensions) {
         RunRequest request;
         // Room for a loaded machine: under the sanitizers and a load of 6, 5 s once left
         // SyclopEST a single state.
-        request.timeLimit = 2 * kPlanningSlowdown;
+        request.limits = test::easyRunLimits(2 * kPlanningSlowdown);
         const RunRecord run = runPlanner(problem, registry, experiment.planners[0], request);
         EXPECT_EQ(run.properties.count("solution difference REAL"), 1u);
         EXPECT_GT(std::stoi(run.properties.at("graph states INTEGER")), 1);

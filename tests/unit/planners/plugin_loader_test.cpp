@@ -40,7 +40,7 @@ RunRecord runOnce(const ExperimentSpec& experiment, const PlannerRegistry& regis
                   const PlannerSpec& planner) {
     Problem problem(experiment);
     RunRequest request;
-    request.timeLimit = 5;
+    request.limits = test::easyRunLimits(5);
     request.seed = 3;
     return runPlanner(problem, registry, planner, request);
 }

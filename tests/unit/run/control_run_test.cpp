@@ -29,7 +29,7 @@ TEST(ControlRun, RecordsTheControlPropertiesOfOmplsBenchmark) {
     const ExperimentSpec experiment = test::easyControlExperiment(dir, "rrt");
     Problem problem(experiment);
     RunRequest request;
-    request.timeLimit = 0.5;
+    request.limits = test::easyRunLimits(0.5);
     request.taskId = 4;
     request.seed = 21;
     request.simplify = true;  // control paths are never simplified
@@ -69,7 +69,7 @@ TEST(ControlRun, AnUnreachedGoalGivesAnApproximateSolution) {
     experiment.problem.threshold = 1e-6;  // OMPL.app's default, which control planners miss
     Problem problem(experiment);
     RunRequest request;
-    request.timeLimit = 0.3;
+    request.limits = test::easyRunLimits(0.3);
     const RunRecord run = runFirstPlanner(problem, request);
     EXPECT_EQ(run.properties.at("status ENUM"), "5");
     EXPECT_EQ(run.properties.at("solved BOOLEAN"), "0");
@@ -110,7 +110,7 @@ TEST(ControlRun, SavedPathsAreControlPathsThatCheckValid) {
         const ExperimentSpec experiment = test::easyControlExperiment(dir, "kpiece", system);
         Problem problem(experiment);
         RunRequest request;
-        request.timeLimit = 0.3;
+        request.limits = test::easyRunLimits(0.3);
         request.savePaths = SavePaths::All;
         const RunRecord run = runFirstPlanner(problem, request);
         ASSERT_FALSE(run.pathText.empty());
@@ -139,7 +139,7 @@ TEST(ControlRun, SavedPathStartsAtTheStartWithZeroControls) {
     const ExperimentSpec experiment = test::easyControlExperiment(dir, "rrt");
     Problem problem(experiment);
     RunRequest request;
-    request.timeLimit = 0.3;
+    request.limits = test::easyRunLimits(0.3);
     request.savePaths = SavePaths::All;
     const RunRecord run = runFirstPlanner(problem, request);
     // printAsMatrix: x y yaw, then 0 for each control and for the duration, no trailing space.
@@ -161,7 +161,7 @@ TEST_P(OmplAppControlCfg, BuildsChecksAndRunsKpiece) {
         *std::find_if(experiment.planners.begin(), experiment.planners.end(),
                       [](const PlannerSpec& planner) { return planner.shortName == "kpiece"; });
     RunRequest request;
-    request.timeLimit = 1;
+    request.limits = test::easyRunLimits(1);
     request.savePaths = SavePaths::All;
     const RunRecord run = runPlanner(problem, PlannerRegistry::builtin(), kpiece, request);
     // Threshold 1e-6: approximate solutions, as OMPL.app's runs of these cfgs end.

@@ -19,6 +19,7 @@ RunRecord runOnce(const ExperimentSpec& experiment, RunRequest request,
 TEST(RunPlanner, SolvedRunHasOmplsPropertiesWithTheirTypes) {
     const test::ScratchDir dir;
     RunRequest request;
+    request.limits = test::easyRunLimits(5);
     request.taskId = 17;
     request.seed = 99;
     const RunRecord run = runOnce(test::easySE2Experiment(dir, "rrtconnect"), request);
@@ -68,6 +69,7 @@ TEST(RunPlanner, SolvedRunHasOmplsPropertiesWithTheirTypes) {
 TEST(RunPlanner, WithoutSimplifyThereAreNoSimplifiedProperties) {
     const test::ScratchDir dir;
     RunRequest request;
+    request.limits = test::easyRunLimits(5);
     request.simplify = false;
     const RunRecord run = runOnce(test::easySE2Experiment(dir), request);
     EXPECT_EQ(run.properties.count("simplification time REAL"), 0u);
@@ -78,7 +80,7 @@ TEST(RunPlanner, WithoutSimplifyThereAreNoSimplifiedProperties) {
 TEST(RunPlanner, UnsolvableRunTimesOutNoSoonerThanItsLimitWithoutSolutionProperties) {
     const test::ScratchDir dir;
     RunRequest request;
-    request.timeLimit = 0.3;
+    request.limits = test::easyRunLimits(0.3);
     // SBL keeps no approximate solution (RRTConnect, RRT and PRM would report one).
     const RunRecord run = runOnce(test::unsolvableSE2Experiment(dir, "sbl"), request);
     EXPECT_EQ(run.properties.at("status ENUM"), "4");  // timeout
@@ -93,7 +95,7 @@ TEST(RunPlanner, UnsolvableRunTimesOutNoSoonerThanItsLimitWithoutSolutionPropert
 TEST(RunPlanner, ApproximateSolutionIsRecordedButNotSolved) {
     const test::ScratchDir dir;
     RunRequest request;
-    request.timeLimit = 0.2;
+    request.limits = test::easyRunLimits(0.2);
     // RRT keeps the state nearest the unreachable goal as an approximate solution.
     const RunRecord run = runOnce(test::unsolvableSE2Experiment(dir, "rrt"), request);
     EXPECT_EQ(run.properties.at("status ENUM"), "5");
@@ -110,6 +112,7 @@ TEST(RunPlanner, TheSeedReproducesARunAndOtherSeedsDiffer) {
     const PlannerRegistry registry = PlannerRegistry::builtin();
     auto run = [&](std::uint32_t seed) {
         RunRequest request;
+        request.limits = test::easyRunLimits(5);
         request.seed = seed;
         const RunRecord record = runPlanner(problem, registry, experiment.planners[0], request);
         return record.properties.at("graph states INTEGER") + " " +
@@ -129,7 +132,7 @@ TEST(RunPlanner, OptimizingPlannerRecordsProgressSamples) {
     ExperimentSpec experiment = test::easySE2Experiment(dir, "rrtstar");
     experiment.problem.objectiveThreshold = 0;  // never satisfied: runs to the limit
     RunRequest request;
-    request.timeLimit = 0.5;
+    request.limits = test::easyRunLimits(0.5);
     request.progressInterval = 0.1;
     const RunRecord run = runOnce(experiment, request);
     EXPECT_EQ(run.progressNames,
@@ -169,6 +172,7 @@ TEST(RunPlanner, APlannerThatThrowsEndsAsCrash) {
 TEST(RunPlanner, SavesTheSolutionPathWhenAsked) {
     const test::ScratchDir dir;
     RunRequest request;
+    request.limits = test::easyRunLimits(5);
     request.savePaths = SavePaths::All;
     const RunRecord run = runOnce(test::easySE2Experiment(dir), request);
     ASSERT_FALSE(run.pathText.empty());

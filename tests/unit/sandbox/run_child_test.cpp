@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <thread>
 
 #include <ompl/base/Planner.h>
@@ -98,10 +99,17 @@ class RunInChild : public ::testing::Test {
         }
     }
 
+    // Where this process's runs get memory cgroups (as IsolatedRuns finds them); nullptr:
+    // the watchdog alone caps memory.
+    const sandbox::RunCgroups* cgroups() const {
+        static const std::optional<sandbox::RunCgroups> found = sandbox::RunCgroups::find();
+        return !sandbox::cgroupsDisabled() && found ? &*found : nullptr;
+    }
+
     // The runs' cgroups that exist: none once a run has been finished.
     std::vector<std::filesystem::path> runCgroupsLeft() const {
         std::vector<std::filesystem::path> left;
-        for (const auto& entry : std::filesystem::directory_iterator(runs_.cgroups()->parent()))
+        for (const auto& entry : std::filesystem::directory_iterator(cgroups()->parent()))
             if (entry.path().filename().string().rfind("bench_mpi-run-", 0) == 0)
                 left.push_back(entry.path());
         return left;
@@ -121,7 +129,7 @@ class RunInChildWatchdog : public RunInChild {
 };
 
 #define SKIP_WITHOUT_CGROUP()                                                                 \
-    if (!runs_.cgroups())                                                                     \
+    if (!cgroups())                                                                           \
     GTEST_SKIP() << "no memory cgroup: BENCH_MPI_NO_CGROUP is set, or none can be made here " \
                     "(it needs root, or a delegated cgroup v2 subtree with the memory "       \
                     "controller)"
@@ -134,7 +142,7 @@ TEST_F(RunInChild, ANormalPlannerCompletesWithTheSameResultAsInProcess) {
     EXPECT_EQ(child.properties.at("run seed INTEGER"), "77");
     // Its peak: in a cgroup what it added (a few hundred KB here), else its whole resident
     // set, the problem it shares with this process included.
-    EXPECT_GT(std::stod(child.properties.at("memory REAL")), runs_.cgroups() ? 0.0 : 1.0);
+    EXPECT_GT(std::stod(child.properties.at("memory REAL")), cgroups() ? 0.0 : 1.0);
     EXPECT_EQ(child.properties.count("cpu time REAL"), 1u);
     EXPECT_TRUE(child.consoleTail.empty());
     TaskRunner runner(job_, registry_);
@@ -201,7 +209,7 @@ TEST_F(RunInChild, APlannerThatNeverStopsIsKilledAtTheLimitPlusGrace) {
 
 TEST_F(RunInChildWatchdog, AMemoryBombIsStoppedNearItsCap) {
     if (kSanitizedBuild) GTEST_SKIP() << "AddressSanitizer's shadow memory counts as the run's";
-    ASSERT_EQ(runs_.cgroups(), nullptr);
+    ASSERT_EQ(cgroups(), nullptr);
     const double capMb = 400;
     // The peak of a run that adds almost nothing: what it inherited, plus the few MB of code
     // and data any run faults in, which count against the cap too.
@@ -247,11 +255,9 @@ TEST_F(RunInChild, InACgroupDaemonsHoldingMemoryAreCountedAndEndWithTheRun) {
     // finished.
     const RunRecord daemons = run("daemons");
     EXPECT_EQ(termination(daemons), "completed");
-    ASSERT_NE(runs_.lastCgroup(), nullptr);
-    const std::filesystem::path cgroup = runs_.lastCgroup()->directory();
-    EXPECT_TRUE(std::filesystem::exists(cgroup));
+    EXPECT_EQ(runCgroupsLeft().size(), 1u);
     runs_.finish();
-    EXPECT_FALSE(std::filesystem::exists(cgroup));
+    EXPECT_EQ(runCgroupsLeft(), std::vector<std::filesystem::path>{});
     expectNoChildLeft();
 }
 

@@ -9,8 +9,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <optional>
 #include <set>
+#include <sstream>
 
 #include "bench_mpi/config.hpp"
 #include "bench_mpi/run.hpp"
@@ -133,8 +135,17 @@ TEST(SandboxHelper, AsRootItsHelpersArePid1OfAPidNamespace) {
     if (getuid() != 0) GTEST_SKIP() << "PID namespaces need root (or a user namespace) here";
     EXPECT_EQ(sandboxIsolation().processes, ProcessIsolation::PidNamespace);
     test::ScratchDir dir;
-    Sandbox sandbox(BENCH_MPI_EXECUTABLE, mazeJob(dir, "sleepy =\n"));
-    EXPECT_EQ(sandbox.isolation().processes, ProcessIsolation::PidNamespace);
+    std::optional<Sandbox> sandbox;
+    const pid_t helper = startSandbox(sandbox, mazeJob(dir, "sleepy =\n"));
+    ASSERT_NE(helper, 0);
+    // Its pids, outermost namespace first: its own namespace's last, where it is 1.
+    std::ifstream status("/proc/" + std::to_string(helper) + "/status");
+    std::string line;
+    while (std::getline(status, line) && line.rfind("NSpid:", 0) != 0) {
+    }
+    std::istringstream pids(line.substr(6));
+    std::vector<pid_t> nested{std::istream_iterator<pid_t>(pids), {}};
+    EXPECT_EQ(nested, (std::vector<pid_t>{helper, 1})) << line;
     const SubreaperHelpers subreapers;
     EXPECT_EQ(sandboxIsolation().processes, ProcessIsolation::Subreaper);
 }
@@ -158,9 +169,9 @@ TEST(SandboxHelper, IsolationNamesSayHowProcessesAndMemoryAreKeptApart) {
 TEST(SandboxHelper, InAPidNamespaceARunCannotKillItsHelper) {
     test::ScratchDir dir;
     const JobSource source = mazeJob(dir, "killshelper =\nrrtconnect =\n");
-    Sandbox sandbox(BENCH_MPI_EXECUTABLE, source);
-    if (sandbox.isolation().processes != ProcessIsolation::PidNamespace)
+    if (sandboxIsolation().processes != ProcessIsolation::PidNamespace)
         GTEST_SKIP() << "no PID namespace on this node";
+    Sandbox sandbox(BENCH_MPI_EXECUTABLE, source);
     const RunRecord record = sandbox.run(taskOf(source, "killshelper"), 30.0);
     EXPECT_EQ(terminationOf(record), "completed") << record.consoleTail;
     EXPECT_EQ(record.properties.at("status ENUM"), "4");
@@ -217,9 +228,9 @@ TEST(SandboxHelper, ARunCannotReachItsHelpersPipeToTheWorker) {
         if (!inNamespace) subreapers.emplace();
         Sandbox sandbox(BENCH_MPI_EXECUTABLE, source);
         const RunRecord record = sandbox.run(Task{0, 0, 0, 0, 11}, 30.0);
-        EXPECT_EQ(terminationOf(record), "completed")
-            << isolationName(sandbox.isolation()) << ": " << record.consoleTail;
-        EXPECT_EQ(record.consoleTail, "") << isolationName(sandbox.isolation());
+        const char* isolation = inNamespace ? "pid namespace" : "subreaper";
+        EXPECT_EQ(terminationOf(record), "completed") << isolation << ": " << record.consoleTail;
+        EXPECT_EQ(record.consoleTail, "") << isolation;
     }
 }
 
