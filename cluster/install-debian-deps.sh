@@ -1,28 +1,48 @@
 #!/usr/bin/env bash
-# Installs what bench_mpi needs from Debian 12's archive. Idempotent: when every package is
-# already there it changes nothing (and needs no network). Run as root (or with sudo).
+# Installs what bench_mpi needs from Debian 12's archive: what building and running it takes,
+# and with --tests also what its test suite takes. Idempotent: when every package is already
+# there it changes nothing (and needs no network). Run as root (or with sudo).
+#   bash cluster/install-debian-deps.sh [--tests]
 set -euo pipefail
 
-packages=(
-    # build and test tools
-    cmake g++ make pkg-config libgtest-dev libgmock-dev libbenchmark-dev clang-format python3
-    # the statistics tests' oracle (/usr/bin/python3 with scipy and numpy)
-    python3-scipy
+# Building bench_mpi and running a job (jobs/quickstart.sh).
+build_packages=(
+    cmake g++ make pkg-config
     # libraries bench_mpi links
     libompl-dev libfcl-dev libassimp-dev libeigen3-dev libopenmpi-dev openmpi-bin
     libsqlite3-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
     libboost-dev  # Boost.Math's distributions (header-only) for the statistics
     libcli11-dev
-    # OMPL's reference log reader (ompl_benchmark_statistics), the sqlite3 shell, lscpu
-    ompl-demos sqlite3 util-linux procps
+    # plotly.js, taken into the binary for `bench_mpi report` (packed with gzip and base64)
+    python3-plotly gzip coreutils
+    # lscpu and /proc readers, for what a worker says of its node
+    util-linux procps
+)
+
+# The test suite (tests/run.sh), on top of the above.
+test_packages=(
+    libgtest-dev libgmock-dev libbenchmark-dev clang-format python3
+    # the statistics tests' oracle (/usr/bin/python3 with scipy and numpy)
+    python3-scipy
+    # OMPL's reference log reader (ompl_benchmark_statistics) and the sqlite3 shell
+    ompl-demos sqlite3
     # network namespaces and ss for the cluster tests (Slurm itself: install-slurm-for-tests.sh)
     iproute2
     # the .deb (cpack runs dpkg-shlibdeps, which needs file) and man -l for the install tests
     dpkg-dev file man-db
-    # plotly.js, taken into the binary for `bench_mpi report` (packed with gzip and base64);
     # the browser the report's test opens its pages in
-    python3-plotly gzip coreutils chromium
+    chromium
 )
+
+packages=("${build_packages[@]}")
+case "${1:-}" in
+    "") ;;
+    --tests) packages+=("${test_packages[@]}") ;;
+    *)
+        echo "usage: $0 [--tests]" >&2
+        exit 2
+        ;;
+esac
 
 missing=()
 for package in "${packages[@]}"; do

@@ -7,8 +7,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash cluster/install-debian-deps.sh
 
-cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release
-cmake --build build/release -j"$(nproc)"
+# bench_mpi alone: the tests (tests/run.sh) are not what a first job needs.
+cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF
+cmake --build build/release -j"$(nproc)" --target bench_mpi
 
 # The master is one rank more than there are cores (it sleeps while it waits), and root
 # needs Open MPI's explicit consent.

@@ -5,7 +5,7 @@
 #   bash tests/run.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash cluster/install-debian-deps.sh
+bash cluster/install-debian-deps.sh --tests
 
 parallel=$(nproc)
 cmake -S . -B build/test -DBENCH_MPI_WERROR=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
