@@ -1,6 +1,8 @@
 #include "bench_mpi/results.hpp"
 
+#include <fcntl.h>
 #include <sqlite3.h>
+#include <unistd.h>
 
 #include <limits>
 #include <set>
@@ -39,6 +41,17 @@ void refuseExisting(const std::filesystem::path& file) {
 
 // Where create() makes a database: a hidden file beside it, renamed to the database's name once
 // it holds its tables and first rows, so that the database appears complete or not at all.
+// A rename survives a power loss once the folder holding it is synced, as SQLite syncs a
+// journal's folder (docs/durability.md). Best effort: the database is whole either way, and a
+// file system that cannot sync a folder (EINVAL) keeps the rename as it can.
+void syncFolderOf(const std::filesystem::path& file) {
+    const std::filesystem::path folder = std::filesystem::absolute(file).parent_path();
+    const int fd = open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0) return;
+    fsync(fd);
+    close(fd);
+}
+
 std::filesystem::path unfinishedFile(const std::filesystem::path& file) {
     return file.parent_path() / ("." + file.filename().string() + ".creating");
 }
@@ -112,6 +125,7 @@ ResultStore ResultStore::create(const std::filesystem::path& file,
         std::filesystem::rename(unfinished, file, error);
         if (error)
             throw StoreError("cannot rename " + unfinished.string() + ": " + error.message());
+        syncFolderOf(file);
     } catch (const std::exception& e) {
         removeUnfinished(unfinished);
         throw StoreError("cannot create database " + file.string() + ": " + e.what());
