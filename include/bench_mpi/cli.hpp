@@ -37,8 +37,9 @@ struct CommandLine {
     std::filesystem::path jobFile;
     std::optional<std::filesystem::path> outPrefix;  // --out PREFIX
     std::optional<std::filesystem::path> pathFile;   // check --path FILE
-    TaskOrder order = TaskOrder::RoundRobin;         // --order=roundrobin|ompl
-    bool verbose = false;                            // --verbose: OMPL's own messages too
+    // --order=roundrobin|ompl; unset: roundrobin, or ompl for a job with `batch = 1`.
+    std::optional<TaskOrder> order;
+    bool verbose = false;    // --verbose: OMPL's own messages too
     bool resume = false;     // --resume: go on with the job its database holds
     bool inProcess = false;  // --in-process: runs in the worker process, no hard limits
     // --allow-large-sweep: a job may expand past kDefaultMaxPlannerInstances planner instances.

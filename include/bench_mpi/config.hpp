@@ -165,6 +165,9 @@ struct BenchmarkSpec {
     // (`measurement_limit`; default max(10, time_limit), which OMPL.app's hardest shipped
     // problems need).
     double measurementLimit = 10.0;
+    // `batch = 1`, for trusted planners: the sandbox runs a planner instance's runs one after
+    // another in one process, replaced only when a run crashes or is killed (docs/sandbox.md).
+    bool batch = false;
 };
 
 // A run's limits as the run and the sandbox keep them, in seconds and bytes. runLimits() is

@@ -1,5 +1,6 @@
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -90,6 +91,14 @@ ResultStore openStore(const OutputFiles& files, const Job& job, bool resume, std
     }
 }
 
+// A batch runs the runs of one planner instance in a row (docs/sandbox.md#batch-mode).
+TaskOrder handOutOrder(const CommandLine& commandLine, const Job& job) {
+    if (commandLine.order) return *commandLine.order;
+    const bool batch = std::any_of(job.experiments.begin(), job.experiments.end(),
+                                   [](const ExperimentSpec& e) { return e.benchmark.batch; });
+    return batch ? TaskOrder::Ompl : TaskOrder::RoundRobin;
+}
+
 bool exactlySolved(const RunRecord& run) {
     const auto solved = run.properties.find("solved BOOLEAN");
     return solved != run.properties.end() && solved->second == "1";
@@ -121,18 +130,25 @@ std::string resumeCommand(const CommandLine& commandLine) {
            commandLine.jobFile.string();
 }
 
+// After the summary table, on the same stream (stdout): mpirun forwards stdout and stderr each
+// on its own, so lines on stderr would land inside the table.
 void printSummary(const std::vector<ExperimentSummary>& experiments, const MasterReport& report,
                   bool masterHasItsOwnProcess, const OutputFiles& files) {
-    for (const ExperimentSummary& experiment : experiments)
-        std::fprintf(stderr, "experiment %s: %llu runs in %.1f s, %.1f s of planning summed\n",
-                     experiment.name.c_str(), static_cast<unsigned long long>(experiment.runs),
-                     experiment.wallSeconds, experiment.computeSeconds);
+    char line[512];
+    for (const ExperimentSummary& experiment : experiments) {
+        std::snprintf(line, sizeof line,
+                      "experiment %s: %llu runs in %.1f s, %.1f s of planning summed\n",
+                      experiment.name.c_str(), static_cast<unsigned long long>(experiment.runs),
+                      experiment.wallSeconds, experiment.computeSeconds);
+        std::cout << line;
+    }
     const double cpu = masterHasItsOwnProcess ? report.processCpuSeconds : report.threadCpuSeconds;
-    std::fprintf(stderr, "master: %.2f s CPU in %.1f s (%.2f%% of a core)%s\n", cpu,
-                 report.wallSeconds, report.wallSeconds > 0 ? 100 * cpu / report.wallSeconds : 0.0,
-                 report.rejectedResults ? ", some results rejected (see warnings)" : "");
-    std::cerr << "database: " << files.database.string() << "\n";
-    for (const auto& log : files.logs) std::cerr << "log: " << log.string() << "\n";
+    std::snprintf(line, sizeof line, "master: %.2f s CPU in %.1f s (%.2f%% of a core)%s\n", cpu,
+                  report.wallSeconds, report.wallSeconds > 0 ? 100 * cpu / report.wallSeconds : 0.0,
+                  report.rejectedResults ? ", some results rejected (see warnings)" : "");
+    std::cout << line << "database: " << files.database.string() << "\n";
+    for (const auto& log : files.logs) std::cout << "log: " << log.string() << "\n";
+    std::cout.flush();
 }
 
 // A job that passed its checks, with its store open and its recorder made.
@@ -170,7 +186,8 @@ class Farm {
           commandLine_(commandLine),
           opened_(opened),
           recorder_(*opened.recorder),
-          matrix_(opened.prepared->job, opened.seed, commandLine.order) {
+          matrix_(opened.prepared->job, opened.seed,
+                  handOutOrder(commandLine, opened.prepared->job)) {
         options_.start = sourceOf(opened.prepared->job, commandLine);
         options_.alreadyStored = recorder_.storedTasks(matrix_.size());
         storedBefore_ = options_.alreadyStored.count;

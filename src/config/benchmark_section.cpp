@@ -14,7 +14,7 @@ const KeyList kRequiredKeys = {"time_limit", "mem_limit", "run_count"};
 const KeyList kJobLevelKeys = {"seed", "output", "plugin"};
 const KeyList kBenchmarkKeys = {"time_limit", "mem_limit",         "run_count", "output",
                                 "save_paths", "simplify",          "seed",      "progress_interval",
-                                "grace",      "measurement_limit", "plugin"};
+                                "grace",      "measurement_limit", "plugin",    "batch"};
 
 // time_limit + grace + measurement_limit and the sandbox's margins (well under an hour), in
 // milliseconds, must fit poll()'s int timeout.
@@ -113,6 +113,9 @@ BenchmarkSpec readBenchmark(const std::vector<Setting>& settings, const SourceLo
         benchmark.savePaths = readSavePaths(*s);
     if (const Setting* s = findSetting(settings, "simplify"))
         benchmark.simplify = readZeroOrOne(*s, "0 (keep the path as found) or 1 (simplify it)");
+    if (const Setting* s = findSetting(settings, "batch"))
+        benchmark.batch = readZeroOrOne(
+            *s, "0 (a process per run) or 1 (a planner instance's runs in one process)");
     if (const Setting* s = findSetting(settings, "progress_interval"))
         benchmark.progressInterval =
             numberWithin(*s, kMinProgressInterval, LowEnd::Included, kMaxSeconds, kSecondsUnit);

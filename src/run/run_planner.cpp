@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <fstream>
 #include <locale>
@@ -148,17 +149,52 @@ SolveOutcome solve(ompl::base::Planner& planner, const RunRequest& request, RunR
         outcome.status = ompl::base::PlannerStatus::CRASH;
         outcome.termination = Termination::Exception;
         OMPL_ERROR("planner %s threw: %s", planner.getName().c_str(), e.what());
+    } catch (...) {  // `throw 42;`: the planner's act all the same
+        outcome.status = ompl::base::PlannerStatus::CRASH;
+        outcome.termination = Termination::Exception;
+        OMPL_ERROR("planner %s threw something that is not a std::exception",
+                   planner.getName().c_str());
     }
     outcome.seconds = secondsSince(start);
     return outcome;
 }
 
+// Whether OMPL may measure a path of these states: two or more, each of finite coordinates
+// within the space's bounds. Interpolation, clearance, the collision checks of check() and
+// simplification assume it (a NaN or 1e308 state makes them allocate without end or abort),
+// and a planner may return any state at all. A path that is not is recorded as found, with
+// `correct solution` 0 and nothing that would need those measures (docs/output.md).
+bool isMeasurable(const ompl::base::SpaceInformationPtr& si,
+                  const std::vector<ompl::base::State*>& states) {
+    if (states.size() < 2) return false;
+    std::vector<double> coordinates;
+    for (const ompl::base::State* state : states) {
+        si->getStateSpace()->copyToReals(coordinates, state);
+        for (const double value : coordinates)
+            if (!std::isfinite(value)) return false;
+        if (!si->satisfiesBounds(state)) return false;
+    }
+    return true;
+}
+
+// The properties of a path OMPL may not measure (isMeasurable): its segments, and none of its
+// checks passed. Not even its length: SO2's distance asserts its states are within bounds.
+void recordUnmeasurable(std::size_t states, PropertyMap& properties) {
+    properties["solution segments INTEGER"] = std::to_string(states > 0 ? states - 1 : 0);
+    properties["correct solution BOOLEAN"] = "0";
+}
+
 // The solution properties OMPL records for a control path (docs/output.md): no smoothness, no
 // strict check and no simplification, whatever `simplify` says; the length is a duration.
-void recordControlSolution(const ompl::base::ProblemDefinitionPtr& pdef, PropertyMap& properties) {
-    const auto& path = static_cast<const ompl::control::PathControl&>(*pdef->getSolutionPath());
+void recordControlSolution(const ompl::base::SpaceInformationPtr& si,
+                           const ompl::base::ProblemDefinitionPtr& pdef, PropertyMap& properties) {
+    auto& path = static_cast<ompl::control::PathControl&>(*pdef->getSolutionPath());
     properties["approximate solution BOOLEAN"] = toText(pdef->hasApproximateSolution());
     properties["solution difference REAL"] = formatReal(pdef->getSolutionDifference());
+    if (!isMeasurable(si, path.getStates())) {
+        recordUnmeasurable(path.getStateCount(), properties);
+        return;
+    }
     properties["solution length REAL"] = formatReal(path.length());
     properties["solution clearance REAL"] = formatReal(path.asGeometric().clearance());
     properties["solution segments INTEGER"] = std::to_string(path.getControlCount());
@@ -188,6 +224,11 @@ void recordSolution(const ompl::base::SpaceInformationPtr& si,
     };
     properties["approximate solution BOOLEAN"] = toText(pdef->hasApproximateSolution());
     properties["solution difference REAL"] = formatReal(pdef->getSolutionDifference());
+    if (!isMeasurable(si, path.getStates())) {
+        recordUnmeasurable(path.getStateCount(), properties);
+        properties["correct solution strict BOOLEAN"] = "0";
+        return;
+    }
     recordPath("");
     properties["correct solution BOOLEAN"] = toText(path.check());
     properties["correct solution strict BOOLEAN"] = toText(strictCheck());
@@ -212,6 +253,7 @@ void recordPath(const ompl::base::SpaceInformationPtr& si,
     std::ostringstream text;
     if (auto* controlPath =
             dynamic_cast<ompl::control::PathControl*>(pdef->getSolutionPath().get())) {
+        if (!isMeasurable(si, controlPath->getStates())) return;
         // OMPL 1.5.2's PathControl::cost is not implemented (it returns the identity cost), so
         // the best control path is the shortest in time: its length, the sum of its durations.
         record.pathCost = controlPath->length();
@@ -221,6 +263,7 @@ void recordPath(const ompl::base::SpaceInformationPtr& si,
         return;
     }
     auto& path = static_cast<ompl::geometric::PathGeometric&>(*pdef->getSolutionPath());
+    if (!isMeasurable(si, path.getStates())) return;
     // OMPL.app dereferences a missing objective here; path length is what users mean.
     auto objective = pdef->getOptimizationObjective();
     if (!objective) objective = std::make_shared<ompl::base::PathLengthOptimizationObjective>(si);
@@ -390,7 +433,7 @@ RunRecord runPlanner(Problem& problem, const PlannerRegistry& registry, const Pl
 
     if (pdef->hasSolution()) {
         if (problem.isControl())
-            run::recordControlSolution(pdef, properties);
+            run::recordControlSolution(si, pdef, properties);
         else
             run::recordSolution(si, pdef, request.simplify, properties, measured);
         measured();

@@ -348,13 +348,24 @@ int RunCgroup::join() const {
 
 void RunCgroup::sample() {
     if (keptPeak_) return;
-    sampledPeak_ = std::max(sampledPeak_, numberIn(directory_ / "memory.current"));
+    const char* current =
+        version_ == CgroupVersion::V2 ? "memory.current" : "memory.usage_in_bytes";
+    sampledPeak_ = std::max(sampledPeak_, numberIn(directory_ / current));
 }
 
 std::uint64_t RunCgroup::peakBytes() const {
     if (!keptPeak_) return sampledPeak_;
     return numberIn(directory_ /
                     (version_ == CgroupVersion::V2 ? "memory.peak" : "memory.max_usage_in_bytes"));
+}
+
+void RunCgroup::resetPeak() {
+    if (version_ == CgroupVersion::V1 &&
+        writeText(directory_ / "memory.max_usage_in_bytes", "0") == 0)
+        return;
+    keptPeak_ = false;
+    sampledPeak_ = 0;
+    sample();
 }
 
 bool RunCgroup::oomKilled() const {

@@ -93,6 +93,9 @@ class RunCgroup {
     void sample();
     // The most the run's processes held at once, in bytes.
     std::uint64_t peakBytes() const;
+    // The peak starts again at what its processes hold now (cgroup v1: memory.max_usage_in_bytes;
+    // elsewhere it is sampled from then on): for the next run of a batch.
+    void resetPeak();
     // Whether the kernel killed a process of the run for going past the limit.
     bool oomKilled() const;
 

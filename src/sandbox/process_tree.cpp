@@ -41,8 +41,9 @@ std::uint64_t descendantsResidentBytes(std::uint64_t inheritedBytes) {
     return total;
 }
 
-void killDescendants() {
-    for (const pid_t pid : descendants()) ::kill(pid, SIGKILL);
+void killDescendants(pid_t spared) {
+    for (const pid_t pid : descendants())
+        if (pid != spared) ::kill(pid, SIGKILL);
 }
 
 void killAndReapDescendants() {

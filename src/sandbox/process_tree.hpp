@@ -23,8 +23,9 @@ std::vector<pid_t> descendants();
 // copy-on-write, so they are subtracted for each).
 std::uint64_t descendantsResidentBytes(std::uint64_t inheritedBytes);
 
-// SIGKILL to every descendant, by pid (a process group or session it left does not matter).
-void killDescendants();
+// SIGKILL to every descendant but `spared` (0: none), by pid (a process group or session it
+// left does not matter).
+void killDescendants(pid_t spared = 0);
 
 // Kills and reaps every descendant, pass after pass until none is left: a process forked
 // while a pass was under way, or orphaned by it, is adopted here and ended by the next.

@@ -16,6 +16,9 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <iterator>
+#include <limits>
+#include <memory>
 #include <sstream>
 #include <thread>
 
@@ -36,8 +39,9 @@ constexpr auto kWatchInterval = std::chrono::milliseconds(5);
 // socket, say) could hold them that long.
 constexpr auto kDrainAfterExit = std::chrono::milliseconds(200);
 
-// The descriptor a run's process finds its result pipe on.
+// The descriptors a run's process finds its result pipe on, and in batch mode its task pipe.
 constexpr int kRunResultFd = 3;
+constexpr int kRunTaskFd = 4;
 
 struct Pipe {
     int read = -1, write = -1;
@@ -49,19 +53,28 @@ Pipe makePipe() {
     return {fds[0], fds[1]};
 }
 
-// A run's process holds its own two pipes and nothing else the helper has: with the helper's
+// The read end of a batch process's task pipe, and its result and output pipes' write ends.
+struct RunPipes {
+    int task = -1;  // -1: a process for one run, whose task it was forked with
+    int result = -1, output = -1;
+};
+
+// A run's process holds its own pipes and nothing else the helper has: with the helper's
 // pipes to its worker it could forge the helper's answers or take its tasks. Stdin reads
-// /dev/null, stdout and stderr go to the output pipe, the result pipe is kRunResultFd.
-void keepOnlyTheRunsDescriptors(int resultFd, int outputFd) {
+// /dev/null, stdout and stderr go to the output pipe, the result pipe is kRunResultFd (and
+// a batch's task pipe kRunTaskFd).
+void keepOnlyTheRunsDescriptors(RunPipes pipes) {
     // Above the numbers they go to first, wherever the helper's pipes happened to be.
-    resultFd = fcntl(resultFd, F_DUPFD, kRunResultFd + 1);
-    outputFd = fcntl(outputFd, F_DUPFD, kRunResultFd + 1);
+    pipes.result = fcntl(pipes.result, F_DUPFD, kRunTaskFd + 1);
+    pipes.output = fcntl(pipes.output, F_DUPFD, kRunTaskFd + 1);
+    if (pipes.task >= 0) pipes.task = fcntl(pipes.task, F_DUPFD, kRunTaskFd + 1);
     const int nothing = open("/dev/null", O_RDONLY);
     dup2(nothing, STDIN_FILENO);
-    dup2(outputFd, STDOUT_FILENO);
-    dup2(outputFd, STDERR_FILENO);
-    dup2(resultFd, kRunResultFd);
-    close_range(kRunResultFd + 1, ~0U, 0);
+    dup2(pipes.output, STDOUT_FILENO);
+    dup2(pipes.output, STDERR_FILENO);
+    dup2(pipes.result, kRunResultFd);
+    if (pipes.task >= 0) dup2(pipes.task, kRunTaskFd);
+    close_range(pipes.task >= 0 ? kRunTaskFd + 1 : kRunResultFd + 1, ~0U, 0);
 }
 
 // A run as root could still reach the helper's pipes through /proc/<helper>/fd; without
@@ -81,65 +94,119 @@ void dropTracingCapability() {
 
 // The run's process cut off from the helper's: its own process group and descriptors, no
 // tracing, the default crash signals. Returns the errno of joining its cgroup (0: joined).
-int isolateRunProcess(int resultPipe, int outputPipe, const RunCgroup* cgroup) {
+int isolateRunProcess(const RunPipes& pipes, const RunCgroup* cgroup) {
     // Before anything is allocated: all of the run's memory is charged to its cgroup.
     const int joinError = cgroup ? cgroup->join() : 0;
     setpgid(0, 0);
     prctl(PR_SET_PDEATHSIG, SIGKILL);  // a run never outlives its helper
-    keepOnlyTheRunsDescriptors(resultPipe, outputPipe);
+    keepOnlyTheRunsDescriptors(pipes);
     dropTracingCapability();
     // A crash ends the run with its own signal: handlers the process inherited (Open MPI's
     // backtrace printer, a sanitizer's report) would turn it into an exit with a status.
     for (int crash : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) signal(crash, SIG_DFL);
+    signal(SIGPIPE, SIG_DFL);  // the helper ignores it
     return joinError;
 }
 
-// Runs the task, streaming its progress samples and measurements to `resultFd` as they come;
-// its record, with this process's peak memory and CPU time.
-RunRecord runStreaming(TaskRunner& runner, const Task& task, RunRequest request, int resultFd) {
-    request.onProgressSample = [resultFd](const std::vector<std::string>& names,
-                                          const std::vector<std::string>& values) {
-        writeFrame(resultFd, static_cast<int>(ChildMessage::ProgressSample),
-                   encode(ProgressSample{names, values}));
-    };
-    request.onMeasured = [resultFd](const PropertyMap& properties) {
-        writeFrame(resultFd, static_cast<int>(ChildMessage::Measured), encode(properties));
-    };
-    RunRecord record = runPlanner(runner.problem(task.experiment), runner.registry(),
-                                  runner.planner(task), request);
-    record.progress.clear();  // already streamed
-    rusage usage{};
-    getrusage(RUSAGE_SELF, &usage);
-    record.properties["memory REAL"] = formatReal(usage.ru_maxrss / 1024.0);
-    record.properties["cpu time REAL"] = formatReal(cpuSeconds(usage));
-    return record;
+// The peak resident set of this process since it started or since resetPeak(), in bytes
+// (VmHWM); getrusage's ru_maxrss keeps the peak of threads that have ended, which no reset
+// clears.
+std::uint64_t peakResidentBytes() {
+    std::ifstream status("/proc/self/status");
+    std::string key;
+    std::uint64_t kilobytes = 0;
+    while (status >> key) {
+        if (key == "VmHWM:" && status >> kilobytes) return kilobytes * 1024;
+        status.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+    }
+    return 0;
 }
 
-// The child: never returns.
-[[noreturn]] void runChild(TaskRunner& runner, const Task& task, const RunRequest& request,
-                           int resultPipe, int outputPipe, const RunCgroup* cgroup) {
-    const int joinError = isolateRunProcess(resultPipe, outputPipe, cgroup);
-    const int resultFd = kRunResultFd;
-    int status = 0;
+// The peak starts again at what the process holds now: each run of a batch has its own.
+void resetPeak() {
+    const int fd = open("/proc/self/clear_refs", O_WRONLY | O_CLOEXEC);
+    if (fd < 0) return;
+    if (write(fd, "5", 1) != 1) {
+    }
+    close(fd);
+}
+
+double cpuSecondsNow() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return cpuSeconds(usage);
+}
+
+// Runs the task, streaming its progress samples and measurements to kRunResultFd as they come,
+// then its record, with this process's peak memory and CPU time since the run began. False
+// if something outside the planner's solve() failed (said in a Failed frame).
+bool runStreaming(TaskRunner& runner, const Task& task, RunRequest request) {
     try {
-        if (joinError != 0) {
-            errno = joinError;
-            throw systemError("the run's process cannot join its memory cgroup");
-        }
-        const RunRecord record = runStreaming(runner, task, request, resultFd);
-        writeFrame(resultFd, static_cast<int>(ChildMessage::Final), encode(record));
-    } catch (const std::exception& e) {
+        const double cpuAtStart = cpuSecondsNow();
+        request.onProgressSample = [](const std::vector<std::string>& names,
+                                      const std::vector<std::string>& values) {
+            writeFrame(kRunResultFd, static_cast<int>(ChildMessage::ProgressSample),
+                       encode(ProgressSample{names, values}));
+        };
+        request.onMeasured = [](const PropertyMap& properties) {
+            writeFrame(kRunResultFd, static_cast<int>(ChildMessage::Measured), encode(properties));
+        };
+        RunRecord record = runPlanner(runner.problem(task.experiment), runner.registry(),
+                                      runner.planner(task), request);
+        record.progress.clear();  // already streamed
+        record.properties["memory REAL"] = formatReal(peakResidentBytes() / (1024.0 * 1024.0));
+        record.properties["cpu time REAL"] = formatReal(cpuSecondsNow() - cpuAtStart);
+        writeFrame(kRunResultFd, static_cast<int>(ChildMessage::Final), encode(record));
+        return true;
+    } catch (...) {
+        std::string what = "something that is not a std::exception was thrown";
         try {
-            writeFrame(resultFd, static_cast<int>(ChildMessage::Failed),
-                       encode(std::string(e.what())));
+            throw;
+        } catch (const std::exception& e) {
+            what = e.what();
         } catch (...) {
         }
-        status = 1;
+        try {
+            writeFrame(kRunResultFd, static_cast<int>(ChildMessage::Failed), encode(what));
+        } catch (...) {
+        }
+        return false;
     }
+}
+
+// Ends a run's process: no destructors or atexit handlers of the helper's state.
+[[noreturn]] void endRunProcess(int status) {
     std::cout.flush();
     std::cerr.flush();
     std::fflush(nullptr);
-    _exit(status);  // no destructors or atexit handlers of the helper's state
+    _exit(status);
+}
+
+// The child: never returns. With a task pipe (batch mode) it runs every task that comes on
+// it, until the pipe closes or a run fails outside solve().
+[[noreturn]] void runChild(TaskRunner& runner, const Task& task, const RunRequest& request,
+                           const RunPipes& pipes, const RunCgroup* cgroup) {
+    if (const int joinError = isolateRunProcess(pipes, cgroup)) {
+        errno = joinError;
+        const std::string what =
+            systemError("the run's process cannot join its memory cgroup").what();
+        try {
+            writeFrame(kRunResultFd, static_cast<int>(ChildMessage::Failed), encode(what));
+        } catch (...) {
+        }
+        endRunProcess(1);
+    }
+    if (pipes.task < 0) endRunProcess(runStreaming(runner, task, request) ? 0 : 1);
+    try {
+        while (const auto frame = readFrame(kRunTaskFd, kControlFrameLimit)) {
+            const Task next = decode<Task>(frame->payload);
+            resetPeak();
+            if (!runStreaming(runner, next, runner.request(next))) endRunProcess(1);
+        }
+    } catch (...) {
+        endRunProcess(1);
+    }
+    endRunProcess(0);
 }
 
 // The last bytes a child printed.
@@ -183,7 +250,8 @@ struct Observation {
     bool reaped = false;                           // wait4 has the child's status and rusage
     int waitStatus = 0;
     rusage usage{};
-    double seconds = 0;  // fork to exit, as the helper saw it
+    double seconds = 0;    // fork (or the task, in a batch) to exit, as the helper saw it
+    double cpuBefore = 0;  // a batch process's CPU seconds before this run
 
     void take(const Frame& frame) {
         switch (static_cast<ChildMessage>(frame.kind)) {
@@ -236,9 +304,11 @@ Clock::time_point secondsAfter(Clock::time_point from, double seconds) {
 // for its exit: tearing down an address space takes milliseconds) or is gone.
 class ChildWatch {
   public:
-    ChildWatch(pid_t child, const RunLimits& limits, int resultFd, int outputFd,
+    // `keepsRunning`: a batch's process, which waits for its next task once it has reported.
+    ChildWatch(pid_t child, bool keepsRunning, const RunLimits& limits, int resultFd, int outputFd,
                std::size_t baselineRss, RunCgroup* cgroup, Observation& seen)
         : child_(child),
+          keepsRunning_(keepsRunning),
           limits_(limits),
           resultFd_(resultFd),
           outputFd_(outputFd),
@@ -260,7 +330,8 @@ class ChildWatch {
             readConsole();
             if (!exitedAt_) enforceLimits();
         }
-        if (seen_.final) killDescendants();  // it is done; its exit is reaped later
+        // It is done; its exit is reaped later. A batch's process goes on, what it started not.
+        if (seen_.final) killDescendants(keepsRunning_ ? child_ : 0);
         if (cgroup_) noteCgroup();
     }
 
@@ -345,6 +416,7 @@ class ChildWatch {
     }
 
     const pid_t child_;
+    const bool keepsRunning_;
     const RunLimits& limits_;
     const int resultFd_, outputFd_;
     const std::size_t baselineRss_;
@@ -399,7 +471,7 @@ void markTermination(PropertyMap& properties, Termination termination, const Obs
 void markResourceUse(PropertyMap& properties, const Observation& seen) {
     if (!seen.final) {
         properties["memory REAL"] = formatReal(seen.usage.ru_maxrss / 1024.0);
-        properties["cpu time REAL"] = formatReal(cpuSeconds(seen.usage));
+        properties["cpu time REAL"] = formatReal(cpuSeconds(seen.usage) - seen.cpuBefore);
     }
     if (seen.cgroupPeakBytes)
         properties["memory REAL"] = formatReal(*seen.cgroupPeakBytes / (1024.0 * 1024.0));
@@ -425,36 +497,62 @@ RunRecord recordOf(const Task& task, Observation& seen) {
     return record;
 }
 
-// A run's process, forked from this one, and the helper's (non-blocking) ends of its pipes.
+// The CPU time a process has used so far (/proc/<pid>/stat's utime and stime); 0 if it is gone.
+double processCpuSeconds(pid_t pid) {
+    std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+    std::string text((std::istreambuf_iterator<char>(stat)), {});
+    const auto afterName = text.rfind(')');
+    if (afterName == std::string::npos) return 0;
+    std::istringstream fields(text.substr(afterName + 1));
+    std::string field;
+    // state is the 3rd field of the line, utime and stime the 14th and 15th.
+    for (int skipped = 3; skipped < 14 && fields >> field; ++skipped) {
+    }
+    double user = 0, system = 0;
+    if (!(fields >> user >> system)) return 0;
+    return (user + system) / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
+}  // namespace
+
+// A run's process, forked from the helper, and the helper's (non-blocking) ends of its pipes.
 struct RunProcess {
     pid_t pid;
+    int taskFd;  // a batch's; -1 for a process of one run
     int resultFd, outputFd;
     std::uint64_t inheritedRss;
+    std::uint32_t experiment, planner;  // a batch runs the tasks of one planner instance
+
+    void closePipes() const {
+        for (const int fd : {taskFd, resultFd, outputFd})
+            if (fd >= 0) close(fd);
+    }
 };
 
+namespace {
+
 RunProcess forkRun(TaskRunner& runner, const Task& task, const RunRequest& request,
-                   const RunCgroup* cgroup) {
+                   const RunCgroup* cgroup, bool batch) {
     const Pipe result = makePipe();
     const Pipe output = makePipe();
+    const Pipe tasks = batch ? makePipe() : Pipe{};
     std::cout.flush();
     std::fflush(nullptr);  // nothing of the helper's buffers may be printed twice
     const pid_t child = fork();
     if (child < 0) throw systemError("fork");
-    if (child == 0) {
-        close(result.read);
-        close(output.read);
-        runChild(runner, task, request, result.write, output.write, cgroup);
-    }
+    if (child == 0)
+        runChild(runner, task, request, {tasks.read, result.write, output.write}, cgroup);
     setpgid(child, child);  // also here, so that a kill never races the child's own call
     // What the run inherited: the child's own resident set just after fork (the pages whose
     // mappings fork copied), not the helper's, which also holds file pages the child has not
     // mapped yet and would let a run take that much more than its cap.
     const std::uint64_t inheritedRss = residentBytes(child);
-    close(result.write);
-    close(output.write);
+    for (const int end : {result.write, output.write, tasks.read})
+        if (end >= 0) close(end);
     fcntl(result.read, F_SETFL, O_NONBLOCK);
     fcntl(output.read, F_SETFL, O_NONBLOCK);
-    return {child, result.read, output.read, inheritedRss};
+    return {child,        tasks.write,     result.read, output.read,
+            inheritedRss, task.experiment, task.planner};
 }
 
 }  // namespace
@@ -462,30 +560,61 @@ RunProcess forkRun(TaskRunner& runner, const Task& task, const RunRequest& reque
 IsolatedRuns::IsolatedRuns() {
     // Whatever a run starts stays below this process, to be counted and ended with the run.
     prctl(PR_SET_CHILD_SUBREAPER, 1);
+    signal(SIGPIPE, SIG_IGN);
     if (!cgroupsDisabled()) cgroups_ = RunCgroups::find();
 }
 
 IsolatedRuns::~IsolatedRuns() { finish(); }
 
 void IsolatedRuns::finish() {
+    if (process_) process_->closePipes();  // a batch's process ends at the end of its tasks
+    process_.reset();
     killAndReapDescendants();
     cgroup_.reset();  // emptied (of what a run as root moved in from elsewhere) and removed
 }
 
+bool IsolatedRuns::batchGoesOn(const Task& task) const {
+    return process_ && process_->taskFd >= 0 && process_->experiment == task.experiment &&
+           process_->planner == task.planner;
+}
+
 RunRecord IsolatedRuns::run(TaskRunner& runner, const Task& task) {
-    finish();
     const RunRequest request = runner.request(task);
-    runner.problem(task.experiment);  // built here, shared by every child
-    if (cgroups_) cgroup_.emplace(cgroups_->create(request.limits.memoryBytes));
-    RunCgroup* const cgroup = cgroup_ ? &*cgroup_ : nullptr;
-    const RunProcess child = forkRun(runner, task, request, cgroup);
+    const bool batch = runner.job().experiments.at(task.experiment).benchmark.batch;
     Observation seen;
-    ChildWatch(child.pid, request.limits, child.resultFd, child.outputFd, child.inheritedRss,
-               cgroup, seen)
+    if (batch && batchGoesOn(task)) {
+        killDescendants(process_->pid);  // what its last run started
+        if (cgroup_) cgroup_->resetPeak();
+        seen.cpuBefore = processCpuSeconds(process_->pid);
+        try {
+            writeFrame(process_->taskFd, static_cast<int>(ChildMessage::Task), encode(task));
+        } catch (const std::exception&) {  // it ended after its last run: a new one
+            finish();
+        }
+    } else {
+        finish();
+    }
+    if (!process_) {
+        seen.cpuBefore = 0;
+        runner.problem(task.experiment);  // built here, shared by every child
+        if (cgroups_) cgroup_.emplace(cgroups_->create(request.limits.memoryBytes));
+        process_ = std::make_unique<RunProcess>(
+            forkRun(runner, task, request, cgroup_ ? &*cgroup_ : nullptr, batch));
+        if (batch) writeFrame(process_->taskFd, static_cast<int>(ChildMessage::Task), encode(task));
+    }
+    ChildWatch(process_->pid, batch, request.limits, process_->resultFd, process_->outputFd,
+               process_->inheritedRss, cgroup_ ? &*cgroup_ : nullptr, seen)
         .run();
-    close(child.resultFd);
-    close(child.outputFd);
-    if (seen.reaped) finish();  // else it had reported: it is reaped at the next run's start
+    // A process of one run is reaped at the next run's start, once it has reported; a batch's
+    // goes on after a record, and is replaced after anything else.
+    if (seen.reaped || !seen.final || seen.killedFor || !batch) {
+        const bool reaped = seen.reaped;
+        if (!batch) {
+            process_->closePipes();
+            process_->resultFd = process_->outputFd = -1;
+        }
+        if (reaped || batch) finish();
+    }
     return recordOf(task, seen);
 }
 

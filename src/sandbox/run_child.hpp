@@ -16,6 +16,7 @@ enum class ChildMessage : int {
     Measured = 2,        // PropertyMap: all known so far, once solve() has returned (repeated)
     Final = 3,           // RunRecord (its progress was streamed before)
     Failed = 4,          // std::string: an error outside the planner's solve()
+    Task = 5,            // Task, from the helper to a batch's process: its next run
 };
 
 struct ProgressSample {
@@ -28,13 +29,20 @@ struct ProgressSample {
     }
 };
 
+struct RunProcess;
+
 // Runs tasks, each in a fresh child process forked from this one (so the problems already
 // built here are shared copy-on-write), and watches each until it has reported or is gone.
 // Where this process can make memory cgroups (and kNoCgroupVariable is not set), each run is
-// in one of its own, capped at mem_limit, and its peak `memory REAL` is the cgroup's.
+// in one of its own, capped at mem_limit, and its peak `memory REAL` is the cgroup's. In batch
+// mode (`batch = 1`) one child runs the tasks of a planner instance one after another, each
+// with its own peak (VmHWM reset, and the cgroup's) and CPU time; it is replaced by a fresh one
+// for another planner instance, or after a run that did not end with its record.
 class IsolatedRuns {
   public:
-    IsolatedRuns();  // makes this process a child subreaper, and looks for memory cgroups
+    // Makes this process a child subreaper that ignores SIGPIPE (a batch's process may be gone
+    // when its next task is written), and looks for memory cgroups.
+    IsolatedRuns();
     ~IsolatedRuns();
     IsolatedRuns(const IsolatedRuns&) = delete;
     IsolatedRuns& operator=(const IsolatedRuns&) = delete;
@@ -44,13 +52,16 @@ class IsolatedRuns {
     RunRecord run(TaskRunner& runner, const Task& task);
 
     // Ends and reaps the last run's process (sent SIGKILL once it had reported) and
-    // whatever it left behind, and removes its cgroup. Each run() starts with this; the
-    // destructor ends with it.
+    // whatever it left behind, and removes its cgroup. Each run() starts with this (but the
+    // next of a batch); the destructor ends with it.
     void finish();
 
   private:
+    bool batchGoesOn(const Task& task) const;  // the live batch process runs this task's planner
+
     std::optional<RunCgroups> cgroups_;
     std::optional<RunCgroup> cgroup_;
+    std::unique_ptr<RunProcess> process_;  // the last run's, until finish()
 };
 
 }  // namespace bench_mpi::sandbox

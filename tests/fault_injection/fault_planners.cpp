@@ -16,12 +16,15 @@
 #include <exception>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <stdexcept>
 #include <thread>
 #include <vector>
 
 #include <ompl/base/Planner.h>
 #include <ompl/base/PlannerData.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/RandomNumbers.h>
 #include <bench_mpi/plugin.hpp>
@@ -72,6 +75,50 @@ class ThrowsPlanner : public ob::Planner {
         throw std::runtime_error("fault injection: the 'throws' planner throws");
     }
 };
+
+// Throws what is no std::exception: `throw 42;`.
+class ThrowsIntPlanner : public ob::Planner {
+  public:
+    explicit ThrowsIntPlanner(const ob::SpaceInformationPtr& si) : ob::Planner(si, "ThrowsInt") {}
+    ob::PlannerStatus solve(const ob::PlannerTerminationCondition&) override { throw 42; }
+};
+
+// Returns at once an exact solution of `states` states: the start, then states at x = y =
+// `value` (NaN, inf, -inf, 1e308), a path that no state space holds. For SE2 problems: the
+// angle stays the start's, so that OMPL's own PlannerSolution (which measures the path's
+// length as it is added) takes it, as it takes a NaN length.
+class BadPathPlanner : public ob::Planner {
+  public:
+    BadPathPlanner(const ob::SpaceInformationPtr& si, const std::string& name, double value,
+                   std::size_t states)
+        : ob::Planner(si, name), value_(value), states_(states) {}
+    ob::PlannerStatus solve(const ob::PlannerTerminationCondition&) override {
+        checkValidity();
+        auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
+        for (std::size_t i = 0; i < states_; ++i) {
+            ob::State* state = si_->allocState();
+            if (i == 0)
+                si_->copyState(state, pdef_->getStartState(0));
+            else {
+                si_->copyState(state, pdef_->getStartState(0));
+                state->as<ob::SE2StateSpace::StateType>()->setXY(value_, value_);
+            }
+            path->append(state);
+            si_->freeState(state);
+        }
+        pdef_->addSolutionPath(path, false, 0.0, getName());
+        return ob::PlannerStatus::EXACT_SOLUTION;
+    }
+
+  private:
+    double value_;
+    std::size_t states_;
+};
+
+template <std::size_t States>
+ob::PlannerPtr badPath(const ob::SpaceInformationPtr& si, const char* name, double value) {
+    return std::make_shared<BadPathPlanner>(si, name, value, States);
+}
 
 // std::terminate(), as an exception escaping a noexcept function would.
 class TerminatePlanner : public ob::Planner {
@@ -457,6 +504,41 @@ class ClashingDataPlanner : public SolvesThenMisbehaves {
     }
 };
 
+// For batch mode, where one process runs many runs: solves as RRTConnect and reports the
+// process it ran in ("process id INTEGER"). `crashEvery`: every so many solve() calls in a
+// process (counted in static memory) the call writes through a null pointer instead; `touchMb`:
+// the first call in a process touches that many MB and frees them before it solves.
+class BatchProbePlanner : public ompl::geometric::RRTConnect {
+  public:
+    BatchProbePlanner(const ob::SpaceInformationPtr& si, const std::string& name, int crashEvery,
+                      std::size_t touchMb)
+        : RRTConnect(si), crashEvery_(crashEvery), touchMb_(touchMb) {
+        setName(name);
+    }
+    ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
+        static int calls = 0;
+        ++calls;
+        if (crashEvery_ > 0 && calls % crashEvery_ == 0) {
+            volatile int* volatile nowhere = nullptr;
+            *nowhere = 1;
+        }
+        if (touchMb_ > 0 && calls == 1) {
+            std::vector<char> touched((touchMb_ << 20) + 1, 1);
+            volatile char sink = touched.back();
+            (void)sink;
+        }
+        return RRTConnect::solve(ptc);
+    }
+    void getPlannerData(ob::PlannerData& data) const override {
+        RRTConnect::getPlannerData(data);
+        data.properties["process id INTEGER"] = std::to_string(getpid());
+    }
+
+  private:
+    int crashEvery_;
+    std::size_t touchMb_;
+};
+
 // Sleeps delay + jitter * u seconds, u uniform in [0, 1) from the run's seeded RNG, then solves
 // as RRTConnect: a planner made slower on purpose, for compare's tests. A run's time follows
 // its seed (the jitter) far more than the machine's load, so two jobs of other seeds differ
@@ -531,4 +613,39 @@ BENCH_MPI_PLUGIN_PLANNERS({
     {"crashdata", "fault_injection::CrashDataPlanner", fi::allocate<fi::CrashDataPlanner>},
     {"clashingdata", "fault_injection::ClashingDataPlanner", fi::allocate<fi::ClashingDataPlanner>},
     {"delayed", "fault_injection::DelayedPlanner", fi::allocate<fi::DelayedPlanner>},
+    {"throwsint", "fault_injection::ThrowsIntPlanner", fi::allocate<fi::ThrowsIntPlanner>},
+    {"reportspid", "fault_injection::BatchProbePlanner",
+     [](const ompl::base::SpaceInformationPtr& si) -> ompl::base::PlannerPtr {
+         return std::make_shared<fi::BatchProbePlanner>(si, "ReportsPid", 0, 0);
+     }},
+    {"crashessecond", "fault_injection::BatchProbePlanner",
+     [](const ompl::base::SpaceInformationPtr& si) -> ompl::base::PlannerPtr {
+         return std::make_shared<fi::BatchProbePlanner>(si, "CrashesSecond", 2, 0);
+     }},
+    {"touchesonce", "fault_injection::BatchProbePlanner",
+     [](const ompl::base::SpaceInformationPtr& si) -> ompl::base::PlannerPtr {
+         return std::make_shared<fi::BatchProbePlanner>(si, "TouchesOnce", 0, 150);
+     }},
+    {"nanpath", "fault_injection::BadPathPlanner",
+     [](const ompl::base::SpaceInformationPtr& si) {
+         return fi::badPath<3>(si, "NanPath", std::numeric_limits<double>::quiet_NaN());
+     }},
+    {"infpath", "fault_injection::BadPathPlanner",
+     [](const ompl::base::SpaceInformationPtr& si) {
+         return fi::badPath<3>(si, "InfPath", std::numeric_limits<double>::infinity());
+     }},
+    {"minusinfpath", "fault_injection::BadPathPlanner",
+     [](const ompl::base::SpaceInformationPtr& si) {
+         return fi::badPath<3>(si, "MinusInfPath", -std::numeric_limits<double>::infinity());
+     }},
+    {"hugepath", "fault_injection::BadPathPlanner",
+     [](const ompl::base::SpaceInformationPtr& si) {
+         return fi::badPath<3>(si, "HugePath", 1e308);
+     }},
+    {"emptypath", "fault_injection::BadPathPlanner",
+     [](const ompl::base::SpaceInformationPtr& si) { return fi::badPath<0>(si, "EmptyPath", 0); }},
+    {"onestatepath", "fault_injection::BadPathPlanner",
+     [](const ompl::base::SpaceInformationPtr& si) {
+         return fi::badPath<1>(si, "OneStatePath", 0);
+     }},
 })

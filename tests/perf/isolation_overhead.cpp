@@ -1,7 +1,8 @@
-// What running each task in its own process costs: the same runs in this process and through
-// the sandbox (a helper that holds the loaded problem and forks a child per run), side by
-// side, on OMPL.app's bugtrap problem (a 5212-triangle world) with a 1 ms rrtconnect run, so
-// that the planner's share is small and the same in both columns.
+// What running each task in its own process costs: the same runs in this process, through the
+// sandbox (a helper that holds the loaded problem and forks a child per run) and through the
+// sandbox in batch mode (one child runs them all, `batch = 1`), interleaved run by run so that
+// the machine's load weighs on the three alike, on OMPL.app's bugtrap problem (a 5212-triangle
+// world) with a 1 ms rrtconnect run, so that the planner's share is small and the same in each.
 //
 //   perf_isolation_overhead BENCH_MPI_BINARY [runs, default 200]
 
@@ -31,17 +32,37 @@ using Clock = std::chrono::steady_clock;
 using bench_mpi::perf::timeEach;
 using bench_mpi::perf::Timing;
 
-// bugtrap.cfg with one 1 ms rrtconnect instance, `runs` runs, no simplification.
-std::string bugtrapJob(const std::filesystem::path& cfg, int runs) {
+// bugtrap.cfg with one 1 ms rrtconnect instance, `runs` runs, no simplification; `batch`:
+// in batch mode.
+std::string bugtrapJob(const std::filesystem::path& cfg, int runs, bool batch) {
     std::ifstream in(cfg);
     std::stringstream text;
     text << in.rdbuf();
     std::string job = text.str();
     job = job.substr(0, job.find("[planner]"));
     job = std::regex_replace(job, std::regex("time_limit=.*"), "time_limit=0.001");
-    job = std::regex_replace(job, std::regex("run_count=.*"),
-                             "run_count=" + std::to_string(runs) + "\nsimplify=0\nseed=1");
+    job = std::regex_replace(
+        job, std::regex("run_count=.*"),
+        "run_count=" + std::to_string(runs) + "\nsimplify=0\nseed=1" + (batch ? "\nbatch=1" : ""));
     return job + "[planner]\nrrtconnect=\n";
+}
+
+std::string loadAverage() {
+    std::ifstream in("/proc/loadavg");
+    double one = 0, five = 0, fifteen = 0;
+    in >> one >> five >> fifteen;
+    char text[64];
+    std::snprintf(text, sizeof text, "%.2f %.2f %.2f", one, five, fifteen);
+    return text;
+}
+
+// Median and mean of one mode's runs.
+Timing timingOf(std::vector<double> seconds) {
+    Timing timing;
+    for (double s : seconds) timing.mean += s / seconds.size();
+    std::nth_element(seconds.begin(), seconds.begin() + seconds.size() / 2, seconds.end());
+    timing.median = seconds[seconds.size() / 2];
+    return timing;
 }
 
 long childPageFaults() {
@@ -99,7 +120,8 @@ int main(int argc, char** argv) {
     }
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     const auto cfg = *problems / "3D" / "bugtrap.cfg";
-    const bench_mpi::JobSource source{cfg.string(), bugtrapJob(cfg, runs), {}};
+    const bench_mpi::JobSource source{cfg.string(), bugtrapJob(cfg, runs, false), {}};
+    const bench_mpi::JobSource batchSource{cfg.string(), bugtrapJob(cfg, runs, true), {}};
     const bench_mpi::Job job = bench_mpi::parseJob(source.text, source.file);
     const bench_mpi::TaskMatrix matrix(job, 1, bench_mpi::TaskOrder::Ompl);
     std::vector<bench_mpi::Task> tasks;
@@ -108,33 +130,52 @@ int main(int argc, char** argv) {
 
     const auto registry = bench_mpi::PlannerRegistry::builtin();
     bench_mpi::TaskRunner runner(job, registry);
-    runner.problem(0);  // both columns start with the problem loaded
-    const Timing inProcess = timeEach(tasks.size(), [&](std::size_t i) { runner.run(tasks[i]); });
-
-    Timing isolated;
+    runner.problem(0);  // every column starts with the problem loaded
+    const std::string loadBefore = loadAverage();
+    std::vector<double> inProcess, perRun, batch;
+    const auto timed = [](std::vector<double>& into, const auto& step) {
+        const auto start = Clock::now();
+        step();
+        into.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+    };
     const long faultsBefore = childPageFaults();
     {
         bench_mpi::Sandbox sandbox(argv[1], source);
-        const double answerWithin = 60;          // seconds; the runs here take milliseconds
-        sandbox.run(tasks.at(0), answerWithin);  // the helper loads the problem once
-        isolated =
-            timeEach(tasks.size(), [&](std::size_t i) { sandbox.run(tasks[i], answerWithin); });
+        bench_mpi::Sandbox batchSandbox(argv[1], batchSource);
+        const double answerWithin = 60;  // seconds; the runs here take milliseconds
+        // Each helper loads the problem once; the batch's process starts.
+        sandbox.run(tasks.at(0), answerWithin);
+        batchSandbox.run(tasks.at(0), answerWithin);
+        for (const bench_mpi::Task& task : tasks) {
+            timed(inProcess, [&] { runner.run(task); });
+            timed(perRun, [&] { sandbox.run(task, answerWithin); });
+            timed(batch, [&] { batchSandbox.run(task, answerWithin); });
+        }
     }
-    // The helper has been reaped, and with it the counts of the runs it reaped.
-    const double faultsPerRun = double(childPageFaults() - faultsBefore) / (runs + 1);
+    const std::string loadAfter = loadAverage();
+    // The helpers have been reaped, and with them the counts of the runs they reaped (the
+    // batch's process is one of them).
+    const double faultsPerRun = double(childPageFaults() - faultsBefore) / (runs + 2);
     const double faultMicroseconds = copyOnWriteFaultMicroseconds();
     const double forkMilliseconds = bareForkMilliseconds(runs);
 
-    std::printf("bugtrap (%s), %d runs of rrtconnect with a 1 ms limit\n\n", cfg.c_str(), runs);
-    std::printf("%-28s %12s %12s\n", "", "median ms", "mean ms");
-    std::printf("%-28s %12.3f %12.3f\n", "in this process", inProcess.median * 1e3,
-                inProcess.mean * 1e3);
-    std::printf("%-28s %12.3f %12.3f\n", "sandboxed (fork per run)", isolated.median * 1e3,
-                isolated.mean * 1e3);
-    std::printf("%-28s %12.3f %12.3f\n", "isolation overhead",
-                (isolated.median - inProcess.median) * 1e3, (isolated.mean - inProcess.mean) * 1e3);
+    const Timing here = timingOf(inProcess), sandboxed = timingOf(perRun),
+                 batched = timingOf(batch);
+    std::printf("bugtrap (%s), %d runs of rrtconnect with a 1 ms limit, interleaved\n", cfg.c_str(),
+                runs);
+    std::printf("isolation: %s; load average %s before, %s after\n\n",
+                bench_mpi::isolationName(bench_mpi::sandboxIsolation()).c_str(), loadBefore.c_str(),
+                loadAfter.c_str());
+    std::printf("%-32s %12s %12s %14s %14s\n", "", "median ms", "mean ms", "overhead (med)",
+                "overhead (mean)");
+    std::printf("%-32s %12.3f %12.3f\n", "in this process", here.median * 1e3, here.mean * 1e3);
+    for (const auto& [name, timing] : {std::pair{"sandboxed, a process per run", sandboxed},
+                                       std::pair{"sandboxed, batch mode", batched}})
+        std::printf("%-32s %12.3f %12.3f %14.3f %14.3f\n", name, timing.median * 1e3,
+                    timing.mean * 1e3, (timing.median - here.median) * 1e3,
+                    (timing.mean - here.mean) * 1e3);
     std::printf(
-        "\nA run's process takes %.0f page faults (helper's included); on this machine a\n"
+        "\nA process-per-run run takes %.0f page faults (helpers' included); on this machine a\n"
         "copy-on-write fault costs %.1f us, so they account for %.2f ms of each run.\n",
         faultsPerRun, faultMicroseconds, faultsPerRun * faultMicroseconds / 1e3);
     std::printf("fork + immediate exit + wait of this process (problem loaded): %.3f ms\n",

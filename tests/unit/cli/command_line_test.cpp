@@ -43,7 +43,7 @@ TEST(Run, JobAloneRunsItWithTheDefaults) {
     EXPECT_EQ(commandLine.jobFile, "job.cfg");
     EXPECT_FALSE(commandLine.outPrefix);
     EXPECT_FALSE(commandLine.pathFile);
-    EXPECT_EQ(commandLine.order, TaskOrder::RoundRobin);
+    EXPECT_EQ(commandLine.order, std::nullopt);
     EXPECT_FALSE(commandLine.verbose);
     EXPECT_FALSE(commandLine.resume);
     EXPECT_FALSE(commandLine.inProcess);

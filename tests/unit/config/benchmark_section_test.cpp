@@ -267,7 +267,7 @@ TEST(BenchmarkKeys, RejectsUnknownKeysListingTheKnownOnes) {
               kAt +
                   "10: unknown key 'runs' in [benchmark]; known keys: time_limit, mem_limit, "
                   "run_count, output, save_paths, simplify, seed, progress_interval, grace, "
-                  "measurement_limit, plugin");
+                  "measurement_limit, plugin, batch");
     EXPECT_EQ(parseError(benchmarkJob("Time_Limit = 5\n")),
               kAt + "10: Time_Limit: keys are case-sensitive: did you mean 'time_limit'?");
 }

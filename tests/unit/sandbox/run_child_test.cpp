@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <set>
 #include <thread>
 
 #include <ompl/base/Planner.h>
@@ -183,6 +184,38 @@ TEST_F(RunInChild, AnExceptionIsACrashWithItsReason) {
     EXPECT_EQ(record.properties.count("graph states INTEGER"), 1u);
 }
 
+// `throw 42;` is the planner's act like any other throw, not the sandbox's failure.
+TEST_F(RunInChild, AThrowOfWhatIsNoStdExceptionIsACrashByException) {
+    const RunRecord record = run("throwsint");
+    EXPECT_EQ(record.properties.at("status ENUM"), "7");
+    EXPECT_EQ(termination(record), "exception");
+    EXPECT_NE(record.consoleTail.find("not a std::exception"), std::string::npos)
+        << record.consoleTail;
+    EXPECT_EQ(record.properties.count("graph states INTEGER"), 1u);
+}
+
+// No value a planner returns may crash bench_mpi's own checking and measuring of it: an exact
+// path of states no space holds (NaN, infinite, far outside the bounds), or of no or one
+// state, is a completed run whose solution is not correct. Its path is saved when asked for
+// only if it can be interpolated.
+TEST_F(RunInChild, AnExactPathOfStatesNoSpaceHoldsIsCompletedAndNotCorrect) {
+    for (const char* planner :
+         {"nanpath", "infpath", "minusinfpath", "hugepath", "emptypath", "onestatepath"}) {
+        job_.experiments = {test::easySE2Experiment(dir_, planner)};
+        job_.experiments[0].benchmark.savePaths = SavePaths::All;
+        TaskRunner runner(job_, registry_);
+        const RunRecord record = runs_.run(runner, Task{2, 0, 0, 0, 9});
+        ASSERT_EQ(termination(record), "completed") << planner << ":\n" << record.consoleTail;
+        EXPECT_EQ(record.properties.at("status ENUM"), "6") << planner;
+        EXPECT_EQ(record.properties.at("solved BOOLEAN"), "1") << planner;
+        EXPECT_EQ(record.properties.at("correct solution BOOLEAN"), "0") << planner;
+        EXPECT_EQ(record.properties.at("correct solution strict BOOLEAN"), "0") << planner;
+        EXPECT_EQ(record.properties.count("simplified solution length REAL"), 0u) << planner;
+        EXPECT_EQ(record.pathText, "") << planner;
+    }
+    expectNoChildLeft();
+}
+
 TEST_F(RunInChild, ExitingBeforeAResultIsAnExitWithoutResult) {
     for (const char* planner : {"exit0", "exit3"}) {
         const RunRecord record = run(planner);
@@ -258,6 +291,76 @@ TEST_F(RunInChild, InACgroupDaemonsHoldingMemoryAreCountedAndEndWithTheRun) {
     EXPECT_EQ(runCgroupsLeft().size(), 1u);
     runs_.finish();
     EXPECT_EQ(runCgroupsLeft(), std::vector<std::filesystem::path>{});
+    expectNoChildLeft();
+}
+
+// Batch mode: the runs of one planner instance, one after another in one process.
+class RunInBatch : public RunInChild {
+  protected:
+    RunRecord runNext(std::uint32_t seed) {
+        TaskRunner runner(job_, registry_);
+        return runs_.run(runner, Task{seed, 0, 0, seed, seed});
+    }
+    void startBatch(const std::string& planner) {
+        job_.experiments = {test::easySE2Experiment(dir_, planner)};
+        job_.experiments[0].benchmark.batch = true;
+        job_.experiments[0].benchmark.memLimit = 400;
+    }
+    static std::string processOf(const RunRecord& record) {
+        return record.properties.at("process id INTEGER");
+    }
+};
+
+// Each run has a fresh planner and its own seed, and gives what the same seed gives in this
+// process; all of them run in one process.
+TEST_F(RunInBatch, RunsOfAPlannerInstanceShareOneProcessEachWithItsOwnSeed) {
+    startBatch("reportspid");
+    std::set<std::string> processes;
+    for (const std::uint32_t seed : {3u, 4u, 5u}) {
+        const RunRecord batched = runNext(seed);
+        ASSERT_EQ(termination(batched), "completed") << batched.consoleTail;
+        EXPECT_EQ(batched.properties.at("run seed INTEGER"), std::to_string(seed));
+        EXPECT_EQ(batched.properties.count("cpu time REAL"), 1u);
+        processes.insert(processOf(batched));
+        TaskRunner here(job_, registry_);
+        const RunRecord alone = here.run(Task{seed, 0, 0, seed, seed});
+        EXPECT_EQ(batched.properties.at("graph states INTEGER"),
+                  alone.properties.at("graph states INTEGER"));
+    }
+    EXPECT_EQ(processes.size(), 1u);
+    expectNoChildLeft();
+}
+
+// A crash costs its run one truthful row; a fresh process takes the next run.
+TEST_F(RunInBatch, ACrashCostsOneRowAndAFreshProcessGoesOnWithTheBatch) {
+    startBatch("crashessecond");  // every second run in a process crashes
+    const RunRecord first = runNext(1);
+    ASSERT_EQ(termination(first), "completed") << first.consoleTail;
+    const RunRecord crashed = runNext(2);
+    EXPECT_EQ(termination(crashed), "signal");
+    EXPECT_EQ(crashed.properties.at("termination signal INTEGER"), "11");
+    EXPECT_EQ(crashed.properties.at("status ENUM"), "7");
+    EXPECT_EQ(crashed.properties.at("run seed INTEGER"), "2");
+    const RunRecord next = runNext(3);
+    ASSERT_EQ(termination(next), "completed") << next.consoleTail;
+    EXPECT_NE(processOf(next), processOf(first));
+    expectNoChildLeft();
+}
+
+// The peak is each run's own: the first run touched 150 MB and gave them back, the second did
+// not.
+TEST_F(RunInBatch, EachRunHasItsOwnMemoryPeak) {
+    if (kSanitizedBuild) GTEST_SKIP() << "AddressSanitizer's shadow memory counts as the run's";
+    startBatch("touchesonce");
+    const RunRecord first = runNext(1);
+    ASSERT_EQ(termination(first), "completed") << first.consoleTail;
+    const RunRecord second = runNext(2);
+    ASSERT_EQ(termination(second), "completed") << second.consoleTail;
+    EXPECT_EQ(processOf(first), processOf(second));
+    const double firstPeak = std::stod(first.properties.at("memory REAL"));
+    const double secondPeak = std::stod(second.properties.at("memory REAL"));
+    EXPECT_GE(firstPeak, 150);
+    EXPECT_LT(secondPeak, firstPeak - 100) << "first " << firstPeak << " MB";
     expectNoChildLeft();
 }
 
