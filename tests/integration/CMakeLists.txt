@@ -38,11 +38,11 @@ bench_mpi_script_test(check_omplapp_paths check_omplapp_paths.sh)
 bench_mpi_script_test(omplapp_rrtconnect omplapp_rrtconnect.sh)
 bench_mpi_script_test(mpi_farm mpi_farm.sh)
 set_tests_properties(integration.mpi_farm PROPERTIES RUN_SERIAL TRUE)
+# They check what their own jobs left (lib.sh's marked), not the machine's processes.
 bench_mpi_script_test(fault_injection fault_injection.sh)
-# It checks that no sandbox process of any bench_mpi is left, so nothing else may run.
-set_tests_properties(integration.fault_injection PROPERTIES RUN_SERIAL TRUE)
 bench_mpi_script_test(hostile_planners hostile_planners.sh)
 bench_mpi_script_test(hostile_planners_subreaper hostile_planners.sh subreaper)
+# Their memory bombs and escaping daemons take hundreds of MB each.
 set_tests_properties(integration.hostile_planners integration.hostile_planners_subreaper
     PROPERTIES RUN_SERIAL TRUE)
 bench_mpi_script_test(kill_resume kill_resume.sh)

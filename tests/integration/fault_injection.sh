@@ -6,10 +6,8 @@ source "$(dirname "$0")/lib.sh"
 job="$SOURCE_DIR/tests/data/faults.cfg"
 bomb_job="$SOURCE_DIR/tests/data/membomb.cfg"
 plugin=${FAULT_PLUGIN:?}
-planners=14
+planners=21
 runs=$((planners * 2))
-
-[ -z "$(sandbox_processes)" ] || fail "this build's sandbox helpers alive before the test (run it alone)"
 
 # planner -> "status termination" expected for both of its runs
 declare -A expected=(
@@ -20,6 +18,10 @@ declare -A expected=(
     [geometric_SpinBlockSigterm]="4 hard timeout"
     [geometric_Threads]="4 completed" [geometric_Children]="4 completed"
     [geometric_Flood]="4 completed" [geometric_Sleepy]="4 completed"
+    [geometric_ThrowsInt]="7 exception"
+    [geometric_NanPath]="6 completed" [geometric_InfPath]="6 completed"
+    [geometric_MinusInfPath]="6 completed" [geometric_HugePath]="6 completed"
+    [geometric_EmptyPath]="6 completed" [geometric_OneStatePath]="6 completed"
 )
 
 check_database() {
@@ -32,13 +34,16 @@ check_database() {
     # tests/perf/hard_timeout_overshoot.sh prints it.
     early=$(sql "$db" "SELECT COUNT(*) FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid WHERE p.name LIKE 'geometric_Spin%' AND time < 0.8")
     [ "$early" -eq 0 ] || fail "$label: $early hard timeouts before time_limit + grace (0.8 s)"
+    # Paths of states no space holds: completed, solved, and not correct.
+    correct=$(sql "$db" "SELECT COUNT(*) FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid WHERE p.name LIKE 'geometric_%Path' AND r.correct_solution = 0 AND r.solved = 1")
+    [ "$correct" -eq 12 ] || fail "$label: $correct of 12 bad-path runs solved and not correct"
     tails=$(sql "$db" "SELECT COUNT(*) FROM bench_console c JOIN runs r ON r.id = c.runid WHERE r.termination <> 0")
     [ "$tails" -gt 0 ] || fail "$label: no console output kept for failed runs"
     "${OMPL_ROUNDTRIP_CHECK:?}" "$db" "${db%.db}.log" >/dev/null || fail "$label: round trip differs"
     sql "$db" "SELECT r.task_id, r.graph_states, r.solution_length FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid WHERE p.name IN ('geometric_RRTConnect', 'geometric_KPIECE1') ORDER BY r.task_id" >"${db%.db}.normal"
-    [ -z "$(sandbox_processes)" ] || fail "$label: sandbox processes left behind: $(sandbox_processes)"
-    zombies=$(ps -eo stat=,comm= | awk '$1 ~ /^Z/ && $2 ~ /bench_mpi/' | wc -l)
-    [ "$zombies" -eq 0 ] || fail "$label: $zombies zombie processes"
+    # The job's own (lib.sh's marked), whatever else runs on the machine.
+    [ -z "$(marked_processes)" ] || fail "$label: processes of the job left behind: $(marked_processes)"
+    [ -z "$(marked_zombies)" ] || fail "$label: zombies: $(marked_zombies)"
     echo "$label: $runs rows, statuses and terminations as expected, nothing left running"
 }
 
@@ -63,20 +68,20 @@ check_bomb() {
     else
         awk -v m="$bomb" 'BEGIN { exit !(m > 100 && m < 100 * 1.05 + 10) }' || fail "$label: memory bomb peaked at $bomb MB"
     fi
-    [ -z "$(sandbox_processes)" ] || fail "$label: sandbox processes left behind: $(sandbox_processes)"
+    [ -z "$(marked_processes)" ] || fail "$label: processes of the job left behind: $(marked_processes)"
     [ -z "$(run_cgroups_left)" ] || fail "$label: runs' cgroups left behind: $(run_cgroups_left)"
     echo "$label: the memory bomb ended at its cap, twice (isolation '$isolation', peak $bomb MB)"
 }
 
 cgroup=$(expected_memory_cgroup)
-expect_exit 0 "$BENCH_MPI" --plugin "$plugin" --out "$SCRATCH/bomb_alone" "$bomb_job"
+expect_exit 0 marked "$BENCH_MPI" --plugin "$plugin" --out "$SCRATCH/bomb_alone" "$bomb_job"
 check_bomb "$SCRATCH/bomb_alone.db" "memory bomb without mpirun" "$cgroup"
-expect_exit 0 run_mpi 3 "$BENCH_MPI" --plugin "$plugin" --out "$SCRATCH/bomb_farm" "$bomb_job"
+expect_exit 0 marked run_mpi 3 "$BENCH_MPI" --plugin "$plugin" --out "$SCRATCH/bomb_farm" "$bomb_job"
 check_bomb "$SCRATCH/bomb_farm.db" "memory bomb, mpirun -n 3" "$cgroup"
-expect_exit 0 env BENCH_MPI_NO_CGROUP=1 "$BENCH_MPI" --plugin "$plugin" --out "$SCRATCH/bomb_watchdog" "$bomb_job"
+expect_exit 0 marked env BENCH_MPI_NO_CGROUP=1 "$BENCH_MPI" --plugin "$plugin" --out "$SCRATCH/bomb_watchdog" "$bomb_job"
 check_bomb "$SCRATCH/bomb_watchdog.db" "memory bomb, watchdog alone" ""
-expect_exit 0 "$BENCH_MPI" --plugin "$plugin" --out "$SCRATCH/alone" "$job"
+expect_exit 0 marked "$BENCH_MPI" --plugin "$plugin" --out "$SCRATCH/alone" "$job"
 check_database "$SCRATCH/alone.db" "without mpirun"
-expect_exit 0 run_mpi 3 "$BENCH_MPI" --plugin "$plugin" --order=ompl --out "$SCRATCH/farm" "$job"
+expect_exit 0 marked run_mpi 3 "$BENCH_MPI" --plugin "$plugin" --order=ompl --out "$SCRATCH/farm" "$job"
 check_database "$SCRATCH/farm.db" "mpirun -n 3"
 diff "$SCRATCH/alone.normal" "$SCRATCH/farm.normal" || fail "normal planners' results changed"

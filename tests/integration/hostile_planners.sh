@@ -9,17 +9,6 @@ isolation=${1:-}
 job="$SOURCE_DIR/tests/data/hostile.cfg"
 plugin=${FAULT_PLUGIN:?}
 runs=$((15 * 2))
-# Every process of these jobs carries this in its environment (helpers, runs and whatever
-# they start inherit it), whatever its name, group or session.
-mark="BENCH_MPI_HOSTILE_TEST=$$-$RANDOM"
-
-# Processes of the job still alive, and zombies of bench_mpi or of the planners' processes.
-left_behind() {
-    grep -lsz -F -x -- "$mark" /proc/[0-9]*/environ | cut -d/ -f3 | tr '\n' ' ' || true
-}
-zombies() { ps -eo stat=,pid=,comm= | awk '$1 ~ /^Z/ && $3 ~ /^(bench_mpi|fault_)/' || true; }
-planner_processes() { ps -eo pid=,comm= | awk '$2 ~ /^fault_(bomb|daemon|holder|spinner)$/' || true; }
-[ -z "$(planner_processes)" ] || fail "processes of fault planners alive before the test (run it alone)"
 
 # In its helper's PID namespace (as root here) a run cannot kill its helper; as a subreaper's
 # run it can, twice, and the run is a sandbox failure.
@@ -71,14 +60,13 @@ check_database() {
         fail "$label: bench_nodes isolation is '$isolation', expected '$node_isolation$memory_cgroup'"
     "${OMPL_ROUNDTRIP_CHECK:?}" "$db" "${db%.db}".*.log >/dev/null || fail "$label: round trip differs"
     sql "$db" "SELECT r.task_id, r.status, r.graph_states, r.solution_length FROM runs r JOIN plannerConfigs p ON p.id = r.plannerid WHERE p.name IN ('geometric_RRTConnect', 'geometric_KPIECE1') ORDER BY r.task_id" >"${db%.db}.normal"
-    [ -z "$(left_behind)" ] || fail "$label: processes of the job left behind: $(left_behind)"
-    [ -z "$(planner_processes)" ] || fail "$label: planners' processes left: $(planner_processes)"
-    [ -z "$(zombies)" ] || fail "$label: zombies: $(zombies)"
+    # The job's own (lib.sh's marked), whatever else runs on the machine.
+    [ -z "$(marked_processes)" ] || fail "$label: processes of the job left behind: $(marked_processes)"
+    [ -z "$(marked_zombies)" ] || fail "$label: zombies: $(marked_zombies)"
     [ -z "$(run_cgroups_left)" ] || fail "$label: runs' cgroups left behind: $(run_cgroups_left)"
     echo "$label: $runs rows, statuses and terminations as expected, nothing left running"
 }
 
-marked() { (export "${mark?}" && "$@"); }
 expect_exit 0 marked "$BENCH_MPI" --plugin "$plugin" --out "$SCRATCH/alone" "$job"
 check_database "$SCRATCH/alone.db" "without mpirun"
 expect_exit 0 marked run_mpi 3 "$BENCH_MPI" --plugin "$plugin" --order=ompl --out "$SCRATCH/farm" "$job"

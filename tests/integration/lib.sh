@@ -107,6 +107,22 @@ outcome_of() {
 SANDBOX_COMMAND="$(readlink -f "$BENCH_MPI") --sandbox-helper"
 sandbox_processes() { pgrep -fx -- "$SANDBOX_COMMAND" || true; }
 
+# What a test started, however it hid: every process of a command run through `marked`
+# carries TEST_MARK in its environment (helpers, runs and whatever they start inherit it), so
+# a test checks what it owns, whatever else runs on the machine.
+TEST_MARK="BENCH_MPI_TEST_MARK=$$-$RANDOM"
+marked() { (export "${TEST_MARK?}" && "$@"); }
+marked_processes() {
+    grep -lsz -F -x -- "$TEST_MARK" /proc/[0-9]*/environ | cut -d/ -f3 | tr '\n' ' ' || true
+}
+# Zombies whose parent is a marked process (a zombie's own environment is gone).
+marked_zombies() {
+    local owners
+    owners=" $(marked_processes) "
+    ps -eo stat=,pid=,ppid=,comm= |
+        awk -v owners="$owners" '$1 ~ /^Z/ && index(owners, " " $3 " ") { printf "%s(%s) ", $2, $4 }' || true
+}
+
 # wait_until SECONDS WHAT COMMAND...: polls COMMAND every 0.1 s until it succeeds, and fails
 # naming WHAT after SECONDS. Make SECONDS generous: a passing run waits for the event, never
 # for the bound, which only decides how long a failing one takes to say so.
