@@ -17,6 +17,12 @@ fi
 out="$SCRATCH/result"
 expect_exit 0 "${launch[@]}" "$BENCH_MPI" --out "$out" "$@" "$SOURCE_DIR/jobs/$job"
 [ -f "$out.db" ] || fail "no database"
+# The closing output in order, under mpirun too (which forwards stdout and stderr each on its
+# own): the summary table, then the job's closing lines and nothing after them.
+awk '/^experiment .*: [0-9]+ runs in / { closing = 1 }
+     closing && !/^(experiment .*: [0-9]+ runs in |master: |database: |log: )/ { bad = bad "\n" $0 }
+     END { if (!closing || bad != "") { print "after the closing lines:" bad; exit 1 } }' \
+    "$SCRATCH/out" || fail "the closing output is out of order: $(cat "$SCRATCH/out")"
 
 runs=$(sql "$out.db" "SELECT COUNT(*) FROM runs")
 [ "$runs" -eq "$expected_runs" ] || fail "$runs runs stored, expected $expected_runs"

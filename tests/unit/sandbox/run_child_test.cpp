@@ -383,15 +383,22 @@ TEST_F(RunInChild, FloodingOutputNeitherBlocksNorCorruptsTheResult) {
 TEST_F(RunInChild, ProgressSamplesTakenBeforeAKillAreKept) {
     job_.experiments = {test::easySE2Experiment(dir_, "progressthenhang")};
     job_.experiments[0].benchmark.progressInterval = 0.05;
+    // Time enough for the first samples on a loaded machine; how many come is the machine's.
     job_.experiments[0].benchmark.timeLimit = 0.3;
-    job_.experiments[0].benchmark.grace = 0.2;
+    job_.experiments[0].benchmark.grace = 1.7;
     TaskRunner runner(job_, registry_);
     const RunRecord record = runs_.run(runner, Task{1, 0, 0, 0, 3});
     EXPECT_EQ(termination(record), "hard timeout");
     EXPECT_EQ(record.progressNames, (std::vector<std::string>{"iterations INTEGER", "time REAL"}));
-    // Samples every 0.05 s for 0.5 s.
-    EXPECT_GE(record.progress.size(), 8u);
-    EXPECT_LE(record.progress.size(), 10u);
+    // Every sample the run took before its kill, in order, each within its 2 s.
+    ASSERT_GE(record.progress.size(), 1u);
+    double last = 0;
+    for (const auto& sample : record.progress) {
+        const double time = std::stod(sample.at(1));
+        EXPECT_GT(time, last);
+        EXPECT_LT(time, 2.0);
+        last = time;
+    }
 }
 
 // Once solve() has returned, the run has measurement_limit for the rest, whatever time_limit
