@@ -7,7 +7,7 @@
 #include "setting_values.hpp"
 #include "sweep.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::config {
 namespace {
 
 const KeyList kRequiredKeys = {"time_limit", "mem_limit", "run_count"};
@@ -127,15 +127,6 @@ BenchmarkSpec readBenchmark(const std::vector<Setting>& settings, const SourceLo
     return benchmark;
 }
 
-RunLimits runLimits(const BenchmarkSpec& benchmark) {
-    RunLimits limits;
-    limits.timeSeconds = benchmark.timeLimit;
-    limits.graceSeconds = benchmark.grace;
-    limits.measurementSeconds = benchmark.measurementLimit;
-    limits.memoryBytes = static_cast<std::uint64_t>(benchmark.memLimit * 1024 * 1024);
-    return limits;
-}
-
 void readJobLevelKeys(const std::vector<Setting>& settings, const std::filesystem::path& jobFolder,
                       Job& job) {
     if (const Setting* seed = findSetting(settings, "seed")) job.seed = readSeed(*seed);
@@ -145,6 +136,19 @@ void readJobLevelKeys(const std::vector<Setting>& settings, const std::filesyste
         if (setting.key == "plugin")
             job.plugins.push_back({pathValue(setting, jobFolder), setting.value, setting.where});
     }
+}
+
+}  // namespace bench_mpi::config
+
+namespace bench_mpi {
+
+RunLimits runLimits(const BenchmarkSpec& benchmark) {
+    RunLimits limits;
+    limits.timeSeconds = benchmark.timeLimit;
+    limits.graceSeconds = benchmark.grace;
+    limits.measurementSeconds = benchmark.measurementLimit;
+    limits.memoryBytes = static_cast<std::uint64_t>(benchmark.memLimit * 1024 * 1024);
+    return limits;
 }
 
 }  // namespace bench_mpi
