@@ -149,7 +149,17 @@ TEST(FaultPlugin, RegistersOnePlannerPerMisbehaviour) {
                                                            "hangdata",
                                                            "crashdata",
                                                            "clashingdata",
-                                                           "delayed"}));
+                                                           "delayed",
+                                                           "throwsint",
+                                                           "reportspid",
+                                                           "crashessecond",
+                                                           "touchesonce",
+                                                           "nanpath",
+                                                           "infpath",
+                                                           "minusinfpath",
+                                                           "hugepath",
+                                                           "emptypath",
+                                                           "onestatepath"}));
     EXPECT_EQ(registry.find("membomb", PlannerKind::Geometric)->className,
               "fault_injection::MemBombPlanner");
 }
