@@ -42,9 +42,10 @@ set_tests_properties(integration.mpi_farm PROPERTIES RUN_SERIAL TRUE)
 bench_mpi_script_test(fault_injection fault_injection.sh)
 bench_mpi_script_test(hostile_planners hostile_planners.sh)
 bench_mpi_script_test(hostile_planners_subreaper hostile_planners.sh subreaper)
-# Their memory bombs and escaping daemons take hundreds of MB each.
-set_tests_properties(integration.hostile_planners integration.hostile_planners_subreaper
-    PROPERTIES RUN_SERIAL TRUE)
+# Their memory bombs and escaping daemons take hundreds of MB each, and the runs' memory cgroups
+# they check for leftovers are made where every test's runs make theirs.
+set_tests_properties(integration.fault_injection integration.hostile_planners
+    integration.hostile_planners_subreaper PROPERTIES RUN_SERIAL TRUE)
 bench_mpi_script_test(kill_resume kill_resume.sh)
 bench_mpi_script_test(stop_and_resume stop_and_resume.sh)
 bench_mpi_script_test(worker_loss worker_loss.sh)
