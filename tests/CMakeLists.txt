@@ -92,6 +92,11 @@ if(TARGET study_test)
         BENCH_MPI_SWEEP_CASES_EXPECTED="${BENCH_MPI_SWEEP_CASES_EXPECTED}"
         BENCH_MPI_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 endif()
+# The robot tests' oracles (numpy, xml.etree): checked on hand-worked poses and, with the
+# MotionBenchMaker Panda folder (BENCH_MPI_MBM_PANDA), on the Panda's Denavit-Hartenberg frames.
+add_test(NAME robot_oracles.fk_selftest COMMAND /usr/bin/python3
+    ${CMAKE_CURRENT_SOURCE_DIR}/support/urdf_fk_oracle_selftest.py ${BENCH_MPI_MBM_PANDA}/panda.urdf)
+set_tests_properties(robot_oracles.fk_selftest PROPERTIES LABELS unit)
 bench_mpi_unit_test(report)
 if(TARGET report_test)
     # The JSON writer is the report module's own (src/report).

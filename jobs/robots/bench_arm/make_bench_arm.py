@@ -111,8 +111,8 @@ MESHES = {
 }
 
 # ---------------------------------------------------------------------------------------------
-# The robot. Geometry entries: (kind, dimensions, origin xyz, origin rpy, mesh scale), URDF's
-# meaning: box sizes are full sides, a cylinder is (radius, length) along its z.
+# The robot. Collision elements in URDF's meaning: a box's full sides, a cylinder's radius and
+# length (along its z), a mesh's file and scale, each placed by an origin xyz and rpy.
 
 
 def box(size, xyz=(0, 0, 0), rpy=(0, 0, 0)):
@@ -367,8 +367,8 @@ def pieces_of(entry):
     if entry["file"].endswith("shoulder.obj"):  # the prism, inside its circumscribed cylinder
         sx, _, sz = entry["scale"]
         return [Piece("cylinder", (sx, sz), place @ frame((0, 0, sz / 2)))]
-    boxes, scale = ((HAND_BOXES_MM, 0.001) if entry["file"].endswith("hand.stl")
-                    else (FINGER_BOXES, 1.0))
+    boxes = HAND_BOXES_MM if entry["file"].endswith("hand.stl") else FINGER_BOXES
+    scale = numpy.array(entry["scale"] or (1, 1, 1), dtype=float)
     pieces = []
     for lo, hi in boxes:
         lo, hi = numpy.array(lo) * scale, numpy.array(hi) * scale

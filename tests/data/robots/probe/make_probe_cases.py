@@ -33,7 +33,7 @@ def robot_state(values, root=IDENTITY):
     values = dict(values)
     if "right_pad_joint" not in values:
         values["right_pad_joint"] = -2 * values["left_pad_joint"] + 0.01
-    names = [j for j in JOINTS if values.get(j) is not None]
+    names = [j for j in JOINTS + sorted(set(values) - set(JOINTS)) if values.get(j) is not None]
     return {"joint_state": {"name": names, "position": [values[j] for j in names]},
             "multi_dof_joint_state": {"joint_names": ["virtual_joint"], "transforms": [root],
                                       "twist": [], "wrench": []}}

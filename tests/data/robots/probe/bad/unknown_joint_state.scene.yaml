@@ -2,8 +2,8 @@ name: ''
 robot_model_name: probe
 robot_state:
   joint_state:
-    name: [slider_joint, turn_joint, left_pad_joint, right_pad_joint]
-    position: [0.1, 0, 0.02, -0.03]
+    name: [slider_joint, turn_joint, left_pad_joint, right_pad_joint, elbow_joint]
+    position: [0.1, 0, 0.02, -0.03, 0.5]
   multi_dof_joint_state:
     joint_names: [virtual_joint]
     transforms:
