@@ -2,7 +2,7 @@
 """Forward kinematics of a URDF robot, computed from the URDF format alone: the tests' oracle.
 
 It shares nothing with bench_mpi's C++ (no KDL, no urdfdom): xml.etree reads the file and
-numpy walks the tree, as the URDF format defines it (docs/robots.md in the project's words):
+numpy walks the tree, as the URDF format defines it:
 
 - a joint's `<origin xyz rpy>` places the child frame in the parent's at joint value 0, with
   R = Rz(yaw) * Ry(pitch) * Rx(roll) (both default 0);
