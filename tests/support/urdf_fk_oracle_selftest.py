@@ -10,6 +10,8 @@ Usage: /usr/bin/python3 urdf_fk_oracle_selftest.py [PANDA_URDF]
   Denavit-Hartenberg parameters, a different formulation of the same arm, at random states.
 """
 
+import contextlib
+import io
 import json
 import math
 import os
@@ -22,25 +24,30 @@ import numpy
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ORACLE = os.path.join(HERE, "urdf_fk_oracle.py")
+sys.path.insert(0, HERE)
+import urdf_fk_oracle  # noqa: E402
+
 PANDA_URDF = None
 
 
 def run_oracle(urdf_text_or_path, values, *extra, expect_status=0):
+    """The oracle's --json answer (its main(), in this process), or its message."""
     if urdf_text_or_path.lstrip().startswith("<"):
         with tempfile.NamedTemporaryFile("w", suffix=".urdf", delete=False) as f:
             f.write(urdf_text_or_path)
         path = f.name
     else:
         path = urdf_text_or_path
+    out, err = io.StringIO(), io.StringIO()
     try:
-        done = subprocess.run([sys.executable, ORACLE, path, json.dumps(values), "--json", *extra],
-                              capture_output=True, text=True)
+        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+            status = urdf_fk_oracle.main([path, json.dumps(values), "--json", *extra])
     finally:
         if path != urdf_text_or_path:
             os.unlink(path)
-    if done.returncode != expect_status:
-        raise AssertionError(f"oracle exit {done.returncode}: {done.stderr}")
-    return json.loads(done.stdout) if expect_status == 0 else done.stderr
+    if status != expect_status:
+        raise AssertionError(f"oracle exit {status}: {err.getvalue()}")
+    return json.loads(out.getvalue()) if expect_status == 0 else err.getvalue()
 
 
 def pose(report, link):
@@ -146,7 +153,7 @@ class HandWorked(unittest.TestCase):
         run_oracle(KINDS, {"finger": 0.01, "finger_mimic": -0.008})
         self.assertIn("line 1", run_oracle("<robot><link", {}, expect_status=2))
 
-    def test_text_output(self):
+    def test_text_output(self):  # the program itself, as tests run it
         with tempfile.NamedTemporaryFile("w", suffix=".urdf", delete=False) as f:
             f.write(PLANAR)
         try:
