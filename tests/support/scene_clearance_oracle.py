@@ -192,6 +192,8 @@ class Robot:
 def world_objects(scene):
     objects = []
     for obj in scene.get("world", {}).get("collision_objects", []) or []:
+        if obj.get("meshes") or obj.get("planes"):
+            raise Problem(f"object {obj['id']}: meshes and planes are not supported here")
         shapes = []
         for primitive, pose in zip(obj.get("primitives", []), obj.get("primitive_poses", [])):
             kind, dims = primitive["type"], [float(d) for d in primitive["dimensions"]]
