@@ -1,7 +1,9 @@
 #pragma once
 // The statistics of a study's results: intervals for a success rate, a median and a mean,
 // box-plot numbers, time to solve as a Kaplan-Meier curve, and the tests that compare two
-// planners (Mann-Whitney U with Vargha-Delaney A12, Fisher's exact test, Holm's correction).
+// planners (Mann-Whitney U with Vargha-Delaney A12, Fisher's exact test, Holm's correction), and
+// those over a problem set (ranks, Friedman's test, Wilcoxon's signed-rank test, Nemenyi's
+// critical difference, performance and data profiles, PAR10).
 // Each is defined exactly as scipy 1.10.1 (Debian 12's python3-scipy) computes it, and the
 // tests check it against scipy; docs/statistics.md states every definition. Pure functions on
 // plain numbers: no database, no OMPL. Confidence levels are 95% throughout.
@@ -110,5 +112,93 @@ double fisherExactTwoSided(std::uint64_t a, std::uint64_t b, std::uint64_t c, st
 // Holm's step-down adjustment of m p-values, in their given order: with p(1) <= ... <= p(m),
 // adjusted p(i) = max over j <= i of min(1, (m - j + 1) p(j)).
 std::vector<double> holmAdjusted(const std::vector<double>& pValues);
+
+// ---- Over a problem set: planners (treatments) compared across problems (blocks). ----
+
+// Mid-ranks, as scipy.stats.rankdata(values) ('average'): 1 the smallest, equal values share the
+// mean of their ranks. +/-infinity rank as numbers do; NaN throws std::invalid_argument.
+std::vector<double> midRanks(const std::vector<double>& values);
+
+// Each treatment's mean mid-rank over the blocks: blocks[b][t] the value of treatment t in block
+// b, ranked within the block (smaller value, smaller rank). Every block has the same size;
+// throws std::invalid_argument otherwise. Empty for no blocks.
+std::vector<double> averageRanks(const std::vector<std::vector<double>>& blocks);
+
+// Friedman's test of k treatments over n blocks, as scipy.stats.friedmanchisquare(*treatments)
+// with the tie correction: chi2 = (12 / (n k (k+1)) sum_t R_t^2 - 3 n (k+1)) / C,
+// C = 1 - sum over groups of equal values in a block of (t^3 - t) / (n (k^3 - k)), R_t the rank
+// sums; p = P(chi2(k-1) >= chi2). None when k < 3 (scipy refuses), n = 0, or every block is all
+// ties (C = 0: scipy divides by zero).
+struct FriedmanResult {
+    double statistic = 0;
+    double pValue = 1;
+};
+std::optional<FriedmanResult> friedmanTest(const std::vector<std::vector<double>>& blocks);
+
+// Wilcoxon's signed-rank test, two-sided, of paired differences d (new - base; +/-infinity
+// allowed). The zero differences are discarded first (zero_method 'wilcox'); on the n that
+// remain: exact when n <= 50 and no two |d| are equal, else the normal approximation with the
+// tie correction and without continuity correction. That is scipy.stats.wilcoxon(d_nonzero,
+// zero_method='wilcox', correction=False, method='exact' or 'approx' by that rule). None when no
+// difference is nonzero (scipy: nan). statistic = min(R+, R-), as scipy's two-sided.
+enum class WilcoxonMethod { Exact, Asymptotic };
+struct WilcoxonResult {
+    std::size_t nonzero = 0;     // n: the differences ranked
+    double rankSumPositive = 0;  // R+: of the d > 0 (new larger)
+    double rankSumNegative = 0;  // R-
+    double statistic = 0;
+    double pValue = 1;
+    WilcoxonMethod method = WilcoxonMethod::Exact;
+};
+std::optional<WilcoxonResult> wilcoxonSignedRank(const std::vector<double>& differences);
+std::string methodName(WilcoxonMethod method);  // "exact", "asymptotic"
+
+// The range of k >= 2 independent standard normals (the studentized range with infinite degrees
+// of freedom): P(Q <= q) = k * integral of phi(z) (Phi(z) - Phi(z - q))^(k-1) dz, by adaptive
+// Gauss-Kronrod quadrature; its quantile by root finding. Throws std::invalid_argument for k < 2
+// or p outside (0, 1).
+double studentizedRangeCdf(double q, std::size_t k);
+double studentizedRangeQuantile(double p, std::size_t k);
+
+// Nemenyi's critical difference of average ranks of k >= 2 treatments over n >= 1 blocks at
+// level alpha: q_alpha sqrt(k (k+1) / (6 n)), q_alpha = studentized_range.ppf(1 - alpha, k, inf)
+// / sqrt(2) (Demsar 2006). Throws std::invalid_argument for k < 2 or n = 0.
+double nemenyiCriticalDifference(std::size_t k, std::size_t n, double alpha);
+
+// Dolan and More's performance profile. costs[p][s] >= 0 is solver s's cost on problem p,
+// +infinity where it failed. r(p, s) = costs[p][s] / min_s costs[p][.], 1 where the cost is the
+// minimum (also 0 of 0), infinite where it failed or where the minimum is 0 and it is not; a
+// problem no solver solves has r = infinity for all and stays in the set. rho_s(tau) is the
+// fraction of the problems with r(p, s) <= tau. Throws std::invalid_argument for a negative or
+// NaN cost or rows of different sizes.
+struct PerformanceProfile {
+    std::size_t problems = 0;
+    std::vector<std::vector<double>> ratios;  // per solver, its finite r(p, s), ascending
+    double fraction(std::size_t solver, double tau) const;  // rho_s(tau); 0 without problems
+};
+PerformanceProfile performanceProfile(const std::vector<std::vector<double>>& costs);
+
+// An empirical runtime distribution (a data profile, COCO's runtime ECDF): of `trials` attempts
+// (problem and run pairs, or problem, run and target triples), the times at which those that
+// succeeded did. fractionBy(t) = #(times <= t) / trials; 0 without trials.
+struct RuntimeEcdf {
+    std::uint64_t trials = 0;
+    std::vector<double> times;  // ascending
+    double fractionBy(double t) const;
+};
+
+// PAR10, the penalized average runtime of algorithm selection: the mean over runs of the time
+// of a solved run and 10 times the time limit of an unsolved one. NaN without runs.
+class Par10 {
+  public:
+    void addSolved(double time);
+    void addUnsolved(double timeLimit, std::uint64_t count = 1);
+    std::uint64_t runs() const { return runs_; }
+    double value() const;
+
+  private:
+    double sum_ = 0;
+    std::uint64_t runs_ = 0;
+};
 
 }  // namespace bench_mpi

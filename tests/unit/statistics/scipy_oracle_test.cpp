@@ -224,5 +224,91 @@ TEST(ScipyOracle, HolmAdjustment) {
     }
 }
 
+std::vector<std::vector<double>> blocks(const std::string& field) {
+    std::vector<std::vector<double>> read;
+    std::istringstream list(field);
+    for (std::string block; std::getline(list, block, ';');) read.push_back(numbers(block));
+    return read;
+}
+
+TEST(ScipyOracle, MidRanks) {
+    const auto cases = casesOf("ranks");
+    ASSERT_GE(cases.size(), 100u);
+    for (const Case* c : cases) {
+        const std::vector<double> expected = numbers(c->fields[2]);
+        const std::vector<double> ranks = midRanks(numbers(c->fields[1]));
+        ASSERT_EQ(ranks.size(), expected.size()) << "case line " << c->line;
+        for (std::size_t i = 0; i < ranks.size(); ++i)
+            expectClose(expected[i], ranks[i], "rank", c->line);
+    }
+}
+
+TEST(ScipyOracle, AverageRanksAndFriedman) {
+    const auto cases = casesOf("friedman");
+    ASSERT_GE(cases.size(), 100u);
+    std::size_t tested = 0;
+    for (const Case* c : cases) {
+        const auto& f = c->fields;
+        const auto data = blocks(f[1]);
+        const std::vector<double> expected = numbers(f[2]);
+        const std::vector<double> average = averageRanks(data);
+        ASSERT_EQ(average.size(), expected.size()) << "case line " << c->line;
+        for (std::size_t i = 0; i < average.size(); ++i)
+            expectClose(expected[i], average[i], "average rank", c->line);
+        const auto result = friedmanTest(data);
+        if (!presentAsExpected(result, f[3], c->line)) continue;
+        ++tested;
+        expectClose(number(f[3]), result->statistic, "chi-square", c->line);
+        expectPValue(number(f[4]), result->pValue, c->line);
+    }
+    EXPECT_GE(tested, 100u);
+}
+
+TEST(ScipyOracle, WilcoxonSignedRank) {
+    const auto cases = casesOf("wilcoxon");
+    ASSERT_GE(cases.size(), 100u);
+    std::size_t exact = 0, asymptotic = 0;
+    for (const Case* c : cases) {
+        const auto& f = c->fields;
+        const auto result = wilcoxonSignedRank(numbers(f[1]));
+        if (!presentAsExpected(result, f[2], c->line)) continue;
+        EXPECT_EQ(result->nonzero, std::stoull(f[2])) << "case line " << c->line;
+        expectClose(number(f[3]), result->rankSumPositive, "R+", c->line);
+        expectClose(number(f[4]), result->statistic, "statistic", c->line);
+        expectPValue(number(f[5]), result->pValue, c->line);
+        EXPECT_EQ(methodName(result->method), f[6]) << "method of case line " << c->line;
+        (result->method == WilcoxonMethod::Exact ? exact : asymptotic) += 1;
+    }
+    EXPECT_GE(exact, 50u);
+    EXPECT_GE(asymptotic, 50u);
+}
+
+TEST(ScipyOracle, StudentizedRangeQuantileAndCdf) {
+    const auto quantiles = casesOf("studentized_range");
+    ASSERT_GE(quantiles.size(), 50u);
+    for (const Case* c : quantiles) {
+        const auto& f = c->fields;
+        expectClose(number(f[3]), studentizedRangeQuantile(number(f[2]), std::stoull(f[1])),
+                    "quantile", c->line);
+    }
+    const auto cdfs = casesOf("studentized_range_cdf");
+    ASSERT_GE(cdfs.size(), 100u);
+    for (const Case* c : cdfs) {
+        const auto& f = c->fields;
+        expectPValue(number(f[3]), studentizedRangeCdf(number(f[2]), std::stoull(f[1])), c->line);
+    }
+}
+
+TEST(ScipyOracle, NemenyiCriticalDifference) {
+    const auto cases = casesOf("critical_difference");
+    ASSERT_GE(cases.size(), 100u);
+    for (const Case* c : cases) {
+        const auto& f = c->fields;
+        expectClose(number(f[4]),
+                    nemenyiCriticalDifference(std::stoull(f[1]), std::stoull(f[2]), number(f[3])),
+                    "critical difference", c->line);
+    }
+}
+
 }  // namespace
 }  // namespace bench_mpi
