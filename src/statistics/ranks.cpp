@@ -7,6 +7,7 @@
 #include "bench_mpi/statistics.hpp"
 
 namespace bench_mpi {
+namespace statistics {
 namespace {
 
 // The mid-ranks of values and, for the tie correction, sum over groups of equal values of
@@ -43,14 +44,15 @@ void requireEqualSizes(const std::vector<std::vector<double>>& blocks) {
 }
 
 }  // namespace
+}  // namespace statistics
 
 std::vector<double> midRanks(const std::vector<double>& values) {
-    return rankWithTies(values).ranks;
+    return statistics::rankWithTies(values).ranks;
 }
 
 std::vector<double> averageRanks(const std::vector<std::vector<double>>& blocks) {
     if (blocks.empty()) return {};
-    requireEqualSizes(blocks);
+    statistics::requireEqualSizes(blocks);
     std::vector<double> sums(blocks.front().size(), 0.0);
     for (const auto& block : blocks) {
         const std::vector<double> ranks = midRanks(block);
@@ -62,13 +64,13 @@ std::vector<double> averageRanks(const std::vector<std::vector<double>>& blocks)
 
 std::optional<FriedmanResult> friedmanTest(const std::vector<std::vector<double>>& blocks) {
     if (blocks.empty() || blocks.front().size() < 3) return std::nullopt;
-    requireEqualSizes(blocks);
+    statistics::requireEqualSizes(blocks);
     const double k = static_cast<double>(blocks.front().size());
     const double n = static_cast<double>(blocks.size());
     std::vector<double> rankSums(blocks.front().size(), 0.0);
     double ties = 0;
     for (const auto& block : blocks) {
-        const Ranked ranked = rankWithTies(block);
+        const statistics::Ranked ranked = statistics::rankWithTies(block);
         ties += ranked.tieTerm;
         for (std::size_t t = 0; t < rankSums.size(); ++t) rankSums[t] += ranked.ranks[t];
     }

@@ -8,6 +8,7 @@
 #include "bench_mpi/statistics.hpp"
 
 namespace bench_mpi {
+namespace statistics {
 namespace {
 
 void requireTwoOrMore(std::size_t k) {
@@ -24,9 +25,10 @@ double probabilityBetween(double z, double q) {
 }
 
 }  // namespace
+}  // namespace statistics
 
 double studentizedRangeCdf(double q, std::size_t k) {
-    requireTwoOrMore(k);
+    statistics::requireTwoOrMore(k);
     if (!(q > 0)) return 0;
     if (std::isinf(q)) return 1;
     const boost::math::normal normal;
@@ -34,7 +36,7 @@ double studentizedRangeCdf(double q, std::size_t k) {
     // Below z = -12 phi(z) < 1e-32, above z = q + 12 Phi(z) - Phi(z - q) < 1e-32: the finite
     // interval loses nothing in double precision.
     const auto integrand = [&](double z) {
-        const double between = probabilityBetween(z, q);
+        const double between = statistics::probabilityBetween(z, q);
         return between <= 0 ? 0.0 : boost::math::pdf(normal, z) * std::pow(between, kk - 1);
     };
     const double cdf = kk * boost::math::quadrature::gauss_kronrod<double, 61>::integrate(
@@ -43,7 +45,7 @@ double studentizedRangeCdf(double q, std::size_t k) {
 }
 
 double studentizedRangeQuantile(double p, std::size_t k) {
-    requireTwoOrMore(k);
+    statistics::requireTwoOrMore(k);
     if (!(p > 0 && p < 1)) throw std::invalid_argument("a quantile needs 0 < p < 1");
     const auto gap = [&](double q) { return studentizedRangeCdf(q, k) - p; };
     double high = 1;
@@ -55,7 +57,7 @@ double studentizedRangeQuantile(double p, std::size_t k) {
 }
 
 double nemenyiCriticalDifference(std::size_t k, std::size_t n, double alpha) {
-    requireTwoOrMore(k);
+    statistics::requireTwoOrMore(k);
     if (n == 0) throw std::invalid_argument("a critical difference needs a block");
     const double q = studentizedRangeQuantile(1 - alpha, k) / std::sqrt(2.0);
     const double kk = static_cast<double>(k);

@@ -7,6 +7,7 @@
 #include "bench_mpi/statistics.hpp"
 
 namespace bench_mpi {
+namespace statistics {
 namespace {
 
 constexpr std::size_t kLargestExact = 50;  // scipy's bound for method='auto'
@@ -27,6 +28,7 @@ std::vector<double> signedRankDistribution(std::size_t n) {
 }
 
 }  // namespace
+}  // namespace statistics
 
 std::optional<WilcoxonResult> wilcoxonSignedRank(const std::vector<double>& differences) {
     std::vector<double> nonzero;
@@ -49,9 +51,9 @@ std::optional<WilcoxonResult> wilcoxonSignedRank(const std::vector<double>& diff
     std::sort(sorted.begin(), sorted.end());
     const bool ties = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
     const double n = static_cast<double>(nonzero.size());
-    if (nonzero.size() <= kLargestExact && !ties) {
+    if (nonzero.size() <= statistics::kLargestExact && !ties) {
         result.method = WilcoxonMethod::Exact;
-        const std::vector<double> pmf = signedRankDistribution(nonzero.size());
+        const std::vector<double> pmf = statistics::signedRankDistribution(nonzero.size());
         const auto rPlus = static_cast<std::size_t>(result.rankSumPositive);
         if (rPlus == (pmf.size() - 1) / 2) {
             result.pValue = 1;
