@@ -175,6 +175,20 @@ struct RunTimes {
     std::vector<RunTime> runs;  // in run id order
 };
 
+// The runs of one experiment and planner split by `solved`, with the values of some numeric
+// attributes over the solved runs only: the time to solve or a solution's cost, the unsolved
+// runs counted apart (a cost table counts them as infinite, PAR10 as ten time limits).
+struct SolvedRuns {
+    std::size_t experiment = 0;
+    std::size_t planner = 0;
+    std::uint64_t solved = 0;    // solved = 1
+    std::uint64_t unsolved = 0;  // solved = 0 (any other number too)
+    std::uint64_t unknown = 0;   // solved NULL, or no solved column: neither
+    // One per attribute asked for: its values over the solved runs (missing: solved runs
+    // without a number in it).
+    std::vector<Distribution> ofSolved;
+};
+
 struct ProgressSample {
     std::size_t experiment = 0;
     std::size_t planner = 0;
@@ -241,6 +255,9 @@ class Study {
     // One pass over runs: every (experiment, planner) with runs, with the distribution of each
     // of the run attributes named (columns). Throws StudyError for a column runs lacks.
     std::vector<RunGroup> runGroups(const std::vector<std::string>& attributeColumns) const;
+    // One pass: per experiment and planner, the runs by `solved` and the numeric attributes'
+    // values (columns) over the solved runs. Throws StudyError for a column runs lacks.
+    std::vector<SolvedRuns> solvedRuns(const std::vector<std::string>& attributeColumns) const;
     // One pass: the attribute's values per experiment, planner and node (runs.node_id); with
     // no node_id column, one entry per experiment and planner without a node.
     std::vector<NodeDistribution> byNode(const std::string& attributeColumn) const;

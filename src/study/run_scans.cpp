@@ -192,6 +192,56 @@ std::vector<RunGroup> Study::runGroups(const std::vector<std::string>& attribute
     return result;
 }
 
+std::vector<SolvedRuns> Study::solvedRuns(const std::vector<std::string>& attributeColumns) const {
+    const detail::StudyData& data = *data_;
+    std::vector<const Attribute*> attributes;
+    std::string sql =
+        "SELECT experimentid, plannerid, " + columnOrNull(data.runAttribute("solved"));
+    for (const std::string& column : attributeColumns) {
+        attributes.push_back(&runAttributeOrThrow(data, column));
+        sql += ", " + quotedIdentifier(column);
+    }
+    Statement rows(data.connection(), sql + " FROM runs");
+    struct Counts {
+        std::uint64_t solved = 0, unsolved = 0, unknown = 0;
+        std::vector<Accumulator> ofSolved;
+    };
+    std::map<std::pair<std::size_t, std::size_t>, Counts> groups;
+    GroupFinder finder(data);
+    Counts* group = nullptr;
+    std::pair<std::size_t, std::size_t> groupKey{SIZE_MAX, SIZE_MAX};
+    while (rows.step()) {
+        if (!finder.find(rows.columnInt(0), rows.columnInt(1))) continue;
+        const std::pair key{finder.experiment(), finder.planner()};
+        if (key != groupKey) {
+            groupKey = key;
+            auto [entry, added] = groups.try_emplace(key);
+            group = &entry->second;
+            if (added)
+                for (const Attribute* attribute : attributes)
+                    group->ofSolved.emplace_back(*attribute);
+        }
+        Counts& counts = *group;
+        const int type = rows.columnType(2);
+        if (type != SQLITE_INTEGER && type != SQLITE_FLOAT) {
+            ++counts.unknown;
+        } else if (rows.columnDouble(2) != 1) {
+            ++counts.unsolved;
+        } else {
+            ++counts.solved;
+            for (std::size_t i = 0; i < attributes.size(); ++i)
+                counts.ofSolved[i].add(rows, static_cast<int>(3 + i));
+        }
+    }
+    std::vector<SolvedRuns> result;
+    for (auto& [key, counts] : groups) {
+        SolvedRuns runs{key.first, key.second, counts.solved, counts.unsolved, counts.unknown, {}};
+        for (Accumulator& values : counts.ofSolved) runs.ofSolved.push_back(values.finish());
+        result.push_back(std::move(runs));
+    }
+    return result;
+}
+
 std::vector<NodeDistribution> Study::byNode(const std::string& attributeColumn) const {
     const detail::StudyData& data = *data_;
     const Attribute& attribute = runAttributeOrThrow(data, attributeColumn);

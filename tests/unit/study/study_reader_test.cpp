@@ -136,6 +136,20 @@ TEST(StudyReader, ReadsBenchMpisOwnDatabase) {
     EXPECT_EQ(connectTimes[2].time, 1.5);
     EXPECT_FALSE(connectTimes[2].solved);
 
+    // The solved runs' values, the unsolved ones counted apart.
+    const auto solved = study.solvedRuns({"time", "best_cost"});
+    ASSERT_EQ(solved.size(), 2u);
+    const SolvedRuns& connectSolved =
+        study.planners()[solved[0].planner].displayName == "RRTConnect" ? solved[0] : solved[1];
+    EXPECT_EQ(connectSolved.solved, 2u);
+    EXPECT_EQ(connectSolved.unsolved, 1u);
+    EXPECT_EQ(connectSolved.unknown, 0u);
+    EXPECT_EQ(connectSolved.ofSolved.at(0).values, (std::vector<double>{0.25, 0.5}));
+    EXPECT_EQ(connectSolved.ofSolved.at(1).missing, 2u);
+    const SolvedRuns& starSolved = &connectSolved == &solved[0] ? solved[1] : solved[0];
+    EXPECT_EQ(starSolved.ofSolved.at(1).values, (std::vector<double>{2.5, 3.5}));
+    EXPECT_THROW(study.solvedRuns({"no_such_column"}), StudyError);
+
     ASSERT_EQ(study.nodes().size(), 2u);
     EXPECT_EQ(study.nodes()[0].cpuModel, "Test CPU 9000");
     EXPECT_EQ(study.nodes()[0].cores, 4);
