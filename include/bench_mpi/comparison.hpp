@@ -2,7 +2,8 @@
 // What changed between two studies of the same planners (`bench_mpi compare BASE.db NEW.db`),
 // on plain samples: per experiment and planner, success by Fisher's exact test, time and final
 // cost by Mann-Whitney U with Vargha-Delaney A12, each family of tests Holm-corrected, and a
-// verdict per measure. The definitions are in docs/statistics.md ("compare").
+// verdict per measure; and over a problem set, two planners' costs per problem paired (Wilcoxon's
+// signed-rank test, Holm-corrected). The definitions are in docs/statistics.md ("compare").
 
 #include <cstdint>
 #include <optional>
@@ -66,5 +67,32 @@ std::vector<PlannerChange> comparePlanners(const std::vector<MatchedPlanner>& pa
 
 // True if any verdict is Worse.
 bool anyRegression(const std::vector<PlannerChange>& changes);
+
+// Two planners, or two versions of one, over the same problems: one cost per problem each, in
+// the same order (a suite's t(p, s): lower is better, +infinity where unsolved).
+struct PairedSamples {
+    std::vector<double> base;
+    std::vector<double> candidate;
+};
+
+// Over the problems: on how many the candidate is better (lower cost), worse, tied (equal, both
+// unsolved too); Wilcoxon's signed-rank test of candidate - base (two infinities differ by 0:
+// tied), Holm-adjusted over the family; the verdict Worse when the adjusted p < 0.05 and the
+// candidate's costs rank higher (R+ > R-), Better the other way, Unchanged otherwise or when
+// every problem ties, Untested without problems. Docs: docs/statistics.md ("paired").
+struct PairedChange {
+    std::size_t problems = 0;
+    std::uint64_t better = 0, worse = 0, tied = 0;
+    std::optional<WilcoxonResult> test;  // none when every problem ties
+    double adjustedPValue = 1;
+    Verdict verdict = Verdict::Untested;
+};
+
+// Tests every pair of the family and corrects over them all; in the order given. Throws
+// std::invalid_argument for a pair whose sides have different sizes.
+std::vector<PairedChange> comparePaired(const std::vector<PairedSamples>& family);
+
+// True if any verdict is Worse.
+bool anyRegression(const std::vector<PairedChange>& changes);
 
 }  // namespace bench_mpi

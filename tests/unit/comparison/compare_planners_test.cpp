@@ -1,6 +1,9 @@
 // compare's tests and verdicts on plain samples.
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <stdexcept>
+
 #include "bench_mpi/comparison.hpp"
 
 namespace bench_mpi {
@@ -100,6 +103,50 @@ TEST(ComparePlanners, WithoutSolvedThereIsNoSuccessTest) {
     MatchedPlanner pair{"maze", "RRT", sample(3, 3, {1, 2, 3}), sample(3, 3, {1, 2, 3})};
     pair.base.solved.reset();
     EXPECT_FALSE(comparePlanners({pair})[0].success.has_value());
+}
+
+constexpr double kUnsolved = std::numeric_limits<double>::infinity();
+
+// Eight problems, each twice as slow: d = 1 .. 8, all positive, R+ = 36; exact p = 2 / 2^8.
+TEST(ComparePaired, SlowerOnEveryProblemIsWorse) {
+    const std::vector<double> base = timesFrom(1, 1, 8);
+    const std::vector<double> slower = timesFrom(2, 2, 8);
+    const auto changes = comparePaired({{base, slower}, {slower, base}});
+    ASSERT_EQ(changes.size(), 2u);
+    EXPECT_EQ(changes[0].worse, 8u);
+    EXPECT_EQ(changes[0].better, 0u);
+    EXPECT_EQ(changes[0].test->rankSumPositive, 36);
+    EXPECT_DOUBLE_EQ(changes[0].test->pValue, 2.0 / 256);
+    EXPECT_DOUBLE_EQ(changes[0].adjustedPValue, 4.0 / 256);  // Holm over the two
+    EXPECT_EQ(changes[0].verdict, Verdict::Worse);
+    EXPECT_EQ(changes[1].better, 8u);
+    EXPECT_EQ(changes[1].verdict, Verdict::Better);
+    EXPECT_TRUE(anyRegression(changes));
+}
+
+// Six problems all worse: p = 2 / 2^6 = 0.03125 alone, 0.0625 after Holm over two such pairs.
+TEST(ComparePaired, HolmsCorrectionCanRemoveAVerdict) {
+    const std::vector<double> base = timesFrom(1, 1, 6);
+    const std::vector<double> slower = timesFrom(2, 2, 6);
+    EXPECT_EQ(comparePaired({{base, slower}})[0].verdict, Verdict::Worse);
+    const auto two = comparePaired({{base, slower}, {base, slower}});
+    EXPECT_DOUBLE_EQ(two[0].adjustedPValue, 0.0625);
+    EXPECT_EQ(two[0].verdict, Verdict::Unchanged);
+    EXPECT_FALSE(anyRegression(two));
+}
+
+TEST(ComparePaired, UnsolvedProblemsTieOrCountAsWorse) {
+    // Both unsolved: tied. Unsolved by the candidate only: worse, by an infinite difference.
+    const auto changes = comparePaired({{{kUnsolved, 1, 2}, {kUnsolved, kUnsolved, 2}}});
+    EXPECT_EQ(changes[0].tied, 2u);
+    EXPECT_EQ(changes[0].worse, 1u);
+    EXPECT_EQ(changes[0].test->nonzero, 1u);
+    EXPECT_EQ(changes[0].verdict, Verdict::Unchanged);  // one problem: p = 1
+    const auto allTied = comparePaired({{{1, kUnsolved}, {1, kUnsolved}}});
+    EXPECT_FALSE(allTied[0].test);
+    EXPECT_EQ(allTied[0].verdict, Verdict::Unchanged);
+    EXPECT_EQ(comparePaired({{{}, {}}})[0].verdict, Verdict::Untested);
+    EXPECT_THROW(comparePaired({{{1, 2}, {1}}}), std::invalid_argument);
 }
 
 }  // namespace

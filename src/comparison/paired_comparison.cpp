@@ -1,0 +1,64 @@
+// Two planners' costs per problem, paired: Wilcoxon's signed-rank test over the problems.
+
+#include <cmath>
+#include <stdexcept>
+
+#include "bench_mpi/comparison.hpp"
+
+namespace bench_mpi {
+namespace comparison {
+namespace {
+
+constexpr double kSignificance = 0.05;
+
+PairedChange testPaired(const PairedSamples& pair) {
+    if (pair.base.size() != pair.candidate.size())
+        throw std::invalid_argument("paired samples of different sizes");
+    PairedChange change;
+    change.problems = pair.base.size();
+    std::vector<double> differences;
+    for (std::size_t p = 0; p < pair.base.size(); ++p) {
+        const double base = pair.base[p];
+        const double candidate = pair.candidate[p];
+        // Unsolved by both: equal, not NaN.
+        const double difference = candidate == base ? 0.0 : candidate - base;
+        differences.push_back(difference);
+        (difference < 0 ? change.better : difference > 0 ? change.worse : change.tied) += 1;
+    }
+    change.test = wilcoxonSignedRank(differences);
+    return change;
+}
+
+Verdict pairedVerdict(const PairedChange& change) {
+    if (change.problems == 0) return Verdict::Untested;
+    if (!change.test || change.adjustedPValue >= kSignificance) return Verdict::Unchanged;
+    if (change.test->rankSumPositive > change.test->rankSumNegative) return Verdict::Worse;
+    if (change.test->rankSumPositive < change.test->rankSumNegative) return Verdict::Better;
+    return Verdict::Unchanged;
+}
+
+}  // namespace
+}  // namespace comparison
+
+std::vector<PairedChange> comparePaired(const std::vector<PairedSamples>& family) {
+    std::vector<PairedChange> changes;
+    std::vector<double> pValues;
+    for (const PairedSamples& pair : family) {
+        changes.push_back(comparison::testPaired(pair));
+        pValues.push_back(changes.back().test ? changes.back().test->pValue : 1.0);
+    }
+    const std::vector<double> adjusted = holmAdjusted(pValues);
+    for (std::size_t i = 0; i < changes.size(); ++i) {
+        changes[i].adjustedPValue = adjusted[i];
+        changes[i].verdict = comparison::pairedVerdict(changes[i]);
+    }
+    return changes;
+}
+
+bool anyRegression(const std::vector<PairedChange>& changes) {
+    for (const PairedChange& change : changes)
+        if (change.verdict == Verdict::Worse) return true;
+    return false;
+}
+
+}  // namespace bench_mpi
