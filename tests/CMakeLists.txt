@@ -92,6 +92,17 @@ if(TARGET study_test)
         BENCH_MPI_SWEEP_CASES_EXPECTED="${BENCH_MPI_SWEEP_CASES_EXPECTED}"
         BENCH_MPI_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 endif()
+# The suites' oracle: a database of several problem sets and numpy's and scipy's suite views.
+set(BENCH_MPI_SUITE_CASES_DATABASE ${CMAKE_CURRENT_BINARY_DIR}/suite_cases.db)
+set(BENCH_MPI_SUITE_CASES_EXPECTED ${CMAKE_CURRENT_BINARY_DIR}/suite_cases.tsv)
+add_test(NAME suite.suite_cases COMMAND /usr/bin/python3
+    ${CMAKE_CURRENT_SOURCE_DIR}/unit/suite/suite_cases.py ${BENCH_MPI_SUITE_CASES_DATABASE}
+    ${BENCH_MPI_SUITE_CASES_EXPECTED})
+set_tests_properties(suite.suite_cases PROPERTIES LABELS unit FIXTURES_SETUP suite_cases)
+bench_mpi_unit_test(suite PROPERTIES FIXTURES_REQUIRED suite_cases)
+target_compile_definitions(suite_test PRIVATE
+    BENCH_MPI_SUITE_CASES_DATABASE="${BENCH_MPI_SUITE_CASES_DATABASE}"
+    BENCH_MPI_SUITE_CASES_EXPECTED="${BENCH_MPI_SUITE_CASES_EXPECTED}")
 bench_mpi_unit_test(report)
 if(TARGET report_test)
     # The JSON writer is the report module's own (src/report).

@@ -27,10 +27,11 @@ declare -A may_include=(
     [ompl_log]="records sqlite results"
     [merge]="records sqlite results"
     [study]="records sqlite"
-    [report]="statistics study"
+    [suite]="statistics comparison study"
+    [report]="statistics comparison study suite"
     [recorder]="config matrix records mpi results ompl_log sqlite"
     [cli]="records statistics comparison sqlite config matrix geometry problem planners run sandbox
-        mpi results ompl_log merge study report recorder"
+        mpi results ompl_log merge study suite report recorder"
     [apps]="cli"
 )
 # Headers that are part of a module: the planner plugin interface is the planners'; the
