@@ -193,6 +193,7 @@ class Par10 {
   public:
     void addSolved(double time);
     void addUnsolved(double timeLimit, std::uint64_t count = 1);
+    void add(const Par10& other);  // the runs of both
     std::uint64_t runs() const { return runs_; }
     double value() const;
 

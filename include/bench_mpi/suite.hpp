@@ -128,4 +128,8 @@ struct Suite {
 Suite readSuite(const std::string& name, const std::vector<SuiteSource>& sources,
                 const SuiteOptions& options = {});
 
+// Several suites of one study (suitesOf's, say) in one pass over its runs and progress.
+std::vector<Suite> readSuites(const Study& study, const std::vector<SuiteMembers>& suites,
+                              const SuiteOptions& options = {});
+
 }  // namespace bench_mpi

@@ -55,6 +55,11 @@ void Par10::addUnsolved(double timeLimit, std::uint64_t count) {
     runs_ += count;
 }
 
+void Par10::add(const Par10& other) {
+    sum_ += other.sum_;
+    runs_ += other.runs_;
+}
+
 double Par10::value() const {
     return runs_ == 0 ? std::numeric_limits<double>::quiet_NaN()
                       : sum_ / static_cast<double>(runs_);

@@ -21,6 +21,8 @@ struct CellRuns {
     // far, strictly decreasing), runs one after another from runStarts[i].
     std::vector<std::pair<double, double>> improvements;
     std::vector<std::size_t> runStarts;
+    bool costProgress = false;  // a progress sample of best cost (a value, finite or not)
+    Par10 par10;
 
     std::uint64_t allRuns() const { return solved + unsolved + unknown; }
     std::size_t runsWithCost() const { return runStarts.size(); }
@@ -35,15 +37,19 @@ struct CellRuns {
 struct SuiteRuns {
     std::string costLabel;
     std::vector<std::string> problems;
+    std::vector<double> timeLimits;                             // per problem, the longest
     std::vector<std::pair<std::string, std::string>> planners;  // name, label
     std::vector<std::vector<CellRuns>> cells;                   // [problem][planner]
-    std::vector<Par10> par10;                                   // per planner
-    std::vector<bool> optimizing;  // per planner: it has a best cost in its progress
-    double longestTimeLimit = 0;
 };
 
-// The passes over the sources.
+// The passes over the sources: every planner with runs in their rows.
 SuiteRuns readSuiteRuns(const std::vector<SuiteSource>& sources, const SuiteOptions& options);
+
+// These problems (names of runs' problems) of runs, and the planners that ran any of them.
+SuiteRuns subsetOf(const SuiteRuns& runs, const std::vector<std::string>& problems);
+
+// The views of the runs.
+Suite suiteOf(const std::string& name, const SuiteRuns& runs, const SuiteOptions& options);
 
 // The median of values ascending and `infinite` more values that are +infinity (numpy.median
 // of them all); +infinity for no values at all.

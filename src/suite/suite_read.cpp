@@ -31,20 +31,20 @@ class SourceIndex {
             const Experiment& experiment = source.study->experiments().at(row);
             const auto found =
                 std::find(runs.problems.begin(), runs.problems.end(), experiment.name);
-            problemOfRow_[row] = static_cast<std::size_t>(found - runs.problems.begin());
-            if (found == runs.problems.end()) runs.problems.push_back(experiment.name);
-            runs.longestTimeLimit = std::max(runs.longestTimeLimit, experiment.timeLimit);
+            const auto problem = static_cast<std::size_t>(found - runs.problems.begin());
+            problemOfRow_[row] = problem;
+            if (found == runs.problems.end()) {
+                runs.problems.push_back(experiment.name);
+                runs.timeLimits.push_back(0);
+            }
+            runs.timeLimits[problem] = std::max(runs.timeLimits[problem], experiment.timeLimit);
         }
         for (const Planner& planner : source.study->planners()) {
             auto& planners = runs.planners;
             const auto found = std::find_if(planners.begin(), planners.end(),
                                             [&](const auto& p) { return p.first == planner.name; });
             plannerOf_.push_back(static_cast<std::size_t>(found - planners.begin()));
-            if (found == planners.end()) {
-                planners.emplace_back(planner.name, planner.displayName);
-                runs.par10.emplace_back();
-                runs.optimizing.push_back(false);
-            }
+            if (found == planners.end()) planners.emplace_back(planner.name, planner.displayName);
         }
         runs.cells.resize(runs.problems.size());
         for (auto& row : runs.cells) row.resize(runs.planners.size());
@@ -73,13 +73,13 @@ class ProgressReader {
 
     void add(std::size_t problem, std::size_t planner, std::int64_t runId, double time,
              const std::optional<double>& cost) {
-        runs_.optimizing[planner] = runs_.optimizing[planner] || cost.has_value();
+        CellRuns& cell = runs_.cells[problem][planner];
+        cell.costProgress = cell.costProgress || cost.has_value();
         if (runId != runId_) {
             runId_ = runId;
             best_ = kUnsolved;
         }
         if (!cost || !std::isfinite(*cost) || *cost >= best_) return;
-        CellRuns& cell = runs_.cells[problem][planner];
         if (best_ == kUnsolved) cell.runStarts.push_back(cell.improvements.size());
         best_ = *cost;
         cell.improvements.emplace_back(time, *cost);
@@ -104,8 +104,6 @@ void removePlannersWithoutRuns(SuiteRuns& runs) {
         perPlanner = std::move(result);
     };
     keep(runs.planners);
-    keep(runs.par10);
-    keep(runs.optimizing);
     for (auto& row : runs.cells) keep(row);
 }
 
@@ -139,9 +137,8 @@ SuiteRuns readSuiteRuns(const std::vector<SuiteSource>& sources, const SuiteOpti
             cell.unknown += group.unknown;
             append(cell.solvedTimes, group.ofSolved[0].values);
             append(cell.solvedCosts, group.ofSolved[costIsTime ? 0 : 1].values);
-            Par10& par10 = runs.par10[planner];
-            for (const double t : group.ofSolved[0].values) par10.addSolved(t);
-            par10.addUnsolved(study.experiments()[group.experiment].timeLimit, group.unsolved);
+            for (const double t : group.ofSolved[0].values) cell.par10.addSolved(t);
+            cell.par10.addUnsolved(study.experiments()[group.experiment].timeLimit, group.unsolved);
         }
         const auto& progress = study.progressAttributes();
         const bool hasBestCost =
@@ -164,6 +161,20 @@ SuiteRuns readSuiteRuns(const std::vector<SuiteSource>& sources, const SuiteOpti
         }
     }
     return runs;
+}
+
+SuiteRuns subsetOf(const SuiteRuns& runs, const std::vector<std::string>& problems) {
+    SuiteRuns subset{runs.costLabel, {}, {}, runs.planners, {}};
+    for (const std::string& problem : problems) {
+        const auto found = std::find(runs.problems.begin(), runs.problems.end(), problem);
+        if (found == runs.problems.end()) continue;
+        const auto p = static_cast<std::size_t>(found - runs.problems.begin());
+        subset.problems.push_back(problem);
+        subset.timeLimits.push_back(runs.timeLimits[p]);
+        subset.cells.push_back(runs.cells[p]);
+    }
+    removePlannersWithoutRuns(subset);
+    return subset;
 }
 
 }  // namespace suite

@@ -155,11 +155,8 @@ std::vector<SuitePair> pairsOf(const Suite& suite) {
 }
 
 }  // namespace
-}  // namespace suite
 
-Suite readSuite(const std::string& name, const std::vector<SuiteSource>& sources,
-                const SuiteOptions& options) {
-    const suite::SuiteRuns runs = suite::readSuiteRuns(sources, options);
+Suite suiteOf(const std::string& name, const SuiteRuns& runs, const SuiteOptions& options) {
     Suite result;
     result.name = name;
     result.costLabel = runs.costLabel;
@@ -168,23 +165,33 @@ Suite readSuite(const std::string& name, const std::vector<SuiteSource>& sources
     result.targets = options.targets;
     for (const auto& row : runs.cells) {
         std::vector<SuiteCell> cells;
-        for (const suite::CellRuns& cell : row) cells.push_back(suite::cellOf(cell));
+        for (const CellRuns& cell : row) cells.push_back(cellOf(cell));
         result.cells.push_back(std::move(cells));
     }
-    result.bestCosts = suite::bestCosts(runs);
+    result.bestCosts = bestCosts(runs);
+    // An optimizing planner: one with a best cost in its progress on a problem of the suite.
+    std::vector<bool> optimizing(runs.planners.size(), false);
+    for (const auto& row : runs.cells)
+        for (std::size_t s = 0; s < row.size(); ++s)
+            optimizing[s] = optimizing[s] || row[s].costProgress;
     const bool anyOptimizing =
-        std::find(runs.optimizing.begin(), runs.optimizing.end(), true) != runs.optimizing.end();
-    if (anyOptimizing && options.anytimePoints > 0 && runs.longestTimeLimit > 0)
+        std::find(optimizing.begin(), optimizing.end(), true) != optimizing.end();
+    const double longest = runs.timeLimits.empty()
+                               ? 0
+                               : *std::max_element(runs.timeLimits.begin(), runs.timeLimits.end());
+    if (anyOptimizing && options.anytimePoints > 0 && longest > 0)
         for (std::size_t i = 1; i <= options.anytimePoints; ++i)
-            result.anytimeTimes.push_back(runs.longestTimeLimit * static_cast<double>(i) /
+            result.anytimeTimes.push_back(longest * static_cast<double>(i) /
                                           static_cast<double>(options.anytimePoints));
 
     for (std::size_t s = 0; s < runs.planners.size(); ++s) {
         SuitePlanner planner;
         planner.name = runs.planners[s].first;
         planner.label = runs.planners[s].second;
+        Par10 par10;
         for (std::size_t p = 0; p < runs.problems.size(); ++p) {
-            const suite::CellRuns& cell = runs.cells[p][s];
+            const CellRuns& cell = runs.cells[p][s];
+            par10.add(cell.par10);
             planner.runs += cell.solved + cell.unsolved;
             planner.solved += cell.solved;
             planner.solvedBy.trials += cell.solved + cell.unsolved;
@@ -193,13 +200,11 @@ Suite readSuite(const std::string& name, const std::vector<SuiteSource>& sources
         }
         std::sort(planner.solvedBy.times.begin(), planner.solvedBy.times.end());
         planner.success = wilsonInterval(planner.solved, planner.runs);
-        planner.par10 = runs.par10[s].value();
-        if (runs.optimizing[s]) {
-            planner.targetsReachedBy =
-                suite::targetsReached(runs, s, result.bestCosts, options.targets);
+        planner.par10 = par10.value();
+        if (optimizing[s]) {
+            planner.targetsReachedBy = targetsReached(runs, s, result.bestCosts, options.targets);
             if (!result.anytimeTimes.empty())
-                planner.anytimeCost =
-                    suite::anytimeCost(runs, s, result.bestCosts, result.anytimeTimes);
+                planner.anytimeCost = anytimeCost(runs, s, result.bestCosts, result.anytimeTimes);
         }
         result.planners.push_back(std::move(planner));
     }
@@ -216,7 +221,7 @@ Suite readSuite(const std::string& name, const std::vector<SuiteSource>& sources
         result.unsolvedByAll +=
             std::all_of(row.begin(), row.end(), [](double cost) { return std::isinf(cost); });
         costs.push_back(std::move(row));
-        keys.push_back(suite::rankKeys(cells));
+        keys.push_back(rankKeys(cells));
     }
     result.profile = performanceProfile(costs);
     const std::vector<double> ranks = averageRanks(keys);
@@ -225,8 +230,36 @@ Suite readSuite(const std::string& name, const std::vector<SuiteSource>& sources
     if (result.planners.size() >= 2 && !keys.empty())
         result.criticalDifference =
             nemenyiCriticalDifference(result.planners.size(), keys.size(), options.alpha);
-    result.hardestFirst = suite::hardestFirst(result);
-    result.pairs = suite::pairsOf(result);
+    result.hardestFirst = hardestFirst(result);
+    result.pairs = pairsOf(result);
+    return result;
+}
+
+}  // namespace suite
+
+Suite readSuite(const std::string& name, const std::vector<SuiteSource>& sources,
+                const SuiteOptions& options) {
+    return suite::suiteOf(name, suite::readSuiteRuns(sources, options), options);
+}
+
+std::vector<Suite> readSuites(const Study& study, const std::vector<SuiteMembers>& suites,
+                              const SuiteOptions& options) {
+    std::vector<std::size_t> rows;
+    for (const SuiteMembers& members : suites)
+        rows.insert(rows.end(), members.experiments.begin(), members.experiments.end());
+    std::sort(rows.begin(), rows.end());
+    rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
+    const suite::SuiteRuns all = suite::readSuiteRuns({{&study, rows}}, options);
+    std::vector<Suite> result;
+    for (const SuiteMembers& members : suites) {
+        std::vector<std::string> problems;
+        for (const std::size_t row : members.experiments) {
+            const std::string& name = study.experiments().at(row).name;
+            if (std::find(problems.begin(), problems.end(), name) == problems.end())
+                problems.push_back(name);
+        }
+        result.push_back(suite::suiteOf(members.name, suite::subsetOf(all, problems), options));
+    }
     return result;
 }
 

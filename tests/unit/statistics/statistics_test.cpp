@@ -183,6 +183,10 @@ TEST(Par10, UnsolvedRunsCountTenTimesTheirLimit) {
     par10.addUnsolved(5, 2);  // (1 + 2 + 50 + 50) / 4
     EXPECT_EQ(par10.runs(), 4u);
     EXPECT_DOUBLE_EQ(par10.value(), 25.75);
+    Par10 more;
+    more.addSolved(4);
+    par10.add(more);  // (103 + 4) / 5
+    EXPECT_DOUBLE_EQ(par10.value(), 21.4);
 }
 
 // Wilcoxon's own example (scipy's documentation): T = 24, exact p = 0.041259765625.

@@ -194,6 +194,13 @@ TEST(Suite, EverySuiteViewIsScipys) {
     }
 }
 
+TEST(Suite, SeveralSuitesInOnePassAreTheSame) {
+    for (const Suite& suite : readSuites(casesStudy(), suitesOf(casesStudy()))) {
+        SCOPED_TRACE(suite.name);
+        expectSuite(suite);
+    }
+}
+
 TEST(Suite, OneProblemIsASuiteOfOne) {
     const Suite one = readSuite("one", {{&casesStudy(), {0}}});
     expectSuite(one);
