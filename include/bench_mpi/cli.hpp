@@ -52,6 +52,11 @@ struct CommandLine {
     std::vector<std::filesystem::path> inputs;
     // summary DB [--experiment NAME]: only the experiments of that name.
     std::optional<std::string> experiment;
+    // summary DB --suite: the views over each problem set instead of the tables per experiment.
+    bool suite = false;
+    // summary --suite and compare --cost COLUMN: the run attribute of a problem's cost (the
+    // median over its runs, unsolved infinite); the time without it.
+    std::optional<std::string> costColumn;
     // report DB... [-o FILE.html]: the databases are the inputs; the page, if given.
     std::optional<std::filesystem::path> reportFile;
     // Help: the help of the command asked about (bench_mpi --help, bench_mpi check --help, ...).

@@ -77,14 +77,15 @@ struct PairedSamples {
 
 // Over the problems: on how many the candidate is better (lower cost), worse, tied (equal, both
 // unsolved too); Wilcoxon's signed-rank test of candidate - base (two infinities differ by 0:
-// tied), Holm-adjusted over the family; the verdict Worse when the adjusted p < 0.05 and the
-// candidate's costs rank higher (R+ > R-), Better the other way, Unchanged otherwise or when
-// every problem ties, Untested without problems. Docs: docs/statistics.md ("paired").
+// tied), Holm-adjusted over the pairs of the family that have a test; the verdict Worse when the
+// adjusted p < 0.05 and the candidate's costs rank higher (R+ > R-), Better the other way,
+// Unchanged otherwise or when every problem ties, Untested without problems. Docs:
+// docs/statistics.md ("paired").
 struct PairedChange {
     std::size_t problems = 0;
     std::uint64_t better = 0, worse = 0, tied = 0;
     std::optional<WilcoxonResult> test;  // none when every problem ties
-    double adjustedPValue = 1;
+    double adjustedPValue = 1;           // 1 without a test
     Verdict verdict = Verdict::Untested;
 };
 

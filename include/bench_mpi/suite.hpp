@@ -118,8 +118,8 @@ struct Suite {
     std::vector<double> targets;       // of targetsReachedBy
     std::vector<double> bestCosts;     // per problem, the best cost any run reached (inf: none)
     std::vector<double> anytimeTimes;  // of anytimeCost; empty without optimizing planners
-    // Every two planners i < j (base i, candidate j) on the problems both ran: Wilcoxon on
-    // their costs, Holm-corrected over all pairs.
+    // Every two planners i < j (base i, candidate j) that ran a problem in common, on the
+    // problems both ran: Wilcoxon on their costs, Holm-corrected over the pairs tested.
     std::vector<SuitePair> pairs;
 };
 

@@ -57,6 +57,7 @@ class CommandParser {
                                  const std::string& inputs, const std::string& inputsHelp,
                                  const std::string& footer);
     void addSummary();
+    void addCostOption(CLI::App& command);
     void addCompare();
     void addReport();
     void setJob(const std::string& job) { commandLine_.jobFile = job; }
@@ -245,11 +246,15 @@ CLI::App* CommandParser::addDatabaseCommand(const std::string& name, const std::
 void CommandParser::addSummary() {
     summary_ = app_.add_subcommand("summary",
                                    "print per planner: runs, solved, median time, how runs ended");
-    formatter_->setUsage(summary_, "Usage: bench_mpi summary DB [--experiment NAME]\n");
+    formatter_->setUsage(summary_,
+                         "Usage: bench_mpi summary DB [--experiment NAME]\n"
+                         "       bench_mpi summary DB --suite [--cost COLUMN]\n");
     summary_->footer(
         "Reads any database of OMPL's schema (a running job's too), read-only.\n"
-        "Exit status: 0 done; 1 the database could not be read; 2 a usage error or no\n"
-        "experiment of that name.");
+        "A suite: two or more experiments, a problem sweep's or a problem set's (one base\n"
+        "name), or all of the database's (docs/statistics.md).\n"
+        "Exit status: 0 done; 1 the database could not be read; 2 a usage error, no\n"
+        "experiment of that name, no suite, or a cost column the runs lack.");
     summary_
         ->add_option_function<std::string>(
             "DB", [this](const std::string& database) { setDatabase(database); }, "the database")
@@ -260,15 +265,30 @@ void CommandParser::addSummary() {
             "only the experiments of this name")
         ->type_name("NAME")
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+    summary_->add_flag_function(
+        "--suite", [this](std::int64_t) { commandLine_.suite = true; },
+        "the views over each problem set instead (docs/statistics.md)");
+    addCostOption(*summary_);
+}
+
+void CommandParser::addCostOption(CLI::App& command) {
+    command
+        .add_option_function<std::string>(
+            "--cost", [this](const std::string& column) { commandLine_.costColumn = column; },
+            "a problem's cost: this run attribute's median (default: the time)")
+        ->type_name("COLUMN")
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
 }
 
 void CommandParser::addCompare() {
     compare_ = app_.add_subcommand("compare", "what changed significantly between two studies");
-    formatter_->setUsage(compare_, "Usage: bench_mpi compare BASE.db NEW.db\n");
+    formatter_->setUsage(compare_, "Usage: bench_mpi compare BASE.db NEW.db [--cost COLUMN]\n");
     compare_->footer(
         "Matches experiments and planners by name; per pair: success (Fisher's exact test),\n"
         "median time and final cost (Mann-Whitney U, Vargha-Delaney A12), Holm-corrected per\n"
-        "experiment and measure (docs/statistics.md).\n"
+        "experiment and measure. Over 6 or more experiments in common, the verdict is the\n"
+        "suite's: per planner, Wilcoxon's signed-rank test on the per-problem median costs,\n"
+        "Holm-corrected over the planners (docs/statistics.md).\n"
         "Exit status: 0 no significant regression; 1 something got significantly worse;\n"
         "2 a usage error, a database that cannot be read, or nothing in common.");
     compare_
@@ -281,6 +301,7 @@ void CommandParser::addCompare() {
             "NEW.db", [this](const std::string& next) { commandLine_.inputs = {next}; },
             "the study after")
         ->type_name("");
+    addCostOption(*compare_);
 }
 
 void CommandParser::addReport() {
@@ -371,6 +392,10 @@ void CommandParser::chooseCommand() {
     if (&command == summary_) {
         commandLine_.command = Command::Summary;
         if (commandLine_.database.empty()) throw usageError(command, "'summary' needs a database");
+        if (commandLine_.suite && commandLine_.experiment)
+            throw usageError(command, "--suite and --experiment exclude each other");
+        if (commandLine_.costColumn && !commandLine_.suite)
+            throw usageError(command, "--cost is an option of 'summary --suite'");
         return;
     }
     if (&command == compare_) {

@@ -9,6 +9,7 @@
 #include "bench_mpi/cli.hpp"
 #include "bench_mpi/results.hpp"
 #include "bench_mpi/study.hpp"
+#include "bench_mpi/suite.hpp"
 
 namespace bench_mpi {
 
@@ -24,7 +25,7 @@ int compareStudies(const CommandLine& commandLine);
 // bench_mpi report DB... [-o FILE.html]: one HTML page of the databases (report_command.cpp).
 int writeReportPage(const CommandLine& commandLine);
 
-// bench_mpi summary DB [--experiment NAME] (summary_command.cpp).
+// bench_mpi summary DB [--experiment NAME | --suite [--cost COLUMN]] (summary_command.cpp).
 int summarizeStudy(const CommandLine& commandLine);
 // At the end of a job, the summary of its database on stdout; a database that cannot be read
 // is a warning (the job's results are stored all the same).
@@ -32,6 +33,9 @@ void printJobSummary(const std::filesystem::path& database);
 // The summary's tables, of every experiment or those of that name.
 void printStudySummary(const Study& study, std::ostream& out,
                        const std::optional<std::string>& experimentName);
+
+// summary --suite: one suite's views as tables (suite_summary.cpp).
+void printSuiteSummary(const Suite& suite, std::ostream& out);
 
 // The database of import and merge: opened if it exists, else created with bench_mpi's schema.
 ResultStore openOrCreateStore(const std::filesystem::path& database);

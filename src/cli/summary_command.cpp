@@ -115,9 +115,48 @@ void printJobSummary(const std::filesystem::path& database) {
     }
 }
 
+namespace {
+
+// --cost COLUMN: a numeric run attribute; false (and a message) if it is not one.
+bool costColumnIsUsable(const Study& study, const std::string& column) {
+    const Attribute* attribute = study.runAttribute(column);
+    if (attribute && attribute->numeric()) return true;
+    std::string numeric;
+    for (const Attribute& a : study.runAttributes())
+        if (a.numeric()) numeric += (numeric.empty() ? "" : ", ") + a.column;
+    std::cerr << "bench_mpi: --cost " << column << ": " << study.file().string()
+              << " has no numeric run attribute of that name (it has " << numeric << ")\n";
+    return false;
+}
+
+int summarizeSuites(const Study& study, const CommandLine& commandLine) {
+    SuiteOptions options;
+    if (commandLine.costColumn) {
+        if (!costColumnIsUsable(study, *commandLine.costColumn)) return 2;
+        options.costColumn = *commandLine.costColumn;
+    }
+    const std::vector<SuiteMembers> suites = suitesOf(study);
+    if (suites.empty()) {
+        std::cerr << "bench_mpi: summary --suite: " << study.file().string()
+                  << " has experiments of one name only; a suite is two or more (a problem "
+                     "sweep's, a problem set's, or any two experiments)\n";
+        return 2;
+    }
+    bool first = true;
+    for (const Suite& suite : readSuites(study, suites, options)) {
+        std::cout << (first ? "" : "\n");
+        first = false;
+        printSuiteSummary(suite, std::cout);
+    }
+    return 0;
+}
+
+}  // namespace
+
 int summarizeStudy(const CommandLine& commandLine) {
     try {
         const Study study = Study::open(commandLine.database);
+        if (commandLine.suite) return summarizeSuites(study, commandLine);
         if (commandLine.experiment) {
             const auto& experiments = study.experiments();
             const bool found =

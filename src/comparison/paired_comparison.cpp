@@ -42,16 +42,18 @@ Verdict pairedVerdict(const PairedChange& change) {
 
 std::vector<PairedChange> comparePaired(const std::vector<PairedSamples>& family) {
     std::vector<PairedChange> changes;
+    for (const PairedSamples& pair : family) changes.push_back(comparison::testPaired(pair));
+    // Holm over the pairs with a test: one that ties everywhere tests nothing.
+    std::vector<PairedChange*> tested;
     std::vector<double> pValues;
-    for (const PairedSamples& pair : family) {
-        changes.push_back(comparison::testPaired(pair));
-        pValues.push_back(changes.back().test ? changes.back().test->pValue : 1.0);
+    for (PairedChange& change : changes) {
+        if (!change.test) continue;
+        tested.push_back(&change);
+        pValues.push_back(change.test->pValue);
     }
     const std::vector<double> adjusted = holmAdjusted(pValues);
-    for (std::size_t i = 0; i < changes.size(); ++i) {
-        changes[i].adjustedPValue = adjusted[i];
-        changes[i].verdict = comparison::pairedVerdict(changes[i]);
-    }
+    for (std::size_t i = 0; i < tested.size(); ++i) tested[i]->adjustedPValue = adjusted[i];
+    for (PairedChange& change : changes) change.verdict = comparison::pairedVerdict(change);
     return changes;
 }
 

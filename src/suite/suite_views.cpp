@@ -145,6 +145,7 @@ std::vector<SuitePair> pairsOf(const Suite& suite) {
                 samples.base.push_back(suite.cells[p][i].cost);
                 samples.candidate.push_back(suite.cells[p][j].cost);
             }
+            if (samples.base.empty()) continue;  // no problem in common: nothing to pair
             family.push_back(std::move(samples));
             pairs.push_back({i, j, {}});
         }

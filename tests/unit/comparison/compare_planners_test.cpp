@@ -133,6 +133,11 @@ TEST(ComparePaired, HolmsCorrectionCanRemoveAVerdict) {
     EXPECT_DOUBLE_EQ(two[0].adjustedPValue, 0.0625);
     EXPECT_EQ(two[0].verdict, Verdict::Unchanged);
     EXPECT_FALSE(anyRegression(two));
+    // A pair that ties everywhere has no test and is not in the family.
+    const auto withTies = comparePaired({{base, slower}, {base, base}});
+    EXPECT_DOUBLE_EQ(withTies[0].adjustedPValue, 0.03125);
+    EXPECT_EQ(withTies[0].verdict, Verdict::Worse);
+    EXPECT_EQ(withTies[1].adjustedPValue, 1.0);
 }
 
 TEST(ComparePaired, UnsolvedProblemsTieOrCountAsWorse) {

@@ -293,16 +293,22 @@ def suite_values(out, name, rows, runs, cost=1):
     for i, a in enumerate(planners):
         for b in planners[i + 1:]:
             both = [p for p in problems if cells[p, a][0] > 0 and cells[p, b][0] > 0]
+            if not both:
+                continue
             d = [0.0 if cells[p, b][2] == cells[p, a][2] else cells[p, b][2] - cells[p, a][2]
                  for p in both]
             p_value = wilcoxon(d)
             pair_list.append((a, b, sum(x < 0 for x in d), sum(x > 0 for x in d),
                               sum(x == 0 for x in d), p_value))
-            pvalues.append(1.0 if p_value is None else p_value)
-    for (a, b, better, worse, tied, p_value), adjusted in zip(pair_list, holm(pvalues)):
+            if p_value is not None:
+                pvalues.append(p_value)
+    # Holm over the pairs with a test; 1 for the others.
+    adjusted = iter(holm(pvalues))
+    for a, b, better, worse, tied, p_value in pair_list:
         emit("pair", PLANNERS[a].removeprefix("geometric_"),
              PLANNERS[b].removeprefix("geometric_"), better, worse, tied,
-             "none" if p_value is None else repr(float(p_value)), repr(adjusted))
+             "none" if p_value is None else repr(float(p_value)),
+             repr(1.0 if p_value is None else next(adjusted)))
 
 
 def main():
