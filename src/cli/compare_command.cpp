@@ -3,10 +3,13 @@
 #include <iostream>
 #include <iterator>
 #include <map>
+#include <optional>
+#include <set>
 #include <utility>
 
 #include "bench_mpi/comparison.hpp"
 #include "bench_mpi/study.hpp"
+#include "bench_mpi/suite.hpp"
 #include "commands.hpp"
 #include "table.hpp"
 
@@ -200,19 +203,115 @@ void printUnmatched(const std::string& file, const StudySamples& samples,
     }
 }
 
+// Over this many problems in common or more, the verdict is the suite's: below it Wilcoxon's
+// exact test cannot reach p < 0.05 (its smallest p is 2 / 2^n), so the verdict stays per
+// experiment.
+constexpr std::size_t kFewestProblemsForSuiteVerdict = 6;
+
+// The rows of a study whose experiment names are in `names`.
+std::vector<std::size_t> rowsNamed(const Study& study, const std::set<std::string>& names) {
+    std::vector<std::size_t> rows;
+    for (std::size_t row = 0; row < study.experiments().size(); ++row)
+        if (names.count(study.experiments()[row].name)) rows.push_back(row);
+    return rows;
+}
+
+std::set<std::string> experimentNames(const Study& study) {
+    std::set<std::string> names;
+    for (const Experiment& experiment : study.experiments()) names.insert(experiment.name);
+    return names;
+}
+
+// Each planner of both suites, its costs on the problems both ran, paired.
+struct SuiteChanges {
+    std::vector<std::string> planners;  // labels
+    std::vector<double> medianRatios;   // over the problems both solved: new / base
+    std::vector<PairedChange> changes;
+};
+
+SuiteChanges compareSuites(const Suite& base, const Suite& candidate) {
+    SuiteChanges result;
+    std::vector<PairedSamples> family;
+    for (std::size_t s = 0; s < base.planners.size(); ++s) {
+        const auto match = std::find_if(
+            candidate.planners.begin(), candidate.planners.end(),
+            [&](const SuitePlanner& planner) { return planner.name == base.planners[s].name; });
+        if (match == candidate.planners.end()) continue;
+        const auto t = static_cast<std::size_t>(match - candidate.planners.begin());
+        PairedSamples samples;
+        std::vector<double> ratios;
+        for (std::size_t p = 0; p < base.problems.size(); ++p) {
+            const auto q =
+                std::find(candidate.problems.begin(), candidate.problems.end(), base.problems[p]);
+            if (q == candidate.problems.end()) continue;
+            const SuiteCell& before = base.cells[p][s];
+            const SuiteCell& after =
+                candidate.cells[static_cast<std::size_t>(q - candidate.problems.begin())][t];
+            if (before.runs == 0 || after.runs == 0) continue;
+            samples.base.push_back(before.cost);
+            samples.candidate.push_back(after.cost);
+            if (std::isfinite(before.cost) && std::isfinite(after.cost) && before.cost > 0)
+                ratios.push_back(after.cost / before.cost);
+        }
+        std::sort(ratios.begin(), ratios.end());
+        result.planners.push_back(base.planners[s].label);
+        result.medianRatios.push_back(ratios.empty() ? std::nan("")
+                                                     : quantileOfSorted(ratios, 0.5));
+        family.push_back(std::move(samples));
+    }
+    result.changes = comparePaired(family);
+    return result;
+}
+
+void printSuiteChanges(const SuiteChanges& suite, const std::string& costLabel,
+                       std::size_t problems) {
+    std::cout << "\nover the " << problems << " experiments in common (a suite), per planner: "
+              << "Wilcoxon's signed-rank test\nof new - base per problem, a problem's cost the "
+              << "median " << costLabel << " over its runs (an unsolved\nrun infinite), "
+              << "Holm over the planners\n";
+    TableRows table{{"planner", "problems", "new better", "worse", "tied", "median new/base", "p",
+                     "Holm p", ""}};
+    for (std::size_t i = 0; i < suite.planners.size(); ++i) {
+        const PairedChange& change = suite.changes[i];
+        table.push_back(
+            {suite.planners[i], std::to_string(change.problems), std::to_string(change.better),
+             std::to_string(change.worse), std::to_string(change.tied),
+             std::isnan(suite.medianRatios[i]) ? "-" : "x" + number(suite.medianRatios[i]),
+             change.test ? pValue(change.test->pValue) : "-", pValue(change.adjustedPValue),
+             verdictName(change.verdict)});
+    }
+    printTable(table, ColumnAlignment::kLeft, std::cout);
+}
+
 }  // namespace
 
 int compareStudies(const CommandLine& commandLine) {
     const std::filesystem::path& baseFile = commandLine.database;
     const std::filesystem::path& newFile = commandLine.inputs.at(0);
+    std::optional<Study> baseStudy, newStudy;
     StudySamples base;
     StudySamples candidate;
     try {
-        base = readSamples(Study::open(baseFile));
-        candidate = readSamples(Study::open(newFile));
+        baseStudy = Study::open(baseFile);
+        newStudy = Study::open(newFile);
+        base = readSamples(*baseStudy);
+        candidate = readSamples(*newStudy);
     } catch (const StudyError& e) {
         std::cerr << "bench_mpi compare: " << e.what() << "\n";
         return 2;
+    }
+    SuiteOptions suiteOptions;
+    if (commandLine.costColumn) {
+        for (const Study* study : {&*baseStudy, &*newStudy}) {
+            const Attribute* cost = study->runAttribute(*commandLine.costColumn);
+            if (!cost || !cost->numeric()) {
+                std::cerr << "bench_mpi compare: --cost " << *commandLine.costColumn << ": "
+                          << study->file().string()
+                          << " has no numeric run attribute of that name\n";
+                return 2;
+            }
+        }
+        suiteOptions.costColumn = *commandLine.costColumn;
     }
     std::vector<MatchedPlanner> pairs;
     for (const PlannerKey& key : base.order) {
@@ -236,7 +335,38 @@ int compareStudies(const CommandLine& commandLine) {
     std::cout << "\nHolm-corrected per experiment and measure. WORSE or better: Holm p < 0.05,"
                  " and for\ntimes and costs an effect of at least small (|A12 - 0.5| >= 0.06;"
                  " A12 of new against base).\n";
-    const bool regression = anyRegression(changes);
+    bool regression = anyRegression(changes);
+
+    std::set<std::string> common;
+    const std::set<std::string> newNames = experimentNames(*newStudy);
+    for (const std::string& name : experimentNames(*baseStudy))
+        if (newNames.count(name)) common.insert(name);
+    if (common.size() >= 2) {
+        SuiteChanges suite;
+        std::string costLabel;
+        try {
+            const Suite before =
+                readSuite("base", {{&*baseStudy, rowsNamed(*baseStudy, common)}}, suiteOptions);
+            const Suite after =
+                readSuite("new", {{&*newStudy, rowsNamed(*newStudy, common)}}, suiteOptions);
+            suite = compareSuites(before, after);
+            costLabel = before.costLabel;
+        } catch (const StudyError& e) {
+            std::cerr << "bench_mpi compare: " << e.what() << "\n";
+            return 2;
+        }
+        printSuiteChanges(suite, costLabel, common.size());
+        if (common.size() >= kFewestProblemsForSuiteVerdict) {
+            regression = anyRegression(suite.changes);
+            std::cout << "The verdict is the suite's (" << kFewestProblemsForSuiteVerdict
+                      << " or more experiments in common): the marks per experiment\nabove do "
+                         "not set the exit status.\n";
+        } else {
+            std::cout << "Fewer than " << kFewestProblemsForSuiteVerdict
+                      << " experiments in common: too few for a verdict over the set (an exact "
+                         "Wilcoxon p is at least 2 / 2^n); the verdict is per experiment.\n";
+        }
+    }
     std::cout << (regression ? "A significant regression: exit status 1.\n"
                              : "No significant regression.\n");
     return regression ? 1 : 0;
