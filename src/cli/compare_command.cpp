@@ -13,7 +13,7 @@
 #include "commands.hpp"
 #include "table.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::cli {
 namespace {
 
 // A run's final cost: its run property best_cost (OMPL copies the last value of the progress
@@ -372,4 +372,4 @@ int compareStudies(const CommandLine& commandLine) {
     return regression ? 1 : 0;
 }
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::cli
