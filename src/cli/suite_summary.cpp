@@ -39,12 +39,11 @@ std::vector<std::size_t> byRank(const Suite& suite) {
 }
 
 void printPlanners(const Suite& suite, std::ostream& out) {
-    TableRows rows{{"planner", "runs", "solved", "solved 95%", "PAR10", "mean rank"}};
+    TableRows rows{{"planner", "solved", "solved 95%", "PAR10", "mean rank"}};
     for (const double tau : kProfileTaus) rows[0].push_back("rho(" + number(tau) + ")");
     for (const std::size_t s : byRank(suite)) {
         const SuitePlanner& planner = suite.planners[s];
-        std::vector<std::string> row{planner.label, std::to_string(planner.runs),
-                                     successText(planner.solved, planner.runs)};
+        std::vector<std::string> row{planner.label, successText(planner.solved, planner.runs)};
         row.push_back(planner.success ? "[" + percent(planner.success->low) + ", " +
                                             percent(planner.success->high) + "]"
                                       : "-");
@@ -60,34 +59,34 @@ void printPlanners(const Suite& suite, std::ostream& out) {
 
 void printRankTests(const Suite& suite, std::ostream& out) {
     const std::size_t k = suite.planners.size();
-    out << "ranks on each of the " << counted(suite.rankedProblems.size(), "problem")
-        << " every planner ran (success rate, then " << suite.costLabel
-        << "; ties share the mean rank):\n  Friedman ";
+    out << "ranks on the " << counted(suite.rankedProblems.size(), "problem")
+        << " every planner ran (by success rate, then " << suite.costLabel
+        << "; ties share their mean):\n  Friedman ";
     if (suite.friedman)
         out << "chi2 " << number(suite.friedman->statistic) << " (" << k - 1 << " df), p "
             << formatted("%.3g", suite.friedman->pValue);
     else
-        out << (k < 3 ? "needs 3 planners or more" : "- (no problem, or every one all ties)");
+        out << (k < 3 ? "needs 3 planners or more" : "- (no problem, or all ties on each)");
     out << "; Nemenyi critical difference ";
     if (suite.criticalDifference)
-        out << number(*suite.criticalDifference) << " (alpha " << number(suite.alpha)
-            << "): mean ranks further apart differ significantly\n";
+        out << number(*suite.criticalDifference) << " (alpha " << number(suite.alpha) << ")\n"
+            << "  mean ranks further apart than the critical difference differ significantly\n";
     else
         out << "-\n";
-    out << "  rho(tau): the share of those problems on which a planner's cost is within tau times "
-           "the best planner's";
+    out << "  rho(tau): the share of those problems where a planner's cost is within tau x the "
+           "best one's\n";
     if (suite.unsolvedByAll > 0)
-        out << "; " << suite.unsolvedByAll << " of them no planner solved (no rho counts them)";
-    out << "\n";
+        out << "  " << counted(suite.unsolvedByAll, "problem")
+            << " no planner solved: no rho counts them\n";
 }
 
 void printPairs(const Suite& suite, std::ostream& out) {
     if (suite.pairs.empty()) return;
     const auto tested = std::count_if(suite.pairs.begin(), suite.pairs.end(),
                                       [](const SuitePair& pair) { return pair.change.test; });
-    out << "paired, on the problems both ran: Wilcoxon signed-rank test of new - base "
-        << suite.costLabel << ", Holm over the "
-        << counted(static_cast<std::size_t>(tested), "pair") << " with a difference\n";
+    out << "paired on the problems both ran (Wilcoxon signed-rank test of new - base "
+        << suite.costLabel << ",\nHolm over the "
+        << counted(static_cast<std::size_t>(tested), "pair") << " with a difference):\n";
     TableRows rows{{"base", "new", "problems", "new better", "worse", "tied", "p", "Holm p", ""}};
     for (const SuitePair& pair : suite.pairs) {
         const PairedChange& change = pair.change;
@@ -103,7 +102,7 @@ void printPairs(const Suite& suite, std::ostream& out) {
 void printHardest(const Suite& suite, std::ostream& out) {
     const std::size_t shown = std::min(kHardestShown, suite.hardestFirst.size());
     out << "the hardest problems (" << shown << " of " << suite.problems.size()
-        << "; the lowest success over all planners first, then the highest best cost):\n";
+        << ": lowest success over all planners, then highest best cost):\n";
     TableRows rows{{"problem", "solved", "best " + suite.costLabel, "by"}};
     for (std::size_t i = 0; i < shown; ++i) {
         const std::size_t p = suite.hardestFirst[i];
@@ -129,7 +128,7 @@ void printHardest(const Suite& suite, std::ostream& out) {
 void printSuiteSummary(const Suite& suite, std::ostream& out) {
     out << "suite " << suite.name << ": " << counted(suite.problems.size(), "problem") << ", "
         << counted(suite.planners.size(), "planner") << "; a problem's cost: the median "
-        << suite.costLabel << " over its runs, an unsolved run counted as infinite\n";
+        << suite.costLabel << " of its runs,\nan unsolved run infinite\n";
     printPlanners(suite, out);
     printRankTests(suite, out);
     printPairs(suite, out);

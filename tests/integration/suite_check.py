@@ -52,13 +52,14 @@ def columns(line):
     return re.split(r"\s{2,}", line.strip())
 
 
-def table_after(output, heading_start):
-    """The rows (lists of cells) of the table under the first line that starts so (the rows of
-    a table are indented by two spaces)."""
+def table_with_header(output, first_columns):
+    """The header and rows (lists of cells) of the first table whose header starts with these
+    columns (a table's lines are indented by two spaces)."""
     lines = output.splitlines()
-    start = next(i for i, line in enumerate(lines) if line.startswith(heading_start))
+    start = next(i for i, line in enumerate(lines)
+                 if columns(line)[:len(first_columns)] == first_columns)
     rows = []
-    for line in lines[start + 1:]:
+    for line in lines[start:]:
         if not line.startswith("  "):
             break
         rows.append(columns(line))
@@ -68,10 +69,10 @@ def table_after(output, heading_start):
 def check_summary(database, output, name):
     study = suite_oracle.read_study(database)
     expected = oracle_lines(study, name, list(range(len(study.experiments))))
-    rows = table_after(output, f"suite {name}:")
-    header, planners = rows[0], rows[1:]
-    if header[:6] != ["planner", "runs", "solved", "solved 95%", "PAR10", "mean rank"]:
-        fail(f"unexpected header {header}")
+    if not output.startswith(f"suite {name}:"):
+        fail(f"not the summary of suite {name}")
+    rows = table_with_header(output, ["planner", "solved", "solved 95%", "PAR10", "mean rank"])
+    planners = rows[1:]
     by_label = {row[0]: row for row in planners}
     if sorted(by_label) != sorted(f[0] for f in expected["planner"]):
         fail(f"planners {sorted(by_label)}, the oracle's {[f[0] for f in expected['planner']]}")
@@ -79,14 +80,14 @@ def check_summary(database, output, name):
     for label, runs, solved, low, high, par10, rank in expected["planner"]:
         row = by_label[label]
         print(f"{label}:")
-        if row[1] != runs or not row[2].startswith(f"{solved}/{runs} "):
-            fail(f"{label}: runs and solved {row[1]}, {row[2]}; the oracle has {solved}/{runs}")
-        printed_low, printed_high = re.findall(r"[\d.]+", row[3])
+        if not row[1].startswith(f"{solved}/{runs} "):
+            fail(f"{label}: solved {row[1]}; the oracle has {solved}/{runs}")
+        printed_low, printed_high = re.findall(r"[\d.]+", row[2])
         expect(f"{label} Wilson low (%)", printed_low, 100 * float(low), absolute=0.05)
         expect(f"{label} Wilson high (%)", printed_high, 100 * float(high), absolute=0.05)
-        expect(f"{label} PAR10", row[4], float(par10), 5.001e-4)
-        expect(f"{label} mean rank", row[5], float(rank), 5.001e-4)
-        for column, tau in enumerate(TAUS, start=6):
+        expect(f"{label} PAR10", row[3], float(par10), 5.001e-4)
+        expect(f"{label} mean rank", row[4], float(rank), 5.001e-4)
+        for column, tau in enumerate(TAUS, start=5):
             expect(f"{label} rho({tau:g})", row[column], profile[label, float(tau)], 5.001e-4)
     friedman = expected["friedman"][0]
     match = re.search(r"Friedman chi2 (\S+) \((\d+) df\), p (\S+);", output)
@@ -127,9 +128,7 @@ def check_compare(base_db, new_db, output):
                 d.append(0.0 if new_cost == cost else new_cost - cost)
         tests.append((label, d, suite_oracle.wilcoxon(d)))
     adjusted = iter(suite_oracle.holm([p for _, _, p in tests if p is not None]))
-    header = next(line for line in output.splitlines()
-                  if columns(line)[:2] == ["planner", "problems"])
-    rows = {row[0]: row for row in table_after(output, header)}
+    rows = {row[0]: row for row in table_with_header(output, ["planner", "problems"])[1:]}
     for label, d, p in tests:
         row = rows.get(label)
         if row is None:
