@@ -43,3 +43,10 @@ target_link_libraries(perf_cgroup_overhead PRIVATE bench_mpi_sandbox bench_mpi_w
 add_executable(perf_study_read_speed study_read_speed.cpp)
 target_link_libraries(perf_study_read_speed PRIVATE bench_mpi_study bench_mpi_ompl_log
     bench_mpi_generated_log bench_mpi_warnings)
+
+add_library(bench_mpi_generated_suite STATIC generated_suite.cpp)
+target_link_libraries(bench_mpi_generated_suite PUBLIC bench_mpi_sqlite bench_mpi_warnings)
+
+add_executable(perf_suite_read_speed suite_read_speed.cpp)
+target_link_libraries(perf_suite_read_speed PRIVATE bench_mpi_suite bench_mpi_generated_suite
+    bench_mpi_warnings)
