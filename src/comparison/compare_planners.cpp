@@ -2,11 +2,12 @@
 #include <map>
 
 #include "bench_mpi/comparison.hpp"
+#include "holm_family.hpp"
 
 namespace bench_mpi {
+namespace comparison {
 namespace {
 
-constexpr double kSignificance = 0.05;
 constexpr double kSmallEffect = 0.06;  // |A12 - 0.5| of a small effect (docs/statistics.md)
 
 double rate(std::uint64_t solved, std::uint64_t runs) {
@@ -42,21 +43,6 @@ ValueChange testValues(const std::vector<double>& base, const std::vector<double
     return change;
 }
 
-// Holm over the tested entries of one family, then each entry's verdict.
-template <class Change>
-void adjustFamily(std::vector<Change*>& family, const std::function<double(const Change&)>& pValue,
-                  const std::function<Verdict(const Change&)>& verdict) {
-    std::vector<double> pValues;
-    for (const Change* change : family) {
-        pValues.push_back(pValue(*change));
-    }
-    const std::vector<double> adjusted = holmAdjusted(pValues);
-    for (std::size_t i = 0; i < family.size(); ++i) {
-        family[i]->adjustedPValue = adjusted[i];
-        family[i]->verdict = verdict(*family[i]);
-    }
-}
-
 Verdict successVerdict(const SuccessChange& change) {
     if (change.adjustedPValue >= kSignificance) {
         return Verdict::Unchanged;
@@ -78,6 +64,7 @@ Verdict valueVerdict(const ValueChange& change) {
 }
 
 }  // namespace
+}  // namespace comparison
 
 std::string verdictName(Verdict verdict) {
     switch (verdict) {
@@ -96,10 +83,12 @@ std::string verdictName(Verdict verdict) {
 std::vector<PlannerChange> comparePlanners(const std::vector<MatchedPlanner>& pairs) {
     std::vector<PlannerChange> changes;
     for (const MatchedPlanner& pair : pairs) {
-        PlannerChange change{pair.experiment, pair.planner, testSuccess(pair),
-                             testValues(pair.base.times, pair.candidate.times), std::nullopt};
+        PlannerChange change{pair.experiment, pair.planner, comparison::testSuccess(pair),
+                             comparison::testValues(pair.base.times, pair.candidate.times),
+                             std::nullopt};
         if (!pair.base.finalCosts.empty() || !pair.candidate.finalCosts.empty()) {
-            change.finalCost = testValues(pair.base.finalCosts, pair.candidate.finalCosts);
+            change.finalCost =
+                comparison::testValues(pair.base.finalCosts, pair.candidate.finalCosts);
         }
         changes.push_back(std::move(change));
     }
@@ -125,11 +114,11 @@ std::vector<PlannerChange> comparePlanners(const std::vector<MatchedPlanner>& pa
         return change.test->pValue;
     };
     for (auto& [experiment, families] : byExperiment) {
-        adjustFamily<SuccessChange>(
+        comparison::adjustFamily<SuccessChange>(
             families.success, [](const SuccessChange& change) { return change.pValue; },
-            successVerdict);
-        adjustFamily<ValueChange>(families.time, valueP, valueVerdict);
-        adjustFamily<ValueChange>(families.cost, valueP, valueVerdict);
+            comparison::successVerdict);
+        comparison::adjustFamily<ValueChange>(families.time, valueP, comparison::valueVerdict);
+        comparison::adjustFamily<ValueChange>(families.cost, valueP, comparison::valueVerdict);
     }
     return changes;
 }

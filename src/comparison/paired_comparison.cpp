@@ -4,12 +4,11 @@
 #include <stdexcept>
 
 #include "bench_mpi/comparison.hpp"
+#include "holm_family.hpp"
 
 namespace bench_mpi {
 namespace comparison {
 namespace {
-
-constexpr double kSignificance = 0.05;
 
 PairedChange testPaired(const PairedSamples& pair) {
     if (pair.base.size() != pair.candidate.size())
@@ -45,15 +44,15 @@ std::vector<PairedChange> comparePaired(const std::vector<PairedSamples>& family
     for (const PairedSamples& pair : family) changes.push_back(comparison::testPaired(pair));
     // Holm over the pairs with a test: one that ties everywhere tests nothing.
     std::vector<PairedChange*> tested;
-    std::vector<double> pValues;
     for (PairedChange& change : changes) {
-        if (!change.test) continue;
-        tested.push_back(&change);
-        pValues.push_back(change.test->pValue);
+        if (change.test)
+            tested.push_back(&change);
+        else
+            change.verdict = comparison::pairedVerdict(change);
     }
-    const std::vector<double> adjusted = holmAdjusted(pValues);
-    for (std::size_t i = 0; i < tested.size(); ++i) tested[i]->adjustedPValue = adjusted[i];
-    for (PairedChange& change : changes) change.verdict = comparison::pairedVerdict(change);
+    comparison::adjustFamily<PairedChange>(
+        tested, [](const PairedChange& change) { return change.test->pValue; },
+        comparison::pairedVerdict);
     return changes;
 }
 
