@@ -124,7 +124,7 @@ struct Suite {
 };
 
 // Reads and computes the suite. Throws StudyError when the cost column is not a numeric run
-// attribute of every source's runs, or a source has no time attribute.
+// attribute of every source's runs or has a negative value, or a source has no time attribute.
 Suite readSuite(const std::string& name, const std::vector<SuiteSource>& sources,
                 const SuiteOptions& options = {});
 

@@ -142,8 +142,15 @@ int summarizeSuites(const Study& study, const CommandLine& commandLine) {
                      "sweep's, a problem set's, or any two experiments)\n";
         return 2;
     }
+    std::vector<Suite> read;
+    try {
+        read = readSuites(study, suites, options);
+    } catch (const StudyError& e) {
+        std::cerr << "bench_mpi: summary --suite: " << e.what() << "\n";
+        return 2;
+    }
     bool first = true;
-    for (const Suite& suite : readSuites(study, suites, options)) {
+    for (const Suite& suite : read) {
         std::cout << (first ? "" : "\n");
         first = false;
         printSuiteSummary(suite, std::cout);

@@ -136,7 +136,13 @@ SuiteRuns readSuiteRuns(const std::vector<SuiteSource>& sources, const SuiteOpti
             cell.unsolved += group.unsolved;
             cell.unknown += group.unknown;
             append(cell.solvedTimes, group.ofSolved[0].values);
-            append(cell.solvedCosts, group.ofSolved[costIsTime ? 0 : 1].values);
+            const std::vector<double>& costs = group.ofSolved[costIsTime ? 0 : 1].values;
+            // Ascending: the first is the least. A ratio to the best needs costs >= 0.
+            if (!costs.empty() && costs.front() < 0)
+                throw StudyError(study.file().string() + ": the cost \"" + cost.column +
+                                 "\" has a negative value (" + std::to_string(costs.front()) +
+                                 "); a problem's cost must be 0 or more");
+            append(cell.solvedCosts, costs);
             for (const double t : group.ofSolved[0].values) cell.par10.addSolved(t);
             cell.par10.addUnsolved(study.experiments()[group.experiment].timeLimit, group.unsolved);
         }

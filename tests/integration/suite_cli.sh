@@ -71,6 +71,11 @@ expect_exit 2 "$BENCH_MPI" summary "$SCRATCH/base.db" --suite --cost no_such_col
 expect_output "--cost no_such_column"
 expect_exit 2 "$BENCH_MPI" compare "$SCRATCH/base.db" "$SCRATCH/slower.db" --cost no_such_column
 expect_output "--cost no_such_column"
+cp "$SCRATCH/base.db" "$SCRATCH/negative.db"
+sql "$SCRATCH/negative.db" "UPDATE runs SET solution_length = -1
+    WHERE id = (SELECT min(id) FROM runs WHERE solved = 1)"
+expect_exit 2 "$BENCH_MPI" summary "$SCRATCH/negative.db" --suite --cost solution_length
+expect_output "the cost \"solution_length\" has a negative value"
 expect_exit 2 "$BENCH_MPI" summary "$SCRATCH/base.db" --suite --experiment corridor
 expect_output "--suite and --experiment exclude each other"
 cp "$SCRATCH/base.db" "$SCRATCH/one.db"

@@ -236,6 +236,8 @@ TEST(Suite, ACostColumnTheRunsLackIsAStudyError) {
     SuiteOptions options;
     options.costColumn = "no_such_column";
     EXPECT_THROW(readSuite("maze", {{&casesStudy(), {0, 1}}}, options), StudyError);
+    options.costColumn = "goal_x";  // an experiment parameter, not a run attribute
+    EXPECT_THROW(readSuite("maze", {{&casesStudy(), {0, 1}}}, options), StudyError);
 }
 
 }  // namespace
