@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <tuple>
 
@@ -111,6 +112,44 @@ std::string columnOrNull(const Attribute* attribute) {
     return attribute ? quotedIdentifier(attribute->column) : "NULL";
 }
 
+// One bucket per (experiment, planner) that rows name, made by `make` when first met; runs
+// come in long stretches of one group, so the last bucket is kept.
+template <class Bucket>
+class GroupBuckets {
+  public:
+    GroupBuckets(const StudyData& data, std::function<Bucket()> make)
+        : finder_(data), make_(std::move(make)) {}
+
+    // nullptr for a run whose experiment or planner configuration is not in the database.
+    Bucket* find(std::int64_t experimentId, std::int64_t plannerId) {
+        if (!finder_.find(experimentId, plannerId)) return nullptr;
+        const std::pair key{finder_.experiment(), finder_.planner()};
+        if (key != lastKey_) {
+            lastKey_ = key;
+            auto found = buckets_.find(key);
+            if (found == buckets_.end()) found = buckets_.emplace(key, make_()).first;
+            last_ = &found->second;
+        }
+        return last_;
+    }
+    // By (experiment, planner), ascending.
+    std::map<std::pair<std::size_t, std::size_t>, Bucket>& all() { return buckets_; }
+
+  private:
+    GroupFinder finder_;
+    std::function<Bucket()> make_;
+    std::map<std::pair<std::size_t, std::size_t>, Bucket> buckets_;
+    std::pair<std::size_t, std::size_t> lastKey_{SIZE_MAX, SIZE_MAX};
+    Bucket* last_ = nullptr;
+};
+
+// An accumulator of each attribute.
+std::vector<Accumulator> accumulatorsOf(const std::vector<const Attribute*>& attributes) {
+    std::vector<Accumulator> accumulators;
+    for (const Attribute* attribute : attributes) accumulators.emplace_back(*attribute);
+    return accumulators;
+}
+
 struct GroupAccumulators {
     std::uint64_t runs = 0;
     std::vector<std::uint64_t> endings;
@@ -152,23 +191,13 @@ std::vector<RunGroup> Study::runGroups(const std::vector<std::string>& attribute
     }
     sqlite::Statement rows(data.connection(), sql + " FROM runs");
 
-    std::map<std::pair<std::size_t, std::size_t>, study::GroupAccumulators> groups;
-    study::GroupFinder finder(data);
-    study::GroupAccumulators* group = nullptr;
-    std::pair<std::size_t, std::size_t> groupKey{SIZE_MAX, SIZE_MAX};
+    study::GroupBuckets<study::GroupAccumulators> groups(data, [&] {
+        return study::GroupAccumulators{0, std::vector<std::uint64_t>(data.endings.size(), 0),
+                                        study::accumulatorsOf(attributes)};
+    });
     while (rows.step()) {
-        if (!finder.find(rows.columnInt(0), rows.columnInt(1))) continue;
-        const std::pair key{finder.experiment(), finder.planner()};
-        if (key != groupKey) {
-            groupKey = key;
-            auto [entry, added] = groups.try_emplace(key);
-            group = &entry->second;
-            if (added) {
-                group->endings.assign(data.endings.size(), 0);
-                for (const Attribute* attribute : attributes)
-                    group->attributes.emplace_back(*attribute);
-            }
-        }
+        study::GroupAccumulators* group = groups.find(rows.columnInt(0), rows.columnInt(1));
+        if (!group) continue;
         ++group->runs;
         ++group->endings[data.endingOf(data.termination ? rows.columnValue(2) : nullptr,
                                        data.status ? rows.columnValue(3) : nullptr)];
@@ -177,7 +206,7 @@ std::vector<RunGroup> Study::runGroups(const std::vector<std::string>& attribute
     }
 
     std::vector<RunGroup> result;
-    for (auto& [key, accumulated] : groups) {
+    for (auto& [key, accumulated] : groups.all()) {
         RunGroup runGroup;
         runGroup.experiment = key.first;
         runGroup.planner = key.second;
@@ -207,21 +236,12 @@ std::vector<SolvedRuns> Study::solvedRuns(const std::vector<std::string>& attrib
         std::uint64_t solved = 0, unsolved = 0, unknown = 0;
         std::vector<study::Accumulator> ofSolved;
     };
-    std::map<std::pair<std::size_t, std::size_t>, Counts> groups;
-    study::GroupFinder finder(data);
-    Counts* group = nullptr;
-    std::pair<std::size_t, std::size_t> groupKey{SIZE_MAX, SIZE_MAX};
+    study::GroupBuckets<Counts> groups(data, [&] {
+        return Counts{0, 0, 0, study::accumulatorsOf(attributes)};
+    });
     while (rows.step()) {
-        if (!finder.find(rows.columnInt(0), rows.columnInt(1))) continue;
-        const std::pair key{finder.experiment(), finder.planner()};
-        if (key != groupKey) {
-            groupKey = key;
-            auto [entry, added] = groups.try_emplace(key);
-            group = &entry->second;
-            if (added)
-                for (const Attribute* attribute : attributes)
-                    group->ofSolved.emplace_back(*attribute);
-        }
+        Counts* group = groups.find(rows.columnInt(0), rows.columnInt(1));
+        if (!group) continue;
         Counts& counts = *group;
         const int type = rows.columnType(2);
         if (type != SQLITE_INTEGER && type != SQLITE_FLOAT) {
@@ -235,7 +255,7 @@ std::vector<SolvedRuns> Study::solvedRuns(const std::vector<std::string>& attrib
         }
     }
     std::vector<SolvedRuns> result;
-    for (auto& [key, counts] : groups) {
+    for (auto& [key, counts] : groups.all()) {
         SolvedRuns runs{key.first, key.second, counts.solved, counts.unsolved, counts.unknown, {}};
         for (study::Accumulator& values : counts.ofSolved) runs.ofSolved.push_back(values.finish());
         result.push_back(std::move(runs));
