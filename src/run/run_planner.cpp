@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <fstream>
 #include <locale>
@@ -22,10 +23,25 @@
 
 #include "bench_mpi/run.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::run {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// records.hpp's names for OMPL's status codes, which the sandbox and the farm store without
+// OMPL.
+using OmplStatus = ompl::base::PlannerStatus;
+static_assert(static_cast<int>(PlannerStatusCode::Unknown) == OmplStatus::UNKNOWN);
+static_assert(static_cast<int>(PlannerStatusCode::InvalidStart) == OmplStatus::INVALID_START);
+static_assert(static_cast<int>(PlannerStatusCode::InvalidGoal) == OmplStatus::INVALID_GOAL);
+static_assert(static_cast<int>(PlannerStatusCode::UnrecognizedGoalType) ==
+              OmplStatus::UNRECOGNIZED_GOAL_TYPE);
+static_assert(static_cast<int>(PlannerStatusCode::Timeout) == OmplStatus::TIMEOUT);
+static_assert(static_cast<int>(PlannerStatusCode::ApproximateSolution) ==
+              OmplStatus::APPROXIMATE_SOLUTION);
+static_assert(static_cast<int>(PlannerStatusCode::ExactSolution) == OmplStatus::EXACT_SOLUTION);
+static_assert(static_cast<int>(PlannerStatusCode::Crash) == OmplStatus::CRASH);
+static_assert(static_cast<int>(PlannerStatusCode::Abort) == OmplStatus::ABORT);
 
 double secondsSince(Clock::time_point start) {
     return std::chrono::duration<double>(Clock::now() - start).count();
@@ -99,11 +115,10 @@ class ProgressCollector {
 // Stops the planner at the time limit (checked on every call, so a planner that polls stops
 // within one iteration of it) or when the process has grown by the memory limit (checked
 // every 0.1 s from a thread, as reading /proc on every call would slow planners down).
-ompl::base::PlannerTerminationCondition limits(double timeLimit, double memoryLimitMb) {
-    const std::size_t memoryCap =
-        residentBytes(getpid()) + static_cast<std::size_t>(memoryLimitMb * 1024 * 1024);
+ompl::base::PlannerTerminationCondition terminationAt(const RunLimits& limits) {
+    const std::uint64_t memoryCap = residentBytes(getpid()) + limits.memoryBytes;
     return ompl::base::plannerOrTerminationCondition(
-        ompl::base::timedPlannerTerminationCondition(timeLimit),
+        ompl::base::timedPlannerTerminationCondition(limits.timeSeconds),
         ompl::base::PlannerTerminationCondition(
             [memoryCap] { return residentBytes(getpid()) >= memoryCap; }, 0.1));
 }
@@ -124,7 +139,7 @@ SolveOutcome solve(ompl::base::Planner& planner, const RunRequest& request, RunR
         planner.setup();
         start = Clock::now();
         ProgressCollector progress(planner.getPlannerProgressProperties(), request, record);
-        outcome.status = planner.solve(limits(request.timeLimit, request.memoryLimit));
+        outcome.status = planner.solve(terminationAt(request.limits));
         progress.stop();
     } catch (const std::bad_alloc&) {
         outcome.status = ompl::base::PlannerStatus::CRASH;
@@ -134,24 +149,60 @@ SolveOutcome solve(ompl::base::Planner& planner, const RunRequest& request, RunR
         outcome.status = ompl::base::PlannerStatus::CRASH;
         outcome.termination = Termination::Exception;
         OMPL_ERROR("planner %s threw: %s", planner.getName().c_str(), e.what());
+    } catch (...) {  // `throw 42;`: the planner's act all the same
+        outcome.status = ompl::base::PlannerStatus::CRASH;
+        outcome.termination = Termination::Exception;
+        OMPL_ERROR("planner %s threw something that is not a std::exception",
+                   planner.getName().c_str());
     }
     outcome.seconds = secondsSince(start);
     return outcome;
 }
 
-// The solution properties of spec section 3.4: no smoothness, no strict check and no
-// simplification for control paths, whatever `simplify` says; the length is a duration.
-void recordControlSolution(const ompl::base::ProblemDefinitionPtr& pdef, PropertyMap& properties) {
-    const auto& path = static_cast<const ompl::control::PathControl&>(*pdef->getSolutionPath());
+// Whether OMPL may measure a path of these states: two or more, each of finite coordinates
+// within the space's bounds. Interpolation, clearance, the collision checks of check() and
+// simplification assume it (a NaN or 1e308 state makes them allocate without end or abort),
+// and a planner may return any state at all. A path that is not is recorded as found, with
+// `correct solution` 0 and nothing that would need those measures (docs/output.md).
+bool isMeasurable(const ompl::base::SpaceInformationPtr& si,
+                  const std::vector<ompl::base::State*>& states) {
+    if (states.size() < 2) return false;
+    std::vector<double> coordinates;
+    for (const ompl::base::State* state : states) {
+        si->getStateSpace()->copyToReals(coordinates, state);
+        for (const double value : coordinates)
+            if (!std::isfinite(value)) return false;
+        if (!si->satisfiesBounds(state)) return false;
+    }
+    return true;
+}
+
+// The properties of a path OMPL may not measure (isMeasurable): its segments, and none of its
+// checks passed. Not even its length: SO2's distance asserts its states are within bounds.
+void recordUnmeasurable(std::size_t states, PropertyMap& properties) {
+    properties["solution segments INTEGER"] = std::to_string(states > 0 ? states - 1 : 0);
+    properties["correct solution BOOLEAN"] = "0";
+}
+
+// The solution properties OMPL records for a control path (docs/output.md): no smoothness, no
+// strict check and no simplification, whatever `simplify` says; the length is a duration.
+void recordControlSolution(const ompl::base::SpaceInformationPtr& si,
+                           const ompl::base::ProblemDefinitionPtr& pdef, PropertyMap& properties) {
+    auto& path = static_cast<ompl::control::PathControl&>(*pdef->getSolutionPath());
     properties["approximate solution BOOLEAN"] = toText(pdef->hasApproximateSolution());
     properties["solution difference REAL"] = formatReal(pdef->getSolutionDifference());
+    if (!isMeasurable(si, path.getStates())) {
+        recordUnmeasurable(path.getStateCount(), properties);
+        return;
+    }
     properties["solution length REAL"] = formatReal(path.length());
     properties["solution clearance REAL"] = formatReal(path.asGeometric().clearance());
     properties["solution segments INTEGER"] = std::to_string(path.getControlCount());
     properties["correct solution BOOLEAN"] = toText(path.check());
 }
 
-// The solution properties of spec section 3.3, simplifying the path in place as OMPL does.
+// The solution properties OMPL records for a geometric path (docs/output.md), simplifying the
+// path in place as OMPL does.
 // `measured` is called once the found path is measured, before simplification.
 void recordSolution(const ompl::base::SpaceInformationPtr& si,
                     const ompl::base::ProblemDefinitionPtr& pdef, bool simplify,
@@ -173,6 +224,11 @@ void recordSolution(const ompl::base::SpaceInformationPtr& si,
     };
     properties["approximate solution BOOLEAN"] = toText(pdef->hasApproximateSolution());
     properties["solution difference REAL"] = formatReal(pdef->getSolutionDifference());
+    if (!isMeasurable(si, path.getStates())) {
+        recordUnmeasurable(path.getStateCount(), properties);
+        properties["correct solution strict BOOLEAN"] = "0";
+        return;
+    }
     recordPath("");
     properties["correct solution BOOLEAN"] = toText(path.check());
     properties["correct solution strict BOOLEAN"] = toText(strictCheck());
@@ -197,6 +253,7 @@ void recordPath(const ompl::base::SpaceInformationPtr& si,
     std::ostringstream text;
     if (auto* controlPath =
             dynamic_cast<ompl::control::PathControl*>(pdef->getSolutionPath().get())) {
+        if (!isMeasurable(si, controlPath->getStates())) return;
         // OMPL 1.5.2's PathControl::cost is not implemented (it returns the identity cost), so
         // the best control path is the shortest in time: its length, the sum of its durations.
         record.pathCost = controlPath->length();
@@ -206,6 +263,7 @@ void recordPath(const ompl::base::SpaceInformationPtr& si,
         return;
     }
     auto& path = static_cast<ompl::geometric::PathGeometric&>(*pdef->getSolutionPath());
+    if (!isMeasurable(si, path.getStates())) return;
     // OMPL.app dereferences a missing objective here; path length is what users mean.
     auto objective = pdef->getOptimizationObjective();
     if (!objective) objective = std::make_shared<ompl::base::PathLengthOptimizationObjective>(si);
@@ -218,8 +276,8 @@ void recordPath(const ompl::base::SpaceInformationPtr& si,
     record.pathText = text.str();
 }
 
-// The column a run property becomes (spec 1.5: the words but the type, joined by '_'), in
-// lower case: SQLite's column names ignore ASCII case.
+// The column a run property becomes (the words but the type, joined by '_'; docs/output.md),
+// in lower case: SQLite's column names ignore ASCII case.
 std::string columnKey(const std::string& name) {
     std::istringstream words(name);
     std::vector<std::string> parts;
@@ -294,26 +352,29 @@ const std::vector<std::string>& measuredPropertyNames() {
 }
 
 }  // namespace
+}  // namespace bench_mpi::run
+
+namespace bench_mpi {
 
 void addPlannerProperties(const PropertyMap& plannerProperties, PropertyMap& properties,
                           std::string& notes) {
     std::set<std::string> taken;
-    for (const auto& name : measuredPropertyNames()) taken.insert(columnKey(name));
-    for (const auto& [name, value] : properties) taken.insert(columnKey(name));
+    for (const auto& name : run::measuredPropertyNames()) taken.insert(run::columnKey(name));
+    for (const auto& [name, value] : properties) taken.insert(run::columnKey(name));
     for (const auto& [name, value] : plannerProperties) {
         std::string stored = name;
-        while (taken.count(columnKey(stored))) stored = "planner " + stored;
+        while (taken.count(run::columnKey(stored))) stored = "planner " + stored;
         if (stored != name)
             notes += "bench_mpi: the planner's property '" + name + "' is stored as '" + stored +
                      "': bench_mpi measures '" + name.substr(0, name.find_last_of(' ')) + "'\n";
-        taken.insert(columnKey(stored));
-        if (readsAsItsType(typeWord(name), value)) {
+        taken.insert(run::columnKey(stored));
+        if (run::readsAsItsType(run::typeWord(name), value)) {
             properties[stored] = value;
             continue;
         }
         properties[stored] = "";  // stored as NULL
         notes += "bench_mpi: the planner's property '" + name + "' = '" + value +
-                 "' is not of type " + typeWord(name) + "; stored as NULL\n";
+                 "' is not of type " + run::typeWord(name) + "; stored as NULL\n";
     }
 }
 
@@ -324,6 +385,7 @@ std::uint64_t residentBytes(pid_t pid) {
     return resident * static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
 }
 
+namespace run {
 namespace {
 
 // The size of the planner's graph, and its own run properties (addPlannerProperties).
@@ -339,10 +401,11 @@ void recordPlannerData(const ompl::base::Planner& planner,
 }
 
 }  // namespace
+}  // namespace run
 
 RunRecord runPlanner(Problem& problem, const PlannerRegistry& registry, const PlannerSpec& spec,
                      const RunRequest& request) {
-    seedOmplRandomness(request.seed);
+    run::seedOmplRandomness(request.seed);
     RunRecord record;
     record.taskId = request.taskId;
     PropertyMap& properties = record.properties;
@@ -355,12 +418,12 @@ RunRecord runPlanner(Problem& problem, const PlannerRegistry& registry, const Pl
     planner->setProblemDefinition(pdef);
     si->getMotionValidator()->resetMotionCounter();
 
-    const SolveOutcome solved = solve(*planner, request, record);
-    properties["termination ENUM"] = std::to_string(static_cast<int>(solved.termination));
+    const run::SolveOutcome solved = run::solve(*planner, request, record);
+    properties["termination ENUM"] = enumText(solved.termination);
     properties["time REAL"] = formatReal(solved.seconds);
     properties["memory REAL"] = formatReal(residentBytes(getpid()) / (1024.0 * 1024.0));
     properties["status ENUM"] = std::to_string(solved.status);
-    properties["solved BOOLEAN"] = toText(pdef->hasExactSolution());
+    properties["solved BOOLEAN"] = run::toText(pdef->hasExactSolution());
     properties["valid segment fraction REAL"] =
         formatReal(si->getMotionValidator()->getValidMotionFraction());
     const auto measured = [&] {
@@ -370,16 +433,16 @@ RunRecord runPlanner(Problem& problem, const PlannerRegistry& registry, const Pl
 
     if (pdef->hasSolution()) {
         if (problem.isControl())
-            recordControlSolution(pdef, properties);
+            run::recordControlSolution(si, pdef, properties);
         else
-            recordSolution(si, pdef, request.simplify, properties, measured);
+            run::recordSolution(si, pdef, request.simplify, properties, measured);
         measured();
     }
 
-    recordPlannerData(*planner, si, record);
+    run::recordPlannerData(*planner, si, record);
     measured();
 
-    recordPath(si, pdef, request.savePaths, record);
+    run::recordPath(si, pdef, request.savePaths, record);
     return record;
 }
 

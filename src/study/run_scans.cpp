@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <tuple>
 
@@ -10,7 +11,7 @@
 #include "study_data.hpp"
 
 namespace bench_mpi {
-
+namespace study {
 namespace {
 
 using sqlite::quotedIdentifier;
@@ -75,7 +76,7 @@ class Accumulator {
 // one experiment and planner, so the last answer is kept.
 class GroupFinder {
   public:
-    explicit GroupFinder(const detail::StudyData& data) : data_(data) {}
+    explicit GroupFinder(const StudyData& data) : data_(data) {}
 
     // False for a run whose experiment or planner configuration is not in the database.
     bool find(std::int64_t experimentId, std::int64_t plannerId) {
@@ -93,13 +94,13 @@ class GroupFinder {
     std::size_t planner() const { return group_.second; }
 
   private:
-    const detail::StudyData& data_;
+    const StudyData& data_;
     std::int64_t lastExperimentId_ = 0, lastPlannerId_ = 0;
     bool lastFound_ = false;
     std::pair<std::size_t, std::size_t> group_;
 };
 
-const Attribute& runAttributeOrThrow(const detail::StudyData& data, const std::string& column) {
+const Attribute& runAttributeOrThrow(const StudyData& data, const std::string& column) {
     const Attribute* attribute = data.runAttribute(column);
     if (!attribute)
         throw StudyError(data.file.string() + ": runs has no column \"" + column + "\"");
@@ -111,6 +112,44 @@ std::string columnOrNull(const Attribute* attribute) {
     return attribute ? quotedIdentifier(attribute->column) : "NULL";
 }
 
+// One bucket per (experiment, planner) that rows name, made by `make` when first met; runs
+// come in long stretches of one group, so the last bucket is kept.
+template <class Bucket>
+class GroupBuckets {
+  public:
+    GroupBuckets(const StudyData& data, std::function<Bucket()> make)
+        : finder_(data), make_(std::move(make)) {}
+
+    // nullptr for a run whose experiment or planner configuration is not in the database.
+    Bucket* find(std::int64_t experimentId, std::int64_t plannerId) {
+        if (!finder_.find(experimentId, plannerId)) return nullptr;
+        const std::pair key{finder_.experiment(), finder_.planner()};
+        if (key != lastKey_) {
+            lastKey_ = key;
+            auto found = buckets_.find(key);
+            if (found == buckets_.end()) found = buckets_.emplace(key, make_()).first;
+            last_ = &found->second;
+        }
+        return last_;
+    }
+    // By (experiment, planner), ascending.
+    std::map<std::pair<std::size_t, std::size_t>, Bucket>& all() { return buckets_; }
+
+  private:
+    GroupFinder finder_;
+    std::function<Bucket()> make_;
+    std::map<std::pair<std::size_t, std::size_t>, Bucket> buckets_;
+    std::pair<std::size_t, std::size_t> lastKey_{SIZE_MAX, SIZE_MAX};
+    Bucket* last_ = nullptr;
+};
+
+// An accumulator of each attribute.
+std::vector<Accumulator> accumulatorsOf(const std::vector<const Attribute*>& attributes) {
+    std::vector<Accumulator> accumulators;
+    for (const Attribute* attribute : attributes) accumulators.emplace_back(*attribute);
+    return accumulators;
+}
+
 struct GroupAccumulators {
     std::uint64_t runs = 0;
     std::vector<std::uint64_t> endings;
@@ -118,6 +157,7 @@ struct GroupAccumulators {
 };
 
 }  // namespace
+}  // namespace study
 
 Distribution pooledDistribution(const std::vector<const Distribution*>& parts) {
     if (parts.size() == 1) return *parts.front();
@@ -141,33 +181,23 @@ Distribution pooledDistribution(const std::vector<const Distribution*>& parts) {
 }
 
 std::vector<RunGroup> Study::runGroups(const std::vector<std::string>& attributeColumns) const {
-    const detail::StudyData& data = *data_;
+    const study::StudyData& data = *data_;
     std::vector<const Attribute*> attributes;
-    std::string sql = "SELECT experimentid, plannerid, " + columnOrNull(data.termination) + ", " +
-                      columnOrNull(data.status);
+    std::string sql = "SELECT experimentid, plannerid, " + study::columnOrNull(data.termination) +
+                      ", " + study::columnOrNull(data.status);
     for (const std::string& column : attributeColumns) {
-        attributes.push_back(&runAttributeOrThrow(data, column));
-        sql += ", " + quotedIdentifier(column);
+        attributes.push_back(&study::runAttributeOrThrow(data, column));
+        sql += ", " + sqlite::quotedIdentifier(column);
     }
-    Statement rows(data.connection(), sql + " FROM runs");
+    sqlite::Statement rows(data.connection(), sql + " FROM runs");
 
-    std::map<std::pair<std::size_t, std::size_t>, GroupAccumulators> groups;
-    GroupFinder finder(data);
-    GroupAccumulators* group = nullptr;
-    std::pair<std::size_t, std::size_t> groupKey{SIZE_MAX, SIZE_MAX};
+    study::GroupBuckets<study::GroupAccumulators> groups(data, [&] {
+        return study::GroupAccumulators{0, std::vector<std::uint64_t>(data.endings.size(), 0),
+                                        study::accumulatorsOf(attributes)};
+    });
     while (rows.step()) {
-        if (!finder.find(rows.columnInt(0), rows.columnInt(1))) continue;
-        const std::pair key{finder.experiment(), finder.planner()};
-        if (key != groupKey) {
-            groupKey = key;
-            auto [entry, added] = groups.try_emplace(key);
-            group = &entry->second;
-            if (added) {
-                group->endings.assign(data.endings.size(), 0);
-                for (const Attribute* attribute : attributes)
-                    group->attributes.emplace_back(*attribute);
-            }
-        }
+        study::GroupAccumulators* group = groups.find(rows.columnInt(0), rows.columnInt(1));
+        if (!group) continue;
         ++group->runs;
         ++group->endings[data.endingOf(data.termination ? rows.columnValue(2) : nullptr,
                                        data.status ? rows.columnValue(3) : nullptr)];
@@ -176,7 +206,7 @@ std::vector<RunGroup> Study::runGroups(const std::vector<std::string>& attribute
     }
 
     std::vector<RunGroup> result;
-    for (auto& [key, accumulated] : groups) {
+    for (auto& [key, accumulated] : groups.all()) {
         RunGroup runGroup;
         runGroup.experiment = key.first;
         runGroup.planner = key.second;
@@ -185,22 +215,64 @@ std::vector<RunGroup> Study::runGroups(const std::vector<std::string>& attribute
             if (accumulated.endings[i] > 0)
                 runGroup.endings.push_back(
                     {static_cast<std::int64_t>(i), data.endings[i], accumulated.endings[i]});
-        for (Accumulator& attribute : accumulated.attributes)
+        for (study::Accumulator& attribute : accumulated.attributes)
             runGroup.attributes.push_back(attribute.finish());
         result.push_back(std::move(runGroup));
     }
     return result;
 }
 
+std::vector<SolvedRuns> Study::solvedRuns(const std::vector<std::string>& attributeColumns) const {
+    const study::StudyData& data = *data_;
+    std::vector<const Attribute*> attributes;
+    std::string sql =
+        "SELECT experimentid, plannerid, " + study::columnOrNull(data.runAttribute("solved"));
+    for (const std::string& column : attributeColumns) {
+        attributes.push_back(&study::runAttributeOrThrow(data, column));
+        sql += ", " + sqlite::quotedIdentifier(column);
+    }
+    sqlite::Statement rows(data.connection(), sql + " FROM runs");
+    struct Counts {
+        std::uint64_t solved = 0, unsolved = 0, unknown = 0;
+        std::vector<study::Accumulator> ofSolved;
+    };
+    study::GroupBuckets<Counts> groups(data, [&] {
+        return Counts{0, 0, 0, study::accumulatorsOf(attributes)};
+    });
+    while (rows.step()) {
+        Counts* group = groups.find(rows.columnInt(0), rows.columnInt(1));
+        if (!group) continue;
+        Counts& counts = *group;
+        const int type = rows.columnType(2);
+        if (type != SQLITE_INTEGER && type != SQLITE_FLOAT) {
+            ++counts.unknown;
+        } else if (rows.columnDouble(2) != 1) {
+            ++counts.unsolved;
+        } else {
+            ++counts.solved;
+            for (std::size_t i = 0; i < attributes.size(); ++i)
+                counts.ofSolved[i].add(rows, static_cast<int>(3 + i));
+        }
+    }
+    std::vector<SolvedRuns> result;
+    for (auto& [key, counts] : groups.all()) {
+        SolvedRuns runs{key.first, key.second, counts.solved, counts.unsolved, counts.unknown, {}};
+        for (study::Accumulator& values : counts.ofSolved) runs.ofSolved.push_back(values.finish());
+        result.push_back(std::move(runs));
+    }
+    return result;
+}
+
 std::vector<NodeDistribution> Study::byNode(const std::string& attributeColumn) const {
-    const detail::StudyData& data = *data_;
-    const Attribute& attribute = runAttributeOrThrow(data, attributeColumn);
+    const study::StudyData& data = *data_;
+    const Attribute& attribute = study::runAttributeOrThrow(data, attributeColumn);
     const Attribute* node = data.runAttribute("node_id");
-    Statement rows(data.connection(), "SELECT experimentid, plannerid, " + columnOrNull(node) +
-                                          ", " + quotedIdentifier(attributeColumn) + " FROM runs");
+    sqlite::Statement rows(data.connection(),
+                           "SELECT experimentid, plannerid, " + study::columnOrNull(node) + ", " +
+                               sqlite::quotedIdentifier(attributeColumn) + " FROM runs");
     // Key: experiment, planner, whether there is a node, its id.
-    std::map<std::tuple<std::size_t, std::size_t, bool, std::int64_t>, Accumulator> buckets;
-    GroupFinder finder(data);
+    std::map<std::tuple<std::size_t, std::size_t, bool, std::int64_t>, study::Accumulator> buckets;
+    study::GroupFinder finder(data);
     while (rows.step()) {
         if (!finder.find(rows.columnInt(0), rows.columnInt(1))) continue;
         const bool hasNode = rows.columnType(2) == SQLITE_INTEGER;
@@ -218,14 +290,15 @@ std::vector<NodeDistribution> Study::byNode(const std::string& attributeColumn) 
 }
 
 std::vector<RunTimes> Study::runTimes() const {
-    const detail::StudyData& data = *data_;
+    const study::StudyData& data = *data_;
     const Attribute* time = timeAttribute();
     if (!time) return {};
-    Statement rows(data.connection(),
-                   "SELECT experimentid, plannerid, " + quotedIdentifier(time->column) + ", " +
-                       columnOrNull(data.runAttribute("solved")) + " FROM runs ORDER BY id");
+    sqlite::Statement rows(data.connection(), "SELECT experimentid, plannerid, " +
+                                                  sqlite::quotedIdentifier(time->column) + ", " +
+                                                  study::columnOrNull(data.runAttribute("solved")) +
+                                                  " FROM runs ORDER BY id");
     std::map<std::pair<std::size_t, std::size_t>, std::vector<RunTime>> groups;
-    GroupFinder finder(data);
+    study::GroupFinder finder(data);
     while (rows.step()) {
         if (!finder.find(rows.columnInt(0), rows.columnInt(1))) continue;
         const int type = rows.columnType(2);
@@ -240,7 +313,7 @@ std::vector<RunTimes> Study::runTimes() const {
 
 void Study::forEachProgressSample(const std::vector<std::string>& attributeColumns,
                                   const std::function<void(const ProgressSample&)>& visit) const {
-    const detail::StudyData& data = *data_;
+    const study::StudyData& data = *data_;
     std::string columns;
     for (const std::string& column : attributeColumns) {
         const bool known =
@@ -248,15 +321,15 @@ void Study::forEachProgressSample(const std::vector<std::string>& attributeColum
                         [&](const Attribute& attribute) { return attribute.column == column; });
         if (!known)
             throw StudyError(data.file.string() + ": progress has no column \"" + column + "\"");
-        columns += ", progress." + quotedIdentifier(column);
+        columns += ", progress." + sqlite::quotedIdentifier(column);
     }
     // progress's primary key (runid, time) gives the order; each run is found by its rowid.
-    Statement rows(data.connection(),
-                   "SELECT progress.runid, progress.time, runs.experimentid, runs.plannerid" +
-                       columns +
-                       " FROM progress JOIN runs ON runs.id = progress.runid ORDER BY "
-                       "progress.runid, progress.time");
-    GroupFinder finder(data);
+    sqlite::Statement rows(
+        data.connection(),
+        "SELECT progress.runid, progress.time, runs.experimentid, runs.plannerid" + columns +
+            " FROM progress JOIN runs ON runs.id = progress.runid ORDER BY "
+            "progress.runid, progress.time");
+    study::GroupFinder finder(data);
     ProgressSample sample;
     sample.values.resize(attributeColumns.size());
     while (rows.step()) {
@@ -277,7 +350,7 @@ void Study::forEachProgressSample(const std::vector<std::string>& attributeColum
 }
 
 AbnormalRuns Study::abnormalRuns(std::size_t limit) const {
-    const detail::StudyData& data = *data_;
+    const study::StudyData& data = *data_;
     AbnormalRuns result;
     if (!data.termination && !data.status) return result;
     const Attribute* node = data.runAttribute("node_id");
@@ -291,13 +364,13 @@ AbnormalRuns Study::abnormalRuns(std::size_t limit) const {
         conditions.push_back("(" + std::string(data.termination ? "termination IS NULL AND " : "") +
                              "status = " + std::to_string(*data.crashStatus) + ")");
     std::string sql =
-        "SELECT runs.id, experimentid, plannerid, " + columnOrNull(data.termination) + ", " +
-        columnOrNull(data.status) + ", " + columnOrNull(node) + ", " +
+        "SELECT runs.id, experimentid, plannerid, " + study::columnOrNull(data.termination) + ", " +
+        study::columnOrNull(data.status) + ", " + study::columnOrNull(node) + ", " +
         (hasConsole ? "bench_console.output" : "NULL") + " FROM runs" +
         (hasConsole ? " LEFT JOIN bench_console ON bench_console.runid = runs.id" : "") + " WHERE ";
     for (std::size_t i = 0; i < conditions.size(); ++i) sql += (i ? " OR " : "") + conditions[i];
-    Statement rows(data.connection(), sql + " ORDER BY runs.id");
-    GroupFinder finder(data);
+    sqlite::Statement rows(data.connection(), sql + " ORDER BY runs.id");
+    study::GroupFinder finder(data);
     while (rows.step()) {
         if (!finder.find(rows.columnInt(1), rows.columnInt(2))) continue;
         const std::size_t ending = data.endingOf(data.termination ? rows.columnValue(3) : nullptr,

@@ -40,7 +40,7 @@ RunRecord runOnce(const ExperimentSpec& experiment, const PlannerRegistry& regis
                   const PlannerSpec& planner) {
     Problem problem(experiment);
     RunRequest request;
-    request.timeLimit = 5;
+    request.limits = test::easyRunLimits(5);
     request.seed = 3;
     return runPlanner(problem, registry, planner, request);
 }
@@ -149,7 +149,17 @@ TEST(FaultPlugin, RegistersOnePlannerPerMisbehaviour) {
                                                            "hangdata",
                                                            "crashdata",
                                                            "clashingdata",
-                                                           "delayed"}));
+                                                           "delayed",
+                                                           "throwsint",
+                                                           "reportspid",
+                                                           "crashessecond",
+                                                           "touchesonce",
+                                                           "nanpath",
+                                                           "infpath",
+                                                           "minusinfpath",
+                                                           "hugepath",
+                                                           "emptypath",
+                                                           "onestatepath"}));
     EXPECT_EQ(registry.find("membomb", PlannerKind::Geometric)->className,
               "fault_injection::MemBombPlanner");
 }
