@@ -40,6 +40,11 @@ target_compile_definitions(bench_mpi_test_store PRIVATE
     BENCH_MPI_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 add_dependencies(bench_mpi_test_store ompl_roundtrip_check)
 
+# Every unit test program, with what its tests use: all the sanitizer build builds
+# (tests/run.sh), so that it compiles none of what only the other tests use (the benchmark
+# programs, the man page).
+add_custom_target(bench_mpi_unit_tests)
+
 # One test program per module: tests/unit/<module>/*.cpp, labelled "unit" (the sanitizer
 # build runs exactly these). SERIAL: its tests time things and run alone.
 function(bench_mpi_unit_test module)
@@ -58,6 +63,7 @@ function(bench_mpi_unit_test module)
     endif()
     target_link_libraries(${module}_test PRIVATE bench_mpi_${module} bench_mpi_test_support
         GTest::gtest_main bench_mpi_warnings ${T_UNPARSED_ARGUMENTS})
+    add_dependencies(bench_mpi_unit_tests ${module}_test)
     gtest_discover_tests(${module}_test TEST_PREFIX "${module}."
         PROPERTIES LABELS unit RUN_SERIAL ${T_SERIAL} ${T_PROPERTIES}
         DISCOVERY_TIMEOUT 60)

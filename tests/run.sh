@@ -2,7 +2,8 @@
 # The whole test suite, from a fresh Debian 12 machine: installs what is needed, builds with
 # warnings as errors and the check that no two modules define one name (bench_mpi_odr_check,
 # docs/code.md), runs every test (unit, integration, MPI, format), then builds with
-# AddressSanitizer + UndefinedBehaviorSanitizer and runs the unit tests again.
+# AddressSanitizer + UndefinedBehaviorSanitizer the unit tests and what they use, and runs them
+# again.
 #   bash tests/run.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,6 +15,6 @@ cmake --build build/test -j"$parallel"
 (cd build/test && ctest --output-on-failure -j"$parallel")
 
 cmake -S . -B build/sanitize -DBENCH_MPI_WERROR=ON -DBENCH_MPI_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug
-cmake --build build/sanitize -j"$parallel"
+cmake --build build/sanitize -j"$parallel" --target bench_mpi_unit_tests
 (cd build/sanitize && ctest -L unit --output-on-failure -j"$parallel")
 echo "tests/run.sh: all tests passed"

@@ -255,25 +255,21 @@ class DatabaseMerge {
                         "CREATE TABLE IF NOT EXISTS bench_merged_jobs "
                         "(source TEXT, key TEXT, value TEXT)");
         auto& insert = tables_.statement("INSERT INTO bench_merged_jobs VALUES (?, ?, ?)");
+        const auto copyRows = [&insert](sqlite::Statement& rows) {  // (source, key, value)
+            while (rows.step())
+                insert.restartUnbound()
+                    .bindAll(rows.columnValue(0), rows.columnValue(1), rows.columnValue(2))
+                    .run();
+        };
         if (hasJob) {
             sqlite::Statement job(source_, "SELECT ?, key, value FROM bench_job ORDER BY key");
             job.bind(1, sourceName_);
-            while (job.step())
-                insert.restartUnbound()
-                    .bind(1, job.columnValue(0))
-                    .bind(2, job.columnValue(1))
-                    .bind(3, job.columnValue(2))
-                    .run();
+            copyRows(job);
         }
         if (hasMerged) {
             sqlite::Statement earlier(
                 source_, "SELECT source, key, value FROM bench_merged_jobs ORDER BY rowid");
-            while (earlier.step())
-                insert.restartUnbound()
-                    .bind(1, earlier.columnValue(0))
-                    .bind(2, earlier.columnValue(1))
-                    .bind(3, earlier.columnValue(2))
-                    .run();
+            copyRows(earlier);
         }
     }
 
