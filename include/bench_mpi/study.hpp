@@ -17,7 +17,7 @@
 
 namespace bench_mpi {
 
-namespace detail {
+namespace study {
 struct StudyData;
 }
 
@@ -263,8 +263,8 @@ class Study {
                                    const std::vector<const RunGroup*>& groups) const;
 
   private:
-    explicit Study(std::unique_ptr<detail::StudyData> data);
-    std::unique_ptr<detail::StudyData> data_;
+    explicit Study(std::unique_ptr<study::StudyData> data);
+    std::unique_ptr<study::StudyData> data_;
 };
 
 // Planner Arena's display name: "geometric_RRTConnect" -> "RRTConnect".

@@ -4,6 +4,7 @@
 #include "bench_mpi/comparison.hpp"
 
 namespace bench_mpi {
+namespace comparison {
 namespace {
 
 constexpr double kSignificance = 0.05;
@@ -78,6 +79,7 @@ Verdict valueVerdict(const ValueChange& change) {
 }
 
 }  // namespace
+}  // namespace comparison
 
 std::string verdictName(Verdict verdict) {
     switch (verdict) {
@@ -96,10 +98,12 @@ std::string verdictName(Verdict verdict) {
 std::vector<PlannerChange> comparePlanners(const std::vector<MatchedPlanner>& pairs) {
     std::vector<PlannerChange> changes;
     for (const MatchedPlanner& pair : pairs) {
-        PlannerChange change{pair.experiment, pair.planner, testSuccess(pair),
-                             testValues(pair.base.times, pair.candidate.times), std::nullopt};
+        PlannerChange change{pair.experiment, pair.planner, comparison::testSuccess(pair),
+                             comparison::testValues(pair.base.times, pair.candidate.times),
+                             std::nullopt};
         if (!pair.base.finalCosts.empty() || !pair.candidate.finalCosts.empty()) {
-            change.finalCost = testValues(pair.base.finalCosts, pair.candidate.finalCosts);
+            change.finalCost =
+                comparison::testValues(pair.base.finalCosts, pair.candidate.finalCosts);
         }
         changes.push_back(std::move(change));
     }
@@ -125,11 +129,11 @@ std::vector<PlannerChange> comparePlanners(const std::vector<MatchedPlanner>& pa
         return change.test->pValue;
     };
     for (auto& [experiment, families] : byExperiment) {
-        adjustFamily<SuccessChange>(
+        comparison::adjustFamily<SuccessChange>(
             families.success, [](const SuccessChange& change) { return change.pValue; },
-            successVerdict);
-        adjustFamily<ValueChange>(families.time, valueP, valueVerdict);
-        adjustFamily<ValueChange>(families.cost, valueP, valueVerdict);
+            comparison::successVerdict);
+        comparison::adjustFamily<ValueChange>(families.time, valueP, comparison::valueVerdict);
+        comparison::adjustFamily<ValueChange>(families.cost, valueP, comparison::valueVerdict);
     }
     return changes;
 }

@@ -6,6 +6,7 @@
 #include <functional>
 
 namespace bench_mpi {
+namespace statistics {
 namespace {
 
 // scipy.stats.hypergeom(M = total, n = good, N = draws), which calls Boost's distribution,
@@ -63,6 +64,7 @@ std::int64_t binarySearch(const std::function<double(std::int64_t)>& a, double d
 }
 
 }  // namespace
+}  // namespace statistics
 
 double fisherExactTwoSided(std::uint64_t a, std::uint64_t b, std::uint64_t c, std::uint64_t d) {
     if (a + b == 0 || c + d == 0 || a + c == 0 || b + d == 0) {
@@ -73,7 +75,7 @@ double fisherExactTwoSided(std::uint64_t a, std::uint64_t b, std::uint64_t c, st
     const auto n2 = static_cast<std::int64_t>(c + d);
     const auto n = static_cast<std::int64_t>(a + c);
     const auto observed = static_cast<std::int64_t>(a);
-    const Hypergeometric h(n1 + n2, n1, n);
+    const statistics::Hypergeometric h(n1 + n2, n1, n);
     const auto mode =
         static_cast<std::int64_t>(static_cast<double>(n + 1) * static_cast<double>(n1 + 1) /
                                   static_cast<double>(n1 + n2 + 2));
@@ -90,16 +92,16 @@ double fisherExactTwoSided(std::uint64_t a, std::uint64_t b, std::uint64_t c, st
         if (h.pmf(n) > pExact * gamma) {
             return std::min(lower, 1.0);
         }
-        const std::int64_t guess =
-            binarySearch([&](std::int64_t x) { return -h.pmf(x); }, -pExact * gamma, mode, n);
+        const std::int64_t guess = statistics::binarySearch(
+            [&](std::int64_t x) { return -h.pmf(x); }, -pExact * gamma, mode, n);
         p = lower + h.sf(guess);
     } else {
         const double upper = h.sf(observed - 1);
         if (h.pmf(0) > pExact * gamma) {
             return std::min(upper, 1.0);
         }
-        const std::int64_t guess =
-            binarySearch([&](std::int64_t x) { return h.pmf(x); }, pExact * gamma, 0, mode);
+        const std::int64_t guess = statistics::binarySearch(
+            [&](std::int64_t x) { return h.pmf(x); }, pExact * gamma, 0, mode);
         p = upper + h.cdf(guess);
     }
     return std::min(p, 1.0);

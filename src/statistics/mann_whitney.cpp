@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 namespace bench_mpi {
+namespace statistics {
 namespace {
 
 struct RankSums {
@@ -69,6 +70,7 @@ double exactNullCdf(std::size_t m, std::size_t n, std::size_t k) {
 }
 
 }  // namespace
+}  // namespace statistics
 
 MannWhitneyResult mannWhitneyU(const std::vector<double>& x, const std::vector<double>& y) {
     if (x.empty() || y.empty()) {
@@ -76,7 +78,7 @@ MannWhitneyResult mannWhitneyU(const std::vector<double>& x, const std::vector<d
     }
     const double n1 = static_cast<double>(x.size());
     const double n2 = static_cast<double>(y.size());
-    const RankSums sums = rankSums(x, y);
+    const statistics::RankSums sums = statistics::rankSums(x, y);
     MannWhitneyResult result;
     result.u = sums.firstSample - n1 * (n1 + 1) / 2;
     const double u = std::max(result.u, n1 * n2 - result.u);
@@ -87,7 +89,7 @@ MannWhitneyResult mannWhitneyU(const std::vector<double>& x, const std::vector<d
     double p = 1;
     if (result.method == MannWhitneyMethod::Exact) {
         // The survival function at u, by symmetry the cdf at n1 n2 - u.
-        p = 2 * exactNullCdf(x.size(), y.size(), static_cast<std::size_t>(n1 * n2 - u));
+        p = 2 * statistics::exactNullCdf(x.size(), y.size(), static_cast<std::size_t>(n1 * n2 - u));
     } else {
         const double n = n1 + n2;
         const double deviation = std::sqrt(n1 * n2 / 12 * ((n + 1) - sums.tieTerm / (n * (n - 1))));
@@ -111,7 +113,7 @@ double varghaDelaneyA12(const std::vector<double>& x, const std::vector<double>&
     }
     const double n1 = static_cast<double>(x.size());
     const double n2 = static_cast<double>(y.size());
-    return (rankSums(x, y).firstSample - n1 * (n1 + 1) / 2) / (n1 * n2);
+    return (statistics::rankSums(x, y).firstSample - n1 * (n1 + 1) / 2) / (n1 * n2);
 }
 
 EffectSize effectSizeOfA12(double a12) {

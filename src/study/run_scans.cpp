@@ -10,7 +10,7 @@
 #include "study_data.hpp"
 
 namespace bench_mpi {
-
+namespace study {
 namespace {
 
 using sqlite::quotedIdentifier;
@@ -75,7 +75,7 @@ class Accumulator {
 // one experiment and planner, so the last answer is kept.
 class GroupFinder {
   public:
-    explicit GroupFinder(const detail::StudyData& data) : data_(data) {}
+    explicit GroupFinder(const StudyData& data) : data_(data) {}
 
     // False for a run whose experiment or planner configuration is not in the database.
     bool find(std::int64_t experimentId, std::int64_t plannerId) {
@@ -93,13 +93,13 @@ class GroupFinder {
     std::size_t planner() const { return group_.second; }
 
   private:
-    const detail::StudyData& data_;
+    const StudyData& data_;
     std::int64_t lastExperimentId_ = 0, lastPlannerId_ = 0;
     bool lastFound_ = false;
     std::pair<std::size_t, std::size_t> group_;
 };
 
-const Attribute& runAttributeOrThrow(const detail::StudyData& data, const std::string& column) {
+const Attribute& runAttributeOrThrow(const StudyData& data, const std::string& column) {
     const Attribute* attribute = data.runAttribute(column);
     if (!attribute)
         throw StudyError(data.file.string() + ": runs has no column \"" + column + "\"");
@@ -118,6 +118,7 @@ struct GroupAccumulators {
 };
 
 }  // namespace
+}  // namespace study
 
 Distribution pooledDistribution(const std::vector<const Distribution*>& parts) {
     if (parts.size() == 1) return *parts.front();
@@ -141,19 +142,19 @@ Distribution pooledDistribution(const std::vector<const Distribution*>& parts) {
 }
 
 std::vector<RunGroup> Study::runGroups(const std::vector<std::string>& attributeColumns) const {
-    const detail::StudyData& data = *data_;
+    const study::StudyData& data = *data_;
     std::vector<const Attribute*> attributes;
-    std::string sql = "SELECT experimentid, plannerid, " + columnOrNull(data.termination) + ", " +
-                      columnOrNull(data.status);
+    std::string sql = "SELECT experimentid, plannerid, " + study::columnOrNull(data.termination) +
+                      ", " + study::columnOrNull(data.status);
     for (const std::string& column : attributeColumns) {
-        attributes.push_back(&runAttributeOrThrow(data, column));
-        sql += ", " + quotedIdentifier(column);
+        attributes.push_back(&study::runAttributeOrThrow(data, column));
+        sql += ", " + sqlite::quotedIdentifier(column);
     }
-    Statement rows(data.connection(), sql + " FROM runs");
+    sqlite::Statement rows(data.connection(), sql + " FROM runs");
 
-    std::map<std::pair<std::size_t, std::size_t>, GroupAccumulators> groups;
-    GroupFinder finder(data);
-    GroupAccumulators* group = nullptr;
+    std::map<std::pair<std::size_t, std::size_t>, study::GroupAccumulators> groups;
+    study::GroupFinder finder(data);
+    study::GroupAccumulators* group = nullptr;
     std::pair<std::size_t, std::size_t> groupKey{SIZE_MAX, SIZE_MAX};
     while (rows.step()) {
         if (!finder.find(rows.columnInt(0), rows.columnInt(1))) continue;
@@ -185,7 +186,7 @@ std::vector<RunGroup> Study::runGroups(const std::vector<std::string>& attribute
             if (accumulated.endings[i] > 0)
                 runGroup.endings.push_back(
                     {static_cast<std::int64_t>(i), data.endings[i], accumulated.endings[i]});
-        for (Accumulator& attribute : accumulated.attributes)
+        for (study::Accumulator& attribute : accumulated.attributes)
             runGroup.attributes.push_back(attribute.finish());
         result.push_back(std::move(runGroup));
     }
@@ -193,14 +194,15 @@ std::vector<RunGroup> Study::runGroups(const std::vector<std::string>& attribute
 }
 
 std::vector<NodeDistribution> Study::byNode(const std::string& attributeColumn) const {
-    const detail::StudyData& data = *data_;
-    const Attribute& attribute = runAttributeOrThrow(data, attributeColumn);
+    const study::StudyData& data = *data_;
+    const Attribute& attribute = study::runAttributeOrThrow(data, attributeColumn);
     const Attribute* node = data.runAttribute("node_id");
-    Statement rows(data.connection(), "SELECT experimentid, plannerid, " + columnOrNull(node) +
-                                          ", " + quotedIdentifier(attributeColumn) + " FROM runs");
+    sqlite::Statement rows(data.connection(),
+                           "SELECT experimentid, plannerid, " + study::columnOrNull(node) + ", " +
+                               sqlite::quotedIdentifier(attributeColumn) + " FROM runs");
     // Key: experiment, planner, whether there is a node, its id.
-    std::map<std::tuple<std::size_t, std::size_t, bool, std::int64_t>, Accumulator> buckets;
-    GroupFinder finder(data);
+    std::map<std::tuple<std::size_t, std::size_t, bool, std::int64_t>, study::Accumulator> buckets;
+    study::GroupFinder finder(data);
     while (rows.step()) {
         if (!finder.find(rows.columnInt(0), rows.columnInt(1))) continue;
         const bool hasNode = rows.columnType(2) == SQLITE_INTEGER;
@@ -218,14 +220,15 @@ std::vector<NodeDistribution> Study::byNode(const std::string& attributeColumn) 
 }
 
 std::vector<RunTimes> Study::runTimes() const {
-    const detail::StudyData& data = *data_;
+    const study::StudyData& data = *data_;
     const Attribute* time = timeAttribute();
     if (!time) return {};
-    Statement rows(data.connection(),
-                   "SELECT experimentid, plannerid, " + quotedIdentifier(time->column) + ", " +
-                       columnOrNull(data.runAttribute("solved")) + " FROM runs ORDER BY id");
+    sqlite::Statement rows(data.connection(), "SELECT experimentid, plannerid, " +
+                                                  sqlite::quotedIdentifier(time->column) + ", " +
+                                                  study::columnOrNull(data.runAttribute("solved")) +
+                                                  " FROM runs ORDER BY id");
     std::map<std::pair<std::size_t, std::size_t>, std::vector<RunTime>> groups;
-    GroupFinder finder(data);
+    study::GroupFinder finder(data);
     while (rows.step()) {
         if (!finder.find(rows.columnInt(0), rows.columnInt(1))) continue;
         const int type = rows.columnType(2);
@@ -240,7 +243,7 @@ std::vector<RunTimes> Study::runTimes() const {
 
 void Study::forEachProgressSample(const std::vector<std::string>& attributeColumns,
                                   const std::function<void(const ProgressSample&)>& visit) const {
-    const detail::StudyData& data = *data_;
+    const study::StudyData& data = *data_;
     std::string columns;
     for (const std::string& column : attributeColumns) {
         const bool known =
@@ -248,15 +251,15 @@ void Study::forEachProgressSample(const std::vector<std::string>& attributeColum
                         [&](const Attribute& attribute) { return attribute.column == column; });
         if (!known)
             throw StudyError(data.file.string() + ": progress has no column \"" + column + "\"");
-        columns += ", progress." + quotedIdentifier(column);
+        columns += ", progress." + sqlite::quotedIdentifier(column);
     }
     // progress's primary key (runid, time) gives the order; each run is found by its rowid.
-    Statement rows(data.connection(),
-                   "SELECT progress.runid, progress.time, runs.experimentid, runs.plannerid" +
-                       columns +
-                       " FROM progress JOIN runs ON runs.id = progress.runid ORDER BY "
-                       "progress.runid, progress.time");
-    GroupFinder finder(data);
+    sqlite::Statement rows(
+        data.connection(),
+        "SELECT progress.runid, progress.time, runs.experimentid, runs.plannerid" + columns +
+            " FROM progress JOIN runs ON runs.id = progress.runid ORDER BY "
+            "progress.runid, progress.time");
+    study::GroupFinder finder(data);
     ProgressSample sample;
     sample.values.resize(attributeColumns.size());
     while (rows.step()) {
@@ -277,7 +280,7 @@ void Study::forEachProgressSample(const std::vector<std::string>& attributeColum
 }
 
 AbnormalRuns Study::abnormalRuns(std::size_t limit) const {
-    const detail::StudyData& data = *data_;
+    const study::StudyData& data = *data_;
     AbnormalRuns result;
     if (!data.termination && !data.status) return result;
     const Attribute* node = data.runAttribute("node_id");
@@ -291,13 +294,13 @@ AbnormalRuns Study::abnormalRuns(std::size_t limit) const {
         conditions.push_back("(" + std::string(data.termination ? "termination IS NULL AND " : "") +
                              "status = " + std::to_string(*data.crashStatus) + ")");
     std::string sql =
-        "SELECT runs.id, experimentid, plannerid, " + columnOrNull(data.termination) + ", " +
-        columnOrNull(data.status) + ", " + columnOrNull(node) + ", " +
+        "SELECT runs.id, experimentid, plannerid, " + study::columnOrNull(data.termination) + ", " +
+        study::columnOrNull(data.status) + ", " + study::columnOrNull(node) + ", " +
         (hasConsole ? "bench_console.output" : "NULL") + " FROM runs" +
         (hasConsole ? " LEFT JOIN bench_console ON bench_console.runid = runs.id" : "") + " WHERE ";
     for (std::size_t i = 0; i < conditions.size(); ++i) sql += (i ? " OR " : "") + conditions[i];
-    Statement rows(data.connection(), sql + " ORDER BY runs.id");
-    GroupFinder finder(data);
+    sqlite::Statement rows(data.connection(), sql + " ORDER BY runs.id");
+    study::GroupFinder finder(data);
     while (rows.step()) {
         if (!finder.find(rows.columnInt(1), rows.columnInt(2))) continue;
         const std::size_t ending = data.endingOf(data.termination ? rows.columnValue(3) : nullptr,

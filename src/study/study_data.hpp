@@ -15,7 +15,7 @@
 
 namespace bench_mpi {
 
-namespace detail {
+namespace study {
 
 struct StudyData {
     std::filesystem::path file;
@@ -56,5 +56,5 @@ std::string sweepBaseName(const Experiment& experiment, const std::vector<Attrib
 // values of a planner sweep's name (sweeps.cpp).
 Planner plannerOfName(const std::string& name);
 
-}  // namespace detail
+}  // namespace study
 }  // namespace bench_mpi

@@ -9,7 +9,7 @@
 #include "study_data.hpp"
 
 namespace bench_mpi {
-
+namespace study {
 namespace {
 
 using sqlite::Statement;
@@ -110,7 +110,7 @@ std::vector<Experiment> readExperiments(sqlite3* db, const std::vector<Attribute
         for (std::size_t i = 0; i < parameterCount; ++i)
             e.parameters.push_back(
                 optionalText(rows, static_cast<int>(kFixedExperimentColumns + i)));
-        e.baseName = detail::sweepBaseName(e, parameters);
+        e.baseName = sweepBaseName(e, parameters);
         experiments.push_back(std::move(e));
     }
     return experiments;
@@ -125,7 +125,7 @@ std::vector<Planner> readPlanners(sqlite3* db,
         auto planner = std::find_if(planners.begin(), planners.end(),
                                     [&](const Planner& p) { return p.name == name; });
         if (planner == planners.end()) {
-            planners.push_back(detail::plannerOfName(name));
+            planners.push_back(plannerOfName(name));
             planner = planners.end() - 1;
         }
         planner->configs.push_back({rows.columnInt(0), rows.columnText(2)});
@@ -185,7 +185,7 @@ std::vector<std::pair<std::string, std::string>> readJobValues(sqlite3* db) {
 
 // Endings: bench_mpi's termination labels where runs has the column, then what OMPL's status
 // tells of the runs without one (imported or merged from logs).
-void findEndings(detail::StudyData& data) {
+void findEndings(StudyData& data) {
     data.termination = data.runAttribute("termination");
     data.status = data.runAttribute("status");
     if (data.termination) data.endings = data.termination->enumLabels;
@@ -207,14 +207,13 @@ void findEndings(detail::StudyData& data) {
 
 }  // namespace
 
-const Attribute* detail::StudyData::runAttribute(const std::string& column) const {
+const Attribute* StudyData::runAttribute(const std::string& column) const {
     for (const Attribute& attribute : runAttributes)
         if (attribute.column == column) return &attribute;
     return nullptr;
 }
 
-std::size_t detail::StudyData::endingOf(sqlite3_value* terminationValue,
-                                        sqlite3_value* statusValue) const {
+std::size_t StudyData::endingOf(sqlite3_value* terminationValue, sqlite3_value* statusValue) const {
     if (terminationValue && sqlite3_value_type(terminationValue) == SQLITE_INTEGER) {
         const std::int64_t value = sqlite3_value_int64(terminationValue);
         if (value >= 0 && static_cast<std::size_t>(value) < termination->enumLabels.size())
@@ -223,6 +222,8 @@ std::size_t detail::StudyData::endingOf(sqlite3_value* terminationValue,
     if (!statusValue || sqlite3_value_type(statusValue) != SQLITE_INTEGER) return unrecordedEnding;
     return sqlite3_value_int64(statusValue) == crashStatus ? crashEnding : completedEnding;
 }
+
+}  // namespace study
 
 std::string plannerDisplayName(const std::string& name) {
     for (const std::string prefix : {"geometric_", "control_"})
@@ -235,7 +236,7 @@ Study Study::open(const std::filesystem::path& file) {
     std::error_code error;
     if (!std::filesystem::exists(file, error)) throw StudyError(name + ": no such file");
     if (!std::filesystem::is_regular_file(file, error)) throw StudyError(name + ": not a file");
-    auto data = std::make_unique<detail::StudyData>();
+    auto data = std::make_unique<study::StudyData>();
     data->file = file;
     try {
         data->db.emplace(sqlite::Database::open(file, sqlite::Database::Access::ReadOnly));
@@ -251,31 +252,31 @@ Study Study::open(const std::filesystem::path& file) {
                 throw StudyError(name + ": not a database of OMPL's benchmark schema: it has no " +
                                  table + " table");
         const auto experimentColumns = sqlite::tableColumns(db, "experiments");
-        if (experimentColumns.size() < kFixedExperimentColumns)
+        if (experimentColumns.size() < study::kFixedExperimentColumns)
             throw StudyError(name +
                              ": not a database of OMPL's benchmark schema: experiments has " +
                              std::to_string(experimentColumns.size()) + " columns, not 12");
         const auto runColumns = sqlite::tableColumns(db, "runs");
-        if (runColumns.size() < kFixedRunColumns || runColumns[1].name != "experimentid" ||
+        if (runColumns.size() < study::kFixedRunColumns || runColumns[1].name != "experimentid" ||
             runColumns[2].name != "plannerid")
             throw StudyError(name +
                              ": not a database of OMPL's benchmark schema: runs does not start "
                              "with id, experimentid, plannerid");
-        const EnumLabels enums = readEnums(db);
+        const study::EnumLabels enums = study::readEnums(db);
         data->experimentParameters =
-            attributesOf(experimentColumns, kFixedExperimentColumns, enums);
-        data->runAttributes = attributesOf(runColumns, kFixedRunColumns, enums);
+            study::attributesOf(experimentColumns, study::kFixedExperimentColumns, enums);
+        data->runAttributes = study::attributesOf(runColumns, study::kFixedRunColumns, enums);
         if (sqlite::hasTable(db, "progress"))
-            data->progressAttributes =
-                attributesOf(sqlite::tableColumns(db, "progress"), kFixedProgressColumns, enums);
-        data->experiments = readExperiments(db, data->experimentParameters);
+            data->progressAttributes = study::attributesOf(sqlite::tableColumns(db, "progress"),
+                                                           study::kFixedProgressColumns, enums);
+        data->experiments = study::readExperiments(db, data->experimentParameters);
         for (std::size_t i = 0; i < data->experiments.size(); ++i)
             data->experimentIndex[data->experiments[i].id] = i;
-        data->planners = readPlanners(db, data->plannerIndex);
-        data->nodes = readNodes(db);
-        data->jobValues = readJobValues(db);
+        data->planners = study::readPlanners(db, data->plannerIndex);
+        data->nodes = study::readNodes(db);
+        data->jobValues = study::readJobValues(db);
         data->hasConsole = sqlite::hasTable(db, "bench_console");
-        findEndings(*data);
+        study::findEndings(*data);
     } catch (const StudyError&) {
         throw;
     } catch (const std::exception& e) {
@@ -286,7 +287,7 @@ Study Study::open(const std::filesystem::path& file) {
     return Study(std::move(data));
 }
 
-Study::Study(std::unique_ptr<detail::StudyData> data) : data_(std::move(data)) {}
+Study::Study(std::unique_ptr<study::StudyData> data) : data_(std::move(data)) {}
 Study::Study(Study&&) noexcept = default;
 Study& Study::operator=(Study&&) noexcept = default;
 Study::~Study() = default;

@@ -11,7 +11,7 @@
 #include "study_data.hpp"
 
 namespace bench_mpi {
-
+namespace study {
 namespace {
 
 // A finite number written as the whole text ("2", "0.05", "1e-06"), else nullopt.
@@ -71,8 +71,7 @@ class SweepPoints {
 
 }  // namespace
 
-std::string detail::sweepBaseName(const Experiment& experiment,
-                                  const std::vector<Attribute>& parameters) {
+std::string sweepBaseName(const Experiment& experiment, const std::vector<Attribute>& parameters) {
     const std::string& name = experiment.name;
     for (std::size_t at = 1; at < name.size(); ++at) {
         if (name[at] != '_' && name[at] != ' ') continue;
@@ -86,7 +85,7 @@ std::string detail::sweepBaseName(const Experiment& experiment,
     return name;
 }
 
-Planner detail::plannerOfName(const std::string& name) {
+Planner plannerOfName(const std::string& name) {
     Planner planner{name, plannerDisplayName(name), {}, {}, {}};
     planner.sweepBase = planner.displayName;
     std::vector<std::string> words;
@@ -109,9 +108,11 @@ Planner detail::plannerOfName(const std::string& name) {
     return planner;
 }
 
+}  // namespace study
+
 std::vector<StudySweep> Study::sweeps(const std::vector<std::size_t>& rows,
                                       const std::vector<const RunGroup*>& groups) const {
-    const detail::StudyData& data = *data_;
+    const study::StudyData& data = *data_;
     const std::set<std::size_t> chosen(rows.begin(), rows.end());
     std::vector<const RunGroup*> ofRows;
     for (const RunGroup* group : groups)
@@ -124,8 +125,8 @@ std::vector<StudySweep> Study::sweeps(const std::vector<std::size_t>& rows,
         std::map<std::size_t, double> valueOfRow;
         for (const std::size_t row : chosen)
             if (const auto& text = data.experiments[row].parameters[p])
-                if (const auto value = numberOf(*text)) valueOfRow[row] = *value;
-        SweepPoints points;
+                if (const auto value = study::numberOf(*text)) valueOfRow[row] = *value;
+        study::SweepPoints points;
         for (const RunGroup* group : ofRows) {
             const auto value = valueOfRow.find(group->experiment);
             if (value != valueOfRow.end())
@@ -157,14 +158,14 @@ std::vector<StudySweep> Study::sweeps(const std::vector<std::size_t>& rows,
         for (const auto& [key, value] : data.planners[planner].sweptValues)
             if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
     for (const std::string& key : keys) {
-        SweepPoints points;
+        study::SweepPoints points;
         for (const RunGroup* group : ofRows) {
             const Planner& planner = data.planners[group->planner];
             std::optional<double> value;
             std::string line = planner.sweepBase;
             for (const auto& [otherKey, text] : planner.sweptValues)
                 if (otherKey == key)
-                    value = numberOf(text);
+                    value = study::numberOf(text);
                 else
                     line += " " + otherKey + "=" + text;
             if (value) points.add(line, group->planner, *value, *group);
