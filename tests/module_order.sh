@@ -27,7 +27,7 @@ declare -A may_include=(
     [ompl_log]="records sqlite results"
     [merge]="records sqlite results"
     [study]="records sqlite"
-    [report]="statistics study"
+    [report]="statistics comparison study"
     [recorder]="config matrix records mpi results ompl_log sqlite"
     [cli]="records statistics comparison sqlite config matrix geometry problem planners run sandbox
         mpi results ompl_log merge study report recorder"

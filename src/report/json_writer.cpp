@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-namespace bench_mpi::detail {
+namespace bench_mpi::report {
 
 void JsonWriter::separate() {
     if (afterKey_) {
@@ -116,4 +116,4 @@ JsonWriter& JsonWriter::values(const std::vector<double>& numbers) {
     return endArray();
 }
 
-}  // namespace bench_mpi::detail
+}  // namespace bench_mpi::report

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-namespace bench_mpi::detail {
+namespace bench_mpi::report {
 
 class JsonWriter {
   public:
@@ -37,4 +37,4 @@ class JsonWriter {
     bool afterKey_ = false;
 };
 
-}  // namespace bench_mpi::detail
+}  // namespace bench_mpi::report

@@ -5,6 +5,7 @@
 #include "bench_mpi/report.hpp"
 #include "bench_mpi/version.hpp"
 #include "page_assets.hpp"
+#include "report_json.hpp"
 #include "report_model.hpp"
 
 namespace bench_mpi {
@@ -39,7 +40,7 @@ std::string htmlEscaped(const std::string& text) {
 
 // page.html with each @NAME@ replaced by its text.
 std::string filledPage(const std::vector<std::pair<std::string, std::string>>& fills) {
-    std::string page = detail::kPage_html;
+    std::string page = report::kPage_html;
     for (const auto& [name, text] : fills)
         for (std::size_t at = page.find(name); at != std::string::npos;
              at = page.find(name, at + text.size()))
@@ -53,9 +54,11 @@ WrittenReport writeReport(const std::vector<std::filesystem::path>& databases,
                           const std::filesystem::path& page) {
     std::vector<Study> studies;
     for (const auto& database : databases) studies.push_back(Study::open(database));
-    detail::JsonWriter json;
+    const report::ReportModel model = report::reportModel(studies, utcNow());
+    report::JsonWriter json;
+    report::writeReportData(json, model);
     WrittenReport written;
-    written.runs = detail::writeReportData(json, studies, utcNow());
+    for (const report::DatabaseModel& database : model.databases) written.runs += database.runs;
     std::string title = "bench_mpi report: " + databases.front().filename().string();
     if (databases.size() > 1) title += " and " + std::to_string(databases.size() - 1) + " more";
     const std::string generator = std::string("bench_mpi ") + BENCH_MPI_VERSION;
@@ -63,11 +66,11 @@ WrittenReport writeReport(const std::vector<std::filesystem::path>& databases,
     // taken for a placeholder.
     const std::string text = filledPage({{"@TITLE@", htmlEscaped(title)},
                                          {"@GENERATOR@", htmlEscaped(generator)},
-                                         {"@PLOTLY_VERSION@", detail::kPlotlyVersion},
-                                         {"@STYLE@", detail::kPage_css},
-                                         {"@SCRIPT@", detail::kPage_js},
+                                         {"@PLOTLY_VERSION@", report::kPlotlyVersion},
+                                         {"@STYLE@", report::kPage_css},
+                                         {"@SCRIPT@", report::kPage_js},
                                          {"@DATA@", json.text()},
-                                         {"@PLOTLY@", detail::kPlotlyGzipBase64}});
+                                         {"@PLOTLY@", report::kPlotlyGzipBase64}});
     std::ofstream out(page, std::ios::binary | std::ios::trunc);
     out << text;
     out.close();

@@ -13,20 +13,20 @@ namespace bench_mpi {
 namespace {
 
 TEST(JsonWriter, ObjectsArraysAndCommas) {
-    detail::JsonWriter json;
+    report::JsonWriter json;
     json.beginObject().key("a").values({1, 2.5}).key("b").beginObject().endObject();
     json.key("c").value(std::uint64_t{3}).key("d").value(true).key("e").null().endObject();
     EXPECT_EQ(json.text(), R"({"a":[1,2.5],"b":{},"c":3,"d":true,"e":null})");
 }
 
 TEST(JsonWriter, TextCannotEndTheScriptElement) {
-    detail::JsonWriter json;
+    report::JsonWriter json;
     json.value("</script><b>\"q\"\\\n\t");
     EXPECT_EQ(json.text(), R"("\u003c/script>\u003cb>\"q\"\\\n\u0009")");
 }
 
 TEST(JsonWriter, DoublesExactlyAndNonFiniteAsNull) {
-    detail::JsonWriter json;
+    report::JsonWriter json;
     json.beginArray().value(0.1).value(1.0 / 3).value(std::numeric_limits<double>::quiet_NaN());
     json.value(std::numeric_limits<double>::infinity()).value(std::optional<double>{}).endArray();
     EXPECT_EQ(json.text(), "[0.1,0.3333333333333333,null,null,null]");

@@ -1,0 +1,266 @@
+#include "report_json.hpp"
+
+namespace bench_mpi::report {
+
+namespace {
+
+std::optional<double> lowOf(const std::optional<Interval>& interval) {
+    return interval ? std::optional<double>(interval->low) : std::nullopt;
+}
+std::optional<double> highOf(const std::optional<Interval>& interval) {
+    return interval ? std::optional<double>(interval->high) : std::nullopt;
+}
+
+void writeCounts(JsonWriter& json,
+                 const std::vector<std::pair<std::string, std::uint64_t>>& counts) {
+    json.beginArray();
+    for (const auto& [label, count] : counts)
+        json.beginArray().value(label).value(count).endArray();
+    json.endArray();
+}
+
+void writeSummary(JsonWriter& json, const NumberSummary& summary) {
+    json.beginObject();
+    json.key("runs").value(summary.runs).key("present").value(summary.present);
+    json.key("missing").value(summary.missing);
+    json.key("box");
+    if (const auto& box = summary.box) {
+        json.beginObject().key("low").value(box->low).key("q1").value(box->q1);
+        json.key("median").value(box->median).key("q3").value(box->q3);
+        json.key("high").value(box->high).endObject();
+    } else {
+        json.null();
+    }
+    const auto& mean = summary.mean;
+    json.key("mean").beginObject();
+    json.key("value").value(mean ? std::optional<double>(mean->mean) : std::nullopt);
+    json.key("low").value(lowOf(mean ? mean->interval : std::nullopt));
+    json.key("high").value(highOf(mean ? mean->interval : std::nullopt)).endObject();
+    json.key("outliers").values(summary.outliers);
+    json.key("outlierCount").value(summary.outlierCount);
+    json.key("ecdf").beginObject().key("x").values(summary.ecdfX);
+    json.key("p").values(summary.ecdfP).endObject();
+    json.endObject();
+}
+
+void writeSummary(JsonWriter& json, const CountSummary& summary) {
+    json.beginObject();
+    json.key("runs").value(summary.runs).key("present").value(summary.present);
+    json.key("missing").value(summary.missing);
+    json.key("counts");
+    writeCounts(json, summary.counts);
+    json.endObject();
+}
+
+void writeSummaries(JsonWriter& json, const std::vector<Summary>& summaries) {
+    json.beginArray();
+    for (const Summary& summary : summaries)
+        std::visit([&](const auto& s) { writeSummary(json, s); }, summary);
+    json.endArray();
+}
+
+void writeAttribute(JsonWriter& json, const AttributeSection& section) {
+    const Attribute& attribute = section.attribute;
+    json.beginObject();
+    json.key("column").value(attribute.column).key("label").value(attribute.label);
+    json.key("unit").value(attribute.unit);
+    json.key("kind").value(attribute.numeric() ? "numbers" : "counts");
+    if (!section.simplified.empty()) json.key("simplified").value(section.simplified);
+    json.key("aggregate");
+    writeSummaries(json, section.aggregate);
+    json.key("separate").beginArray();
+    for (const AttributeSection::Row& row : section.separate) {
+        json.beginObject().key("label").value(row.label).key("planners");
+        writeSummaries(json, row.planners);
+        json.endObject();
+    }
+    json.endArray().endObject();
+}
+
+void writeSuccess(JsonWriter& json, const SuccessRow& row) {
+    json.beginObject();
+    json.key("runs").value(row.runs).key("solved").value(row.solved);
+    json.key("successLow").value(lowOf(row.successInterval));
+    json.key("successHigh").value(highOf(row.successInterval));
+    const auto& median = row.medianTime;
+    json.key("medianTime").value(median ? std::optional<double>(median->median) : std::nullopt);
+    json.key("medianTimeLow").value(lowOf(median ? median->interval : std::nullopt));
+    json.key("medianTimeHigh").value(highOf(median ? median->interval : std::nullopt));
+    json.key("endings");
+    writeCounts(json, row.endings);
+    json.key("finalCost").value(row.finalCost);
+    json.endObject();
+}
+
+void writeSolvedCurve(JsonWriter& json, const SolvedCurve& curve) {
+    json.beginObject().key("t").values(curve.t).key("p").values(curve.p);
+    json.key("low").values(curve.low).key("high").values(curve.high).endObject();
+}
+
+void writeValueTest(JsonWriter& json, const char* name, const std::optional<ValueChange>& change) {
+    json.key(name);
+    if (!change || !change->test) {
+        json.null();
+        return;
+    }
+    json.beginObject().key("p").value(change->test->pValue);
+    json.key("pHolm").value(change->adjustedPValue).key("a12").value(change->a12);
+    json.key("effect").value(effectSizeName(effectSizeOfA12(change->a12)));
+    json.key("method").value(methodName(change->test->method)).endObject();
+}
+
+void writePairTest(JsonWriter& json, const PairTest& pair) {
+    json.beginObject().key("a").value(std::uint64_t{pair.a}).key("b").value(std::uint64_t{pair.b});
+    writeValueTest(json, "time", pair.change.time);
+    writeValueTest(json, "cost", pair.change.finalCost);
+    json.key("success");
+    if (const auto& success = pair.change.success)
+        json.beginObject()
+            .key("p")
+            .value(success->pValue)
+            .key("pHolm")
+            .value(success->adjustedPValue)
+            .endObject();
+    else
+        json.null();
+    json.endObject();
+}
+
+void writeProgress(JsonWriter& json, const ProgressSection& section) {
+    json.beginObject();
+    json.key("column").value(section.attribute.column).key("label").value(section.attribute.label);
+    json.key("planners").beginArray();
+    for (const ProgressCurve& curve : section.planners) {
+        json.beginObject().key("t").values(curve.t).key("mean").values(curve.mean);
+        json.key("low").values(curve.low).key("high").values(curve.high).key("n").values(curve.n);
+        json.key("sampleT").values(curve.sampleT).key("sampleV").values(curve.sampleV);
+        json.key("countT").values(curve.countT).key("count").values(curve.count).endObject();
+    }
+    json.endArray().endObject();
+}
+
+void writeSweep(JsonWriter& json, const SweepSection& sweep) {
+    json.beginObject();
+    json.key("source").value(sweep.source == SweepSource::PlannerName ? "planner" : "parameter");
+    json.key("key").value(sweep.key).key("label").value(sweep.label);
+    json.key("pooledOver").beginArray();
+    for (const std::string& label : sweep.pooledOver) json.value(label);
+    json.endArray();
+    json.key("lines").beginArray();
+    for (const SweepSection::Line& line : sweep.lines) {
+        json.beginObject().key("name").value(line.name).key("points").beginArray();
+        for (const SweepPointStats& point : line.points) {
+            json.beginObject().key("x").value(point.x).key("runs").value(point.runs);
+            json.key("solved").value(point.solved).key("withSolved").value(point.withSolved);
+            json.key("successLow").value(lowOf(point.successInterval));
+            json.key("successHigh").value(highOf(point.successInterval));
+            json.key("medians").beginArray();
+            for (const auto& median : point.medians) {
+                if (!median) {
+                    json.null();
+                    continue;
+                }
+                json.beginArray().value(median->estimate.median);
+                json.value(lowOf(median->estimate.interval));
+                json.value(highOf(median->estimate.interval));
+                json.value(median->values).endArray();
+            }
+            json.endArray().endObject();
+        }
+        json.endArray().endObject();
+    }
+    json.endArray().endObject();
+}
+
+void writeGroup(JsonWriter& json, const GroupModel& group) {
+    json.beginObject();
+    json.key("experiment").value(group.group.experiment);
+    json.key("version").value(group.group.version);
+    json.key("planners").beginArray();
+    for (const std::string& planner : group.planners) json.value(planner);
+    json.endArray();
+    json.key("separate").value(group.group.rows.size() > 1);
+    json.key("time").value(group.timeColumn);
+    json.key("attributes").beginArray();
+    for (const AttributeSection& section : group.attributes) writeAttribute(json, section);
+    json.endArray().key("success").beginArray();
+    for (const SuccessRow& row : group.success) writeSuccess(json, row);
+    json.endArray().key("survival").beginArray();
+    for (const SolvedCurve& curve : group.survival) writeSolvedCurve(json, curve);
+    json.endArray().key("comparisons").beginArray();
+    for (const PairTest& pair : group.comparisons) writePairTest(json, pair);
+    json.endArray().key("progress").beginArray();
+    for (const ProgressSection& section : group.progress) writeProgress(json, section);
+    json.endArray().key("sweeps").beginArray();
+    for (const SweepSection& sweep : group.sweeps) writeSweep(json, sweep);
+    json.endArray().key("nodes").beginArray();
+    for (const NodeSection& node : group.nodes) {
+        json.beginObject().key("node").value(node.node).key("planners").beginArray();
+        for (const NumberSummary& summary : node.planners) writeSummary(json, summary);
+        json.endArray().endObject();
+    }
+    json.endArray().endObject();
+}
+
+void writeSetup(JsonWriter& json, const SetupModel& setup) {
+    json.beginObject().key("experiments").beginArray();
+    for (const SetupModel::ExperimentRow& row : setup.experiments) {
+        const Experiment& e = row.experiment;
+        json.beginObject().key("database").value(std::uint64_t{row.database});
+        json.key("name").value(e.name).key("version").value(e.version);
+        json.key("timeLimit").value(e.timeLimit).key("memoryLimit").value(e.memoryLimit);
+        json.key("runCount").value(e.runCount).key("seed").value(e.seed);
+        json.key("date").value(e.date).key("hostname").value(e.hostname);
+        json.key("totalTime").value(e.totalTime).key("parameters").value(row.parameters);
+        json.key("setup").value(e.setup).endObject();
+    }
+    json.endArray().key("planners").beginArray();
+    for (const SetupModel::PlannerRow& row : setup.planners) {
+        json.beginObject().key("database").value(std::uint64_t{row.database});
+        json.key("name").value(row.name).key("settings").value(row.settings).endObject();
+    }
+    json.endArray().key("nodes").beginArray();
+    for (const SetupModel::NodeRow& row : setup.nodes) {
+        const Node& node = row.node;
+        json.beginObject().key("database").value(std::uint64_t{row.database});
+        json.key("hostname").value(node.hostname).key("cpuModel").value(node.cpuModel);
+        json.key("cores").value(node.cores).key("memoryBytes").value(node.memoryBytes);
+        json.key("os").value(node.os).key("schedulerJobId").value(node.schedulerJobId);
+        json.key("isolation").value(node.isolation).endObject();
+    }
+    json.endArray().key("abnormal").beginArray();
+    for (std::size_t d = 0; d < setup.abnormalTotals.size(); ++d) {
+        json.beginObject().key("database").value(std::uint64_t{d});
+        json.key("total").value(setup.abnormalTotals[d]).key("runs").beginArray();
+        for (const SetupModel::AbnormalRow& row : setup.abnormal) {
+            if (row.database != d) continue;
+            json.beginObject().key("runId").value(row.run.runId);
+            json.key("experiment").value(row.experiment).key("planner").value(row.planner);
+            json.key("ending").value(row.run.ending).key("status").value(row.run.status);
+            json.key("console").value(row.run.console).endObject();
+        }
+        json.endArray().endObject();
+    }
+    json.endArray().endObject();
+}
+
+}  // namespace
+
+void writeReportData(JsonWriter& json, const ReportModel& model) {
+    json.beginObject();
+    json.key("created").value(model.created);
+    json.key("databases").beginArray();
+    for (const DatabaseModel& database : model.databases) {
+        json.beginObject().key("file").value(database.file).key("runs").value(database.runs);
+        json.key("state").value(database.state).endObject();
+    }
+    json.endArray().key("versions").beginArray();
+    for (const std::string& version : model.versions) json.value(version);
+    json.endArray().key("groups").beginArray();
+    for (const GroupModel& group : model.groups) writeGroup(json, group);
+    json.endArray().key("setup");
+    writeSetup(json, model.setup);
+    json.endObject();
+}
+
+}  // namespace bench_mpi::report
