@@ -92,9 +92,9 @@ if(TARGET study_test)
         BENCH_MPI_SWEEP_CASES_EXPECTED="${BENCH_MPI_SWEEP_CASES_EXPECTED}"
         BENCH_MPI_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 endif()
-bench_mpi_unit_test(report)
+bench_mpi_unit_test(report bench_mpi_sqlite)
 if(TARGET report_test)
-    # The JSON writer is the report module's own (src/report).
+    # The model and the JSON writer are the report module's own (src/report).
     target_include_directories(report_test PRIVATE ${PROJECT_SOURCE_DIR}/src/report)
 endif()
 bench_mpi_unit_test(mpi bench_mpi_wire)
