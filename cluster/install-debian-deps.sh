@@ -22,6 +22,10 @@ packages=(
     # plotly.js, taken into the binary for `bench_mpi report` (packed with gzip and base64);
     # the browser the report's test opens its pages in
     python3-plotly gzip coreutils chromium
+    # the report page's script: its linter, and TypeScript, which checks it and the C++ against
+    # the page's data contract (docs/report-data.md); both bring Debian's nodejs where no node
+    # is installed
+    eslint node-typescript
 )
 
 missing=()

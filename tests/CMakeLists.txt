@@ -96,6 +96,19 @@ bench_mpi_unit_test(report bench_mpi_sqlite)
 if(TARGET report_test)
     # The model and the JSON writer are the report module's own (src/report).
     target_include_directories(report_test PRIVATE ${PROJECT_SOURCE_DIR}/src/report)
+    # The page's data contract (docs/report-data.md) against what the C++ writes and what
+    # page.js reads.
+    add_executable(report_data_cases unit/report/data_contract/report_data_cases.cpp
+        unit/report/report_databases.cpp)
+    target_link_libraries(report_data_cases PRIVATE bench_mpi_report bench_mpi_sqlite
+        bench_mpi_warnings)
+    target_include_directories(report_data_cases PRIVATE ${PROJECT_SOURCE_DIR}/src/report
+        ${CMAKE_CURRENT_SOURCE_DIR}/unit/report)
+    add_test(NAME report.data_contract
+        COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/unit/report/data_contract/data_contract.sh
+            $<TARGET_FILE:report_data_cases> ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/report_data_contract)
+    set_tests_properties(report.data_contract PROPERTIES LABELS unit)
 endif()
 bench_mpi_unit_test(mpi bench_mpi_wire)
 if(TARGET mpi_test)
@@ -121,10 +134,22 @@ add_subdirectory(integration)
 add_subdirectory(install)
 add_subdirectory(perf)
 
-# The checked-in .clang-format holds for every source file.
+# The checked-in .clang-format holds for every source file, the report page's script too.
 file(GLOB_RECURSE BENCH_MPI_FORMATTED_SOURCES CONFIGURE_DEPENDS
     ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/src/*.hpp
-    ${PROJECT_SOURCE_DIR}/include/*.hpp
-    ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.hpp)
+    ${PROJECT_SOURCE_DIR}/src/*.js ${PROJECT_SOURCE_DIR}/include/*.hpp
+    ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.hpp
+    ${PROJECT_SOURCE_DIR}/tests/*.js)
 add_test(NAME format COMMAND clang-format --dry-run --Werror ${BENCH_MPI_FORMATTED_SOURCES})
 set_tests_properties(format PROPERTIES LABELS format)
+# The report page's script and the contract's checker, by Debian's eslint with the checked-in
+# .eslintrc.json. NODE_PATH: Debian's node modules, where nodesource's node does not look; the
+# unix formatter needs none of eslint's optional modules; eslint 6 reads paths relative to the
+# folder it runs in.
+file(GLOB_RECURSE BENCH_MPI_LINTED_SCRIPTS CONFIGURE_DEPENDS
+    ${PROJECT_SOURCE_DIR}/src/*.js ${PROJECT_SOURCE_DIR}/tests/*.js)
+add_test(NAME format.eslint
+    COMMAND ${CMAKE_COMMAND} -E env NODE_PATH=/usr/share/nodejs:/usr/lib/nodejs
+        eslint --format unix --max-warnings 0 ${BENCH_MPI_LINTED_SCRIPTS}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(format.eslint PROPERTIES LABELS format)

@@ -3,7 +3,8 @@
     report_page_numbers.py DOM.html DATABASE [SWEEP_LINE]
 
 Fails (exit 1, saying what) unless: the page recorded no error; it finished drawing; every plot
-area holds a drawn plotly plot; each planner row of the success table shows the runs, solved
+area holds a drawn plotly plot, but in a section that says in one line why it has nothing to
+show; each planner row of the success table shows the runs, solved
 count and median time that sqlite3 gives for that experiment, version and planner; with
 SWEEP_LINE, the sweep plot is drawn and each of that line's rows of the sweep table shows the
 runs and median that sqlite3 gives for its swept value. The experiment may be a problem sweep's
@@ -21,6 +22,9 @@ class PageReader(html.parser.HTMLParser):
     def __init__(self):
         super().__init__()
         self.plots = {}  # id of each .plot div -> its class
+        self.empty_sections = {}  # id of each section that says it has nothing to show -> its line
+        self._section = None  # the section we are in, when it is one of those
+        self._in_empty_line = False
         self.success = None  # the success table's data-experiment, data-version
         self.attribute = None  # the attribute of the overall performance plot
         self.rows = {}  # planner -> {field: text or data-value}
@@ -42,7 +46,13 @@ class PageReader(html.parser.HTMLParser):
         classes = (a.get("class") or "").split()
         if tag == "body":
             self.rendered = a.get("data-rendered")
-        if tag == "div" and "plot" in classes:
+        if tag == "section":
+            self._section = a.get("id") if a.get("data-empty") == "yes" else None
+            if self._section:
+                self.empty_sections[self._section] = ""
+        if tag == "p" and self._section and a.get("id") == self._section + "-empty":
+            self._in_empty_line = True
+        if tag == "div" and "plot" in classes and not self._section:
             self.plots[a.get("id")] = classes
             self._plot = a.get("id")
         if tag == "text" and "ytitle" in classes:
@@ -81,8 +91,14 @@ class PageReader(html.parser.HTMLParser):
             self._in_ytitle = False
         if tag == "pre":
             self._in_errors = False
+        if tag == "p":
+            self._in_empty_line = False
+        if tag == "section":
+            self._section = None
 
     def handle_data(self, text):
+        if self._in_empty_line:
+            self.empty_sections[self._section] += text
         if self._in_ytitle:
             self.axis_titles[self._plot] = self.axis_titles.get(self._plot, "") + text
         if self._in_errors:
@@ -170,8 +186,11 @@ def main():
         fail("the page recorded errors: " + page.errors.strip())
     if page.rendered != "yes":
         fail("the page did not finish drawing (no data-rendered on <body>)")
-    if len(page.plots) < 6:
-        fail(f"only {len(page.plots)} plot areas")
+    for section, line in page.empty_sections.items():
+        if not line.strip():
+            fail(f"section {section} shows nothing and does not say why")
+    if len(page.plots) + len(page.empty_sections) < 6:
+        fail(f"only {len(page.plots)} plot areas and {len(page.empty_sections)} empty sections")
     undrawn = [id for id, classes in page.plots.items() if "js-plotly-plot" not in classes]
     if undrawn:
         fail("plots not drawn: " + ", ".join(undrawn))
@@ -200,7 +219,8 @@ def main():
         if abs(float(shown["median-time"]) - float(median)) > 1e-9 * abs(float(median)):
             fail(f"{planner}: page shows median time {shown['median-time']}, the database {median}")
     print(f"{experiment} ({version}): {len(page.rows)} planners match the database "
-          f"({', '.join(page.rows)}); {len(page.plots)} plots drawn; attribute {page.attribute}; "
+          f"({', '.join(page.rows)}); {len(page.plots)} plots drawn; nothing to show in "
+          f"{', '.join(page.empty_sections) or 'no section'}; attribute {page.attribute}; "
           f"axis {page.axis_titles.get('performance-plot')}")
     if len(sys.argv) > 3:
         print(check_sweep(database, page, sys.argv[3], experiment_ids))

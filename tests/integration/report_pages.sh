@@ -89,9 +89,10 @@ for name in optimizing kinodynamic imported merged sweep planner_sweep problem_s
     [ -z "${sweep_line[$name]:-}" ] || expect_output "matches the database"
     cat "$SCRATCH/out"
     [ "$name" != merged ] || expect_output "maze2d_opt (OMPL 1.6.0)"  # the newest version first
-    # Without sweeps, the Sweep section says so.
+    # Without sweeps or nodes, those sections say so in a line, with no empty plot.
     [ "$name" != imported ] || grep -qF 'No swept values in this experiment' "$SCRATCH/$name.dom" ||
         fail "imported: the Sweep section does not say that there are no swept values"
+    [ "$name" != imported ] || expect_output "nothing to show in sweep, nodes;"
     # The base name's experiments separate, named by their parameters of three types.
     if [ "$name" = problem_sweep ] && ! grep -qF \
         'data-planner="RRT range=2 goal theta=1.5708, passage=2.0, world=passage-2.obj"' "$SCRATCH/$name.dom"; then
