@@ -19,10 +19,16 @@ void writeCounts(JsonWriter& json,
     json.endArray();
 }
 
-void writeSummary(JsonWriter& json, const NumberSummary& summary) {
-    json.beginObject();
+// The keys every summary has.
+template <class Summary>
+void writeRunsOf(JsonWriter& json, const Summary& summary) {
     json.key("runs").value(summary.runs).key("present").value(summary.present);
     json.key("missing").value(summary.missing);
+}
+
+void writeSummary(JsonWriter& json, const NumberSummary& summary) {
+    json.beginObject();
+    writeRunsOf(json, summary);
     json.key("box");
     if (const auto& box = summary.box) {
         json.beginObject().key("low").value(box->low).key("q1").value(box->q1);
@@ -45,8 +51,7 @@ void writeSummary(JsonWriter& json, const NumberSummary& summary) {
 
 void writeSummary(JsonWriter& json, const CountSummary& summary) {
     json.beginObject();
-    json.key("runs").value(summary.runs).key("present").value(summary.present);
-    json.key("missing").value(summary.missing);
+    writeRunsOf(json, summary);
     json.key("counts");
     writeCounts(json, summary.counts);
     json.endObject();
