@@ -194,21 +194,21 @@ std::vector<RunGroup> Study::runGroups(const std::vector<std::string>& attribute
 }
 
 std::vector<SolvedRuns> Study::solvedRuns(const std::vector<std::string>& attributeColumns) const {
-    const detail::StudyData& data = *data_;
+    const study::StudyData& data = *data_;
     std::vector<const Attribute*> attributes;
     std::string sql =
-        "SELECT experimentid, plannerid, " + columnOrNull(data.runAttribute("solved"));
+        "SELECT experimentid, plannerid, " + study::columnOrNull(data.runAttribute("solved"));
     for (const std::string& column : attributeColumns) {
-        attributes.push_back(&runAttributeOrThrow(data, column));
-        sql += ", " + quotedIdentifier(column);
+        attributes.push_back(&study::runAttributeOrThrow(data, column));
+        sql += ", " + sqlite::quotedIdentifier(column);
     }
-    Statement rows(data.connection(), sql + " FROM runs");
+    sqlite::Statement rows(data.connection(), sql + " FROM runs");
     struct Counts {
         std::uint64_t solved = 0, unsolved = 0, unknown = 0;
-        std::vector<Accumulator> ofSolved;
+        std::vector<study::Accumulator> ofSolved;
     };
     std::map<std::pair<std::size_t, std::size_t>, Counts> groups;
-    GroupFinder finder(data);
+    study::GroupFinder finder(data);
     Counts* group = nullptr;
     std::pair<std::size_t, std::size_t> groupKey{SIZE_MAX, SIZE_MAX};
     while (rows.step()) {
@@ -237,7 +237,7 @@ std::vector<SolvedRuns> Study::solvedRuns(const std::vector<std::string>& attrib
     std::vector<SolvedRuns> result;
     for (auto& [key, counts] : groups) {
         SolvedRuns runs{key.first, key.second, counts.solved, counts.unsolved, counts.unknown, {}};
-        for (Accumulator& values : counts.ofSolved) runs.ofSolved.push_back(values.finish());
+        for (study::Accumulator& values : counts.ofSolved) runs.ofSolved.push_back(values.finish());
         result.push_back(std::move(runs));
     }
     return result;
