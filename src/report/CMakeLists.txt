@@ -29,8 +29,8 @@ add_custom_command(OUTPUT ${generated}
     VERBATIM)
 
 bench_mpi_module(report SOURCES
-    json_writer.cpp report_json.cpp report_model.cpp report_page.cpp summaries.cpp ${generated}
-    DEPENDS bench_mpi_study bench_mpi_statistics bench_mpi_comparison)
+    json_writer.cpp report_json.cpp report_model.cpp report_page.cpp suite_section.cpp summaries.cpp
+    ${generated} DEPENDS bench_mpi_study bench_mpi_statistics bench_mpi_comparison bench_mpi_suite)
 target_include_directories(bench_mpi_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # plotly.js is one string of 2.6 MB; ISO C++ only promises 64 KB, GCC takes it.
 set_source_files_properties(${generated} PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)

@@ -233,6 +233,370 @@ function drawAll() {
   drawNodes(group);
 }
 
+// ---- suite: over a problem set ----
+
+/** @returns {Suite} */
+function currentSuite() {
+  return data.suites[Number($("suite-choice").value)];
+}
+
+/**
+ * A fraction curve as a step line, carried on to `end` (the plot's last x).
+ * @param {Curve} curve
+ * @param {string} name
+ * @param {number} end
+ */
+function stepTrace(curve, name, end) {
+  const x = curve.x.slice();
+  const y = curve.y.slice();
+  if (x.length > 0 && x[x.length - 1] < end) {
+    x.push(end);
+    y.push(y[y.length - 1]);
+  }
+  return {type: "scatter", mode: "lines", name, x, y, line: {shape: "hv", color: colourOf(name)}};
+}
+
+/**
+ * The CSV rows of each planner's curve, with what its fractions are of (`trialsOf`).
+ * @param {SuitePlanner[]} planners
+ * @param {(planner: SuitePlanner) => Curve} curveOf
+ * @param {(planner: SuitePlanner) => number} trialsOf
+ */
+function curveRows(planners, curveOf, trialsOf) {
+  return planners.flatMap((p) => {
+    const curve = curveOf(p);
+    return curve.x.map((x, k) => [p.name, x, curve.y[k], trialsOf(p)]);
+  });
+}
+
+/** @param {Suite} suite */
+function suiteNote(suite) {
+  const unsolved =
+      suite.unsolvedByAll > 0 ? `, ${suite.unsolvedByAll} of them solved by no planner` : "";
+  const ranked = suite.rankedProblems === suite.problems.length ?
+      "" :
+      ` (${suite.rankedProblems} ranked: the problems every planner ran)`;
+  return `${suite.problems.length} problems${ranked}${unsolved}, ${suite.planners.length} ` +
+      `planners. The cost of a planner on a problem is the median ${suite.cost} of its runs, an ` +
+      "unsolved run counted as infinite. PAR10: the mean time, an unsolved run counted as 10 " +
+      "times its time limit. Average rank: on each problem the planners are ranked by success " +
+      "rate, then by cost (ties share their mean rank). \u03c1(\u03c4): the fraction of the " +
+      "problems on which the cost is at most \u03c4 times the best.";
+}
+
+/** @param {Suite} suite */
+function drawSuiteTable(suite) {
+  const header = [
+    "planner",
+    "runs",
+    "solved",
+    "success rate",
+    "95% interval",
+    "PAR10 (s)",
+    "average rank",
+    ...suite.taus.map((tau) => `\u03c1(${tau})`),
+  ];
+  const rows = suite.rankOrder.map((i) => {
+    const p = suite.planners[i];
+    const rhos = p.profileAtTaus.map((rho, k) => {
+      return numberCell(rho, {"data-field": `rho-${suite.taus[k]}`, "data-value": String(rho)});
+    });
+    return element("tr", {"data-planner": p.name}, [
+      element("td", {text: p.name}),
+      numberCell(p.runs, {"data-field": "runs"}),
+      numberCell(p.solved, {"data-field": "solved"}),
+      numberCell(p.runs ? p.solved / p.runs : null),
+      element("td", {text: interval(p.successLow, p.successHigh)}),
+      numberCell(p.par10, {"data-field": "par10", "data-value": String(p.par10)}),
+      numberCell(p.averageRank, {"data-field": "rank", "data-value": String(p.averageRank)}),
+      ...rhos,
+    ]);
+  });
+  $("suite-table").dataset.suite = suite.name;
+  table($("suite-table"), header, rows);
+}
+
+/** @param {Suite} suite */
+function drawSuiteProfile(suite) {
+  if (!showContent(
+          "suite-profile",
+          suite.rankedProblems === 0 ? "No problem that every " +
+                  "planner ran: the profile is over those." :
+                                       "")) {
+    return;
+  }
+  const largest = Math.max(2, ...suite.planners.flatMap((p) => p.profile.x));
+  const end = largest * 1.2;
+  const traces = suite.planners.map((p) => stepTrace(p.profile, p.name, end));
+  const layout = {
+    xaxis: {title: "\u03c4 (cost relative to the best)", type: "log"},
+    yaxis: {title: "fraction of problems within \u03c4 of the best", range: [0, 1.02]},
+  };
+  const csv = () => [
+      ["planner", "tau", "rho", "of problems"],
+      ...curveRows(suite.planners, (p) => p.profile, () => suite.rankedProblems),
+  ];
+  draw("suite-profile-plot", traces, layout, csv);
+}
+
+/** @param {Suite} suite */
+function drawSuiteSolved(suite) {
+  const end = Math.max(...suite.planners.flatMap((p) => p.solvedBy.x), 0) * 1.05 || 1;
+  const traces = suite.planners.map((p) => stepTrace(p.solvedBy, p.name, end));
+  const layout = {
+    xaxis: {title: "time (s)", type: $("suite-log-time").checked ? "log" : "linear"},
+    yaxis: {title: "fraction of (problem, run) pairs solved", range: [0, 1.02]},
+  };
+  const csv = () => [
+      ["planner", "time", "fraction", "of (problem, run) pairs"],
+      ...curveRows(suite.planners, (p) => p.solvedBy, (p) => p.trials),
+  ];
+  draw("suite-solved-plot", traces, layout, csv);
+}
+
+/** @param {Suite} suite */
+function drawSuiteTargets(suite) {
+  const optimizing = suite.planners.filter((p) => p.targetsReachedBy !== null);
+  const none = "No optimizing planner (none has best-cost progress).";
+  if (!showContent("suite-targets", optimizing.length === 0 ? none : "")) return;
+  $("suite-targets-note").textContent = "Per optimizing planner, the fraction of its (problem, " +
+      "run, target) triples whose best cost so far reached the target by time t. The targets: " +
+      suite.targets.join(", ") + " times the best cost any run found on that problem.";
+  const end = Math.max(...optimizing.flatMap((p) => p.targetsReachedBy.x), 0) * 1.05 || 1;
+  const traces = optimizing.map((p) => stepTrace(p.targetsReachedBy, p.name, end));
+  const layout = {
+    xaxis: {title: "time (s)", type: $("suite-log-time").checked ? "log" : "linear"},
+    yaxis: {title: "fraction of (problem, run, target) triples", range: [0, 1.02]},
+  };
+  const csv = () => [
+      ["planner", "time", "fraction", "of (problem, run, target) triples"],
+      ...curveRows(optimizing, (p) => p.targetsReachedBy, (p) => p.targetTrials),
+  ];
+  draw("suite-targets-plot", traces, layout, csv);
+}
+
+/**
+ * Demšar's diagram: the planners on an axis of average ranks, best at the left, a bar over the
+ * planners that the critical difference does not tell apart.
+ * @param {Suite} suite
+ */
+function drawSuiteRanks(suite) {
+  const ranked = suite.rankOrder.filter((i) => suite.planners[i].averageRank !== null);
+  if (!showContent("suite-ranks", ranked.length < 2 ? "Fewer than two planners ranked." : "")) {
+    return;
+  }
+  const friedman = suite.friedman ?
+      `Friedman's test: \u03c7\u00b2 = ${formatNumber(suite.friedman.statistic)}, p = ` +
+          `${formatNumber(suite.friedman.p)}. ` :
+      "Friedman's test needs three planners or more. ";
+  const cd = suite.criticalDifference;
+  $("suite-ranks-note").textContent = friedman + "Average ranks over the " +
+      `${suite.rankedProblems} ranked problems (1 is the best); Nemenyi's critical difference ` +
+      `at \u03b1 = ${suite.alpha}: ${formatNumber(cd)}. A bar joins planners whose average ` +
+      "ranks differ by less: those the test does not tell apart.";
+  const ranks = ranked.map((i) => suite.planners[i].averageRank);
+  const shapes = [];
+  const annotations = [];
+  const k = suite.planners.length;
+  ranked.forEach((i, row) => {
+    const rank = ranks[row];
+    const y = -1 - row;
+    shapes.push({
+      type: "line",
+      x0: rank,
+      x1: rank,
+      y0: 0,
+      y1: y,
+      line: {color: colourOf(suite.planners[i].name)}
+    });
+    annotations.push({
+      x: rank,
+      y,
+      text: `${suite.planners[i].name} (${formatNumber(rank)})`,
+      showarrow: false,
+      xanchor: "left",
+      xshift: 4,
+    });
+  });
+  suite.cliques.forEach(([first, last], c) => {
+    const y = 0.4 + 0.3 * c;
+    shapes.push({type: "line", x0: ranks[first], x1: ranks[last], y0: y, y1: y, line: {width: 5}});
+  });
+  const top = 0.6 + 0.3 * suite.cliques.length;
+  if (cd !== null) {
+    shapes.push(
+        {type: "line", x0: 1, x1: 1 + cd, y0: top, y1: top, line: {width: 2, color: "#a00"}});
+    annotations.push({x: 1 + cd / 2, y: top, text: "CD", showarrow: false, yshift: 10});
+  }
+  const layout = {
+    height: 140 + 28 * ranked.length,
+    xaxis: {title: "average rank", range: [0.8, k + 0.8], dtick: 1, zeroline: false},
+    yaxis: {visible: false, range: [-ranked.length - 0.5, top + 0.5]},
+    shapes,
+    annotations,
+    showlegend: false,
+  };
+  const traces = [{
+    type: "scatter",
+    mode: "markers",
+    x: ranks,
+    y: ranks.map(() => 0),
+    marker: {color: ranked.map((i) => colourOf(suite.planners[i].name)), size: 9},
+    text: ranked.map((i) => suite.planners[i].name),
+    hoverinfo: "text+x"
+  }];
+  const csv = () => [
+      ["planner", "average rank"],
+      ...ranked.map((i) => [suite.planners[i].name, suite.planners[i].averageRank]),
+  ];
+  draw("suite-ranks-plot", traces, layout, csv);
+}
+
+/** @param {Suite} suite */
+function drawSuiteAnytime(suite) {
+  const optimizing = suite.planners.filter((p) => p.anytimeCost.length > 0);
+  const none = "No optimizing planner (none has best-cost progress).";
+  if (!showContent("suite-anytime", optimizing.length === 0 ? none : "")) return;
+  const traces = optimizing.map((p) => {
+    const line = {color: colourOf(p.name)};
+    return {
+      type: "scatter",
+      mode: "lines",
+      name: p.name,
+      x: suite.anytimeTimes,
+      y: p.anytimeCost,
+      line
+    };
+  });
+  const layout = {
+    xaxis: {title: "time (s)"},
+    yaxis: {title: "median best cost / problem's best", type: "log"},
+  };
+  const csv = () => [
+      ["planner", "time", "median relative cost"],
+      ...optimizing.flatMap((p) => suite.anytimeTimes.map((t, k) => [p.name, t, p.anytimeCost[k]])),
+  ];
+  draw("suite-anytime-plot", traces, layout, csv);
+}
+
+/** @param {Suite} suite */
+function drawSuitePairs(suite) {
+  if (!showContent("suite-pairs", suite.pairs.length === 0 ? "A single planner." : "")) return;
+  const header = [
+    "candidate",
+    "base",
+    "problems",
+    "better",
+    "worse",
+    "tied",
+    "Wilcoxon p (Holm)",
+    "verdict",
+  ];
+  const rows = suite.pairs.map((pair) => {
+    const title = pair.p === null ? "every problem ties" :
+                                    `p = ${formatNumber(pair.p)} before Holm's correction`;
+    return element("tr", {}, [
+      element("td", {text: suite.planners[pair.candidate].name}),
+      element("td", {text: suite.planners[pair.base].name}),
+      numberCell(pair.problems),
+      numberCell(pair.better),
+      numberCell(pair.worse),
+      numberCell(pair.tied),
+      pValueCell(pair.pHolm, title),
+      element("td", {text: pair.verdict}),
+    ]);
+  });
+  table($("suite-pairs-table"), header, rows);
+}
+
+// The map's order: "hardest" (the suite's), "name", or a planner's index (its success, then
+// its median time).
+const mapOrder = {
+  key: "hardest"
+};
+
+/**
+ * Opens a problem's own sections: its experiment and the suite's version.
+ * @param {Suite} suite
+ * @param {string} problem
+ */
+function openProblem(suite, problem) {
+  $("experiment").value = problem;
+  chooseExperiment();
+  if (groupsOf(problem).some((g) => g.version === suite.version)) {
+    $("version").value = suite.version;
+    chooseVersion();
+  }
+  $("performance").scrollIntoView();
+}
+
+/** @param {Suite} suite */
+function drawSuiteMap(suite) {
+  const experiments = new Set(data.groups.map((g) => g.experiment));
+  const pooled = suite.cells.map((cells) => {
+    const runs = cells.reduce((sum, c) => sum + c[0], 0);
+    return runs ? cells.reduce((sum, c) => sum + c[1], 0) / runs : null;
+  });
+  let order = suite.hardestFirst.slice();
+  if (mapOrder.key === "name") {
+    order.sort((a, b) => (suite.problems[a] < suite.problems[b] ? -1 : 1));
+  } else if (typeof mapOrder.key === "number") {
+    const s = mapOrder.key;
+    const rate = (p) => (suite.cells[p][s][0] ? suite.cells[p][s][1] / suite.cells[p][s][0] : -1);
+    const time = (p) => (suite.cells[p][s][2] === null ? Infinity : suite.cells[p][s][2]);
+    order = order.sort((a, b) => rate(a) - rate(b) || time(b) - time(a));
+  }
+  const sortBy = (key, text) => {
+    const th = element("th", {text: text + (mapOrder.key === key ? " \u25be" : "")});
+    th.onclick = () => {
+      mapOrder.key = key;
+      drawSuiteMap(suite);
+    };
+    return th;
+  };
+  const head = element("tr", {}, [
+    sortBy("hardest", "#"),
+    sortBy("name", "problem"),
+    sortBy("hardest", "success (all planners)"),
+    ...suite.planners.map((p, s) => sortBy(s, p.name)),
+  ]);
+  const colour = (rate) => `hsl(${Math.round(120 * rate)}, 70%, 80%)`;
+  const rows = order.map((p, k) => {
+    const name = suite.problems[p];
+    const link = experiments.has(name) ? element("a", {text: name}) : document.createTextNode(name);
+    if (experiments.has(name)) link.onclick = () => openProblem(suite, name);
+    const cells = suite.cells[p].map(([runs, solved, time]) => {
+      if (runs === 0) return element("td", {class: "cell", text: "\u2013"});
+      const text = `${Math.round((100 * solved) / runs)}% ` +
+          (time === null ? "" : formatNumber(time) + " s");
+      return element("td", {class: "cell", text, style: `background: ${colour(solved / runs)}`});
+    });
+    return element("tr", {"data-problem": name}, [
+      numberCell(k + 1),
+      element("td", {}, [link]),
+      numberCell(pooled[p]),
+      ...cells,
+    ]);
+  });
+  $("suite-map-table").replaceChildren(head, ...rows);
+}
+
+function drawSuite() {
+  const none = "No problem set: a suite is two or more experiments of one database (a problem " +
+      "sweep's, or every experiment of a study of several).";
+  if (!showContent("suite", data.suites.length === 0 ? none : "")) return;
+  const suite = currentSuite();
+  $("suite-note").textContent = suiteNote(suite);
+  drawSuiteTable(suite);
+  drawSuiteProfile(suite);
+  drawSuiteSolved(suite);
+  drawSuiteTargets(suite);
+  drawSuiteRanks(suite);
+  drawSuiteAnytime(suite);
+  drawSuitePairs(suite);
+  drawSuiteMap(suite);
+}
+
 // ---- overall performance ----
 
 /**
@@ -945,6 +1309,18 @@ async function start() {
   }
   await loadPlotly();
   $("loading").remove();
+  const suites = data.suites.map((s) => s.name);
+  const suiteInAddress = suites.indexOf(chosenInAddress.get("suite"));
+  setOptions(
+      $("suite-choice"), suites.map((s, i) => String(i)), suites,
+      String(Math.max(0, suiteInAddress)));
+  $("suite-choice").onchange = () => {
+    mapOrder.key = "hardest";
+    drawSuite();
+  };
+  $("suite-log-time").onchange = drawSuite;
+  $("suite-log-time").checked = chosenInAddress.get("suite-log-time") === "1";
+  drawSuite();
   const experiments = [...new Set(data.groups.map((g) => g.experiment))];
   setOptions($("experiment"), experiments, null, chosenInAddress.get("experiment"));
   $("experiment").onchange = chooseExperiment;

@@ -207,6 +207,95 @@ void writeGroup(JsonWriter& json, const GroupModel& group) {
     json.endArray().endObject();
 }
 
+void writeCurve(JsonWriter& json, const FractionCurve& curve) {
+    json.beginObject().key("x").values(curve.x).key("y").values(curve.y).endObject();
+}
+
+void writeIndices(JsonWriter& json, const std::vector<std::size_t>& indices) {
+    json.beginArray();
+    for (const std::size_t i : indices) json.value(std::uint64_t{i});
+    json.endArray();
+}
+
+void writeSuitePlanner(JsonWriter& json, const SuitePlannerModel& planner) {
+    json.beginObject().key("name").value(planner.name);
+    json.key("runs").value(planner.runs).key("solved").value(planner.solved);
+    json.key("successLow").value(lowOf(planner.success));
+    json.key("successHigh").value(highOf(planner.success));
+    json.key("par10").value(planner.par10).key("averageRank").value(planner.averageRank);
+    json.key("profileAtTaus").values(planner.profileAtTaus);
+    json.key("profile");
+    writeCurve(json, planner.profile);
+    json.key("trials").value(planner.trials).key("solvedBy");
+    writeCurve(json, planner.solvedBy);
+    json.key("targetTrials").value(planner.targetTrials).key("targetsReachedBy");
+    if (planner.targetsReachedBy)
+        writeCurve(json, *planner.targetsReachedBy);
+    else
+        json.null();
+    json.key("anytimeCost").values(planner.anytimeCost).endObject();
+}
+
+void writeSuitePair(JsonWriter& json, const SuitePair& pair) {
+    const PairedChange& change = pair.change;
+    json.beginObject().key("base").value(std::uint64_t{pair.base});
+    json.key("candidate").value(std::uint64_t{pair.candidate});
+    json.key("problems").value(std::uint64_t{change.problems});
+    json.key("better").value(change.better).key("worse").value(change.worse);
+    json.key("tied").value(change.tied);
+    json.key("p").value(change.test ? std::optional<double>(change.test->pValue) : std::nullopt);
+    json.key("pHolm").value(change.adjustedPValue);
+    json.key("verdict").value(verdictName(change.verdict)).endObject();
+}
+
+void writeSuite(JsonWriter& json, const SuiteModel& suite) {
+    json.beginObject().key("name").value(suite.name);
+    json.key("version").value(suite.version).key("cost").value(suite.costLabel);
+    json.key("problems").beginArray();
+    for (const std::string& problem : suite.problems) json.value(problem);
+    json.endArray();
+    json.key("rankedProblems").value(std::uint64_t{suite.rankedProblems});
+    json.key("unsolvedByAll").value(std::uint64_t{suite.unsolvedByAll});
+    json.key("planners").beginArray();
+    for (const SuitePlannerModel& planner : suite.planners) writeSuitePlanner(json, planner);
+    json.endArray().key("friedman");
+    if (suite.friedman)
+        json.beginObject()
+            .key("statistic")
+            .value(suite.friedman->statistic)
+            .key("p")
+            .value(suite.friedman->pValue)
+            .endObject();
+    else
+        json.null();
+    json.key("criticalDifference").value(suite.criticalDifference);
+    json.key("alpha").value(suite.alpha).key("rankOrder");
+    writeIndices(json, suite.rankOrder);
+    json.key("cliques").beginArray();
+    for (const auto& [first, last] : suite.cliques)
+        json.beginArray().value(std::uint64_t{first}).value(std::uint64_t{last}).endArray();
+    json.endArray().key("hardestFirst");
+    writeIndices(json, suite.hardestFirst);
+    // Per problem and planner: runs, solved, the median time of the solved runs.
+    json.key("cells").beginArray();
+    for (const std::vector<SuiteCell>& problem : suite.cells) {
+        json.beginArray();
+        for (const SuiteCell& cell : problem)
+            json.beginArray()
+                .value(cell.runs)
+                .value(cell.solved)
+                .value(cell.medianSolvedTime)
+                .endArray();
+        json.endArray();
+    }
+    json.endArray();
+    json.key("taus").values(kProfileTaus).key("targets").values(suite.targets);
+    json.key("anytimeTimes").values(suite.anytimeTimes);
+    json.key("pairs").beginArray();
+    for (const SuitePair& pair : suite.pairs) writeSuitePair(json, pair);
+    json.endArray().endObject();
+}
+
 void writeSetup(JsonWriter& json, const SetupModel& setup) {
     json.beginObject().key("experiments").beginArray();
     for (const SetupModel::ExperimentRow& row : setup.experiments) {
@@ -263,6 +352,8 @@ void writeReportData(JsonWriter& json, const ReportModel& model) {
     for (const std::string& version : model.versions) json.value(version);
     json.endArray().key("groups").beginArray();
     for (const GroupModel& group : model.groups) writeGroup(json, group);
+    json.endArray().key("suites").beginArray();
+    for (const SuiteModel& suite : model.suites) writeSuite(json, suite);
     json.endArray().key("setup");
     writeSetup(json, model.setup);
     json.endObject();

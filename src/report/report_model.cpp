@@ -470,6 +470,16 @@ ReportModel reportModel(const std::vector<Study>& studies, const std::string& cr
         };
         for (const Group& group : groupsOf(runs, label))
             model.groups.push_back(groupModel(runs, group, detail));
+        const std::vector<SuiteMembers> members = suitesOf(study);
+        if (!members.empty() && study.timeAttribute()) {
+            const std::vector<Suite> suites = readSuites(study, members);
+            for (std::size_t s = 0; s < suites.size(); ++s) {
+                SuiteModel suite = suiteModel(suites[s], detail);
+                if (studies.size() > 1) suite.name += " (" + study.file().filename().string() + ")";
+                suite.version = label(study.experiments()[members[s].experiments.front()]);
+                model.suites.push_back(std::move(suite));
+            }
+        }
         std::string state;
         for (const auto& [key, value] : study.jobValues())
             if (key == "state") state = value;

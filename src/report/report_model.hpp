@@ -17,6 +17,7 @@
 #include "bench_mpi/comparison.hpp"
 #include "bench_mpi/statistics.hpp"
 #include "bench_mpi/study.hpp"
+#include "bench_mpi/suite.hpp"
 
 namespace bench_mpi::report {
 
@@ -26,6 +27,7 @@ struct Detail {
     std::size_t outliers = 100;
     std::size_t progressBins = 100;
     std::size_t progressSamples = 1000;  // individual samples shown per planner
+    std::size_t profilePoints = 1000;    // a performance profile's steps
 };
 
 // Indices 0..size-1, or `count` of them evenly spread, the first and the last included.
@@ -256,6 +258,63 @@ struct GroupModel {
 };
 GroupModel groupModel(const StudyRuns& runs, const Group& group, const Detail& detail);
 
+// ---- the Suite section: each problem set of a study, as the suite module reads it ----
+
+// Fractions at steps, as a plot draws them: y[i] holds from x[i] on.
+struct FractionCurve {
+    std::vector<double> x, y;
+};
+// rho_s(tau) at each of the planner's finite ratios, at most `points` of them (evenly spread,
+// the first and the last kept); from (1, rho_s(1)) when it has any.
+FractionCurve profileCurve(const PerformanceProfile& profile, std::size_t solver,
+                           std::size_t points);
+// A runtime ECDF's fraction solved by each of its times, at most `points` of them.
+FractionCurve ecdfCurve(const RuntimeEcdf& ecdf, std::size_t points);
+
+// The cliques of a critical-difference diagram: the average ranks ascending, each maximal run
+// [first, last] of two or more (indices into them) whose ranks differ by less than `cd`.
+std::vector<std::pair<std::size_t, std::size_t>> rankCliques(const std::vector<double>& ascending,
+                                                             double cd);
+
+// The values of tau at which the Suite table gives each planner's rho_s(tau).
+inline const std::vector<double> kProfileTaus{1, 2, 5, 10};
+
+struct SuitePlannerModel {
+    std::string name;  // its label: "RRTConnect"
+    std::uint64_t runs = 0, solved = 0;
+    std::optional<Interval> success;    // Wilson
+    double par10 = 0;                   // NaN without runs
+    double averageRank = 0;             // NaN: no ranked problems
+    std::vector<double> profileAtTaus;  // rho_s at kProfileTaus
+    FractionCurve profile;
+    std::uint64_t trials = 0;  // of solvedBy: its (problem, run) pairs
+    FractionCurve solvedBy;
+    std::uint64_t targetTrials = 0;  // of targetsReachedBy: (problem, run, target) triples
+    std::optional<FractionCurve> targetsReachedBy;  // optimizing planners only
+    std::vector<double> anytimeCost;                // at SuiteModel::anytimeTimes; or empty
+};
+
+struct SuiteModel {
+    std::string name;     // the suite's, with " (FILE)" when there are several databases
+    std::string version;  // the version label of its first experiment: where a problem opens
+    std::string costLabel;
+    std::vector<std::string> problems;
+    std::size_t rankedProblems = 0;
+    std::size_t unsolvedByAll = 0;
+    std::vector<SuitePlannerModel> planners;
+    std::optional<FriedmanResult> friedman;
+    std::optional<double> criticalDifference;
+    double alpha = 0.05;
+    std::vector<std::size_t> rankOrder;  // planners by average rank, best first
+    std::vector<std::pair<std::size_t, std::size_t>> cliques;  // ranges of rankOrder
+    std::vector<std::size_t> hardestFirst;
+    std::vector<std::vector<SuiteCell>> cells;  // [problem][planner]
+    std::vector<double> targets;
+    std::vector<double> anytimeTimes;
+    std::vector<SuitePair> pairs;
+};
+SuiteModel suiteModel(const Suite& suite, const Detail& detail);
+
 // ---- the page ----
 
 struct DatabaseModel {
@@ -299,6 +358,7 @@ struct ReportModel {
     std::vector<DatabaseModel> databases;
     std::vector<std::string> versions;  // natural order
     std::vector<GroupModel> groups;     // the first database's, then the next one's, ...
+    std::vector<SuiteModel> suites;     // each database's suites (suitesOf), in that order
     SetupModel setup;
 };
 // The version label names its database too when several databases have that version.
