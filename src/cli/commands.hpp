@@ -11,7 +11,7 @@
 #include "bench_mpi/study.hpp"
 #include "bench_mpi/suite.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::cli {
 
 int runJob(const CommandLine& commandLine);
 int printDryRun(const CommandLine& commandLine);
@@ -40,4 +40,4 @@ void printSuiteSummary(const Suite& suite, std::ostream& out);
 // The database of import and merge: opened if it exists, else created with bench_mpi's schema.
 ResultStore openOrCreateStore(const std::filesystem::path& database);
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::cli
