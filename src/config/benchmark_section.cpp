@@ -124,15 +124,6 @@ BenchmarkSpec readBenchmark(const std::vector<Setting>& settings, const SourceLo
     return benchmark;
 }
 
-RunLimits runLimits(const BenchmarkSpec& benchmark) {
-    RunLimits limits;
-    limits.timeSeconds = benchmark.timeLimit;
-    limits.graceSeconds = benchmark.grace;
-    limits.measurementSeconds = benchmark.measurementLimit;
-    limits.memoryBytes = static_cast<std::uint64_t>(benchmark.memLimit * 1024 * 1024);
-    return limits;
-}
-
 void readJobLevelKeys(const std::vector<Setting>& settings, const std::filesystem::path& jobFolder,
                       Job& job) {
     if (const Setting* seed = findSetting(settings, "seed")) job.seed = readSeed(*seed);
@@ -145,3 +136,16 @@ void readJobLevelKeys(const std::vector<Setting>& settings, const std::filesyste
 }
 
 }  // namespace bench_mpi::config
+
+namespace bench_mpi {
+
+RunLimits runLimits(const BenchmarkSpec& benchmark) {
+    RunLimits limits;
+    limits.timeSeconds = benchmark.timeLimit;
+    limits.graceSeconds = benchmark.grace;
+    limits.measurementSeconds = benchmark.measurementLimit;
+    limits.memoryBytes = static_cast<std::uint64_t>(benchmark.memLimit * 1024 * 1024);
+    return limits;
+}
+
+}  // namespace bench_mpi
