@@ -221,8 +221,25 @@ function plannerBox(name) {
   return element("label", {}, [box, document.createTextNode(" " + name)]);
 }
 
+/**
+ * What an experiment of a study of many leaves out (docs/report-data.md, Reduced).
+ * @param {Group} group
+ */
+function drawReduced(group) {
+  const reduced = group.reduced;
+  $("reduced-note").hidden = !reduced;
+  if (!reduced) return;
+  $("reduced-note").textContent = `This study has ${reduced.experiments} experiments of their ` +
+      "own: to keep the page small, each one's sections show only " +
+      reduced.attributes.join(", ") + `, the ECDF and time to solve at ${reduced.curvePoints} ` +
+      `steps, at most ${reduced.outliers} outliers per box and progress in ` +
+      `${reduced.progressBins} bins with ${reduced.progressSamples} samples. The statistics ` +
+      "are of all the runs; the Suite section compares the planners over all the experiments.";
+}
+
 function drawAll() {
   const group = currentGroup();
+  drawReduced(group);
   drawPerformance(group);
   drawSweep(group);
   drawSuccess(group);

@@ -177,10 +177,28 @@ void writeSweep(JsonWriter& json, const SweepSection& sweep) {
     json.endArray().endObject();
 }
 
+void writeReduced(JsonWriter& json, const GroupModel& group) {
+    json.key("reduced");
+    if (!group.reduced) {
+        json.null();
+        return;
+    }
+    const Detail& detail = *group.reduced;
+    json.beginObject().key("experiments").value(std::uint64_t{group.sharedBy});
+    json.key("curvePoints").value(std::uint64_t{detail.curvePoints});
+    json.key("outliers").value(std::uint64_t{detail.outliers});
+    json.key("progressBins").value(std::uint64_t{detail.progressBins});
+    json.key("progressSamples").value(std::uint64_t{detail.progressSamples});
+    json.key("attributes").beginArray();
+    for (const std::string& column : detail.attributes) json.value(column);
+    json.endArray().endObject();
+}
+
 void writeGroup(JsonWriter& json, const GroupModel& group) {
     json.beginObject();
     json.key("experiment").value(group.group.experiment);
     json.key("version").value(group.group.version);
+    writeReduced(json, group);
     json.key("planners").beginArray();
     for (const std::string& planner : group.planners) json.value(planner);
     json.endArray();

@@ -19,6 +19,12 @@ std::uint64_t countOfValue(const Distribution& distribution, std::int64_t value)
     return 0;
 }
 
+bool isShown(const Detail& detail, const std::string& column) {
+    return detail.attributes.empty() ||
+           std::find(detail.attributes.begin(), detail.attributes.end(), column) !=
+               detail.attributes.end();
+}
+
 // "param=value, ..." of an experiments row, or its id when it has no parameters.
 std::string rowLabel(const Study& study, std::size_t row) {
     const Experiment& experiment = study.experiments()[row];
@@ -222,8 +228,10 @@ std::vector<AttributeSection> attributeSections(const StudyRuns& runs, const Gro
     std::vector<AttributeSection> sections;
     for (std::size_t a = 0; a < runs.attributes().size(); ++a) {
         const Attribute& attribute = runs.attributes()[a];
+        if (!isShown(detail, attribute.column)) continue;
         AttributeSection section{attribute, "", {}, {}};
-        if (runs.attributeIndex("simplified_" + attribute.column))
+        if (runs.attributeIndex("simplified_" + attribute.column) &&
+            isShown(detail, "simplified_" + attribute.column))
             section.simplified = "simplified_" + attribute.column;
         for (const std::size_t planner : group.planners)
             section.aggregate.push_back(summaryOf(attribute, runs.runsOf(planner, group.rows),
@@ -303,6 +311,7 @@ std::vector<ProgressSection> progressSections(const StudyRuns& runs, const Group
                                               const Detail& detail) {
     std::vector<ProgressSection> sections;
     for (const StudyRuns::Progress& progress : runs.progress()) {
+        if (!isShown(detail, progress.attribute.column)) continue;
         // Each planner's samples over the group's rows.
         std::vector<ProgressSamples> ofPlanners(group.planners.size());
         double end = 0;
@@ -333,7 +342,8 @@ std::vector<ProgressSection> progressSections(const StudyRuns& runs, const Group
     return sections;
 }
 
-std::vector<SweepSection> sweepSections(const StudyRuns& runs, const Group& group) {
+std::vector<SweepSection> sweepSections(const StudyRuns& runs, const Group& group,
+                                        const Detail& detail) {
     std::vector<const RunGroup*> runGroups;
     for (const std::size_t row : group.rows)
         for (const std::size_t planner : group.planners)
@@ -356,6 +366,7 @@ std::vector<SweepSection> sweepSections(const StudyRuns& runs, const Group& grou
                 }
                 stats.successInterval = wilsonInterval(stats.solved, stats.withSolved);
                 for (std::size_t a = 0; a < runs.attributes().size(); ++a) {
+                    if (!isShown(detail, runs.attributes()[a].column)) continue;
                     const std::vector<double>& values = point.attributes[a].values;
                     std::optional<MedianEstimate> median;
                     if (runs.attributes()[a].numeric()) median = medianWithInterval(values);
@@ -417,7 +428,7 @@ GroupModel groupModel(const StudyRuns& runs, const Group& group, const Detail& d
     model.survival = solvedCurves(runs, group, detail);
     model.comparisons = pairTests(runs, group);
     model.progress = progressSections(runs, group, detail);
-    model.sweeps = sweepSections(runs, group);
+    model.sweeps = sweepSections(runs, group, detail);
     model.nodes = nodeSections(runs, group, detail);
     return model;
 }
@@ -468,8 +479,24 @@ ReportModel reportModel(const std::vector<Study>& studies, const std::string& cr
             versions.insert(name);
             return name;
         };
-        for (const Group& group : groupsOf(runs, label))
-            model.groups.push_back(groupModel(runs, group, detail));
+        const std::vector<Group> groups = groupsOf(runs, label);
+        std::size_t cells = 0, ofOne = 0;
+        for (const Group& group : groups)
+            if (group.rows.size() == 1) {
+                cells += group.planners.size();
+                ++ofOne;
+            }
+        const Detail ofExperiment = experimentDetail(cells, runs.timeColumn());
+        for (const Group& group : groups) {
+            if (group.rows.size() > 1 || cells <= kFullDetailCells) {
+                model.groups.push_back(groupModel(runs, group, detail));
+                continue;
+            }
+            GroupModel reduced = groupModel(runs, group, ofExperiment);
+            reduced.reduced = ofExperiment;
+            reduced.sharedBy = ofOne;
+            model.groups.push_back(std::move(reduced));
+        }
         const std::vector<SuiteMembers> members = suitesOf(study);
         if (!members.empty() && study.timeAttribute()) {
             const std::vector<Suite> suites = readSuites(study, members);

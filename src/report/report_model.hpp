@@ -28,7 +28,18 @@ struct Detail {
     std::size_t progressBins = 100;
     std::size_t progressSamples = 1000;  // individual samples shown per planner
     std::size_t profilePoints = 1000;    // a performance profile's steps
+    // The run and progress attributes shown (their columns); empty: all of them.
+    std::vector<std::string> attributes;
 };
+
+// A study of many experiments cannot show each at full detail in a page of a few MB: the groups
+// of one experiment share kFullDetailCells (group, planner) pairs' worth of curve points,
+// outliers and progress samples, and beyond that show only kKeyAttributes (with the time
+// column). A base name's group (several experiments) always gets Detail{}.
+inline constexpr std::size_t kFullDetailCells = 64;
+inline const std::vector<std::string> kKeyAttributes{"solved", "best_cost"};
+// The detail of each group of one experiment, when they have `cells` (group, planner) pairs.
+Detail experimentDetail(std::size_t cells, const std::string& timeColumn);
 
 // Indices 0..size-1, or `count` of them evenly spread, the first and the last included.
 std::vector<std::size_t> spreadIndices(std::size_t size, std::size_t count);
@@ -211,8 +222,8 @@ struct ProgressSection {
 std::vector<ProgressSection> progressSections(const StudyRuns& runs, const Group& group,
                                               const Detail& detail);
 
-// Sweeps: Study::sweeps of the group's rows, each point's success and per attribute (as
-// attributes()) its median with its interval and how many values it is of.
+// Sweeps: Study::sweeps of the group's rows, each point's success and per attribute shown (as
+// attributeSections) its median with its interval and how many values it is of.
 struct SweepPointStats {
     double x = 0;
     std::uint64_t runs = 0;
@@ -234,7 +245,8 @@ struct SweepSection {
     };
     std::vector<Line> lines;
 };
-std::vector<SweepSection> sweepSections(const StudyRuns& runs, const Group& group);
+std::vector<SweepSection> sweepSections(const StudyRuns& runs, const Group& group,
+                                        const Detail& detail);
 
 // Time by node: per node of bench_nodes with runs of the group, each planner's time summary.
 struct NodeSection {
@@ -246,6 +258,9 @@ std::vector<NodeSection> nodeSections(const StudyRuns& runs, const Group& group,
 
 struct GroupModel {
     Group group;
+    // Less than Detail{}: what it shows (experimentDetail), and how many groups share it.
+    std::optional<Detail> reduced;
+    std::size_t sharedBy = 0;
     std::vector<std::string> planners;  // display names
     std::string timeColumn;
     std::vector<AttributeSection> attributes;

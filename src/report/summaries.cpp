@@ -49,6 +49,22 @@ bool naturalLess(const std::string& a, const std::string& b) {
     return a.size() - i < b.size() - j;
 }
 
+Detail experimentDetail(std::size_t cells, const std::string& timeColumn) {
+    Detail detail;
+    if (cells <= kFullDetailCells) return detail;
+    const double share = static_cast<double>(kFullDetailCells) / static_cast<double>(cells);
+    const auto scaled = [&](std::size_t full, std::size_t least) {
+        return std::max(least, static_cast<std::size_t>(static_cast<double>(full) * share));
+    };
+    detail.curvePoints = scaled(detail.curvePoints, 10);
+    detail.outliers = scaled(detail.outliers, 0);
+    detail.progressBins = scaled(detail.progressBins, 10);
+    detail.progressSamples = scaled(detail.progressSamples, 0);
+    detail.attributes = kKeyAttributes;
+    if (!timeColumn.empty()) detail.attributes.insert(detail.attributes.begin(), timeColumn);
+    return detail;
+}
+
 NumberSummary numberSummary(std::uint64_t runs, const Distribution& distribution,
                             const Detail& detail) {
     const std::vector<double>& values = distribution.values;

@@ -23,8 +23,8 @@ class PageReader(html.parser.HTMLParser):
         super().__init__()
         self.plots = {}  # id of each .plot div -> its class
         self.empty_sections = {}  # id of each section that says it has nothing to show -> its line
-        self._section = None  # the section we are in, when it is one of those
-        self._in_empty_line = False
+        self._sections = []  # the sections we are in: (id, whether it has nothing to show)
+        self._in_empty_line = None  # the section whose line we are in
         self.success = None  # the success table's data-experiment, data-version
         self.attribute = None  # the attribute of the overall performance plot
         self.rows = {}  # planner -> {field: text or data-value}
@@ -47,12 +47,14 @@ class PageReader(html.parser.HTMLParser):
         if tag == "body":
             self.rendered = a.get("data-rendered")
         if tag == "section":
-            self._section = a.get("id") if a.get("data-empty") == "yes" else None
-            if self._section:
-                self.empty_sections[self._section] = ""
-        if tag == "p" and self._section and a.get("id") == self._section + "-empty":
-            self._in_empty_line = True
-        if tag == "div" and "plot" in classes and not self._section:
+            empty = a.get("data-empty") == "yes" and not self._in_empty_section()
+            self._sections.append((a.get("id"), empty))
+            if empty:
+                self.empty_sections[a.get("id")] = ""
+        if tag == "p" and self._sections and a.get("id") == self._sections[-1][0] + "-empty" \
+                and self._sections[-1][1]:
+            self._in_empty_line = self._sections[-1][0]
+        if tag == "div" and "plot" in classes and not self._in_empty_section():
             self.plots[a.get("id")] = classes
             self._plot = a.get("id")
         if tag == "text" and "ytitle" in classes:
@@ -83,6 +85,9 @@ class PageReader(html.parser.HTMLParser):
         if tag == "pre" and a.get("id") == "page-errors":
             self._in_errors = True
 
+    def _in_empty_section(self):
+        return any(empty for _, empty in self._sections)
+
     def handle_endtag(self, tag):
         if tag == "table":
             self._planner = None
@@ -92,13 +97,13 @@ class PageReader(html.parser.HTMLParser):
         if tag == "pre":
             self._in_errors = False
         if tag == "p":
-            self._in_empty_line = False
-        if tag == "section":
-            self._section = None
+            self._in_empty_line = None
+        if tag == "section" and self._sections:
+            self._sections.pop()
 
     def handle_data(self, text):
         if self._in_empty_line:
-            self.empty_sections[self._section] += text
+            self.empty_sections[self._in_empty_line] += text
         if self._in_ytitle:
             self.axis_titles[self._plot] = self.axis_titles.get(self._plot, "") + text
         if self._in_errors:

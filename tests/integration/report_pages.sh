@@ -3,8 +3,10 @@
 # (solution difference), an imported OMPL log, a merged database of two versions, a parameter
 # sweep (experiment parameters shown separate, with simplified values), and imported logs of a
 # study with a problem sweep and a planner sweep (its Sweep plot over the planners' range, and
-# over the passage width), and a job under mpirun with both sweeps (over the goal's angle), each
-# opened from file:// by headless Chromium. Fails on an error of
+# over the passage width), a job under mpirun with both sweeps (over the goal's angle), a
+# problem set under mpirun (its Suite section checked against sqlite3, numpy and scipy, and a
+# click on a problem of its map), and a problem set of 700 problems x 10 planners x 10 runs,
+# each opened from file:// by headless Chromium. Fails on an error of
 # the page (in the browser's console or recorded by the page), on a plot that was not drawn, on
 # a planner whose runs, solved count or median time on the page differ from the database's, on
 # an overall performance axis without its unit, or on a sweep line whose runs and medians per
@@ -23,10 +25,18 @@ sed -e 's/^goal.theta = .*/goal.theta = sweep(0, 1.5708)/' -e 's/^run_count = .*
     -e 's|meshes/|'"$SOURCE_DIR"'/jobs/meshes/|' -e '/^prm =$/d' "$SOURCE_DIR/jobs/quick2d.cfg" \
     >"$SCRATCH/sweep_job.cfg"
 
+# A problem set: a problem sweep of the goal's angle (four problems), three planners, one of
+# them optimizing (best-cost progress).
+sed -e 's/^goal.theta = .*/goal.theta = sweep(0, 0.7854, 1.5708, 3.1416)/' \
+    -e 's/^run_count = .*/run_count = 5/' -e 's/^time_limit = .*/time_limit = 0.3/' \
+    -e 's/^prm =$/rrtstar =/' -e 's|meshes/|'"$SOURCE_DIR"'/jobs/meshes/|' \
+    "$SOURCE_DIR/jobs/quick2d.cfg" >"$SCRATCH/suite_job.cfg"
+
 mpi_cleanup_start
 expect_exit 0 run_mpi 2 "$BENCH_MPI" --out "$SCRATCH/optimizing" "$SOURCE_DIR/jobs/optimizing2d.cfg"
 expect_exit 0 run_mpi 2 "$BENCH_MPI" --out "$SCRATCH/kinodynamic" "$SOURCE_DIR/jobs/kinodynamic.cfg"
 expect_exit 0 run_mpi 2 "$BENCH_MPI" --out "$SCRATCH/job_sweep" "$SCRATCH/sweep_job.cfg"
+expect_exit 0 run_mpi 3 "$BENCH_MPI" --out "$SCRATCH/suite" "$SCRATCH/suite_job.cfg"
 mpi_cleanup_end
 expect_exit 0 "$BENCH_MPI" import "$SCRATCH/imported.db" "$SOURCE_DIR/tests/data/maze_se2_example.log"
 # Two versions of one study: the optimizing job's database, and a copy of it labelled as the
@@ -51,6 +61,9 @@ expect_exit 0 "$BENCH_MPI" import "$SCRATCH/swept.db" "$SCRATCH"/sweep_logs/*.lo
 cp "$SCRATCH/swept.db" "$SCRATCH/planner_sweep.db"
 cp "$SCRATCH/swept.db" "$SCRATCH/problem_sweep.db"
 
+# As many problems as a robot's MotionBenchMaker set: 700 x 10 planners x 10 runs.
+expect_exit 0 /usr/bin/python3 "$(dirname "$0")/suite_set.py" "$SCRATCH/problem_set.db" 700 10 10
+
 # The default page name: next to the database.
 expect_exit 0 "$BENCH_MPI" report "$SCRATCH/imported.db"
 [ -f "$SCRATCH/imported.html" ] || fail "no imported.html next to imported.db"
@@ -63,16 +76,19 @@ declare -A address=([optimizing]="" [kinodynamic]="#attribute=solution_differenc
     [merged]="" [sweep]="#parameters=separate&simplified=1&attribute=solution_length"
     [planner_sweep]="#experiment=narrow&sweep=range"
     [problem_sweep]="#experiment=narrow&sweep=passage&sweep-log-x=1&parameters=separate"
-    [job_sweep]="#experiment=maze2d&sweep=goal_theta")
+    [job_sweep]="#experiment=maze2d&sweep=goal_theta" [suite]="" [problem_set]="")
 declare -A attribute=([optimizing]=time [kinodynamic]=solution_difference [imported]=time
     [merged]=time [sweep]=solution_length [planner_sweep]=time [problem_sweep]=time
-    [job_sweep]=time)
+    [job_sweep]=time [suite]=time [problem_set]=time)
 declare -A axis=([optimizing]="time (s)" [kinodynamic]="solution difference" [imported]="time (s)"
     [merged]="time (s)" [sweep]="solution length" [planner_sweep]="time (s)"
-    [problem_sweep]="time (s)" [job_sweep]="time (s)")
+    [problem_sweep]="time (s)" [job_sweep]="time (s)" [suite]="time (s)" [problem_set]="time (s)")
 declare -A sweep_line=([planner_sweep]="RRT" [problem_sweep]="RRT range=2"
     [job_sweep]="RRT range=4")
-for name in optimizing kinodynamic imported merged sweep planner_sweep problem_sweep job_sweep; do
+# The Suite section's problems: every experiment of the database.
+declare -A suite_problems=([suite]=4 [problem_set]=700)
+for name in optimizing kinodynamic imported merged sweep planner_sweep problem_sweep job_sweep \
+    suite problem_set; do
     page="$SCRATCH/$name.html"
     expect_exit 0 "$BENCH_MPI" report "$SCRATCH/$name.db" -o "$page"
     url="file://$page${address[$name]}"
@@ -92,7 +108,7 @@ for name in optimizing kinodynamic imported merged sweep planner_sweep problem_s
     # Without sweeps or nodes, those sections say so in a line, with no empty plot.
     [ "$name" != imported ] || grep -qF 'No swept values in this experiment' "$SCRATCH/$name.dom" ||
         fail "imported: the Sweep section does not say that there are no swept values"
-    [ "$name" != imported ] || expect_output "nothing to show in sweep, nodes;"
+    [ "$name" != imported ] || expect_output "nothing to show in suite, sweep, nodes;"
     # The base name's experiments separate, named by their parameters of three types.
     if [ "$name" = problem_sweep ] && ! grep -qF \
         'data-planner="RRT range=2 goal theta=1.5708, passage=2.0, world=passage-2.obj"' "$SCRATCH/$name.dom"; then
@@ -102,12 +118,50 @@ for name in optimizing kinodynamic imported merged sweep planner_sweep problem_s
         grep -qF 'data-planner="RRTConnect num obstacles=20 (simplified)"' "$SCRATCH/$name.dom" ||
             fail "sweep: no separate boxes with simplified values"
     fi
-    "${browser[@]}" --window-size=1400,4200 --hide-scrollbars --screenshot="$screenshots/$name.png" \
-        "$url" >/dev/null 2>&1 || fail "$name: no screenshot"
+    if [ -n "${suite_problems[$name]:-}" ]; then
+        expect_exit 0 /usr/bin/python3 "$(dirname "$0")/report_suite_numbers.py" \
+            "$SCRATCH/$name.dom" "$SCRATCH/$name.db" "${suite_problems[$name]}"
+        expect_output "match the database"
+        cat "$SCRATCH/out"
+    fi
+    height=4200
+    [ -z "${suite_problems[$name]:-}" ] || height=9000  # the Suite section above the rest
+    "${browser[@]}" --window-size=1400,$height --hide-scrollbars \
+        --screenshot="$screenshots/$name.png" "$url" >/dev/null 2>&1 || fail "$name: no screenshot"
     [ -s "$screenshots/$name.png" ] || fail "$name: empty screenshot"
 done
 
 # The merged database's regression plot has one bar series per version.
 grep -q '"versions":\["OMPL 1.5.2","OMPL 1.6.0"\]' "$SCRATCH/merged.html" ||
     fail "the merged page does not list both versions"
+# A click on a problem of the map opens its own sections: the page in a frame of a page that
+# waits for it to be drawn, clicks the first problem and writes what the page then shows.
+cat >"$SCRATCH/click.html" <<'EOF'
+<!DOCTYPE html>
+<html><body><pre id="out">not drawn</pre>
+<iframe id="report" src="suite.html" style="width: 1400px; height: 3000px"></iframe>
+<script>
+const poll = setInterval(() => {
+  const page = document.getElementById("report").contentDocument;
+  if (!page || !page.body || page.body.dataset.rendered !== "yes") return;
+  clearInterval(poll);
+  const link = page.querySelector("#suite-map-table a");
+  link.click();
+  document.getElementById("out").textContent = "clicked " + link.textContent + "; experiment " +
+      page.getElementById("experiment").value + "; success table of " +
+      page.getElementById("success-table").dataset.experiment + "; errors: " +
+      page.getElementById("page-errors").textContent.trim();
+}, 50);
+</script></body></html>
+EOF
+chromium --headless --no-sandbox --disable-gpu --virtual-time-budget=60000 \
+    --allow-file-access-from-files --dump-dom "file://$SCRATCH/click.html" >"$SCRATCH/click.dom" \
+    2>/dev/null || fail "the click page: chromium failed"
+clicked=$(sed -n 's|.*<pre id="out">\(.*\)</pre>.*|\1|p' "$SCRATCH/click.dom")
+echo "$clicked"
+problem=$(sed -n 's/^clicked \([^;]*\);.*/\1/p' <<<"$clicked")
+[ -n "$problem" ] || fail "the click page did not click a problem: $clicked"
+[[ $clicked == "clicked $problem; experiment $problem; success table of $problem; errors: " ]] ||
+    fail "a click on $problem in the map did not open its sections: $clicked"
+
 echo "screenshots in $screenshots"

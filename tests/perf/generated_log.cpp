@@ -106,7 +106,8 @@ void writeProgress(std::ostream& out, const Planner& planner, std::mt19937_64& r
 
 }  // namespace
 
-void writeGeneratedLog(const std::filesystem::path& file, std::size_t runs) {
+void writeGeneratedLog(const std::filesystem::path& file, std::size_t runs,
+                       const std::string& experiment, unsigned seed) {
     const std::vector<Planner> planners = {
         {"geometric_RRTConnect", {"intermediate_states = 0", "range = 0.879845"}, {}},
         {"geometric_RRTstar",
@@ -118,7 +119,8 @@ void writeGeneratedLog(const std::filesystem::path& file, std::size_t runs) {
           "time REAL"}},
         {"geometric_KPIECE1", {"border_fraction = 0.9", "range = 0.879845"}, {}}};
     std::ofstream out(file);
-    out << "OMPL version \nExperiment maze_se2\n0 experiment properties\nRunning on node017\n"
+    out << "OMPL version \nExperiment " << experiment
+        << "\n0 experiment properties\nRunning on node017\n"
            "Starting at 2024-01-31 14:05:09\n<<<|\nProperties of the state space 'SE2'\n"
            "  - dimension: 3\n|>>>\n<<<|\nArchitecture: x86_64\n|>>>\n"
            "11020422980286146 is the random seed\n0.3 seconds per run\n1000 MB per run\n"
@@ -126,7 +128,7 @@ void writeGeneratedLog(const std::filesystem::path& file, std::size_t runs) {
         << "2400.5 seconds spent to collect the data\n1 enum type\nstatus";
     for (const auto& status : bench_mpi::plannerStatusNames()) out << '|' << status;
     out << '\n' << planners.size() << " planners\n";
-    std::mt19937_64 random(42);
+    std::mt19937_64 random(seed);
     for (std::size_t p = 0; p < planners.size(); ++p) {
         const auto& planner = planners[p];
         const std::size_t count = runs / planners.size() + (p < runs % planners.size() ? 1 : 0);

@@ -9,7 +9,9 @@
 
 namespace bench_mpi::perf {
 
-void writeGeneratedLog(const std::filesystem::path& file, std::size_t runs);
+// The experiment is named `experiment`; `seed` varies the values of one log to the next.
+void writeGeneratedLog(const std::filesystem::path& file, std::size_t runs,
+                       const std::string& experiment = "maze_se2", unsigned seed = 42);
 
 // The command line of a program that works on a generated log: [RUNS] [--keep FOLDER]. The
 // folder is FOLDER (created if missing, kept), or a fresh temporary one (removed when this goes).

@@ -1,12 +1,13 @@
 // How long `bench_mpi report` takes on a big database, and how big the page is.
 //
-//   perf_report_speed [RUNS [DB]]      (default 1000000)
+//   perf_report_speed [RUNS [PROBLEMS [DB]]]      (default 1000000 runs over 1000 problems)
 //
-// Generates a log as OMPL 1.5.2 writes it (generated_log.hpp: RUNS runs over four planners,
-// 25 run properties, 10 progress samples per run of the two optimizing planners), imports it
-// into a database, then writes the report of that database and prints the wall time of
-// writeReport (reading the database, the statistics, the page), its CPU time (user + system:
-// what it costs on a machine that others share) and the page's size. With DB,
+// Generates logs as OMPL 1.5.2 writes them (generated_log.hpp: each of the PROBLEMS
+// experiments, "problem0001", ..., gets RUNS / PROBLEMS runs over four planners, 25 run
+// properties, 10 progress samples per run of the two optimizing planners), imports them into a
+// database, then writes the report of that database and prints the wall time of writeReport
+// (reading the database, the statistics, the suite of the problems, the page), its CPU time
+// (user + system: what it costs on a machine that others share) and the page's size. With DB,
 // the database is kept there, and taken as it is if it exists (to measure again).
 
 #include <sys/resource.h>
@@ -37,17 +38,24 @@ double cpuSeconds() {
 
 int main(int argc, char** argv) {
     const std::size_t runs = argc > 1 ? std::stoul(argv[1]) : 1000000;
+    const std::size_t problems = argc > 2 ? std::stoul(argv[2]) : 1000;
     std::string folder =
         (std::filesystem::temp_directory_path() / "perf_report_speed_XXXXXX").string();
     if (!mkdtemp(folder.data())) return 1;
     const auto log = std::filesystem::path(folder) / "runs.log";
     const auto database =
-        argc > 2 ? std::filesystem::path(argv[2]) : std::filesystem::path(folder) / "runs.db";
+        argc > 3 ? std::filesystem::path(argv[3]) : std::filesystem::path(folder) / "runs.db";
     const auto page = std::filesystem::path(folder) / "runs.html";
     if (!std::filesystem::exists(database)) {
-        bench_mpi::perf::writeGeneratedLog(log, runs);
         auto store = bench_mpi::ResultStore::create(database);
-        bench_mpi::importLog(store, log);
+        for (std::size_t p = 0; p < problems; ++p) {
+            char name[32];
+            std::snprintf(name, sizeof name, "problem%04zu", p + 1);
+            const std::size_t share = runs / problems + (p < runs % problems ? 1 : 0);
+            bench_mpi::perf::writeGeneratedLog(log, share, problems > 1 ? name : "maze_se2",
+                                               static_cast<unsigned>(42 + p));
+            bench_mpi::importLog(store, log);
+        }
         std::filesystem::remove(log);
     }
 
@@ -57,9 +65,10 @@ int main(int argc, char** argv) {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double cpu = cpuSeconds() - cpuStart;
-    std::printf("%9s %9s %9s %11s %10s\n", "runs", "db MB", "report s", "report cpu s",
-                "report MB");
-    std::printf("%9llu %9.1f %9.2f %11.2f %10.2f\n", static_cast<unsigned long long>(written.runs),
+    std::printf("%9s %9s %9s %9s %11s %10s\n", "runs", "problems", "db MB", "report s",
+                "report cpu s", "report MB");
+    std::printf("%9llu %9zu %9.1f %9.2f %11.2f %10.2f\n",
+                static_cast<unsigned long long>(written.runs), problems,
                 static_cast<double>(std::filesystem::file_size(database)) / 1e6, seconds, cpu,
                 static_cast<double>(written.bytes) / 1e6);
     std::filesystem::remove_all(folder);

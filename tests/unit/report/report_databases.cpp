@@ -134,4 +134,31 @@ std::filesystem::path writePlainStudy(const std::filesystem::path& file,
     return writeDatabase(file, sql);
 }
 
+std::filesystem::path writeProblemSet(const std::filesystem::path& file, int problems, int planners,
+                                      int runs) {
+    std::string sql =
+        omplTables("", "solved BOOLEAN, time REAL, best_cost REAL, solution_length REAL");
+    for (int s = 1; s <= planners; ++s)
+        sql += "INSERT INTO plannerConfigs (name, settings) VALUES ('geometric_P" +
+               std::to_string(s) + "', '');\n";
+    for (int p = 1; p <= problems; ++p) {
+        char name[32];
+        std::snprintf(name, sizeof name, "problem%02d", p);
+        sql += "INSERT INTO experiments (name, timelimit, version) VALUES ('" + std::string(name) +
+               "', 1, 'OMPL 1.5.2');\n";
+        for (int s = 1; s <= planners; ++s)
+            for (int k = 0; k < runs; ++k) {
+                const bool solved = (k * 7 + s * 3 + p) % 10 >= p % 5;
+                const double time = solved ? 0.01 * (s + k) + 0.001 * p : 1;
+                sql +=
+                    "INSERT INTO runs (experimentid, plannerid, solved, time, best_cost, "
+                    "solution_length) VALUES (" +
+                    std::to_string(p) + ", " + std::to_string(s) + ", " + (solved ? "1" : "0") +
+                    ", " + number(time) + ", " + (solved ? number(5 + s + k % 3) : "NULL") + ", " +
+                    (solved ? number(6 + s + k % 3) : "NULL") + ");\n";
+            }
+    }
+    return writeDatabase(file, sql);
+}
+
 }  // namespace bench_mpi::test

@@ -28,4 +28,11 @@ std::filesystem::path writeRichStudy(const std::filesystem::path& file);
 std::filesystem::path writePlainStudy(const std::filesystem::path& file,
                                       const std::string& version);
 
+// A problem set as a study of many experiments has it: `problems` experiments "problem01", ...
+// (no base name: the suite of all experiments), each with `planners` planners (P1, P2, ...) of
+// `runs` runs with solved, time, best_cost and solution_length, the harder problems less often
+// solved.
+std::filesystem::path writeProblemSet(const std::filesystem::path& file, int problems, int planners,
+                                      int runs);
+
 }  // namespace bench_mpi::test

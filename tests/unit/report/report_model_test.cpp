@@ -274,7 +274,7 @@ TEST_F(ReportModelOfRichStudy, ProgressIsBinnedAtTheSamplingInterval) {
 }
 
 TEST_F(ReportModelOfRichStudy, SweepsOfTheBaseName) {
-    const auto sweeps = report::sweepSections(runs_, group("maze"));
+    const auto sweeps = report::sweepSections(runs_, group("maze"), Detail{});
     ASSERT_EQ(sweeps.size(), 2u);
     EXPECT_EQ(sweeps[0].source, SweepSource::ExperimentParameter);
     EXPECT_EQ(sweeps[0].key, "passage");
@@ -320,6 +320,32 @@ TEST_F(ReportModelOfRichStudy, SetupListsTheAbnormalRunWithItsConsole) {
     EXPECT_EQ(setup.abnormal[0].planner, "PRM");
     EXPECT_EQ(setup.abnormal[0].run.ending, "hard timeout");
     EXPECT_EQ(setup.abnormal[0].run.console, "planning...\nkilled at the time limit");
+}
+
+TEST(ReportModel, ManyExperimentsShareTheDetailOfAFew) {
+    EXPECT_TRUE(report::experimentDetail(64, "time").attributes.empty());
+    const Detail shared = report::experimentDetail(6400, "time");
+    EXPECT_EQ(shared.curvePoints, 10u);  // 200 / 100, but at least 10
+    EXPECT_EQ(shared.outliers, 1u);
+    EXPECT_EQ(shared.progressBins, 10u);
+    EXPECT_EQ(shared.progressSamples, 10u);
+    EXPECT_EQ(shared.attributes, (std::vector<std::string>{"time", "solved", "best_cost"}));
+    // 20 experiments of 4 planners: each shows the key attributes at a fourth of the steps.
+    const test::ScratchDir scratch;
+    std::vector<Study> studies;
+    studies.push_back(Study::open(test::writeProblemSet(scratch.path() / "set.db", 20, 4, 5)));
+    const report::ReportModel model = report::reportModel(studies, "today");
+    ASSERT_EQ(model.groups.size(), 20u);
+    ASSERT_TRUE(model.groups[0].reduced);
+    EXPECT_EQ(model.groups[0].sharedBy, 20u);
+    EXPECT_EQ(model.groups[0].reduced->curvePoints, 160u);
+    std::vector<std::string> columns;
+    for (const auto& section : model.groups[0].attributes)
+        columns.push_back(section.attribute.column);
+    EXPECT_EQ(columns, (std::vector<std::string>{"solved", "time", "best_cost"}));
+    ASSERT_EQ(model.suites.size(), 1u);
+    EXPECT_EQ(model.suites[0].name, kAllExperiments);
+    EXPECT_EQ(model.suites[0].problems.size(), 20u);
 }
 
 TEST(ReportModel, AVersionOfTwoDatabasesNamesEach) {

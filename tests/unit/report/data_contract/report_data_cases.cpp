@@ -41,5 +41,7 @@ int main(int argc, char** argv) {
     // Two databases of one version, and a study without nodes, progress or termination.
     writeCase(folder / "two_databases.json", {plainA, plainB});
     writeCase(folder / "rich_and_plain.json", {rich, plainA});
+    // Experiments of their own shown at reduced detail: 20 x 4 (group, planner) pairs.
+    writeCase(folder / "problem_set.json", {writeProblemSet(folder / "problem_set.db", 20, 4, 5)});
     return 0;
 }
