@@ -10,7 +10,7 @@
 #include "commands.hpp"
 #include "table.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::cli {
 
 namespace {
 
@@ -136,4 +136,4 @@ void printSuiteSummary(const Suite& suite, std::ostream& out) {
     printHardest(suite, out);
 }
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::cli
