@@ -13,8 +13,9 @@ build_packages=(
     libsqlite3-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
     libboost-dev  # Boost.Math's distributions (header-only) for the statistics
     libcli11-dev
-    # plotly.js, taken into the binary for `bench_mpi report` (packed with gzip and base64)
-    python3-plotly gzip coreutils
+    # plotly.js, taken into the binary for `bench_mpi report` (packed with gzip and base64), and
+    # zlib, which packs the page's data alike
+    python3-plotly gzip coreutils zlib1g-dev
     # lscpu and /proc readers, for what a worker says of its node
     util-linux procps
 )

@@ -28,9 +28,13 @@ add_custom_command(OUTPUT ${generated}
     COMMENT "Embedding the report page"
     VERBATIM)
 
+# zlib packs the page's data as plotly.js is packed (gzip, base64).
+find_package(ZLIB REQUIRED)
 bench_mpi_module(report SOURCES
-    json_writer.cpp report_json.cpp report_model.cpp report_page.cpp suite_section.cpp summaries.cpp
-    ${generated} DEPENDS bench_mpi_study bench_mpi_statistics bench_mpi_comparison bench_mpi_suite)
+    gzip_base64.cpp json_writer.cpp report_json.cpp report_model.cpp report_page.cpp
+    suite_section.cpp summaries.cpp ${generated}
+    DEPENDS bench_mpi_study bench_mpi_statistics bench_mpi_comparison bench_mpi_suite)
 target_include_directories(bench_mpi_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bench_mpi_report PRIVATE ZLIB::ZLIB)
 # plotly.js is one string of 2.6 MB; ISO C++ only promises 64 KB, GCC takes it.
 set_source_files_properties(${generated} PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)

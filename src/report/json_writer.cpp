@@ -110,6 +110,23 @@ JsonWriter& JsonWriter::null() {
     return *this;
 }
 
+JsonWriter& JsonWriter::plotted(const std::vector<double>& numbers) {
+    beginArray();
+    for (const double number : numbers) {
+        if (!std::isfinite(number)) {
+            null();
+            continue;
+        }
+        separate();
+        char digits[32];
+        const auto end = std::to_chars(digits, digits + sizeof digits, number,
+                                       std::chars_format::general, kPlottedDigits)
+                             .ptr;
+        text_.append(digits, end);
+    }
+    return endArray();
+}
+
 JsonWriter& JsonWriter::values(const std::vector<double>& numbers) {
     beginArray();
     for (const double number : numbers) value(number);

@@ -27,6 +27,10 @@ class JsonWriter {
     JsonWriter& value(std::optional<double> number);
     JsonWriter& null();
     JsonWriter& values(const std::vector<double>& numbers);
+    // Numbers a plot draws (curves, outliers), to kPlottedDigits significant digits: a curve of
+    // a hundred points takes a third of the text it would at full precision.
+    JsonWriter& plotted(const std::vector<double>& numbers);
+    static constexpr int kPlottedDigits = 6;
 
     const std::string& text() const { return text_; }
 

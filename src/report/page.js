@@ -1,11 +1,11 @@
 "use strict";
-// The report page: reads the summaries bench_mpi computed (#report-data, whose keys and types
-// docs/report-data.md defines: ReportData, Group, ...), unpacks plotly.js (#plotly-gzip) and
+// The report page: unpacks the summaries bench_mpi computed (#report-data, whose keys and types
+// docs/report-data.md defines: ReportData, Group, ...) and plotly.js (#plotly-gzip), and
 // draws every section for the chosen experiment, version and planners. Each section is one
 // draw function, called by drawAll().
 
-/** @type {ReportData} */
-const data = JSON.parse(document.getElementById("report-data").textContent);
+/** @type {ReportData} The page's data, unpacked by start(). */
+let data;
 /** @type {(id: string) => any} */
 const $ = (id) => document.getElementById(id);
 const state = {
@@ -39,6 +39,14 @@ function formatNumber(value) {
   if (value === null || value === undefined) return "\u2013";
   if (Number.isInteger(value)) return String(value);
   return Number(value.toPrecision(4)).toString();
+}
+
+/**
+ * "p = 0.012", or below what a double's p-value says: "p < 1e-15".
+ * @param {number} p
+ */
+function pText(p) {
+  return p < 1e-15 ? "p < 1e-15" : `p = ${formatNumber(p)}`;
 }
 
 /**
@@ -229,12 +237,15 @@ function drawReduced(group) {
   const reduced = group.reduced;
   $("reduced-note").hidden = !reduced;
   if (!reduced) return;
+  const attributes = reduced.attributes.map((column) => column.replace(/_/g, " "));
+  const outliers =
+      reduced.outliers === 0 ? "no outliers" : `at most ${reduced.outliers} outliers per box`;
   $("reduced-note").textContent = `This study has ${reduced.experiments} experiments of their ` +
-      "own: to keep the page small, each one's sections show only " +
-      reduced.attributes.join(", ") + `, the ECDF and time to solve at ${reduced.curvePoints} ` +
-      `steps, at most ${reduced.outliers} outliers per box and progress in ` +
-      `${reduced.progressBins} bins with ${reduced.progressSamples} samples. The statistics ` +
-      "are of all the runs; the Suite section compares the planners over all the experiments.";
+      "own: to keep the page small, each one's sections show only " + attributes.join(", ") +
+      `, the ECDF and time to solve at ${reduced.curvePoints} steps, ${outliers}, and ` +
+      `progress in ${reduced.progressBins} bins with ${reduced.progressSamples} samples. The ` +
+      "statistics are of all the runs; the Suite section compares the planners over all the " +
+      "experiments.";
 }
 
 function drawAll() {
@@ -284,6 +295,30 @@ function curveRows(planners, curveOf, trialsOf) {
     const curve = curveOf(p);
     return curve.x.map((x, k) => [p.name, x, curve.y[k], trialsOf(p)]);
   });
+}
+
+/**
+ * Which planner ranks best, how often it is within 2x of the best, and whether the paired test
+ * tells it from the next one.
+ * @param {Suite} suite
+ */
+function suiteHeadline(suite) {
+  const [first, second] = suite.rankOrder;
+  const best = suite.planners[first];
+  if (best.averageRank === null) return "";
+  const twice = best.profileAtTaus[suite.taus.indexOf(2)];
+  let text = `${best.name} ranks best (average rank ${formatNumber(best.averageRank)}), the ` +
+      `best planner on ${Math.round(100 * best.profileAtTaus[0])}% of the problems and within ` +
+      `2\u00d7 of the best on ${Math.round(100 * twice)}%.`;
+  const pair = suite.pairs.find(
+      (p) => [p.base, p.candidate].sort().join() === [first, second].sort().join());
+  if (second !== undefined && pair) {
+    const better = (pair.candidate === first && pair.verdict === "better") ||
+        (pair.base === first && pair.verdict === "WORSE");
+    text += ` Over the problems it is ${better ? "" : "not "}significantly better than ` +
+        `${suite.planners[second].name}, the next (Wilcoxon, Holm: ${pText(pair.pHolm)}).`;
+  }
+  return text;
 }
 
 /** @param {Suite} suite */
@@ -403,8 +438,8 @@ function drawSuiteRanks(suite) {
     return;
   }
   const friedman = suite.friedman ?
-      `Friedman's test: \u03c7\u00b2 = ${formatNumber(suite.friedman.statistic)}, p = ` +
-          `${formatNumber(suite.friedman.p)}. ` :
+      `Friedman's test: \u03c7\u00b2 = ${formatNumber(suite.friedman.statistic)}, ` +
+          `${pText(suite.friedman.p)}. ` :
       "Friedman's test needs three planners or more. ";
   const cd = suite.criticalDifference;
   $("suite-ranks-note").textContent = friedman + "Average ranks over the " +
@@ -445,8 +480,10 @@ function drawSuiteRanks(suite) {
         {type: "line", x0: 1, x1: 1 + cd, y0: top, y1: top, line: {width: 2, color: "#a00"}});
     annotations.push({x: 1 + cd / 2, y: top, text: "CD", showarrow: false, yshift: 10});
   }
+  const height = 140 + 28 * ranked.length;
+  $("suite-ranks-plot").style.height = height + "px";
   const layout = {
-    height: 140 + 28 * ranked.length,
+    height,
     xaxis: {title: "average rank", range: [0.8, k + 0.8], dtick: 1, zeroline: false},
     yaxis: {visible: false, range: [-ranked.length - 0.5, top + 0.5]},
     shapes,
@@ -510,8 +547,8 @@ function drawSuitePairs(suite) {
     "verdict",
   ];
   const rows = suite.pairs.map((pair) => {
-    const title = pair.p === null ? "every problem ties" :
-                                    `p = ${formatNumber(pair.p)} before Holm's correction`;
+    const title =
+        pair.p === null ? "every problem ties" : `${pText(pair.p)} before Holm's correction`;
     return element("tr", {}, [
       element("td", {text: suite.planners[pair.candidate].name}),
       element("td", {text: suite.planners[pair.base].name}),
@@ -572,7 +609,7 @@ function drawSuiteMap(suite) {
     return th;
   };
   const head = element("tr", {}, [
-    sortBy("hardest", "#"),
+    element("th", {text: "#"}),
     sortBy("name", "problem"),
     sortBy("hardest", "success (all planners)"),
     ...suite.planners.map((p, s) => sortBy(s, p.name)),
@@ -584,8 +621,8 @@ function drawSuiteMap(suite) {
     if (experiments.has(name)) link.onclick = () => openProblem(suite, name);
     const cells = suite.cells[p].map(([runs, solved, time]) => {
       if (runs === 0) return element("td", {class: "cell", text: "\u2013"});
-      const text = `${Math.round((100 * solved) / runs)}% ` +
-          (time === null ? "" : formatNumber(time) + " s");
+      const shownTime = time === null ? "" : Number(time.toPrecision(3)) + " s";
+      const text = `${Math.round((100 * solved) / runs)}% ${shownTime}`;
       return element("td", {class: "cell", text, style: `background: ${colour(solved / runs)}`});
     });
     return element("tr", {"data-problem": name}, [
@@ -598,11 +635,61 @@ function drawSuiteMap(suite) {
   $("suite-map-table").replaceChildren(head, ...rows);
 }
 
+/**
+ * Every problem's success rate per planner in one picture, the hardest at the top; a click on
+ * a cell opens that problem's sections.
+ * @param {Suite} suite
+ */
+function drawSuiteHeatmap(suite) {
+  const order = suite.hardestFirst;
+  /** @param {[number, number, number?]} cell */
+  const rate = ([runs, solved]) => (runs ? solved / runs : null);
+  const z = order.map((p) => suite.cells[p].map(rate));
+  const hover = order.map((p) => suite.cells[p].map(([runs, solved, time], s) => {
+    const shownTime = time === null ? "" : `, median time ${formatNumber(time)} s`;
+    return `${suite.problems[p]}, ${suite.planners[s].name}: ${solved}/${runs} solved${shownTime}`;
+  }));
+  const many = order.length > 40;
+  const traces = [{
+    type: "heatmap",
+    z,
+    x: suite.planners.map((p) => p.name),
+    y: order.map((p, k) => (many ? k + 1 : suite.problems[p])),
+    text: hover,
+    hoverinfo: "text",
+    zmin: 0,
+    zmax: 1,
+    colorscale: [[0, "#d73027"], [0.5, "#fee08b"], [1, "#1a9850"]],
+    colorbar: {title: "success"},
+  }];
+  const height = Math.min(800, Math.max(300, 40 + 16 * order.length));
+  $("suite-heatmap-plot").style.height = height + "px";
+  const layout = {
+    height,
+    margin: {t: 10, r: 20, l: many ? 60 : 160},
+    yaxis: {autorange: "reversed", title: many ? "problems, hardest first" : ""},
+  };
+  const csv = () => [
+      ["problem", "planner", "runs", "solved", "median time of the solved runs"],
+      ...order.flatMap(
+          (p) => suite.cells[p].map((c, s) => [suite.problems[p], suite.planners[s].name, ...c])),
+  ];
+  draw("suite-heatmap-plot", traces, layout, csv);
+  const div = $("suite-heatmap-plot");
+  div.removeAllListeners("plotly_click");
+  div.on("plotly_click", (event) => {
+    const row = event.points[0].pointIndex[0];
+    const name = suite.problems[order[row]];
+    if (data.groups.some((g) => g.experiment === name)) openProblem(suite, name);
+  });
+}
+
 function drawSuite() {
   const none = "No problem set: a suite is two or more experiments of one database (a problem " +
       "sweep's, or every experiment of a study of several).";
   if (!showContent("suite", data.suites.length === 0 ? none : "")) return;
   const suite = currentSuite();
+  $("suite-headline").textContent = suiteHeadline(suite);
   $("suite-note").textContent = suiteNote(suite);
   drawSuiteTable(suite);
   drawSuiteProfile(suite);
@@ -611,6 +698,7 @@ function drawSuite() {
   drawSuiteRanks(suite);
   drawSuiteAnytime(suite);
   drawSuitePairs(suite);
+  drawSuiteHeatmap(suite);
   drawSuiteMap(suite);
 }
 
@@ -1306,16 +1394,22 @@ function drawSetup() {
 
 // ---- start ----
 
-async function loadPlotly() {
-  const packed = document.getElementById("plotly-gzip").textContent.trim();
+// The text of a <script> that holds gzipped text in base64: the data, plotly.js.
+async function unpacked(id) {
+  const packed = document.getElementById(id).textContent.trim();
   const bytes = Uint8Array.from(atob(packed), (c) => c.charCodeAt(0));
   const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream("gzip"));
+  return new Response(stream).text();
+}
+
+async function loadPlotly() {
   const script = element("script");
-  script.textContent = await new Response(stream).text();
+  script.textContent = await unpacked("plotly-gzip");
   document.head.appendChild(script);
 }
 
 async function start() {
+  data = JSON.parse(await unpacked("report-data"));
   const databases =
       data.databases.map((d) => `${d.file} (${d.runs} runs${d.state ? ", " + d.state : ""})`);
   $("databases").textContent = databases.join(" \u00b7 ") + " \u2014 " + data.created;

@@ -42,10 +42,10 @@ void writeSummary(JsonWriter& json, const NumberSummary& summary) {
     json.key("value").value(mean ? std::optional<double>(mean->mean) : std::nullopt);
     json.key("low").value(lowOf(mean ? mean->interval : std::nullopt));
     json.key("high").value(highOf(mean ? mean->interval : std::nullopt)).endObject();
-    json.key("outliers").values(summary.outliers);
+    json.key("outliers").plotted(summary.outliers);
     json.key("outlierCount").value(summary.outlierCount);
-    json.key("ecdf").beginObject().key("x").values(summary.ecdfX);
-    json.key("p").values(summary.ecdfP).endObject();
+    json.key("ecdf").beginObject().key("x").plotted(summary.ecdfX);
+    json.key("p").plotted(summary.ecdfP).endObject();
     json.endObject();
 }
 
@@ -98,8 +98,8 @@ void writeSuccess(JsonWriter& json, const SuccessRow& row) {
 }
 
 void writeSolvedCurve(JsonWriter& json, const SolvedCurve& curve) {
-    json.beginObject().key("t").values(curve.t).key("p").values(curve.p);
-    json.key("low").values(curve.low).key("high").values(curve.high).endObject();
+    json.beginObject().key("t").plotted(curve.t).key("p").plotted(curve.p);
+    json.key("low").plotted(curve.low).key("high").plotted(curve.high).endObject();
 }
 
 void writeValueTest(JsonWriter& json, const char* name, const std::optional<ValueChange>& change) {
@@ -136,9 +136,9 @@ void writeProgress(JsonWriter& json, const ProgressSection& section) {
     json.key("column").value(section.attribute.column).key("label").value(section.attribute.label);
     json.key("planners").beginArray();
     for (const ProgressCurve& curve : section.planners) {
-        json.beginObject().key("t").values(curve.t).key("mean").values(curve.mean);
-        json.key("low").values(curve.low).key("high").values(curve.high).key("n").values(curve.n);
-        json.key("sampleT").values(curve.sampleT).key("sampleV").values(curve.sampleV);
+        json.beginObject().key("t").plotted(curve.t).key("mean").plotted(curve.mean);
+        json.key("low").plotted(curve.low).key("high").plotted(curve.high).key("n").values(curve.n);
+        json.key("sampleT").plotted(curve.sampleT).key("sampleV").plotted(curve.sampleV);
         json.key("countT").values(curve.countT).key("count").values(curve.count).endObject();
     }
     json.endArray().endObject();
@@ -226,7 +226,7 @@ void writeGroup(JsonWriter& json, const GroupModel& group) {
 }
 
 void writeCurve(JsonWriter& json, const FractionCurve& curve) {
-    json.beginObject().key("x").values(curve.x).key("y").values(curve.y).endObject();
+    json.beginObject().key("x").plotted(curve.x).key("y").plotted(curve.y).endObject();
 }
 
 void writeIndices(JsonWriter& json, const std::vector<std::size_t>& indices) {
@@ -251,7 +251,7 @@ void writeSuitePlanner(JsonWriter& json, const SuitePlannerModel& planner) {
         writeCurve(json, *planner.targetsReachedBy);
     else
         json.null();
-    json.key("anytimeCost").values(planner.anytimeCost).endObject();
+    json.key("anytimeCost").plotted(planner.anytimeCost).endObject();
 }
 
 void writeSuitePair(JsonWriter& json, const SuitePair& pair) {
@@ -308,7 +308,7 @@ void writeSuite(JsonWriter& json, const SuiteModel& suite) {
     }
     json.endArray();
     json.key("taus").values(kProfileTaus).key("targets").values(suite.targets);
-    json.key("anytimeTimes").values(suite.anytimeTimes);
+    json.key("anytimeTimes").plotted(suite.anytimeTimes);
     json.key("pairs").beginArray();
     for (const SuitePair& pair : suite.pairs) writeSuitePair(json, pair);
     json.endArray().endObject();

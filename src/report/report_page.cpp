@@ -4,6 +4,7 @@
 
 #include "bench_mpi/report.hpp"
 #include "bench_mpi/version.hpp"
+#include "gzip_base64.hpp"
 #include "page_assets.hpp"
 #include "report_json.hpp"
 #include "report_model.hpp"
@@ -69,7 +70,7 @@ WrittenReport writeReport(const std::vector<std::filesystem::path>& databases,
                                          {"@PLOTLY_VERSION@", report::kPlotlyVersion},
                                          {"@STYLE@", report::kPage_css},
                                          {"@SCRIPT@", report::kPage_js},
-                                         {"@DATA@", json.text()},
+                                         {"@DATA@", report::gzipBase64(json.text())},
                                          {"@PLOTLY@", report::kPlotlyGzipBase64}});
     std::ofstream out(page, std::ios::binary | std::ios::trunc);
     out << text;
