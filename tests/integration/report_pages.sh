@@ -27,7 +27,7 @@ sed -e 's/^goal.theta = .*/goal.theta = sweep(0, 1.5708)/' -e 's/^run_count = .*
 
 # A problem set: a problem sweep of the goal's angle (four problems), three planners, one of
 # them optimizing (best-cost progress).
-sed -e 's/^goal.theta = .*/goal.theta = sweep(0, 0.7854, 1.5708, 3.1416)/' \
+sed -e 's/^goal.theta = .*/goal.theta = sweep(0, 0.7854, 1.5708, 2.3562)/' \
     -e 's/^run_count = .*/run_count = 5/' -e 's/^time_limit = .*/time_limit = 0.3/' \
     -e 's/^prm =$/rrtstar =/' -e 's|meshes/|'"$SOURCE_DIR"'/jobs/meshes/|' \
     "$SOURCE_DIR/jobs/quick2d.cfg" >"$SCRATCH/suite_job.cfg"
@@ -131,9 +131,9 @@ for name in optimizing kinodynamic imported merged sweep planner_sweep problem_s
     [ -s "$screenshots/$name.png" ] || fail "$name: empty screenshot"
 done
 
-# The merged database's regression plot has one bar series per version.
-grep -q '"versions":\["OMPL 1.5.2","OMPL 1.6.0"\]' "$SCRATCH/merged.html" ||
-    fail "the merged page does not list both versions"
+# The merged database's versions are both offered, the newest chosen.
+grep -qF '<option value="OMPL 1.5.2">OMPL 1.5.2</option><option value="OMPL 1.6.0">' \
+    "$SCRATCH/merged.dom" || fail "the merged page does not offer both versions"
 # A click on a problem of the map opens its own sections: the page in a frame of a page that
 # waits for it to be drawn, clicks the first problem and writes what the page then shows.
 cat >"$SCRATCH/click.html" <<'EOF'
