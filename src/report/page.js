@@ -419,6 +419,7 @@ function drawSuiteTargets(suite) {
   const layout = {
     xaxis: {title: "time (s)", type: $("suite-log-time").checked ? "log" : "linear"},
     yaxis: {title: "fraction of (problem, run, target) triples", range: [0, 1.02]},
+    showlegend: true,
   };
   const csv = () => [
       ["planner", "time", "fraction", "of (problem, run, target) triples"],
@@ -525,6 +526,7 @@ function drawSuiteAnytime(suite) {
   const layout = {
     xaxis: {title: "time (s)"},
     yaxis: {title: "median best cost / problem's best", type: "log"},
+    showlegend: true,
   };
   const csv = () => [
       ["planner", "time", "median relative cost"],
@@ -666,8 +668,8 @@ function drawSuiteHeatmap(suite) {
   $("suite-heatmap-plot").style.height = height + "px";
   const layout = {
     height,
-    margin: {t: 10, r: 20, l: many ? 60 : 160},
-    yaxis: {autorange: "reversed", title: many ? "problems, hardest first" : ""},
+    margin: {t: 10, r: 20},
+    yaxis: {autorange: "reversed", automargin: true, title: many ? "problems, hardest first" : ""},
   };
   const csv = () => [
       ["problem", "planner", "runs", "solved", "median time of the solved runs"],
