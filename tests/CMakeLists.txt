@@ -103,7 +103,8 @@ bench_mpi_unit_test(suite PROPERTIES FIXTURES_REQUIRED suite_cases)
 target_compile_definitions(suite_test PRIVATE
     BENCH_MPI_SUITE_CASES_DATABASE="${BENCH_MPI_SUITE_CASES_DATABASE}"
     BENCH_MPI_SUITE_CASES_EXPECTED="${BENCH_MPI_SUITE_CASES_EXPECTED}")
-bench_mpi_unit_test(report bench_mpi_sqlite)
+find_package(ZLIB REQUIRED)  # the report's tests unpack its data as the page does
+bench_mpi_unit_test(report bench_mpi_sqlite ZLIB::ZLIB)
 if(TARGET report_test)
     # The model and the JSON writer are the report module's own (src/report).
     target_include_directories(report_test PRIVATE ${PROJECT_SOURCE_DIR}/src/report)

@@ -11,7 +11,7 @@ namespace {
 std::string gzipped(const std::string& text) {
     z_stream stream{};
     // 15 + 16: a window of 2^15 bytes, a gzip header and trailer.
-    if (deflateInit2(&stream, Z_BEST_COMPRESSION, Z_DEFLATED, 15 + 16, 9, Z_DEFAULT_STRATEGY) !=
+    if (deflateInit2(&stream, Z_DEFAULT_COMPRESSION, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) !=
         Z_OK)
         throw std::runtime_error("zlib: cannot start to compress the report's data");
     std::string packed(deflateBound(&stream, text.size()), '\0');
@@ -27,8 +27,7 @@ std::string gzipped(const std::string& text) {
 }
 
 std::string base64(const std::string& bytes) {
-    static const char digits[] =
-        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    static const char digits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
     std::string text;
     text.reserve((bytes.size() + 2) / 3 * 4);
     for (std::size_t i = 0; i < bytes.size(); i += 3) {
