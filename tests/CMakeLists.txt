@@ -103,6 +103,11 @@ bench_mpi_unit_test(suite PROPERTIES FIXTURES_REQUIRED suite_cases)
 target_compile_definitions(suite_test PRIVATE
     BENCH_MPI_SUITE_CASES_DATABASE="${BENCH_MPI_SUITE_CASES_DATABASE}"
     BENCH_MPI_SUITE_CASES_EXPECTED="${BENCH_MPI_SUITE_CASES_EXPECTED}")
+# The robot tests' oracles (numpy, xml.etree): checked on hand-worked poses and, with the
+# MotionBenchMaker Panda folder (BENCH_MPI_MBM_PANDA), on the Panda's Denavit-Hartenberg frames.
+add_test(NAME robot_oracles.fk_selftest COMMAND /usr/bin/python3
+    ${CMAKE_CURRENT_SOURCE_DIR}/support/urdf_fk_oracle_selftest.py ${BENCH_MPI_MBM_PANDA}/panda.urdf)
+set_tests_properties(robot_oracles.fk_selftest PROPERTIES LABELS unit)
 find_package(ZLIB REQUIRED)  # the report's tests unpack its data as the page does
 bench_mpi_unit_test(report bench_mpi_sqlite ZLIB::ZLIB)
 if(TARGET report_test)

@@ -2,12 +2,12 @@
 #include <map>
 
 #include "bench_mpi/comparison.hpp"
+#include "holm_family.hpp"
 
 namespace bench_mpi {
 namespace comparison {
 namespace {
 
-constexpr double kSignificance = 0.05;
 constexpr double kSmallEffect = 0.06;  // |A12 - 0.5| of a small effect (docs/statistics.md)
 
 double rate(std::uint64_t solved, std::uint64_t runs) {
@@ -41,21 +41,6 @@ ValueChange testValues(const std::vector<double>& base, const std::vector<double
         change.a12 = varghaDelaneyA12(candidate, base);
     }
     return change;
-}
-
-// Holm over the tested entries of one family, then each entry's verdict.
-template <class Change>
-void adjustFamily(std::vector<Change*>& family, const std::function<double(const Change&)>& pValue,
-                  const std::function<Verdict(const Change&)>& verdict) {
-    std::vector<double> pValues;
-    for (const Change* change : family) {
-        pValues.push_back(pValue(*change));
-    }
-    const std::vector<double> adjusted = holmAdjusted(pValues);
-    for (std::size_t i = 0; i < family.size(); ++i) {
-        family[i]->adjustedPValue = adjusted[i];
-        family[i]->verdict = verdict(*family[i]);
-    }
 }
 
 Verdict successVerdict(const SuccessChange& change) {
