@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-namespace bench_mpi::detail {
+namespace bench_mpi::report {
 
 void JsonWriter::separate() {
     if (afterKey_) {
@@ -110,10 +110,27 @@ JsonWriter& JsonWriter::null() {
     return *this;
 }
 
+JsonWriter& JsonWriter::plotted(const std::vector<double>& numbers) {
+    beginArray();
+    for (const double number : numbers) {
+        if (!std::isfinite(number)) {
+            null();
+            continue;
+        }
+        separate();
+        char digits[32];
+        const auto end = std::to_chars(digits, digits + sizeof digits, number,
+                                       std::chars_format::general, kPlottedDigits)
+                             .ptr;
+        text_.append(digits, end);
+    }
+    return endArray();
+}
+
 JsonWriter& JsonWriter::values(const std::vector<double>& numbers) {
     beginArray();
     for (const double number : numbers) value(number);
     return endArray();
 }
 
-}  // namespace bench_mpi::detail
+}  // namespace bench_mpi::report

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-namespace bench_mpi::detail {
+namespace bench_mpi::report {
 
 class JsonWriter {
   public:
@@ -27,6 +27,10 @@ class JsonWriter {
     JsonWriter& value(std::optional<double> number);
     JsonWriter& null();
     JsonWriter& values(const std::vector<double>& numbers);
+    // Numbers a plot draws (curves, outliers), to kPlottedDigits significant digits: a curve of
+    // a hundred points takes a third of the text it would at full precision.
+    JsonWriter& plotted(const std::vector<double>& numbers);
+    static constexpr int kPlottedDigits = 6;
 
     const std::string& text() const { return text_; }
 
@@ -37,4 +41,4 @@ class JsonWriter {
     bool afterKey_ = false;
 };
 
-}  // namespace bench_mpi::detail
+}  // namespace bench_mpi::report
