@@ -24,6 +24,11 @@ find_package(SQLite3 REQUIRED)
 find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
 find_package(Threads REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+# Robots (docs/robots.md): URDF, SRDF, MoveIt's YAML, forward kinematics.
+find_package(urdfdom REQUIRED)
+find_package(orocos_kdl REQUIRED)
+find_package(tinyxml2 REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 # omplConfig.cmake only sets variables; wrap them in a target. SYSTEM keeps OMPL's own
 # warnings out of -Werror builds.

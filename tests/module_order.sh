@@ -18,9 +18,10 @@ declare -A may_include=(
     [config]=""
     [matrix]="config"
     [geometry]=""
-    [problem]="config geometry"
+    [robot]="config geometry"
+    [problem]="config geometry robot"
     [planners]="config plugin"
-    [run]="config matrix geometry planners problem records"
+    [run]="config matrix geometry robot planners problem records"
     [sandbox]="config matrix records wire run"
     [mpi]="config matrix records wire"
     [results]="records sqlite"
@@ -29,7 +30,7 @@ declare -A may_include=(
     [study]="records sqlite"
     [report]="statistics study"
     [recorder]="config matrix records mpi results ompl_log sqlite"
-    [cli]="records statistics comparison sqlite config matrix geometry problem planners run sandbox
+    [cli]="records statistics comparison sqlite config matrix geometry robot problem planners run sandbox
         mpi results ompl_log merge study report recorder"
     [apps]="cli"
 )

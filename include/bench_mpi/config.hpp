@@ -80,23 +80,46 @@ struct Pose {
     SourceLocation where;  // the first line of the pose's keys
 };
 
-struct MeshFile {
+// A file a job names: a mesh, a robot's URDF, a planner plugin library (`plugin = path` in
+// [benchmark], see bench_mpi/plugin.hpp).
+struct JobFile {
     std::filesystem::path path;  // resolved: as written if absolute, else against the cfg folder
     std::string asWritten;
     SourceLocation where;
 };
-
-// A planner plugin library named by `plugin = path` in [benchmark] (see bench_mpi/plugin.hpp).
-struct PluginFile {
-    std::filesystem::path path;  // resolved as MeshFile::path
-    std::string asWritten;
-    SourceLocation where;
-};
+using MeshFile = JobFile;
+using PluginFile = JobFile;
 
 // Position bounds, 2 axes for SE2 problems and 3 for SE3.
 struct Box {
     std::vector<double> low, high;
     SourceLocation where;
+};
+
+// A start or goal that the job gives a robot problem (`start =`, `goal =`), instead of the
+// request's: an SRDF group state of the planning group (`ready`), values of some of the
+// robot's joints (`panda_joint1=0.3, panda_joint4=-2`), or a value for each of the group's
+// variables in the group's order (`0 -0.785 0 -2.356 0 1.571 0.785`).
+struct JointTarget {
+    std::string groupState;
+    std::vector<std::pair<std::string, double>> jointValues;
+    std::vector<double> groupValues;
+    SourceLocation where;
+};
+
+// A robot in a MoveIt planning scene, planned for as a motion plan request asks (docs/robots.md):
+// `urdf`, `srdf`, and `scene` with `request`, or one problem of a set (`problems =`, a folder of
+// MotionBenchMaker's sceneNNNN.yaml and requestNNNN.yaml).
+struct RobotSceneSpec {
+    JobFile urdf, srdf, scene, request;
+    std::optional<Setting> group;  // `group =`: the planning group, instead of the request's
+    std::optional<JointTarget> start, goal;
+    // A problem of a set: the set's name (the experiment's name without its number), and this
+    // problem's number as its files write it ("0001"); both empty for a single problem.
+    std::string setName, number;
+    // `problems.invalid = skip`: a problem whose start or goal is invalid is left out of the
+    // job (counted and named) instead of being an error.
+    bool skipInvalid = false;
 };
 
 struct ProblemSpec {
@@ -115,6 +138,9 @@ struct ProblemSpec {
     StateSpaceKind stateSpace = StateSpaceKind::SE2;
     double turningRadius = 1.0;
     ControlSystem control = ControlSystem::None;  // None: a geometric problem
+    // A robot problem (`urdf =`) instead of a rigid body: then robot, world, start, goal,
+    // volume and the SE2 keys are unused.
+    std::optional<RobotSceneSpec> robotScene;
     // Keys of [problem] that OMPL.app passes on as "context": `sampler` and its parameters,
     // and SpaceInformation parameters such as longest_valid_segment_fraction (and, for control
     // problems, min_control_duration, max_control_duration, propagation_step_size). Checked by

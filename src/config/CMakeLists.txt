@@ -6,6 +6,7 @@ bench_mpi_module(config SOURCES
     sweep.cpp
     experiment_parameters.cpp
     problem_section.cpp
+    robot_section.cpp
     benchmark_section.cpp
     planner_section.cpp
     parse_job.cpp)

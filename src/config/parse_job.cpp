@@ -12,6 +12,7 @@
 #include "experiment_parameters.hpp"
 #include "planner_section.hpp"
 #include "problem_section.hpp"
+#include "robot_section.hpp"
 #include "setting_list.hpp"
 #include "setting_values.hpp"
 #include "sweep.hpp"
@@ -115,10 +116,13 @@ struct DeclaredExperiment {
     std::vector<Sweep> sweeps;  // of its [problem] keys, in their order
     BenchmarkSpec benchmark;
     DeclaredPlanners planners;
+    std::vector<config::SetProblem> set;  // the problems of a robot problem set (`problems =`)
 
     // How many planner instances its expansion has (at most UINT64_MAX).
     std::uint64_t instanceCount() const {
-        return saturatingProduct(combinationCount(sweeps), planners.instanceCount());
+        const std::uint64_t problems = std::max<std::uint64_t>(1, set.size());
+        return saturatingProduct(saturatingProduct(combinationCount(sweeps), problems),
+                                 planners.instanceCount());
     }
 };
 
@@ -131,17 +135,27 @@ std::vector<Sweep> problemSweeps(const std::vector<Setting>& problem) {
                                               "makes get its values appended to their name); " +
                                               std::string(kSweepsAllowed));
         }
+        if (setting.key.rfind("problems", 0) == 0 && isSweep(setting)) {
+            throw JobError(setting.where, quotedSetting(setting) +
+                                              ": a set cannot sweep (its problems are "
+                                              "experiments already; give one set per "
+                                              "[experiment])");
+        }
         if (std::optional<Sweep> sweep = Sweep::of(setting)) sweeps.push_back(std::move(*sweep));
     }
     return sweeps;
 }
 
-DeclaredExperiment declaredExperiment(ExperimentSettings settings) {
+DeclaredExperiment declaredExperiment(ExperimentSettings settings,
+                                      const std::filesystem::path& jobFolder) {
     std::vector<Sweep> sweeps = problemSweeps(settings.problem);
     BenchmarkSpec benchmark = readBenchmark(settings.benchmark, settings.benchmarkMissingAt);
     DeclaredPlanners planners(settings.planner, settings.plannerMissingAt);
+    std::vector<config::SetProblem> set = findSetting(settings.problem, "urdf")
+                                              ? config::problemSet(settings.problem, jobFolder)
+                                              : std::vector<config::SetProblem>{};
     return DeclaredExperiment{std::move(settings), std::move(sweeps), benchmark,
-                              std::move(planners)};
+                              std::move(planners), std::move(set)};
 }
 
 std::string countText(std::uint64_t count) {
@@ -216,6 +230,52 @@ std::string sweptName(const std::string& declaredName, const std::vector<SweptVa
     return name;
 }
 
+// A robot problem's experiment parameters: its scene and request as written, and for a problem of
+// a set its number (the robot and its planning group come once the robot is loaded, see
+// Problem::experimentParameters).
+void addRobotParameters(ExperimentSpec& experiment) {
+    const RobotSceneSpec& robot = *experiment.problem.robotScene;
+    std::vector<ExperimentParameter> added{
+        {"scene", "STRING", robot.scene.asWritten, robot.scene.where},
+        {"request", "STRING", robot.request.asWritten, robot.request.where}};
+    if (!robot.number.empty())
+        added.push_back(
+            {std::string(config::kSetNumberParameter), "STRING", robot.number, robot.scene.where});
+    for (const ExperimentParameter& parameter : experiment.parameters)
+        for (const ExperimentParameter& own : added)
+            if (lowerCase(parameter.name) == own.name)
+                throw JobError(parameter.where, "the parameter " + parameter.name +
+                                                    " is one that a robot problem records itself "
+                                                    "(its scene, request and number in a set)");
+    experiment.parameters.insert(experiment.parameters.end(), added.begin(), added.end());
+    std::sort(
+        experiment.parameters.begin(), experiment.parameters.end(),
+        [](const ExperimentParameter& a, const ExperimentParameter& b) { return a.name < b.name; });
+}
+
+// A robot problem set's experiment for one of its problems, named after the set and the number
+// ("box_panda_problem=0001"), as summary and the report read a sweep's names. The number is a
+// swept value too, so that each problem's runs get seeds of their own.
+ExperimentSpec setExperiment(const ExperimentSpec& ofSet, const config::SetProblem& problem) {
+    ExperimentSpec experiment = ofSet;
+    RobotSceneSpec& robot = *experiment.problem.robotScene;
+    robot.scene = problem.scene;
+    robot.request = problem.request;
+    robot.number = problem.number;
+    experiment.swept.push_back({"problems", problem.number, problem.scene.where});
+    experiment.problem.name +=
+        "_" + std::string(config::kSetNumberParameter) + "=" + problem.number;
+    if (experiment.problem.name.size() > kMaxExperimentNameLength)
+        throw JobError(problem.scene.where,
+                       "the experiment name '" + experiment.problem.name + "' of this set is " +
+                           std::to_string(experiment.problem.name.size()) +
+                           " characters long; experiment names become file names, so they may "
+                           "have at most " +
+                           std::to_string(kMaxExperimentNameLength) +
+                           " (give the set a shorter name)");
+    return experiment;
+}
+
 // The experiments a declared one expands into, one per combination of its sweeps' values,
 // each read and checked as a plain experiment with those values.
 void expand(const DeclaredExperiment& declared, std::uint32_t index,
@@ -238,7 +298,14 @@ void expand(const DeclaredExperiment& declared, std::uint32_t index,
         experiment.parameters = columns.valuesIn(problemSettings);
         if (!values.empty()) experiment.problem.name = sweptName(experiment.problem.name, values);
         experiment.swept = std::move(values);
-        job.experiments.push_back(std::move(experiment));
+        std::vector<ExperimentSpec> made;
+        if (declared.set.empty()) made.push_back(std::move(experiment));
+        for (const config::SetProblem& problem : declared.set)
+            made.push_back(setExperiment(experiment, problem));
+        for (ExperimentSpec& one : made) {
+            if (one.problem.robotScene) addRobotParameters(one);
+            job.experiments.push_back(std::move(one));
+        }
     }
 }
 
@@ -299,9 +366,9 @@ Job parseJob(std::string_view text, const std::filesystem::path& file,
 
     std::vector<DeclaredExperiment> declared;
     if (scopes.experiments.empty())
-        declared.push_back(declaredExperiment(plainExperiment(scopes.shared, fileName)));
+        declared.push_back(declaredExperiment(plainExperiment(scopes.shared, fileName), jobFolder));
     for (const Scope& own : scopes.experiments)
-        declared.push_back(declaredExperiment(mergedExperiment(scopes.shared, own)));
+        declared.push_back(declaredExperiment(mergedExperiment(scopes.shared, own), jobFolder));
     checkInstanceBound(declared, options.maxPlannerInstances);
     checkTaskCount(declared);
     for (std::size_t i = 0; i < declared.size(); ++i)

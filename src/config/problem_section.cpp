@@ -5,6 +5,7 @@
 
 #include "cfg_text.hpp"
 #include "experiment_parameters.hpp"
+#include "robot_section.hpp"
 #include "setting_list.hpp"
 #include "setting_values.hpp"
 
@@ -256,11 +257,14 @@ ControlSystem controlSystem(const Setting& setting, ProblemKind kind) {
 
 }  // namespace
 
-bool isDeclaredProblemKey(std::string_view key) { return contains(kProblemKeys, key); }
+bool isDeclaredProblemKey(std::string_view key) {
+    return contains(kProblemKeys, key) || config::isRobotProblemKey(key);
+}
 
 std::string problemKey(const Setting& setting) {
     if (isDeclaredProblemKey(setting.key) || isParameterKey(setting.key)) return setting.key;
     rejectMiscasedKey(setting, kProblemKeys);
+    rejectMiscasedKey(setting, config::robotProblemKeys());
     return lowerCase(setting.key);
 }
 
@@ -273,11 +277,46 @@ ObjectiveKind objectiveKind(const Setting& setting) {
                                       " (OMPL.app matches the start of the value)");
 }
 
+namespace {
+
+// The keys a robot problem shares with a rigid body's (name, threshold, objective, context keys)
+// are read as theirs; the rest by robot_section.
+ProblemSpec readRobotProblem(const std::vector<Setting>& settings, const SourceLocation& missingAt,
+                             const std::filesystem::path& jobFolder) {
+    ProblemSpec problem;
+    problem.name = readName(settings);
+    problem.robotScene = config::readRobotScene(settings, missingAt, jobFolder);
+    if (const Setting* problems = findSetting(settings, "problems")) {
+        problem.robotScene->setName =
+            findSetting(settings, "name") ? problem.name : config::setNameOf(*problems);
+        problem.name = problem.robotScene->setName;
+    }
+    if (const Setting* threshold = findSetting(settings, "threshold"))
+        problem.threshold = nonNegativeNumber(*threshold);
+    if (const Setting* objective = findSetting(settings, "objective")) {
+        problem.objective = objectiveKind(*objective);
+        problem.objectiveAt = objective->where;
+    }
+    if (const Setting* threshold = findSetting(settings, "objective.threshold"))
+        problem.objectiveThreshold = numberValue(*threshold);
+    for (const Setting& s : settings)
+        if (!isDeclaredProblemKey(s.key) && !isParameterKey(s.key)) problem.context.push_back(s);
+    return problem;
+}
+
+}  // namespace
+
 ProblemSpec readProblem(const std::vector<Setting>& settings, const SourceLocation& missingAt,
                         const std::filesystem::path& jobFolder,
                         std::vector<std::string>& warnings) {
     ProblemSpec problem;
     problem.name = readName(settings);
+    if (findSetting(settings, "urdf")) return readRobotProblem(settings, missingAt, jobFolder);
+    for (const Setting& s : settings)
+        if (config::isRobotProblemKey(s.key))
+            throw JobError(s.where, s.key +
+                                        " belongs to a robot problem, which needs urdf (the "
+                                        "robot's URDF file)");
 
     const Setting* robot = findSetting(settings, "robot");
     if (!robot) throw JobError(missingAt, "missing robot: give the robot's mesh file");
