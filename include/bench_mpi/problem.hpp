@@ -17,14 +17,23 @@
 
 #include "bench_mpi/config.hpp"
 #include "bench_mpi/geometry.hpp"
+#include "bench_mpi/robot.hpp"
 
 namespace bench_mpi {
+
+namespace problem {
+class JointSpace;
+}
 
 class Problem {
   public:
     // Loads the meshes and builds the space. Throws JobError naming the cfg line of the
-    // offending key (a mesh that cannot be loaded, bounds that cannot hold start and goal).
+    // offending key (a mesh that cannot be loaded, bounds that cannot hold start and goal), or
+    // for a robot problem the file and line of what is wrong (docs/robots.md).
     explicit Problem(const ExperimentSpec& experiment);
+    // A robot problem's robot comes from `robots`, so that the experiments of one robot share
+    // its model and meshes.
+    Problem(const ExperimentSpec& experiment, RobotModels& robots);
     ~Problem();
     Problem(const Problem&) = delete;
     Problem& operator=(const Problem&) = delete;
@@ -33,7 +42,16 @@ class Problem {
     // A control::SpaceInformation when isControl().
     const ompl::base::SpaceInformationPtr& spaceInformation() const { return si_; }
     bool isControl() const { return spec_.problem.control != ControlSystem::None; }
+    // A robot in a planning scene (`urdf =`), planned in its group's joint space.
+    bool isRobot() const { return spec_.problem.robotScene.has_value(); }
+    // A rigid body's world (not for a robot problem).
     const CollisionScene& scene() const { return *scene_; }
+    // A robot problem's robot, scene, request and goal, and its joint space.
+    const RobotProblem& robot() const { return *robot_; }
+    const problem::JointSpace& jointSpace() const { return *jointSpace_; }
+    // The experiment parameters that a robot problem's loaded files name: the robot and its
+    // planning group (`robot` and `planning_group`); none for a rigid body.
+    std::vector<ExperimentParameter> loadedParameters() const;
 
     // Configures the SpaceInformation for one planner instance and returns a fresh problem
     // definition for it. The problem's own defaults are restored first, then `context` (the
@@ -57,9 +75,15 @@ class Problem {
 
   private:
     struct Defaults;
+    void build(RobotModels& robots);
+    void buildRigidBody();
+    void buildRobot(RobotModels& robots);
+    void finishSetup();
     ompl::base::ScopedState<> stateAt(const Pose& pose) const;
     ExperimentSpec spec_;
     std::unique_ptr<CollisionScene> scene_;
+    std::unique_ptr<RobotProblem> robot_;
+    std::unique_ptr<problem::JointSpace> jointSpace_;
     ompl::base::SpaceInformationPtr si_;
     std::unique_ptr<Defaults> defaults_;
 };
@@ -70,6 +94,9 @@ struct StateCheck {
     bool inBounds = false;
     bool collisionFree = false;
     double clearance = 0;
+    // A robot problem's reason: the joint outside its limits, or the pair in contact
+    // ("panda_link5 × side_cap"); empty when valid.
+    std::string why;
     bool valid() const { return inBounds && collisionFree; }
 };
 

@@ -63,7 +63,8 @@ ExperimentSetupRecord describeExperiment(Problem& problem, const PlannerRegistry
                                          std::uint32_t experimentIndex);
 
 // The worker's side of a job: builds each experiment's problem on first use, keeps it for
-// every later task of that experiment, and runs tasks.
+// every later task of that experiment, and runs tasks. Robot problems of one robot share its
+// model and meshes, loaded once.
 class TaskRunner {
   public:
     TaskRunner(const Job& job, const PlannerRegistry& registry);
@@ -82,6 +83,7 @@ class TaskRunner {
   private:
     const Job& job_;
     const PlannerRegistry& registry_;
+    RobotModels robots_;
     std::map<std::uint32_t, std::unique_ptr<Problem>> problems_;
 };
 

@@ -11,11 +11,46 @@ namespace {
 
 void printState(const StateCheck& state) {
     std::cout << "  " << state.what << ": "
-              << (state.valid()     ? "valid"
-                  : !state.inBounds ? "INVALID (outside the bounds)"
-                                    : "INVALID (in collision)")
+              << (state.valid()        ? "valid"
+                  : !state.why.empty() ? "INVALID (" + state.why + ")"
+                  : !state.inBounds    ? "INVALID (outside the bounds)"
+                                       : "INVALID (in collision)")
               << ", clearance " << state.clearance << "\n";
 }
+
+std::string stateWord(const StateCheck& state) {
+    if (state.valid()) return "valid";
+    return "INVALID (" + (state.why.empty() ? std::string("outside the bounds") : state.why) + ")";
+}
+
+// The problems of a robot set: a line each, then how many were valid.
+struct RobotSetCounts {
+    std::string name;
+    bool skipInvalid = false;
+    std::size_t problems = 0, validStarts = 0, validGoals = 0, invalid = 0;
+
+    void add(const std::string& experiment, const ProblemCheck& check) {
+        ++problems;
+        validStarts += check.start.valid();
+        validGoals += check.goal.valid();
+        invalid += !check.ok();
+        std::cout << experiment << ": start " << stateWord(check.start) << ", goal "
+                  << stateWord(check.goal) << "\n";
+    }
+
+    void finish() {
+        if (problems > 0) {
+            std::cout << "problem set '" << name << "': " << problems << " problems, "
+                      << validStarts << " valid starts, " << validGoals << " valid goals";
+            if (invalid > 0)
+                std::cout << "; " << invalid << " invalid problem" << (invalid == 1 ? "" : "s")
+                          << (skipInvalid ? ", skipped by a run (problems.invalid = skip)"
+                                          : " (problems.invalid = skip leaves them out)");
+            std::cout << "\n";
+        }
+        *this = RobotSetCounts{};
+    }
+};
 
 }  // namespace
 
@@ -28,9 +63,26 @@ int checkJob(const CommandLine& commandLine) {
     // Setting planners up warns of defaults (SST: "no optimization objective"): noise here.
     if (!commandLine.verbose) ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     bool allValid = true;
+    RobotModels robots;
+    RobotSetCounts set;
     for (const ExperimentSpec& experiment : job.experiments) {
-        Problem problem(experiment);
+        Problem problem(experiment, robots);
         const ProblemCheck check = checkProblem(problem);
+        const RobotSceneSpec* robot =
+            experiment.problem.robotScene ? &*experiment.problem.robotScene : nullptr;
+        if (set.name != (robot ? robot->setName : "")) set.finish();
+        if (robot && !robot->setName.empty()) {
+            // A set's facts once, then a line per problem.
+            if (set.problems == 0) {
+                set.name = robot->setName;
+                set.skipInvalid = robot->skipInvalid;
+                std::cout << "problem set '" << set.name << "', its first problem's facts:\n";
+                for (const std::string& fact : check.facts) std::cout << "  " << fact << "\n";
+            }
+            set.add(experiment.problem.name, check);
+            allValid = allValid && (check.ok() || set.skipInvalid);
+            continue;
+        }
         std::cout << "experiment '" << experiment.problem.name << "'\n";
         for (const std::string& fact : check.facts) std::cout << "  " << fact << "\n";
         printState(check.start);
@@ -52,6 +104,7 @@ int checkJob(const CommandLine& commandLine) {
                   << "; the last state is " << path.goalDistance << " from the goal\n";
         allValid = allValid && path.invalidStates() == 0 && path.invalidMotions() == 0;
     }
+    set.finish();
     std::cout << (allValid ? "all valid\n" : "INVALID states or motions found\n");
     return allValid ? 0 : 1;
 }

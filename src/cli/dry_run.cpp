@@ -3,13 +3,20 @@
 #include <string>
 #include <vector>
 
+#include "bench_mpi/problem.hpp"
 #include "commands.hpp"
 #include "prepared_job.hpp"
 
 namespace bench_mpi {
 namespace {
 
-const char* problemKindText(const ProblemSpec& problem) {
+// How many problems of a robot problem set --dry-run shows in full.
+constexpr std::size_t kSetProblemsShown = 3;
+
+std::string problemKindText(const ProblemSpec& problem, Problem& built) {
+    if (problem.robotScene)
+        return "robot " + built.robot().robot().name() + ", group " + built.robot().group().name +
+               " (" + std::to_string(built.robot().group().variables.size()) + " joints)";
     switch (problem.control) {
         case ControlSystem::KinematicCar:
             return "SE2, kinematic car (control)";
@@ -102,23 +109,47 @@ int printDryRun(const CommandLine& commandLine) {
               << (job.seed ? std::to_string(*job.seed) : "chosen at start") << "\n";
     std::uint64_t totalRuns = 0, totalInstances = 0;
     double worstCase = 0;
+    // A robot problem set shows its first few problems in full, then how many follow.
+    std::string set;
+    std::size_t ofSet = 0;
     for (std::size_t e = 0; e < job.experiments.size(); ++e) {
         const ExperimentSpec& experiment = job.experiments[e];
         const BenchmarkSpec& limits = experiment.benchmark;
         const std::uint64_t runs = std::uint64_t{limits.runCount} * experiment.planners.size();
+        totalRuns += runs;
+        totalInstances += experiment.planners.size();
+        worstCase += runs * limits.timeLimit;
+        const RobotSceneSpec* robot =
+            experiment.problem.robotScene ? &*experiment.problem.robotScene : nullptr;
+        const std::string setName = robot ? robot->setName : "";
+        ofSet = setName == set ? ofSet + 1 : 0;
+        set = setName;
+        if (!set.empty() && ofSet >= kSetProblemsShown) {
+            std::size_t last = e;
+            while (last + 1 < job.experiments.size() &&
+                   job.experiments[last + 1].problem.robotScene &&
+                   job.experiments[last + 1].problem.robotScene->setName == set)
+                ++last;
+            if (ofSet == kSetProblemsShown)
+                std::cout << "\n... and " << last - e + 1 << " more problems of set '" << set
+                          << "' (" << experiment.problem.name << " to "
+                          << job.experiments[last].problem.name << "), each as the above\n";
+            continue;
+        }
+        Problem& built = prepared->runner->problem(static_cast<std::uint32_t>(e));
         std::cout << "\nexperiment " << e + 1 << "/" << job.experiments.size() << " '"
-                  << experiment.problem.name << "': " << problemKindText(experiment.problem) << ", "
-                  << experiment.planners.size() << " planner instances x " << limits.runCount
-                  << " runs = " << runs << " runs, at most " << limits.timeLimit << " s and "
-                  << limits.memLimit << " MB per run\n";
+                  << experiment.problem.name << "': " << problemKindText(experiment.problem, built)
+                  << ", " << experiment.planners.size() << " planner instances x "
+                  << limits.runCount << " runs = " << runs << " runs, at most " << limits.timeLimit
+                  << " s and " << limits.memLimit << " MB per run\n";
+        if (robot && ofSet == 0)
+            for (const std::string& fact : checkProblem(built).facts)
+                std::cout << "  " << fact << "\n";
         if (!experiment.swept.empty())
             std::cout << "  swept: " << sweptText(experiment.swept) << "\n";
         if (!experiment.parameters.empty())
             std::cout << "  parameters: " << parametersText(experiment.parameters) << "\n";
         printPlanners(experiment, prepared->setups[e]);
-        totalRuns += runs;
-        totalInstances += experiment.planners.size();
-        worstCase += runs * limits.timeLimit;
     }
     std::cout << "\ntotal: " << job.experiments.size() << " experiments, " << totalInstances
               << " planner instances, " << totalRuns << " runs; worst-case compute time "

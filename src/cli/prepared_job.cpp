@@ -1,5 +1,6 @@
 #include "prepared_job.hpp"
 
+#include <algorithm>
 #include <iostream>
 
 #include "bench_mpi/problem.hpp"
@@ -13,6 +14,32 @@ void requireValid(const StateCheck& check, const Pose& pose) {
                                    (check.inBounds ? "the robot collides with the world"
                                                    : "it lies outside the state space's bounds") +
                                    " (bench_mpi check shows the details)");
+}
+
+// A robot problem's start and goal, named by the experiment (one of a set's hundreds).
+void requireValidRobot(const ProblemCheck& check, const ExperimentSpec& experiment) {
+    for (const StateCheck* state : {&check.start, &check.goal}) {
+        if (state->valid()) continue;
+        throw JobError(experiment.problem.robotScene->request.where,
+                       experiment.problem.name + ": the " + state->what + " is not valid: " +
+                           state->why + " (bench_mpi check shows every problem)");
+    }
+}
+
+// The parameters a robot problem's files give, beside those of the job.
+void addLoadedParameters(const Problem& problem, ExperimentSpec& experiment) {
+    for (ExperimentParameter& loaded : problem.loadedParameters()) {
+        for (const ExperimentParameter& parameter : experiment.parameters)
+            if (parameter.name == loaded.name)
+                throw JobError(parameter.where, "the parameter " + parameter.name +
+                                                    " is one that a robot problem records "
+                                                    "itself (the robot's name and the planning "
+                                                    "group)");
+        experiment.parameters.push_back(std::move(loaded));
+    }
+    std::sort(
+        experiment.parameters.begin(), experiment.parameters.end(),
+        [](const ExperimentParameter& a, const ExperimentParameter& b) { return a.name < b.name; });
 }
 
 }  // namespace
@@ -30,10 +57,16 @@ std::unique_ptr<PreparedJob> prepareJob(const CommandLine& commandLine) {
     prepared->registry = plannerRegistryFor(prepared->job, commandLine.plugins);
     prepared->runner = std::make_unique<TaskRunner>(prepared->job, prepared->registry);
     for (std::uint32_t e = 0; e < prepared->job.experiments.size(); ++e) {
-        const ProblemSpec& problem = prepared->job.experiments[e].problem;
-        const ProblemCheck check = checkProblem(prepared->runner->problem(e));
-        requireValid(check.start, problem.start);
-        requireValid(check.goal, problem.goal);
+        ExperimentSpec& experiment = prepared->job.experiments[e];
+        Problem& problem = prepared->runner->problem(e);
+        const ProblemCheck check = checkProblem(problem);
+        if (problem.isRobot()) {
+            requireValidRobot(check, experiment);
+            addLoadedParameters(problem, experiment);
+        } else {
+            requireValid(check.start, experiment.problem.start);
+            requireValid(check.goal, experiment.problem.goal);
+        }
         prepared->setups.push_back(prepared->runner->describe(e));
     }
     return prepared;

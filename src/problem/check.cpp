@@ -13,6 +13,7 @@
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 
 #include "bench_mpi/problem.hpp"
+#include "joint_space.hpp"
 #include "kinodynamic_systems.hpp"
 #include "problem_geometry.hpp"
 
@@ -117,7 +118,23 @@ std::string spaceFact(const ProblemSpec& problem) {
     return "state space SE(2)";
 }
 
+// A robot problem's state: its joints within their limits and no checked pair in contact.
+StateCheck checkRobotState(const Problem& problem, std::string what, const ob::State* state) {
+    const RobotProblem& robot = problem.robot();
+    const RobotConfiguration& configuration = problem.jointSpace().configurationAt(state);
+    StateCheck check;
+    check.what = std::move(what);
+    check.inBounds = problem.spaceInformation()->satisfiesBounds(state);
+    std::optional<std::string> why = robot.outsideLimits(configuration);
+    if (!why) why = robot.checker().contact(configuration);
+    check.collisionFree = !robot.checker().inCollision(configuration);
+    check.clearance = robot.checker().clearance(configuration);
+    check.why = why.value_or("");
+    return check;
+}
+
 StateCheck checkState(const Problem& problem, std::string what, const ob::State* state) {
+    if (problem.isRobot()) return checkRobotState(problem, std::move(what), state);
     StateCheck check;
     check.what = std::move(what);
     const Eigen::Isometry3d pose = problem.robotPose(state);
@@ -132,6 +149,12 @@ StateCheck checkState(const Problem& problem, std::string what, const ob::State*
 ProblemCheck checkProblem(Problem& problem) {
     const ProblemSpec& spec = problem.spec().problem;
     ProblemCheck check;
+    if (problem.isRobot()) {
+        check.facts = problem::robotFacts(problem.jointSpace());
+        check.start = checkState(problem, "start", problem.startState().get());
+        check.goal = checkState(problem, "goal", problem.goalState().get());
+        return check;
+    }
     // `check` is a one-off command: loading the meshes again keeps Problem free of what only
     // this report needs.
     const Mesh robot = loadMesh(spec.robot);
@@ -222,10 +245,33 @@ ob::ScopedState<> lineState(const Problem& problem, const PathLine& line,
     const std::size_t reals = space->getValueLocations().size();
     space->copyFromReals(state.get(),
                          std::vector<double>(line.values.begin(), line.values.begin() + reals));
+    if (problem.isRobot()) {
+        // A continuous joint's angle into SO(2)'s range, as a rounded file may leave it.
+        std::vector<double> values(problem.robot().group().variables.size());
+        problem.jointSpace().valuesOf(state.get(), values.data());
+        for (std::size_t v = 0; v < values.size(); ++v)
+            if (problem.robot().robot().joints()[problem.robot().group().variables[v]].type ==
+                JointType::Continuous)
+                values[v] = wrappedYaw(values[v]);
+        problem.jointSpace().setValues(values.data(), state.get());
+        return state;
+    }
     ob::State* pose = state.get();
     if (problem.isControl()) pose = poseOf(kinodynamicSystem(problem.spec().problem.control), pose);
     tidyPose(problem.spec().problem.kind, pose, where);
     return state;
+}
+
+// A robot problem's path line: a value per variable of the group, in the group's order.
+void checkJointColumns(const Problem& problem, const PathLine& line, const SourceLocation& where) {
+    const PlanningGroup& group = problem.robot().group();
+    if (line.values.size() == group.variables.size()) return;
+    std::string names;
+    for (const std::size_t joint : group.variables)
+        names += (names.empty() ? "" : " ") + problem.robot().robot().joints()[joint].name;
+    throw JobError(where, std::to_string(line.values.size()) + " numbers, expected " +
+                              std::to_string(group.variables.size()) + " (the values of group " +
+                              group.name + ": " + names + ")");
 }
 
 void checkGeometricColumns(ProblemKind kind, const PathLine& line, const SourceLocation& where) {
@@ -361,7 +407,10 @@ PathCheck checkPath(Problem& problem, const std::filesystem::path& pathFile) {
     std::vector<ob::ScopedState<>> states;
     for (const PathLine& line : lines) {
         const SourceLocation where{pathFile.string(), line.line};
-        checkGeometricColumns(kind, line, where);
+        if (problem.isRobot())
+            checkJointColumns(problem, line, where);
+        else
+            checkGeometricColumns(kind, line, where);
         states.push_back(lineState(problem, line, where));
         checkLineState(line.line, states.back().get());
     }

@@ -16,6 +16,7 @@
 #include <ompl/base/samplers/UniformValidStateSampler.h>
 #include <ompl/control/SpaceInformation.h>
 
+#include "joint_space.hpp"
 #include "space_defaults.hpp"
 
 namespace bench_mpi {
@@ -228,7 +229,12 @@ ob::ProblemDefinitionPtr Problem::prepare(const std::vector<Setting>& context) {
     if (!objectiveThreshold) objectiveThreshold = spec_.problem.objectiveThreshold;
 
     auto pdef = std::make_shared<ob::ProblemDefinition>(si_);
-    pdef->setStartAndGoalStates(startState(), goalState(), spec_.problem.threshold);
+    if (isRobot()) {
+        pdef->addStartState(startState());
+        pdef->setGoal(problem::makeJointSpaceGoal(si_, *jointSpace_, spec_.problem.threshold));
+    } else {
+        pdef->setStartAndGoalStates(startState(), goalState(), spec_.problem.threshold);
+    }
     // A fresh objective per call, so that one instance's threshold never reaches another.
     if (ob::OptimizationObjectivePtr objective = makeObjective(spec_.problem.objective, si_)) {
         if (objectiveThreshold) objective->setCostThreshold(ob::Cost(*objectiveThreshold));

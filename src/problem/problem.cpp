@@ -7,6 +7,7 @@
 #include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/tools/config/SelfConfig.h>
 
+#include "joint_space.hpp"
 #include "kinodynamic_systems.hpp"
 #include "problem_geometry.hpp"
 #include "space_defaults.hpp"
@@ -80,6 +81,30 @@ void setPositionBounds(ob::StateSpace& space, ProblemKind kind,
 }  // namespace
 
 Problem::Problem(const ExperimentSpec& experiment) : spec_(experiment) {
+    RobotModels robots;  // this problem's alone
+    build(robots);
+}
+
+Problem::Problem(const ExperimentSpec& experiment, RobotModels& robots) : spec_(experiment) {
+    build(robots);
+}
+
+void Problem::build(RobotModels& robots) {
+    if (isRobot())
+        buildRobot(robots);
+    else
+        buildRigidBody();
+    finishSetup();
+}
+
+void Problem::buildRobot(RobotModels& robots) {
+    robot_ = std::make_unique<RobotProblem>(*spec_.problem.robotScene, robots);
+    jointSpace_ = std::make_unique<problem::JointSpace>(*robot_);
+    si_ = std::make_shared<ob::SpaceInformation>(jointSpace_->space());
+    si_->setStateValidityChecker(problem::makeJointSpaceChecker(si_, *jointSpace_));
+}
+
+void Problem::buildRigidBody() {
     const ProblemSpec& problem = spec_.problem;
     const Mesh robot = loadMesh(problem.robot);
     const std::optional<Mesh> world =
@@ -98,6 +123,9 @@ Problem::Problem(const ExperimentSpec& experiment) : spec_(experiment) {
         si_ = std::make_shared<ob::SpaceInformation>(space);
     }
     si_->setStateValidityChecker(std::make_shared<MeshValidityChecker>(si_, *this));
+}
+
+void Problem::finishSetup() {
     si_->setup();
     const ob::StateSpacePtr& space = si_->getStateSpace();
     defaults_ = std::make_unique<Defaults>(
@@ -129,9 +157,30 @@ ob::ScopedState<> Problem::stateAt(const Pose& pose) const {
     return state;
 }
 
-ob::ScopedState<> Problem::startState() const { return stateAt(spec_.problem.start); }
+ob::ScopedState<> Problem::startState() const {
+    if (!isRobot()) return stateAt(spec_.problem.start);
+    ob::ScopedState<> state(si_);
+    jointSpace_->setValues(robot_->startValues().data(), state.get());
+    return state;
+}
 
-ob::ScopedState<> Problem::goalState() const { return stateAt(spec_.problem.goal); }
+// A robot problem's first goal: its goal state, or the middle of its tolerance box.
+ob::ScopedState<> Problem::goalState() const {
+    if (!isRobot()) return stateAt(spec_.problem.goal);
+    const RobotProblem::GoalBox& box = robot_->goals().front();
+    std::vector<double> middle(box.low.size());
+    for (std::size_t v = 0; v < middle.size(); ++v) middle[v] = (box.low[v] + box.high[v]) / 2;
+    ob::ScopedState<> state(si_);
+    jointSpace_->setValues(middle.data(), state.get());
+    return state;
+}
+
+std::vector<ExperimentParameter> Problem::loadedParameters() const {
+    if (!isRobot()) return {};
+    const SourceLocation& where = spec_.problem.robotScene->urdf.where;
+    return {{"planning_group", "STRING", robot_->group().name, where},
+            {"robot", "STRING", robot_->robot().name(), where}};
+}
 
 Eigen::Isometry3d Problem::robotPose(const ob::State* state) const {
     const ob::State* pose =
@@ -141,6 +190,10 @@ Eigen::Isometry3d Problem::robotPose(const ob::State* state) const {
 
 std::string Problem::describe(const ob::ProblemDefinitionPtr& pdef) const {
     std::ostringstream out;
+    if (isRobot()) {
+        for (const std::string& fact : problem::robotFacts(*jointSpace_)) out << fact << "\n";
+        out << "\n";
+    }
     si_->printProperties(out);
     si_->printSettings(out);
     // OMPL.app's SimpleSetup::setup() gives its SimpleSetup OMPL's default planner, so the

@@ -390,6 +390,15 @@ ExperimentSetupRecord describeExperiment(Problem& problem, const PlannerRegistry
     const auto& si = problem.spaceInformation();
     std::ostringstream plannerProperties;
     for (const PlannerSpec& spec : problem.spec().planners) {
+        if (problem.isRobot() && !registry.find(spec.shortName, PlannerKind::Geometric) &&
+            registry.find(spec.shortName, PlannerKind::Control))
+            throw JobError(spec.where,
+                           "planner '" + spec.shortName +
+                               "' is a control planner: it plans the controls of a kinodynamic "
+                               "system (control =), and a robot problem is planned in its "
+                               "group's joint space, by geometric planners (" +
+                               std::to_string(registry.names(PlannerKind::Geometric).size()) +
+                               " of them, bench_mpi --list-planners)");
         const auto pdef = problem.prepare(spec.context);
         const auto planner = makePlanner(registry, spec, si);
         planner->setProblemDefinition(pdef);

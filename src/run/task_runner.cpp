@@ -9,7 +9,7 @@ TaskRunner::~TaskRunner() = default;
 
 Problem& TaskRunner::problem(std::uint32_t experiment) {
     auto& slot = problems_[experiment];
-    if (!slot) slot = std::make_unique<Problem>(job_.experiments.at(experiment));
+    if (!slot) slot = std::make_unique<Problem>(job_.experiments.at(experiment), robots_);
     return *slot;
 }
 
