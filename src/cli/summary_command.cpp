@@ -3,7 +3,10 @@
 // time (with its distribution-free 95% interval), how the runs ended and, for optimizing
 // planners, the best cost at the end.
 
+#include <algorithm>
 #include <iostream>
+#include <map>
+#include <set>
 
 #include "bench_mpi/statistics.hpp"
 #include "bench_mpi/study.hpp"
@@ -68,6 +71,53 @@ std::vector<std::string> plannerRow(const Study& study, const RunGroup& group,
 
 }  // namespace
 
+namespace {
+
+// The run groups of several experiments, pooled per planner (in the order planners first appear).
+std::vector<RunGroup> pooledByPlanner(const std::vector<const RunGroup*>& groups) {
+    std::vector<RunGroup> pooled;
+    std::vector<std::vector<const RunGroup*>> parts;
+    for (const RunGroup* group : groups) {
+        auto found = std::find_if(pooled.begin(), pooled.end(),
+                                  [&](const RunGroup& p) { return p.planner == group->planner; });
+        if (found == pooled.end()) {
+            pooled.push_back({group->experiment, group->planner, 0, {}, {}});
+            parts.emplace_back();
+            found = pooled.end() - 1;
+        }
+        parts[found - pooled.begin()].push_back(group);
+    }
+    for (std::size_t p = 0; p < pooled.size(); ++p) {
+        RunGroup& into = pooled[p];
+        for (const RunGroup* group : parts[p]) {
+            into.runs += group->runs;
+            for (const ValueCount& ending : group->endings) {
+                auto same =
+                    std::find_if(into.endings.begin(), into.endings.end(),
+                                 [&](const ValueCount& e) { return e.value == ending.value; });
+                if (same == into.endings.end())
+                    into.endings.push_back(ending);
+                else
+                    same->count += ending.count;
+            }
+        }
+        std::sort(into.endings.begin(), into.endings.end(),
+                  [](const ValueCount& a, const ValueCount& b) { return a.value < b.value; });
+        for (std::size_t a = 0; a < parts[p].front()->attributes.size(); ++a) {
+            std::vector<const Distribution*> attribute;
+            for (const RunGroup* group : parts[p]) attribute.push_back(&group->attributes[a]);
+            into.attributes.push_back(pooledDistribution(attribute));
+        }
+    }
+    return pooled;
+}
+
+// A group of experiments of one base name larger than this shows only its pooled table (a robot
+// problem set has hundreds); `--experiment NAME` shows one of them.
+constexpr std::size_t kMaxExperimentsShownOfAGroup = 10;
+
+}  // namespace
+
 void printStudySummary(const Study& study, std::ostream& out,
                        const std::optional<std::string>& experimentName) {
     // The attributes to read, where the database has them: MoveIt's logs have total_time
@@ -81,29 +131,66 @@ void printStudySummary(const Study& study, std::ostream& out,
         if (attribute) attributes.push_back(attribute->column);
     }
     const std::vector<RunGroup> groups = study.runGroups(attributes);
-    for (std::size_t e = 0; e < study.experiments().size(); ++e) {
-        const Experiment& experiment = study.experiments()[e];
-        if (experimentName && experiment.name != *experimentName) continue;
-        std::vector<const RunGroup*> ofExperiment;
+    const std::vector<Experiment>& experiments = study.experiments();
+    // "HEADING: N runs, time limit T s" and a line per planner.
+    const auto printGroups = [&](const std::string& heading, const std::string& timeLimit,
+                                 const std::vector<const RunGroup*>& planners) {
         std::uint64_t runs = 0;
         bool withCost = false;
-        for (const RunGroup& group : groups) {
-            if (group.experiment != e) continue;
-            ofExperiment.push_back(&group);
-            runs += group.runs;
+        for (const RunGroup* group : planners) {
+            runs += group->runs;
             withCost =
-                withCost || (columns[kCost] && !group.attributes[*columns[kCost]].values.empty());
+                withCost || (columns[kCost] && !group->attributes[*columns[kCost]].values.empty());
         }
-        out << "experiment " << experiment.name << " (" << experiment.version << ", "
-            << experiment.date << "): " << runs << " runs, time limit "
-            << number(experiment.timeLimit) << " s\n";
+        out << heading << ": " << runs << " runs, time limit " << timeLimit << " s\n";
         std::vector<std::vector<std::string>> rows{
             {"planner", "runs", "solved", "solved 95%", "median time", "time 95%"}};
         if (withCost) rows[0].insert(rows[0].end(), {"best cost", "cost 95%"});
         rows[0].push_back("how runs ended");
-        for (const RunGroup* group : ofExperiment)
+        for (const RunGroup* group : planners)
             rows.push_back(plannerRow(study, *group, columns, withCost));
         printTable(rows, ColumnAlignment::kInnerToRight, out);
+    };
+    const auto ofExperiments = [&](const std::vector<std::size_t>& rows) {
+        std::vector<const RunGroup*> of;
+        for (const RunGroup& group : groups)
+            if (std::find(rows.begin(), rows.end(), group.experiment) != rows.end())
+                of.push_back(&group);
+        return of;
+    };
+
+    // The experiments of each base name that several share (a sweep's, a problem set's).
+    std::map<std::string, std::vector<std::size_t>> ofBase;
+    for (std::size_t e = 0; e < experiments.size(); ++e)
+        if (experiments[e].baseName != experiments[e].name)
+            ofBase[experiments[e].baseName].push_back(e);
+    for (std::size_t e = 0; e < experiments.size(); ++e) {
+        const Experiment& experiment = experiments[e];
+        const auto base = ofBase.find(experiment.baseName);
+        const bool grouped = base != ofBase.end() && base->second.size() > 1;
+        if (grouped && base->second.front() == e &&
+            (!experimentName || *experimentName == experiment.baseName)) {
+            const std::vector<std::size_t>& rows = base->second;
+            std::vector<RunGroup> pooled = pooledByPlanner(ofExperiments(rows));
+            std::vector<const RunGroup*> planners;
+            for (const RunGroup& group : pooled) planners.push_back(&group);
+            std::set<double> limits;
+            for (const std::size_t row : rows) limits.insert(experiments[row].timeLimit);
+            printGroups("experiments " + experiment.baseName + " (" + std::to_string(rows.size()) +
+                            " pooled, " + experiments[rows.front()].name + " to " +
+                            experiments[rows.back()].name + ")",
+                        number(*limits.begin()) +
+                            (limits.size() > 1 ? " to " + number(*limits.rbegin()) : ""),
+                        planners);
+            if (!experimentName && rows.size() > kMaxExperimentsShownOfAGroup)
+                out << "  (each experiment's own table: bench_mpi summary DB --experiment NAME)\n";
+        }
+        if (experimentName && experiment.name != *experimentName) continue;
+        if (!experimentName && grouped && base->second.size() > kMaxExperimentsShownOfAGroup)
+            continue;
+        printGroups("experiment " + experiment.name + " (" + experiment.version + ", " +
+                        experiment.date + ")",
+                    number(experiment.timeLimit), ofExperiments({e}));
     }
 }
 
@@ -121,8 +208,10 @@ int summarizeStudy(const CommandLine& commandLine) {
         if (commandLine.experiment) {
             const auto& experiments = study.experiments();
             const bool found =
-                std::any_of(experiments.begin(), experiments.end(),
-                            [&](const Experiment& e) { return e.name == *commandLine.experiment; });
+                std::any_of(experiments.begin(), experiments.end(), [&](const Experiment& e) {
+                    return e.name == *commandLine.experiment ||
+                           (e.baseName != e.name && e.baseName == *commandLine.experiment);
+                });
             if (!found) {
                 std::string names;
                 for (const Experiment& e : experiments)
