@@ -7,7 +7,7 @@
 #include "commands.hpp"
 #include "prepared_job.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::cli {
 namespace {
 
 // How many problems of a robot problem set --dry-run shows in full.
@@ -157,4 +157,4 @@ int printDryRun(const CommandLine& commandLine) {
     return 0;
 }
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::cli

@@ -5,7 +5,7 @@
 
 #include "bench_mpi/problem.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::cli {
 namespace {
 
 void requireValid(const StateCheck& check, const Pose& pose) {
@@ -72,4 +72,4 @@ std::unique_ptr<PreparedJob> prepareJob(const CommandLine& commandLine) {
     return prepared;
 }
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::cli

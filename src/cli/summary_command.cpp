@@ -13,7 +13,7 @@
 #include "commands.hpp"
 #include "table.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::cli {
 
 namespace {
 
@@ -230,4 +230,4 @@ int summarizeStudy(const CommandLine& commandLine) {
     }
 }
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::cli

@@ -9,7 +9,7 @@
 #include "setting_list.hpp"
 #include "setting_values.hpp"
 
-namespace bench_mpi {
+namespace bench_mpi::config {
 namespace {
 
 const KeyList kProblemKeys = {"name",
@@ -386,4 +386,4 @@ void checkObjectiveThresholds(const ProblemSpec& problem, const std::vector<Sett
     }
 }
 
-}  // namespace bench_mpi
+}  // namespace bench_mpi::config
