@@ -13,6 +13,8 @@ build_packages=(
     libsqlite3-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
     libboost-dev  # Boost.Math's distributions (header-only) for the statistics
     libcli11-dev
+    # robots (docs/robots.md): URDF, forward kinematics, SRDF, MoveIt's YAML files
+    liburdfdom-dev liborocos-kdl-dev libtinyxml2-dev libyaml-cpp-dev
     # plotly.js, taken into the binary for `bench_mpi report` (packed with gzip and base64)
     python3-plotly gzip coreutils
     # lscpu and /proc readers, for what a worker says of its node

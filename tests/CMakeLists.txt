@@ -6,10 +6,20 @@ include(GoogleTest)
 set(BENCH_MPI_OMPLAPP_PROBLEMS "${PROJECT_SOURCE_DIR}/../shared/problems/omplapp-1.5.2"
     CACHE PATH "OMPL.app 1.5.2 resources (2D/ and 3D/); tests skip when absent")
 
+# MotionBenchMaker's Panda problems (docs/robots.md), from the same shared folder; and, for an
+# optional test of every robot of VAMP's MotionBenchMaker sets, a folder of them
+# ({panda,ur5,fetch,baxter}/), empty by default.
+set(BENCH_MPI_MBM_PANDA "${PROJECT_SOURCE_DIR}/../shared/problems/mbm-panda"
+    CACHE PATH "MotionBenchMaker's Panda (panda.urdf, problems/); tests skip when absent")
+set(BENCH_MPI_ROBOT_SETS "" CACHE PATH
+    "MotionBenchMaker sets of several robots (panda/, ur5/, fetch/, baxter/); a test checks every problem when given")
+
 # For the integration scripts; the GoogleTest programs get the folders compiled in (the
 # environment variables of the same names override them).
 set(BENCH_MPI_TEST_ENV
     "BENCH_MPI_OMPLAPP_PROBLEMS=${BENCH_MPI_OMPLAPP_PROBLEMS}"
+    "BENCH_MPI_MBM_PANDA=${BENCH_MPI_MBM_PANDA}"
+    "BENCH_MPI_ROBOT_SETS=${BENCH_MPI_ROBOT_SETS}"
     "BENCH_MPI_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
     "BENCH_MPI_BINARY=$<TARGET_FILE:bench_mpi>"
     "OMPL_ROUNDTRIP_CHECK=$<TARGET_FILE:ompl_roundtrip_check>"
@@ -20,7 +30,8 @@ target_include_directories(bench_mpi_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_
 target_link_libraries(bench_mpi_test_support PUBLIC GTest::gtest bench_mpi_warnings)
 target_compile_definitions(bench_mpi_test_support PRIVATE
     BENCH_MPI_SOURCE_DIR_DEFAULT="${PROJECT_SOURCE_DIR}"
-    BENCH_MPI_OMPLAPP_PROBLEMS_DEFAULT="${BENCH_MPI_OMPLAPP_PROBLEMS}")
+    BENCH_MPI_OMPLAPP_PROBLEMS_DEFAULT="${BENCH_MPI_OMPLAPP_PROBLEMS}"
+    BENCH_MPI_MBM_PANDA_DEFAULT="${BENCH_MPI_MBM_PANDA}")
 
 # Reads a result database without the code under test.
 add_library(bench_mpi_test_database STATIC support/database_query.cpp)
@@ -68,6 +79,7 @@ bench_mpi_unit_test(comparison)
 bench_mpi_unit_test(config)
 bench_mpi_unit_test(matrix)
 bench_mpi_unit_test(geometry)
+bench_mpi_unit_test(robot)
 bench_mpi_unit_test(problem)
 bench_mpi_unit_test(planners bench_mpi_problem bench_mpi_run bench_mpi_test_problems)
 bench_mpi_unit_test(run SERIAL bench_mpi_test_problems)

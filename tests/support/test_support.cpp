@@ -18,6 +18,14 @@ std::optional<std::filesystem::path> omplappProblems() {
     return std::filesystem::path(dir);
 }
 
+std::optional<std::filesystem::path> mbmPanda() {
+    const char* dir = std::getenv("BENCH_MPI_MBM_PANDA");
+    if (!dir) dir = BENCH_MPI_MBM_PANDA_DEFAULT;
+    if (!dir || !std::filesystem::is_regular_file(std::filesystem::path(dir) / "panda.urdf"))
+        return {};
+    return std::filesystem::path(dir);
+}
+
 ScratchDir::ScratchDir() {
     std::random_device rd;
     path_ = std::filesystem::temp_directory_path() /

@@ -15,6 +15,10 @@ std::filesystem::path sourceDir();
 // variable BENCH_MPI_OMPLAPP_PROBLEMS).
 std::optional<std::filesystem::path> omplappProblems();
 
+// MotionBenchMaker's Panda folder (panda.urdf, panda.srdf, problems/), if present (the CMake
+// cache variable, or the environment variable BENCH_MPI_MBM_PANDA).
+std::optional<std::filesystem::path> mbmPanda();
+
 // A fresh empty folder under the system temp folder, removed when the object dies.
 class ScratchDir {
   public:
@@ -39,6 +43,12 @@ std::set<std::string> keysOf(const Map& map) {
 }
 
 }  // namespace bench_mpi::test
+
+// Skips the current test when the Panda's problems are not available.
+#define BENCH_MPI_REQUIRE_MBM_PANDA(var)                                           \
+    auto var##_opt = ::bench_mpi::test::mbmPanda();                                \
+    if (!var##_opt) GTEST_SKIP() << "MotionBenchMaker Panda folder not available"; \
+    const std::filesystem::path var = *var##_opt
 
 // Skips the current test when OMPL.app's problems are not available.
 #define BENCH_MPI_REQUIRE_OMPLAPP(var)                                        \
