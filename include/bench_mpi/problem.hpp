@@ -49,6 +49,9 @@ class Problem {
     // A robot problem's robot, scene, request and goal, and its joint space.
     const RobotProblem& robot() const { return *robot_; }
     const problem::JointSpace& jointSpace() const { return *jointSpace_; }
+    // A robot problem's robot at a state: the start with the group's variables set (the calling
+    // thread's own configuration, reused by its next call).
+    const RobotConfiguration& robotAt(const ompl::base::State* state) const;
     // The experiment parameters that a robot problem's loaded files name: the robot and its
     // planning group (`robot` and `planning_group`); none for a rigid body.
     std::vector<ExperimentParameter> loadedParameters() const;

@@ -177,6 +177,10 @@ ob::ScopedState<> Problem::goalState() const {
     return state;
 }
 
+const RobotConfiguration& Problem::robotAt(const ob::State* state) const {
+    return jointSpace_->configurationAt(state);
+}
+
 std::vector<ExperimentParameter> Problem::loadedParameters() const {
     if (!isRobot()) return {};
     const SourceLocation& where = spec_.problem.robotScene->urdf.where;

@@ -43,3 +43,8 @@ target_link_libraries(perf_cgroup_overhead PRIVATE bench_mpi_sandbox bench_mpi_w
 add_executable(perf_study_read_speed study_read_speed.cpp)
 target_link_libraries(perf_study_read_speed PRIVATE bench_mpi_study bench_mpi_ompl_log
     bench_mpi_generated_log bench_mpi_warnings)
+
+add_executable(perf_robot_checks robot_checks.cpp)
+target_link_libraries(perf_robot_checks PRIVATE bench_mpi_run bench_mpi_config bench_mpi_warnings)
+target_compile_definitions(perf_robot_checks PRIVATE
+    BENCH_MPI_MBM_PANDA_DEFAULT="${BENCH_MPI_MBM_PANDA}")
