@@ -324,7 +324,9 @@ void checkExperimentNames(const std::vector<DeclaredExperiment>& declared,
                           const std::vector<ExperimentSpec>& experiments) {
     if (declared.size() > 1) {
         for (const DeclaredExperiment& experiment : declared) {
-            if (!findSetting(experiment.settings.problem, "name")) {
+            // A problem set is named after its folder.
+            if (!findSetting(experiment.settings.problem, "name") &&
+                !findSetting(experiment.settings.problem, "problems")) {
                 throw JobError(experiment.settings.where,
                                "missing name in [problem]: a job with several experiments needs "
                                "a unique name for each");

@@ -10,6 +10,8 @@
 // once on each of the first --planned problems of each of the four scenarios, in this process
 // (no sandbox), with the time limit given.
 
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -32,6 +34,13 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) {
     return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// The calling thread's CPU time: on a loaded machine, what one core's share took.
+double threadSeconds() {
+    timespec now{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+    return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
 
 bench_mpi::ExperimentSpec pandaExperiment(const std::filesystem::path& folder,
@@ -108,7 +117,8 @@ int main(int argc, char** argv) {
               << " box_panda problems)\n";
 
     // Checks: forward kinematics alone, then the whole check.
-    std::cout << "validity checks, one thread, " << checks << " uniform states per problem:\n";
+    std::cout << "validity checks, one thread, " << checks
+              << " uniform states per problem (times in the thread's CPU time):\n";
     std::vector<double> rates;
     for (int n = 1; n <= checkedProblems; ++n) {
         bench_mpi::Problem problem(pandaExperiment(folder, "box_panda", n, 1), robots);
@@ -124,22 +134,25 @@ int main(int argc, char** argv) {
         for (const auto* state : states)
             configurations.push_back(problem.robotAt(state));
         std::vector<Eigen::Isometry3d> poses;
-        start = Clock::now();
+        double cpu = threadSeconds();
         for (const auto& configuration : configurations) model.linkPoses(configuration, poses);
-        const double fk = secondsSince(start) / checks;
+        const double fk = (threadSeconds() - cpu) / checks;
         std::size_t valid = 0;
         start = Clock::now();
+        cpu = threadSeconds();
         for (const auto* state : states) valid += si->isValid(state) ? 1 : 0;
-        const double whole = secondsSince(start) / checks;
+        const double whole = (threadSeconds() - cpu) / checks;
+        const double wall = secondsSince(start) / checks;
         for (auto* state : states) si->freeState(state);
         rates.push_back(1 / whole);
-        std::cout << "  box_panda " << n << ": " << 1 / whole << " checks/s (" << whole * 1e6
-                  << " us: forward kinematics " << fk * 1e6 << " us, collision " << (whole - fk) * 1e6
-                  << " us), " << 100.0 * valid / checks << "% valid, "
+        std::cout << "  box_panda " << n << ": " << 1 / whole << " checks per CPU second ("
+                  << whole * 1e6 << " us: forward kinematics " << fk * 1e6 << " us, collision "
+                  << (whole - fk) * 1e6 << " us; " << 1 / wall << " per wall second), "
+                  << 100.0 * valid / checks << "% valid, "
                   << problem.robot().checker().linkPairs().checked << " link pairs and "
                   << problem.robot().checker().objectPairs().checked << " link-object pairs checked\n";
     }
-    std::cout << "  median " << median(rates) << " checks/s\n";
+    std::cout << "  median " << median(rates) << " checks per CPU second\n";
 
     // Planning: RRTConnect, as a job's run measures it.
     const bench_mpi::PlannerRegistry registry = bench_mpi::PlannerRegistry::builtin();
