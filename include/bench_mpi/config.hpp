@@ -114,6 +114,11 @@ struct RobotSceneSpec {
     JobFile urdf, srdf, scene, request;
     std::optional<Setting> group;  // `group =`: the planning group, instead of the request's
     std::optional<JointTarget> start, goal;
+    // `ignored_joints`: joints the scenes' and requests' states name that the robot lacks (its
+    // URDF dropped them: Fetch's wheels), whose values are left out; any other unknown joint in
+    // a state is an error.
+    std::vector<std::string> ignoredJoints;
+    SourceLocation ignoredJointsAt;
     // A problem of a set: the set's name (the experiment's name without its number), and this
     // problem's number as its files write it ("0001"); both empty for a single problem.
     std::string setName, number;

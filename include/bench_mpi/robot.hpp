@@ -144,9 +144,9 @@ struct RobotStateMessage {
     };
     std::vector<Value> values;
     std::vector<Transform> transforms;
-    // Joints it names that the robot lacks: their values are left out. (Published sets name
-    // joints their URDFs dropped: Fetch's states hold l_wheel_joint.)
-    std::vector<std::string> unknownJoints;
+    // Joints it names that the robot lacks but the job ignores (`ignored_joints`): their values
+    // are left out. (Published sets name joints their URDFs dropped: Fetch's l_wheel_joint.)
+    std::vector<std::string> ignoredJoints;
 
     // `configuration` with these values and transforms on it; mimic joints follow their leaders.
     void applyTo(const RobotModel& robot, RobotConfiguration& configuration) const;
@@ -166,8 +166,10 @@ class RobotScene {
     struct Data;  // src/robot/scene_data.hpp
 
     // Throws JobError at the file's line for an unknown primitive type, a wrong number of
-    // dimensions, a matrix that is not square, a joint the robot lacks, malformed YAML.
-    static RobotScene load(const JobFile& file, const RobotModel& robot);
+    // dimensions, a matrix that is not square, a joint the robot lacks (but those in
+    // `ignoredJoints`), malformed YAML.
+    static RobotScene load(const JobFile& file, const RobotModel& robot,
+                           const std::vector<std::string>& ignoredJoints);
     RobotScene(RobotScene&&) noexcept;
     ~RobotScene();
 
@@ -201,9 +203,10 @@ struct MotionRequest {
     std::optional<double> allowedPlanningTime;        // recorded, not obeyed
     std::string plannerId;                            // recorded, not obeyed
 
-    // Throws JobError at the file's line for a joint the robot lacks, a position or orientation
-    // constraint, malformed YAML.
-    static MotionRequest load(const JobFile& file, const RobotModel& robot);
+    // Throws JobError at the file's line for a joint the robot lacks (in the start state, but
+    // those in `ignoredJoints`), a position or orientation constraint, malformed YAML.
+    static MotionRequest load(const JobFile& file, const RobotModel& robot,
+                              const std::vector<std::string>& ignoredJoints);
 };
 
 // The link pairs and link-object pairs a scene has, and how many of them are checked.

@@ -229,6 +229,18 @@ RobotSceneSpec readRobotScene(const std::vector<Setting>& settings, const Source
             throw JobError(group->where, quotedSetting(*group) + " is not a group's name");
         robot.group = *group;
     }
+    if (const Setting* ignored = findSetting(settings, "ignored_joints")) {
+        robot.ignoredJoints = words(ignored->value);
+        robot.ignoredJointsAt = ignored->where;
+        for (const std::string& joint : robot.ignoredJoints)
+            if (!isJointName(joint))
+                throw JobError(ignored->where,
+                               quotedSetting(*ignored) + ": '" + joint + "' is not a joint's name");
+        if (robot.ignoredJoints.empty())
+            throw JobError(ignored->where,
+                           "ignored_joints is empty; name the joints the "
+                           "states name that the robot lacks");
+    }
     if (const Setting* start = findSetting(settings, "start")) robot.start = readTarget(*start);
     if (const Setting* goal = findSetting(settings, "goal")) robot.goal = readTarget(*goal);
     return robot;

@@ -9,6 +9,7 @@
 #include <ompl/base/goals/GoalStates.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
+#include <ompl/tools/config/MagicConstants.h>
 #include <ompl/util/RandomNumbers.h>
 
 namespace bench_mpi::problem {
@@ -21,30 +22,105 @@ const RobotJoint& variableJoint(const RobotProblem& robot, std::size_t variable)
     return robot.robot().joints()[robot.group().variables[variable]];
 }
 
+// The default projection of projection planners (KPIECE, BKPIECE, SBL, ...): the group's first
+// two variables, as MoveIt configures its arms (`joints(panda_joint1,panda_joint2)`), each range
+// in OMPL's 20 cells (a continuous joint's full turn).
+class JointProjection : public ob::ProjectionEvaluator {
+  public:
+    JointProjection(const ob::StateSpace* space, const RobotProblem& robot)
+        : ob::ProjectionEvaluator(space) {
+        const auto& locations = space->getValueLocations();
+        for (std::size_t v = 0; v < std::min<std::size_t>(2, locations.size()); ++v) {
+            locations_.push_back(locations[v]);
+            const RobotJoint& joint = variableJoint(robot, v);
+            const bool turns = joint.type == JointType::Continuous;
+            ranges_.emplace_back(turns ? -M_PI : joint.lower, turns ? M_PI : joint.upper);
+        }
+    }
+
+    unsigned int getDimension() const override {
+        return static_cast<unsigned int>(locations_.size());
+    }
+
+    void defaultCellSizes() override {
+        bounds_ = ob::RealVectorBounds(getDimension());
+        cellSizes_.resize(getDimension());
+        for (std::size_t i = 0; i < ranges_.size(); ++i) {
+            bounds_.low[i] = ranges_[i].first;
+            bounds_.high[i] = ranges_[i].second;
+            cellSizes_[i] =
+                (ranges_[i].second - ranges_[i].first) / ompl::magic::PROJECTION_DIMENSION_SPLITS;
+        }
+    }
+
+    void project(const ob::State* state, Eigen::Ref<Eigen::VectorXd> projection) const override {
+        for (std::size_t i = 0; i < locations_.size(); ++i)
+            projection[static_cast<Eigen::Index>(i)] =
+                *space_->getValueAddressAtLocation(state, locations_[i]);
+    }
+
+  private:
+    std::vector<ob::StateSpace::ValueLocation> locations_;
+    std::vector<std::pair<double, double>> ranges_;
+};
+
+// A state space whose default projection is the JointProjection, also when prepare() registers
+// the projections again.
+template <class Space>
+class WithJointProjection : public Space {
+  public:
+    explicit WithJointProjection(const RobotProblem& robot) : robot_(robot) {}
+    void registerProjections() override {
+        this->registerDefaultProjection(std::make_shared<JointProjection>(this, robot_));
+    }
+
+  private:
+    const RobotProblem& robot_;
+};
+
 // One real dimension per bounded joint; consecutive ones share a RealVectorStateSpace, and each
 // continuous joint is an SO(2). A group of bounded joints only is one RealVectorStateSpace, whose
 // distance is OMPL's L2.
 ob::StateSpacePtr makeSpace(const RobotProblem& robot) {
     const std::size_t variables = robot.group().variables.size();
-    std::vector<ob::StateSpacePtr> parts;
-    std::shared_ptr<ob::RealVectorStateSpace> reals;
+    std::vector<std::pair<std::size_t, std::size_t>> runs;  // [first, end) of bounded joints
+    bool anyContinuous = false;
     for (std::size_t v = 0; v < variables; ++v) {
-        const RobotJoint& joint = variableJoint(robot, v);
-        if (joint.type == JointType::Continuous) {
-            reals.reset();
-            parts.push_back(std::make_shared<ob::SO2StateSpace>());
-            parts.back()->setName(joint.name);
+        if (variableJoint(robot, v).type == JointType::Continuous) {
+            anyContinuous = true;
             continue;
         }
-        if (!reals) {
-            reals = std::make_shared<ob::RealVectorStateSpace>();
-            parts.push_back(reals);
-        }
-        reals->addDimension(joint.name, joint.lower, joint.upper);
+        if (runs.empty() || runs.back().second != v) runs.emplace_back(v, v);
+        runs.back().second = v + 1;
     }
-    if (parts.size() == 1) return parts.front();
-    auto compound = std::make_shared<ob::CompoundStateSpace>();
-    for (const ob::StateSpacePtr& part : parts) compound->addSubspace(part, 1.0);
+    const auto reals = [&](ob::RealVectorStateSpace& space, std::size_t first, std::size_t end) {
+        for (std::size_t v = first; v < end; ++v) {
+            const RobotJoint& joint = variableJoint(robot, v);
+            space.addDimension(joint.name, joint.lower, joint.upper);
+        }
+    };
+    if (!anyContinuous) {
+        auto space = std::make_shared<WithJointProjection<ob::RealVectorStateSpace>>(robot);
+        reals(*space, 0, variables);
+        return space;
+    }
+    auto compound = std::make_shared<WithJointProjection<ob::CompoundStateSpace>>(robot);
+    for (std::size_t v = 0; v < variables;) {
+        const RobotJoint& joint = variableJoint(robot, v);
+        if (joint.type == JointType::Continuous) {
+            auto turn = std::make_shared<ob::SO2StateSpace>();
+            turn->setName(joint.name);
+            compound->addSubspace(turn, 1.0);
+            ++v;
+            continue;
+        }
+        const auto run =
+            std::find_if(runs.begin(), runs.end(), [&](const auto& r) { return r.first == v; });
+        auto part = std::make_shared<ob::RealVectorStateSpace>();
+        reals(*part, run->first, run->second);
+        compound->addSubspace(part, 1.0);
+        v = run->second;
+    }
     compound->lock();
     return compound;
 }
@@ -240,15 +316,16 @@ std::vector<std::string> robotFacts(const JointSpace& space) {
             shapesText += (shapesText.empty() ? "" : "; ") + shape;
         facts.push_back("  " + object.id + ": " + shapesText);
     }
-    std::vector<std::string> ignored = robot.scene().robotState().unknownJoints;
-    ignored.insert(ignored.end(), robot.request().start.unknownJoints.begin(),
-                   robot.request().start.unknownJoints.end());
+    std::vector<std::string> ignored = robot.scene().robotState().ignoredJoints;
+    ignored.insert(ignored.end(), robot.request().start.ignoredJoints.begin(),
+                   robot.request().start.ignoredJoints.end());
     std::sort(ignored.begin(), ignored.end());
     ignored.erase(std::unique(ignored.begin(), ignored.end()), ignored.end());
     if (!ignored.empty()) {
         std::string names;
         for (const std::string& name : ignored) names += (names.empty() ? "" : ", ") + name;
-        facts.push_back("the states name joints the robot lacks, left out: " + names);
+        facts.push_back("the states name joints the robot lacks, left out (ignored_joints): " +
+                        names);
     }
     const MotionRequest& request = robot.request();
     std::string recorded = "request " + request.file.asWritten + ": ";

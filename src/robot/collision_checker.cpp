@@ -195,19 +195,34 @@ std::optional<std::string> RobotCollisionChecker::contact(
 double RobotCollisionChecker::clearance(const RobotConfiguration& configuration) const {
     std::unique_ptr<robot::Workspace> workspace = checks_->acquire();
     checks_->place(configuration, *workspace);
-    const auto& shapes = checks_->model().shapes;
-    double nearest = std::numeric_limits<double>::infinity();
-    const auto measure = [&](const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
-        const fcl::DistanceRequestd request;
-        fcl::DistanceResultd result;
-        nearest = std::min(nearest, std::max(0.0, fcl::distance(&a, &b, request, result)));
+    // Exact distances (a mesh's cost a millisecond) in the order of their bounding boxes'
+    // distance, a lower bound: once that bound reaches the nearest found, none is nearer.
+    struct Candidate {
+        double bound;
+        const fcl::CollisionObjectd* a;
+        const fcl::CollisionObjectd* b;
     };
+    std::vector<Candidate> candidates;
+    const auto add = [&](const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
+        candidates.push_back({a.getAABB().distance(b.getAABB()), &a, &b});
+    };
+    const auto& shapes = checks_->model().shapes;
     for (std::size_t s = 0; s < shapes.size(); ++s)
         for (std::size_t w = 0; w < checks_->worldObjects.size(); ++w)
             if (!checks_->allowedObjects[s][checks_->objectOfShape[w]])
-                measure(workspace->shapes[s], *checks_->worldObjects[w]);
+                add(workspace->shapes[s], *checks_->worldObjects[w]);
     for (const auto& [a, b] : checks_->linkShapePairs)
-        measure(workspace->shapes[a], workspace->shapes[b]);
+        add(workspace->shapes[a], workspace->shapes[b]);
+    std::sort(candidates.begin(), candidates.end(),
+              [](const Candidate& x, const Candidate& y) { return x.bound < y.bound; });
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const Candidate& candidate : candidates) {
+        if (candidate.bound >= nearest) break;
+        const fcl::DistanceRequestd request;
+        fcl::DistanceResultd result;
+        nearest = std::min(nearest,
+                           std::max(0.0, fcl::distance(candidate.a, candidate.b, request, result)));
+    }
     checks_->release(std::move(workspace));
     return nearest;
 }

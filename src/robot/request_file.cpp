@@ -6,7 +6,8 @@
 
 namespace bench_mpi {
 
-MotionRequest MotionRequest::load(const JobFile& file, const RobotModel& robot) {
+MotionRequest MotionRequest::load(const JobFile& file, const RobotModel& robot,
+                                  const std::vector<std::string>& ignoredJoints) {
     const robot::YamlFile yaml(file, "motion plan request");
     const YAML::Node& root = yaml.root();
     MotionRequest request;
@@ -15,7 +16,7 @@ MotionRequest MotionRequest::load(const JobFile& file, const RobotModel& robot) 
         request.group = yaml.text(group, "group_name");
         request.groupLine = yaml.at(group).line;
     }
-    request.start = yaml.robotState(yaml.field(root, "start_state"), robot);
+    request.start = yaml.robotState(yaml.field(root, "start_state"), robot, ignoredJoints);
     if (const YAML::Node time = yaml.field(root, "allowed_planning_time"); time.IsDefined())
         request.allowedPlanningTime = yaml.number(time, "allowed_planning_time");
     if (const YAML::Node planner = yaml.field(root, "planner_id"); planner.IsDefined())

@@ -65,9 +65,15 @@ void RobotStateMessage::applyTo(const RobotModel& robot, RobotConfiguration& con
 
 RobotProblem::RobotProblem(const RobotSceneSpec& spec, RobotModels& models)
     : robot_(models.load(spec.urdf, spec.srdf)),
-      scene_(std::make_unique<RobotScene>(RobotScene::load(spec.scene, *robot_))),
-      request_(MotionRequest::load(spec.request, *robot_)) {
+      scene_(
+          std::make_unique<RobotScene>(RobotScene::load(spec.scene, *robot_, spec.ignoredJoints))),
+      request_(MotionRequest::load(spec.request, *robot_, spec.ignoredJoints)) {
     const RobotModel& robot = *robot_;
+    for (const std::string& joint : spec.ignoredJoints)
+        if (robot.jointNamed(joint))
+            throw JobError(spec.ignoredJointsAt, "ignored_joints names " + joint +
+                                                     ", a joint of the robot " + robot.name() +
+                                                     " (only joints it lacks can be ignored)");
     const SourceLocation requestFile{spec.request.asWritten, 0};
     std::string groupName = request_.group;
     SourceLocation groupAt{spec.request.asWritten, request_.groupLine};

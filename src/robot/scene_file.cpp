@@ -213,7 +213,8 @@ class SceneReader {
 }  // namespace
 }  // namespace robot
 
-RobotScene RobotScene::load(const JobFile& file, const RobotModel& robot) {
+RobotScene RobotScene::load(const JobFile& file, const RobotModel& robot,
+                            const std::vector<std::string>& ignoredJoints) {
     const robot::YamlFile yaml(file, "planning scene");
     auto data = std::make_unique<Data>();
     data->file = file;
@@ -223,7 +224,8 @@ RobotScene RobotScene::load(const JobFile& file, const RobotModel& robot) {
          yaml.items(yaml.field(world, "collision_objects"), "collision_objects"))
         reader.readObject(object);
     reader.readMatrix(yaml.field(yaml.root(), "allowed_collision_matrix"));
-    data->robotState = yaml.robotState(yaml.field(yaml.root(), "robot_state"), robot);
+    data->robotState =
+        yaml.robotState(yaml.field(yaml.root(), "robot_state"), robot, ignoredJoints);
     return RobotScene(std::move(data));
 }
 

@@ -1,5 +1,6 @@
 #include "yaml_file.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -126,12 +127,21 @@ Eigen::Isometry3d YamlFile::transform(const YAML::Node& node) const {
     return transform;
 }
 
-RobotStateMessage YamlFile::robotState(const YAML::Node& node, const RobotModel& robot) const {
+RobotStateMessage YamlFile::robotState(const YAML::Node& node, const RobotModel& robot,
+                                       const std::vector<std::string>& ignoredJoints) const {
     RobotStateMessage state;
     const auto jointNamed = [&](const YAML::Node& name, const std::string& what) {
         const std::string joint = text(name, what);
         const std::optional<std::size_t> index = robot.jointNamed(joint);
-        if (!index) state.unknownJoints.push_back(joint);
+        if (index) return index;
+        if (std::find(ignoredJoints.begin(), ignoredJoints.end(), joint) == ignoredJoints.end())
+            fail(name, "the robot " + robot.name() + " has no joint " + joint +
+                           " (if the data names joints its URDF dropped, give the job "
+                           "ignored_joints = " +
+                           joint + ")");
+        if (std::find(state.ignoredJoints.begin(), state.ignoredJoints.end(), joint) ==
+            state.ignoredJoints.end())
+            state.ignoredJoints.push_back(joint);
         return index;
     };
     const YAML::Node joints = field(node, "joint_state");

@@ -45,8 +45,9 @@ class YamlFile {
     Eigen::Isometry3d transform(const YAML::Node& node) const;
 
     // moveit_msgs/RobotState: joint_state (name, position) and multi_dof_joint_state
-    // (joint_names, transforms), each joint checked against the robot.
-    RobotStateMessage robotState(const YAML::Node& node, const RobotModel& robot) const;
+    // (joint_names, transforms), each joint the robot's or one of `ignoredJoints`.
+    RobotStateMessage robotState(const YAML::Node& node, const RobotModel& robot,
+                                 const std::vector<std::string>& ignoredJoints) const;
 
   private:
     Eigen::Quaterniond quaternion(const YAML::Node& node, const std::string& what) const;

@@ -106,11 +106,13 @@ int main(int argc, char** argv) {
     // Loading: the robot (URDF, SRDF, 10 collision meshes) once, then each problem.
     bench_mpi::RobotModels robots;
     auto start = Clock::now();
-    robots.load({folder / "panda.urdf", "panda.urdf", {}}, {folder / "panda.srdf", "panda.srdf", {}});
+    robots.load({folder / "panda.urdf", "panda.urdf", {}},
+                {folder / "panda.srdf", "panda.srdf", {}});
     const double robotSeconds = secondsSince(start);
     start = Clock::now();
     constexpr int kLoaded = 20;
-    for (int n = 1; n <= kLoaded; ++n) bench_mpi::Problem(pandaExperiment(folder, "box_panda", n, 1), robots);
+    for (int n = 1; n <= kLoaded; ++n)
+        bench_mpi::Problem(pandaExperiment(folder, "box_panda", n, 1), robots);
     std::cout << "loading: the robot (URDF, SRDF, meshes) " << robotSeconds * 1e3
               << " ms once; then a problem (scene, request, OMPL space) "
               << secondsSince(start) / kLoaded * 1e3 << " ms each (mean of " << kLoaded
@@ -131,8 +133,7 @@ int main(int argc, char** argv) {
         }
         const bench_mpi::RobotModel& model = problem.robot().robot();
         std::vector<bench_mpi::RobotConfiguration> configurations;
-        for (const auto* state : states)
-            configurations.push_back(problem.robotAt(state));
+        for (const auto* state : states) configurations.push_back(problem.robotAt(state));
         std::vector<Eigen::Isometry3d> poses;
         double cpu = threadSeconds();
         for (const auto& configuration : configurations) model.linkPoses(configuration, poses);
@@ -143,14 +144,20 @@ int main(int argc, char** argv) {
         for (const auto* state : states) valid += si->isValid(state) ? 1 : 0;
         const double whole = (threadSeconds() - cpu) / checks;
         const double wall = secondsSince(start) / checks;
+        const std::size_t measured = std::min<std::size_t>(checks, 200);
+        cpu = threadSeconds();
+        for (std::size_t i = 0; i < measured; ++i)
+            si->getStateValidityChecker()->clearance(states[i]);
+        const double clearance = (threadSeconds() - cpu) / measured;
         for (auto* state : states) si->freeState(state);
         rates.push_back(1 / whole);
         std::cout << "  box_panda " << n << ": " << 1 / whole << " checks per CPU second ("
                   << whole * 1e6 << " us: forward kinematics " << fk * 1e6 << " us, collision "
                   << (whole - fk) * 1e6 << " us; " << 1 / wall << " per wall second), "
-                  << 100.0 * valid / checks << "% valid, "
+                  << 100.0 * valid / checks << "% valid; clearance " << clearance * 1e3 << " ms; "
                   << problem.robot().checker().linkPairs().checked << " link pairs and "
-                  << problem.robot().checker().objectPairs().checked << " link-object pairs checked\n";
+                  << problem.robot().checker().objectPairs().checked
+                  << " link-object pairs checked\n";
     }
     std::cout << "  median " << median(rates) << " checks per CPU second\n";
 
