@@ -45,6 +45,18 @@ std::string names(const std::vector<std::string>& list) {
     return text.empty() ? "none" : text;
 }
 
+// The problem's robot, before its scene and request are read: ignored_joints may name only
+// joints it lacks.
+std::shared_ptr<const RobotModel> modelFor(const RobotSceneSpec& spec, RobotModels& models) {
+    std::shared_ptr<const RobotModel> robot = models.load(spec.urdf, spec.srdf);
+    for (const std::string& joint : spec.ignoredJoints)
+        if (robot->jointNamed(joint))
+            throw JobError(spec.ignoredJointsAt, "ignored_joints names " + joint +
+                                                     ", a joint of the robot " + robot->name() +
+                                                     " (only joints it lacks can be ignored)");
+    return robot;
+}
+
 }  // namespace
 }  // namespace robot
 
@@ -64,16 +76,11 @@ void RobotStateMessage::applyTo(const RobotModel& robot, RobotConfiguration& con
 }
 
 RobotProblem::RobotProblem(const RobotSceneSpec& spec, RobotModels& models)
-    : robot_(models.load(spec.urdf, spec.srdf)),
+    : robot_(robot::modelFor(spec, models)),
       scene_(
           std::make_unique<RobotScene>(RobotScene::load(spec.scene, *robot_, spec.ignoredJoints))),
       request_(MotionRequest::load(spec.request, *robot_, spec.ignoredJoints)) {
     const RobotModel& robot = *robot_;
-    for (const std::string& joint : spec.ignoredJoints)
-        if (robot.jointNamed(joint))
-            throw JobError(spec.ignoredJointsAt, "ignored_joints names " + joint +
-                                                     ", a joint of the robot " + robot.name() +
-                                                     " (only joints it lacks can be ignored)");
     const SourceLocation requestFile{spec.request.asWritten, 0};
     std::string groupName = request_.group;
     SourceLocation groupAt{spec.request.asWritten, request_.groupLine};

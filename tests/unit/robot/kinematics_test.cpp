@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <random>
+#include <sstream>
 
 #include "tiny_robot.hpp"
 
@@ -123,6 +126,81 @@ TEST(PandaKinematics, FlangeAtReadyMatchesTheDhParameters) {
     const Eigen::Isometry3d& flange = poses[*robot->linkNamed("panda_link8")];
     EXPECT_LT((flange.translation() - dh.translation()).norm(), 1e-6);
     EXPECT_LT((flange.linear() - dh.linear()).norm(), 1e-6);
+}
+
+// Every link's world pose at random states, against tests/support/urdf_fk_oracle.py (numpy and
+// xml.etree, no code shared with bench_mpi): the project's arm (prismatic, continuous and mimic
+// joints, a split fixed link) and, when present, the Panda.
+void expectOracleAgrees(const std::filesystem::path& urdfPath,
+                        const std::filesystem::path& srdfPath, unsigned seed) {
+    const JobFile urdf{urdfPath, urdfPath.filename().string(), {"oracle.cfg", 1}};
+    const JobFile srdf{srdfPath, srdfPath.filename().string(), {"oracle.cfg", 2}};
+    const std::shared_ptr<const RobotModel> robot = RobotModel::load(urdf, srdf);
+    std::mt19937 random(seed);
+    std::vector<RobotConfiguration> states;
+    std::string json = "[";
+    for (int s = 0; s < 5; ++s) {
+        RobotConfiguration state = robot->zeroConfiguration();
+        std::string values;
+        for (std::size_t j = 0; j < robot->joints().size(); ++j) {
+            const RobotJoint& joint = robot->joints()[j];
+            if (!joint.hasValue() || joint.mimic) continue;
+            // Continuous joints beyond a full turn; the others within their limits.
+            std::uniform_real_distribution<double> pick(joint.isBounded() ? joint.lower : -7,
+                                                        joint.isBounded() ? joint.upper : 7);
+            state.values[j] = pick(random);
+            char text[64];
+            std::snprintf(text, sizeof text, "%.17g", state.values[j]);
+            values += (values.empty() ? "\"" : ", \"") + joint.name + "\": " + text;
+        }
+        json += (s ? ", {" : "{") + values + "}";
+        states.push_back(state);
+    }
+    json += "]";
+    const std::string command = "/usr/bin/python3 '" +
+                                (test::sourceDir() / "tests/support/urdf_fk_oracle.py").string() +
+                                "' '" + urdfPath.string() + "' '" + json + "'";
+    FILE* oracle = popen(command.c_str(), "r");
+    ASSERT_NE(oracle, nullptr);
+    std::string output;
+    char buffer[4096];
+    while (std::size_t n = std::fread(buffer, 1, sizeof buffer, oracle)) output.append(buffer, n);
+    ASSERT_EQ(pclose(oracle), 0) << command;
+
+    std::istringstream lines(output);
+    int state = -1;
+    std::size_t compared = 0;
+    std::vector<Eigen::Isometry3d> poses;
+    for (std::string line; std::getline(lines, line);) {
+        std::istringstream words(line);
+        std::string kind, name;
+        words >> kind >> name;
+        if (kind == "state") {
+            state = std::stoi(name);
+            robot->linkPoses(states.at(static_cast<std::size_t>(state)), poses);
+        }
+        if (kind != "link") continue;
+        double v[12];
+        for (double& value : v) words >> value;
+        const Eigen::Isometry3d& pose = poses.at(*robot->linkNamed(name));
+        Eigen::Matrix3d rotation;
+        rotation << v[3], v[4], v[5], v[6], v[7], v[8], v[9], v[10], v[11];
+        EXPECT_LT((pose.translation() - Eigen::Vector3d(v[0], v[1], v[2])).norm(), 1e-9)
+            << "state " << state << " " << name;
+        EXPECT_LT((pose.linear() - rotation).norm(), 1e-9) << "state " << state << " " << name;
+        ++compared;
+    }
+    EXPECT_EQ(compared, 5 * robot->links().size());
+}
+
+TEST(OracleKinematics, TheArmAgreesWithTheNumpyOracle) {
+    const std::filesystem::path arm = test::sourceDir() / "jobs/robots/bench_arm";
+    expectOracleAgrees(arm / "bench_arm.urdf", arm / "bench_arm.srdf", 7);
+}
+
+TEST(OracleKinematics, ThePandaAgreesWithTheNumpyOracle) {
+    BENCH_MPI_REQUIRE_MBM_PANDA(panda);
+    expectOracleAgrees(panda / "panda.urdf", panda / "panda.srdf", 11);
 }
 
 }  // namespace
