@@ -44,8 +44,8 @@ struct RobotSetCounts {
                       << validStarts << " valid starts, " << validGoals << " valid goals";
             if (invalid > 0)
                 std::cout << "; " << invalid << " invalid problem" << (invalid == 1 ? "" : "s")
-                          << (skipInvalid ? ", skipped by a run (problems.invalid = skip)"
-                                          : " (problems.invalid = skip leaves them out)");
+                          << (skipInvalid ? ", left out of a run (problems.invalid = skip)"
+                                          : " (problems.invalid = skip leaves them out of a run)");
             std::cout << "\n";
         }
         *this = RobotSetCounts{};

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <iostream>
+#include <map>
 
 #include "bench_mpi/problem.hpp"
 
@@ -16,14 +17,12 @@ void requireValid(const StateCheck& check, const Pose& pose) {
                                    " (bench_mpi check shows the details)");
 }
 
-// A robot problem's start and goal, named by the experiment (one of a set's hundreds).
-void requireValidRobot(const ProblemCheck& check, const ExperimentSpec& experiment) {
-    for (const StateCheck* state : {&check.start, &check.goal}) {
-        if (state->valid()) continue;
-        throw JobError(experiment.problem.robotScene->request.where,
-                       experiment.problem.name + ": the " + state->what + " is not valid: " +
-                           state->why + " (bench_mpi check shows every problem)");
-    }
+// Why a robot problem's start or goal is invalid ("the start is not valid: a × b"); empty when
+// both are valid.
+std::string robotInvalidity(const ProblemCheck& check) {
+    for (const StateCheck* state : {&check.start, &check.goal})
+        if (!state->valid()) return "the " + state->what + " is not valid: " + state->why;
+    return {};
 }
 
 // The parameters a robot problem's files give, beside those of the job.
@@ -56,18 +55,36 @@ std::unique_ptr<PreparedJob> prepareJob(const CommandLine& commandLine) {
         std::cerr << "warning: " << warning << "\n";
     prepared->registry = plannerRegistryFor(prepared->job, commandLine.plugins);
     prepared->runner = std::make_unique<TaskRunner>(prepared->job, prepared->registry);
+    std::map<std::string, std::vector<std::string>> skippedOfSet;
     for (std::uint32_t e = 0; e < prepared->job.experiments.size(); ++e) {
         ExperimentSpec& experiment = prepared->job.experiments[e];
         Problem& problem = prepared->runner->problem(e);
         const ProblemCheck check = checkProblem(problem);
+        std::string skipped;
         if (problem.isRobot()) {
-            requireValidRobot(check, experiment);
+            const RobotSceneSpec& robot = *experiment.problem.robotScene;
+            skipped = robotInvalidity(check);
+            if (!skipped.empty() && !robot.skipInvalid)
+                throw JobError(robot.request.where, experiment.problem.name + ": " + skipped +
+                                                        " (bench_mpi check shows every problem)");
             addLoadedParameters(problem, experiment);
         } else {
             requireValid(check.start, experiment.problem.start);
             requireValid(check.goal, experiment.problem.goal);
         }
         prepared->setups.push_back(prepared->runner->describe(e));
+        if (skipped.empty()) continue;
+        // Left out: its experiments row says so, and no task is made for it.
+        experiment.benchmark.runCount = 0;
+        prepared->setups.back().setupText = "Skipped (problems.invalid = skip): " + skipped +
+                                            "\n\n" + prepared->setups.back().setupText;
+        skippedOfSet[experiment.problem.robotScene->setName].push_back(experiment.problem.name +
+                                                                       " (" + skipped + ")");
+    }
+    for (const auto& [set, problems] : skippedOfSet) {
+        std::cerr << "problem set '" << set << "': " << problems.size()
+                  << " problems left out (problems.invalid = skip):\n";
+        for (const std::string& problem : problems) std::cerr << "  " << problem << "\n";
     }
     return prepared;
 }
