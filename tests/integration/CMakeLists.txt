@@ -37,6 +37,8 @@ bench_mpi_script_test(progress_rows progress_rows.sh)
 # Robots (docs/robots.md): the project's own arm end to end.
 bench_mpi_script_test(robot_job robot_job.sh)
 bench_mpi_script_test(robot_errors robot_errors.sh)
+bench_mpi_script_test(robot_panda robot_panda.sh)
+bench_mpi_script_test(robot_sets robot_sets.sh)
 bench_mpi_script_test(check_omplapp_paths check_omplapp_paths.sh)
 bench_mpi_script_test(omplapp_rrtconnect omplapp_rrtconnect.sh)
 bench_mpi_script_test(mpi_farm mpi_farm.sh)

@@ -3,8 +3,9 @@
 # (solution difference), an imported OMPL log, a merged database of two versions, a parameter
 # sweep (experiment parameters shown separate, with simplified values), and imported logs of a
 # study with a problem sweep and a planner sweep (its Sweep plot over the planners' range, and
-# over the passage width), and a job under mpirun with both sweeps (over the goal's angle), each
-# opened from file:// by headless Chromium. Fails on an error of
+# over the passage width), a job under mpirun with both sweeps (over the goal's angle), and a
+# robot study (jobs/arm.cfg: a set's problems pooled under its name), each opened from file:// by
+# headless Chromium. Fails on an error of
 # the page (in the browser's console or recorded by the page), on a plot that was not drawn, on
 # a planner whose runs, solved count or median time on the page differ from the database's, on
 # an overall performance axis without its unit, or on a sweep line whose runs and medians per
@@ -27,6 +28,10 @@ mpi_cleanup_start
 expect_exit 0 run_mpi 2 "$BENCH_MPI" --out "$SCRATCH/optimizing" "$SOURCE_DIR/jobs/optimizing2d.cfg"
 expect_exit 0 run_mpi 2 "$BENCH_MPI" --out "$SCRATCH/kinodynamic" "$SOURCE_DIR/jobs/kinodynamic.cfg"
 expect_exit 0 run_mpi 2 "$BENCH_MPI" --out "$SCRATCH/job_sweep" "$SCRATCH/sweep_job.cfg"
+# A robot study: the project's arm in its three problem sets, each set's problems pooled.
+sed -e 's|robots/|'"$SOURCE_DIR"'/jobs/robots/|' -e 's/^run_count = .*/run_count = 1/' \
+    "$SOURCE_DIR/jobs/arm.cfg" >"$SCRATCH/robot_job.cfg"
+expect_exit 0 run_mpi 2 "$BENCH_MPI" --out "$SCRATCH/robot" "$SCRATCH/robot_job.cfg"
 mpi_cleanup_end
 expect_exit 0 "$BENCH_MPI" import "$SCRATCH/imported.db" "$SOURCE_DIR/tests/data/maze_se2_example.log"
 # Two versions of one study: the optimizing job's database, and a copy of it labelled as the
@@ -63,16 +68,16 @@ declare -A address=([optimizing]="" [kinodynamic]="#attribute=solution_differenc
     [merged]="" [sweep]="#parameters=separate&simplified=1&attribute=solution_length"
     [planner_sweep]="#experiment=narrow&sweep=range"
     [problem_sweep]="#experiment=narrow&sweep=passage&sweep-log-x=1&parameters=separate"
-    [job_sweep]="#experiment=maze2d&sweep=goal_theta")
+    [job_sweep]="#experiment=maze2d&sweep=goal_theta" [robot]="#experiment=table_bench_arm")
 declare -A attribute=([optimizing]=time [kinodynamic]=solution_difference [imported]=time
     [merged]=time [sweep]=solution_length [planner_sweep]=time [problem_sweep]=time
-    [job_sweep]=time)
+    [job_sweep]=time [robot]=time)
 declare -A axis=([optimizing]="time (s)" [kinodynamic]="solution difference" [imported]="time (s)"
     [merged]="time (s)" [sweep]="solution length" [planner_sweep]="time (s)"
-    [problem_sweep]="time (s)" [job_sweep]="time (s)")
+    [problem_sweep]="time (s)" [job_sweep]="time (s)" [robot]="time (s)")
 declare -A sweep_line=([planner_sweep]="RRT" [problem_sweep]="RRT range=2"
     [job_sweep]="RRT range=4")
-for name in optimizing kinodynamic imported merged sweep planner_sweep problem_sweep job_sweep; do
+for name in optimizing kinodynamic imported merged sweep planner_sweep problem_sweep job_sweep robot; do
     page="$SCRATCH/$name.html"
     expect_exit 0 "$BENCH_MPI" report "$SCRATCH/$name.db" -o "$page"
     url="file://$page${address[$name]}"
@@ -96,6 +101,13 @@ for name in optimizing kinodynamic imported merged sweep planner_sweep problem_s
     if [ "$name" = problem_sweep ] && ! grep -qF \
         'data-planner="RRT range=2 goal theta=1.5708, passage=2.0, world=passage-2.obj"' "$SCRATCH/$name.dom"; then
         fail "problem_sweep: no separate boxes per experiment of the base name"
+    fi
+    # The set's four problems pooled under its name: 4 problems x 1 run per planner.
+    if [ "$name" = robot ]; then
+        expect_output "table_bench_arm (OMPL 1.5.2): 2 planners match the database"
+        [ "$(sql "$SCRATCH/robot.db" "SELECT COUNT(*) FROM runs r JOIN experiments e
+             ON e.id = r.experimentid WHERE e.name LIKE 'table_bench_arm_problem=%'")" -eq 8 ] ||
+            fail "robot: not 8 runs of table_bench_arm"
     fi
     if [ "$name" = sweep ]; then  # one box per parameter value, the simplified value beside it
         grep -qF 'data-planner="RRTConnect num obstacles=20 (simplified)"' "$SCRATCH/$name.dom" ||
