@@ -48,3 +48,10 @@ add_executable(perf_robot_checks robot_checks.cpp)
 target_link_libraries(perf_robot_checks PRIVATE bench_mpi_run bench_mpi_config bench_mpi_warnings)
 target_compile_definitions(perf_robot_checks PRIVATE
     BENCH_MPI_MBM_PANDA_DEFAULT="${BENCH_MPI_MBM_PANDA}")
+
+add_library(bench_mpi_generated_suite STATIC generated_suite.cpp)
+target_link_libraries(bench_mpi_generated_suite PUBLIC bench_mpi_sqlite bench_mpi_warnings)
+
+add_executable(perf_suite_read_speed suite_read_speed.cpp)
+target_link_libraries(perf_suite_read_speed PRIVATE bench_mpi_suite bench_mpi_generated_suite
+    bench_mpi_warnings)
