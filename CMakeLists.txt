@@ -14,8 +14,18 @@ option(BENCH_MPI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSani
 option(BUILD_TESTING "Build the tests" ON)
 include(GNUInstallDirs)
 
-# Every dependency comes from Debian 12's packages (see cluster/install-debian-deps.sh).
+# Every dependency comes from Debian 12's packages (see cluster/install-debian-deps.sh), but
+# OMPL may be any release from 1.5.2 to 2.0.x: -DCMAKE_PREFIX_PATH=PREFIX picks one installed in
+# PREFIX over Debian's (docs/install.md). No version in find_package: OMPL 2's package answers
+# only requests for 2.x.
 find_package(ompl REQUIRED)
+if(OMPL_VERSION VERSION_LESS 1.5.2)
+    message(FATAL_ERROR "bench_mpi needs OMPL 1.5.2 or later, and ${ompl_DIR} is OMPL ${OMPL_VERSION}")
+elseif(OMPL_VERSION VERSION_GREATER_EQUAL 2.1)
+    message(WARNING "OMPL ${OMPL_VERSION} (${ompl_DIR}) is later than any bench_mpi was tested "
+                    "against (1.5.2 to 2.0.2)")
+endif()
+message(STATUS "OMPL ${OMPL_VERSION}: ${ompl_DIR}")
 find_package(fcl REQUIRED)
 find_package(assimp REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
@@ -31,7 +41,15 @@ add_library(bench_mpi_ompl INTERFACE)
 target_include_directories(bench_mpi_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(bench_mpi_ompl INTERFACE ${OMPL_LIBRARIES} Eigen3::Eigen Threads::Threads)
 
+# The version a run records (experiments.version) and a plugin must match, and its
+# OMPL_VERSION_VALUE, which the planners check against ompl/config.h.
 set(BENCH_MPI_OMPL_VERSION "${OMPL_VERSION}")
+string(REGEX MATCH "^([0-9]+)\\.([0-9]+)\\.([0-9]+)" BENCH_MPI_OMPL_VERSION_MATCH "${OMPL_VERSION}")
+math(EXPR BENCH_MPI_OMPL_VERSION_VALUE
+     "${CMAKE_MATCH_1} * 1000000 + ${CMAKE_MATCH_2} * 1000 + ${CMAKE_MATCH_3}")
+# An installed bench_mpi finds the libompl of a prefix (and any library outside the system's
+# directories) it was linked with, as the build tree's does.
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 
 # What a planner plugin builds with: the header and OMPL. An installed bench_mpi gives plugin
 # authors the same as an imported target (cmake/bench_mpiConfig.cmake.in).

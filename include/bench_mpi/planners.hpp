@@ -1,6 +1,7 @@
 #pragma once
 // The planners a job can name: OMPL.app's short names for every planner OMPL 1.5.2 ships,
-// plus names for those OMPL.app cannot reach. Geometric planners plan geometric problems and
+// plus names for those OMPL.app cannot reach, plus those of later OMPL releases that the OMPL
+// in use has (docs/planners.md). Geometric planners plan geometric problems and
 // control planners kinodynamic (`control =`) ones; rrt, est, kpiece, pdst and sst name one of
 // each, so a name is looked up with the problem's kind. Parameters go through OMPL's own
 // ParamSet, so every parameter a planner declares is settable and nothing else is. Plugins
@@ -30,13 +31,17 @@ struct PlannerEntry {
     // Called with a control::SpaceInformation for a control planner.
     std::function<ompl::base::PlannerPtr(const ompl::base::SpaceInformationPtr&)> allocate;
     PlannerKind kind = PlannerKind::Geometric;
+    // What brought it, for --list-planners: "OMPL 1.7.0", the release that added it ("OMPL
+    // 1.5.2" for those every OMPL bench_mpi builds against has), or "plugin libmine.so".
+    std::string origin{};
 };
 
 class PlannerRegistry {
   public:
-    // Every planner of OMPL 1.5.2 that can be built from a SpaceInformation alone: all the
-    // geometric ones, and every control planner but LTLPlanner (which needs an LTL
-    // specification and a product graph).
+    // Every planner of the OMPL in use that can be built from a SpaceInformation alone: of
+    // OMPL 1.5.2, all the geometric ones and every control planner but LTLPlanner (which needs
+    // an LTL specification and a product graph); of later releases, those docs/planners.md
+    // lists.
     static PlannerRegistry builtin();
 
     // Throws std::invalid_argument if the name is taken for the entry's kind.
@@ -67,7 +72,8 @@ PlannerRegistry plannerRegistryFor(const Job& job,
 
 // Allocates the planner instance `spec` describes on `si`, with its name and parameters set:
 // a control planner when `si` is a control::SpaceInformation, else a geometric one. Throws
-// JobError at the spec's line for an unknown planner or one of the other kind, and at the
+// JobError at the spec's line for an unknown planner, one of the other kind, or one that the
+// OMPL in use lacks (the message names the release that has it), and at the
 // parameter's line for a parameter the planner does not declare (the message lists those it
 // does) or a value it rejects.
 ompl::base::PlannerPtr makePlanner(const PlannerRegistry& registry, const PlannerSpec& spec,

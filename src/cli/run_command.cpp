@@ -25,7 +25,7 @@ int runCommand(const CommandLine& commandLine) {
                 const PlannerRegistry registry = plannerRegistryFor(Job{}, commandLine.plugins);
                 for (const PlannerEntry* entry : registry.entries())
                     std::cout << entry->shortName << "  " << kindName(entry->kind) << "  "
-                              << entry->className << "\n";
+                              << entry->className << "  " << entry->origin << "\n";
                 return 0;
             }
             case Command::DryRun:

@@ -25,7 +25,6 @@
 #include <ompl/geometric/planners/prm/PRMstar.h>
 #include <ompl/geometric/planners/prm/SPARS.h>
 #include <ompl/geometric/planners/prm/SPARStwo.h>
-#include <ompl/geometric/planners/quotientspace/QRRT.h>
 #include <ompl/geometric/planners/rlrt/BiRLRT.h>
 #include <ompl/geometric/planners/rlrt/RLRT.h>
 #include <ompl/geometric/planners/rrt/BiTRRT.h>
@@ -46,7 +45,9 @@
 #include <ompl/geometric/planners/sst/SST.h>
 #include <ompl/geometric/planners/stride/STRIDE.h>
 
+#include "bench_mpi/version.hpp"
 #include "control_planners.hpp"
+#include "versioned_planners.hpp"
 
 namespace bench_mpi {
 namespace {
@@ -116,16 +117,14 @@ PlannerRegistry PlannerRegistry::builtin() {
     registry.add(geometric<og::pSBL>("psbl", "pSBL"));
     registry.add(geometric<og::RLRT>("rlrt", "RLRT"));
     registry.add(geometric<og::BiRLRT>("birlrt", "BiRLRT"));
-    // QRRT plans over a hierarchy of spaces; with the problem's space alone it is one level.
-    registry.add({"qrrt", "ompl::geometric::QRRT",
-                  [](const ompl::base::SpaceInformationPtr& si) -> ompl::base::PlannerPtr {
-                      std::vector<ompl::base::SpaceInformationPtr> levels{si};
-                      return std::make_shared<og::QRRT>(levels);
-                  }});
     // OMPL's docs and OMPL.app's cubicles_opt.cfg say `aps`, which OMPL.app silently ignores.
     registry.add(geometric<og::AnytimePathShortening>("aps", "AnytimePathShortening"));
 
     addControlPlanners(registry);
+    for (PlannerEntry& entry : registry.entries_)
+        entry.origin = planners::omplRelease(planners::kOmplBaseline);
+    // QRRT, which moved in OMPL 1.6.0, and the planners of later releases.
+    planners::addVersionedPlanners(registry);
     return registry;
 }
 
@@ -173,6 +172,17 @@ namespace {
         kind == PlannerKind::Control ? PlannerKind::Geometric : PlannerKind::Control;
     const std::string known =
         std::string("known ") + kindName(kind) + " planners: " + joined(registry.names(kind));
+    if (const planners::LaterPlanner* later = planners::findLaterPlanner(spec.shortName, kind)) {
+        const std::string what = "planner '" + spec.shortName + "' (" + later->className + ", " +
+                                 planners::omplRelease(later->since) + ")";
+        if (later->unusable) throw JobError(spec.where, what + " " + later->unusable);
+        throw JobError(spec.where, what +
+                                       " is not in OMPL " BENCH_MPI_OMPL_VERSION
+                                       ", which this bench_mpi is built against; build it "
+                                       "against " +
+                                       planners::omplRelease(later->since) +
+                                       " or later (docs/install.md)");
+    }
     if (registry.find(spec.shortName, other)) {
         throw JobError(spec.where, "planner '" + spec.shortName + "' is a " + kindName(other) +
                                        " planner, but this is a " +

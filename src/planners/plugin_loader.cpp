@@ -7,12 +7,15 @@
 
 #include "bench_mpi/planners.hpp"
 #include "bench_mpi/plugin.hpp"
+#include "versioned_planners.hpp"
 
 namespace bench_mpi {
 namespace {
 
 constexpr const char* kEntryPoint = "bench_mpi_plugin_planners";
 using EntryPoint = decltype(&bench_mpi_plugin_planners);
+constexpr const char* kOmplVersionEntryPoint = "bench_mpi_plugin_ompl_version";
+using OmplVersionEntryPoint = decltype(&bench_mpi_plugin_ompl_version);
 
 struct LibraryCloser {
     void operator()(void* handle) const { dlclose(handle); }
@@ -81,6 +84,23 @@ void loadPlugin(PlannerRegistry& registry, const std::filesystem::path& library)
                             "; rebuild it against this bench_mpi's bench_mpi/plugin.hpp");
     }
 
+    // libompl's ABI changes with every minor release: a plugin of another series would run
+    // its OMPL headers' code against this bench_mpi's libompl.
+    void* omplSymbol = dlsym(handle.get(), kOmplVersionEntryPoint);
+    if (!omplSymbol) {
+        refuse(library, std::string("it has no entry point ") + kOmplVersionEntryPoint +
+                            "; define its planners with BENCH_MPI_PLUGIN_PLANNERS from "
+                            "bench_mpi/plugin.hpp");
+    }
+    const int omplVersion = reinterpret_cast<OmplVersionEntryPoint>(omplSymbol)();
+    if (omplVersion / 1000 != OMPL_VERSION_VALUE / 1000) {
+        refuse(library, "it was built against " + planners::omplRelease(omplVersion) +
+                            ", this bench_mpi against " +
+                            planners::omplRelease(OMPL_VERSION_VALUE) +
+                            "; rebuild it against the same OMPL (its CMake package and "
+                            "bench_mpi.pc name it)");
+    }
+
     // Added to a copy, so that a bad entry leaves `registry` as it was.
     PlannerRegistry extended = registry;
     for (std::size_t i = 0; i < count; ++i) {
@@ -91,7 +111,7 @@ void loadPlugin(PlannerRegistry& registry, const std::filesystem::path& library)
             refuse(library, "planner name '" + name + "' is already registered");
         if (!factory.allocate) refuse(library, "planner '" + name + "' has no allocate function");
         extended.add({name, factory.className ? factory.className : name, factory.allocate,
-                      PlannerKind::Geometric});
+                      PlannerKind::Geometric, "plugin " + library.filename().string()});
     }
     registry = std::move(extended);
     // The planners' code lives in the library, so it is never closed: it stays loaded for the

@@ -2,9 +2,12 @@
 
 #include <algorithm>
 
+#include <ompl/config.h>
+
 #include "bench_mpi/planners.hpp"
 #include "bench_mpi/problem.hpp"
 #include "bench_mpi/run.hpp"
+#include "bench_mpi/version.hpp"
 #include "easy_problems.hpp"
 
 namespace bench_mpi {
@@ -235,6 +238,100 @@ TEST(MakePlanner, UnknownPlannerNamesTheLineAndListsKnownOnes) {
             << e.what();
         EXPECT_NE(std::string(e.what()).find("rrtconnect"), std::string::npos);
     }
+}
+
+// The planners of OMPL releases after 1.5.2, as their tags ship them: registered where the OMPL
+// in use has them, else an error at the job's line naming the release that has them.
+struct LaterPlannerCase {
+    std::string shortName;
+    std::string className;
+    int since;  // OMPL_VERSION_VALUE
+};
+
+void PrintTo(const LaterPlannerCase& later, std::ostream* out) { *out << later.shortName; }
+
+class LaterPlanners : public ::testing::TestWithParam<LaterPlannerCase> {};
+
+TEST_P(LaterPlanners, AreRegisteredFromTheReleaseThatBroughtThem) {
+    const LaterPlannerCase& later = GetParam();
+    const std::string release = "OMPL " + std::to_string(later.since / 1000000) + "." +
+                                std::to_string(later.since / 1000 % 1000) + "." +
+                                std::to_string(later.since % 1000);
+    const PlannerRegistry registry = PlannerRegistry::builtin();
+    const PlannerEntry* entry = registry.find(later.shortName, PlannerKind::Geometric);
+    if (OMPL_VERSION_VALUE >= later.since) {
+        ASSERT_NE(entry, nullptr);
+        EXPECT_EQ(entry->className, later.className);
+        EXPECT_EQ(entry->origin, release);
+        return;
+    }
+    EXPECT_EQ(entry, nullptr);
+    const test::ScratchDir dir;
+    ExperimentSpec experiment = test::easySE2Experiment(dir, later.shortName);
+    experiment.planners[0].where = {"job.cfg", 6};
+    Problem problem(experiment);
+    try {
+        makePlanner(registry, experiment.planners[0], problem.spaceInformation());
+        FAIL() << "no error";
+    } catch (const JobError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "job.cfg:6: planner '" + later.shortName + "' (" + later.className + ", " +
+                      release +
+                      ") is not in OMPL " BENCH_MPI_OMPL_VERSION
+                      ", which this bench_mpi is built against; build it against " +
+                      release + " or later (docs/install.md)");
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Releases, LaterPlanners,
+    ::testing::Values(LaterPlannerCase{"qrrtstar", "ompl::multilevel::QRRTStar", 1006000},
+                      LaterPlannerCase{"qmp", "ompl::multilevel::QMP", 1006000},
+                      LaterPlannerCase{"qmpstar", "ompl::multilevel::QMPStar", 1006000},
+                      LaterPlannerCase{"eitstar", "ompl::geometric::EITstar", 1007000},
+                      LaterPlannerCase{"eirmstar", "ompl::geometric::EIRMstar", 1007000},
+                      LaterPlannerCase{"aorrtc", "ompl::geometric::AORRTC", 2000000},
+                      LaterPlannerCase{"atrrt", "ompl::geometric::ATRRT", 2000000},
+                      LaterPlannerCase{"blitstar", "ompl::geometric::BLITstar", 2000000},
+                      LaterPlannerCase{"trrtstar", "ompl::geometric::TRRTstar", 2000000}),
+    [](const auto& info) { return info.param.shortName; });
+
+TEST(PlannerRegistry, QrrtIsTheClassOfTheOmplInUse) {
+    const PlannerRegistry registry = PlannerRegistry::builtin();
+    const PlannerEntry* qrrt = registry.find("qrrt", PlannerKind::Geometric);
+    ASSERT_NE(qrrt, nullptr);
+    EXPECT_EQ(qrrt->className,
+              OMPL_VERSION_VALUE >= 1006000 ? "ompl::multilevel::QRRT" : "ompl::geometric::QRRT");
+    EXPECT_EQ(qrrt->origin, "OMPL 1.5.2");
+}
+
+TEST(PlannerRegistry, ThoseOfEveryOmplComeFromTheOldest) {
+    const PlannerRegistry registry = PlannerRegistry::builtin();
+    EXPECT_EQ(registry.find("rrtconnect", PlannerKind::Geometric)->origin, "OMPL 1.5.2");
+    EXPECT_EQ(registry.find("sycloprrt", PlannerKind::Control)->origin, "OMPL 1.5.2");
+}
+
+// Planners no job can use, whatever the OMPL: the error says why.
+TEST(MakePlanner, APlannerNoProblemCanFeedIsAnErrorSayingWhy) {
+    const test::ScratchDir dir;
+    ExperimentSpec control = test::easyControlExperiment(dir, "hysst");
+    control.planners[0].where = {"job.cfg", 8};
+    Problem controlProblem(control);
+    try {
+        makePlanner(PlannerRegistry::builtin(), control.planners[0],
+                    controlProblem.spaceInformation());
+        FAIL() << "no error";
+    } catch (const JobError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "job.cfg:8: planner 'hysst' (ompl::control::HySST, OMPL 2.0.0) plans hybrid "
+                  "systems: it needs jump and flow sets and maps, which no kinodynamic "
+                  "(control =) problem of bench_mpi defines");
+    }
+    ExperimentSpec geometric = test::easySE2Experiment(dir, "strrtstar");
+    Problem geometricProblem(geometric);
+    EXPECT_THROW(makePlanner(PlannerRegistry::builtin(), geometric.planners[0],
+                             geometricProblem.spaceInformation()),
+                 JobError);
 }
 
 TEST(MakePlanner, UndeclaredParameterListsTheDeclaredOnes) {

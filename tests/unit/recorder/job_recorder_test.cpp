@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "bench_mpi/recorder.hpp"
+#include "bench_mpi/version.hpp"
 #include "database_query.hpp"
 #include "test_support.hpp"
 
@@ -136,7 +137,7 @@ TEST(JobRecorder, StoresRunsWithTheirWorkerAndNodeAndWritesEveryLog) {
         std::ifstream in(log);
         std::string first;
         std::getline(in, first);
-        EXPECT_EQ(first, "OMPL version 1.5.2") << log;
+        EXPECT_EQ(first, "OMPL version " BENCH_MPI_OMPL_VERSION) << log;
     }
 }
 
