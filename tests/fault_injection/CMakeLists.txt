@@ -16,6 +16,7 @@ endif()
 bench_mpi_test_plugin(bench_mpi_not_a_plugin not_a_plugin.cpp)
 bench_mpi_test_plugin(bench_mpi_misnamed_plugin misnamed_plugin.cpp)
 bench_mpi_test_plugin(bench_mpi_future_plugin future_plugin.cpp)
+bench_mpi_test_plugin(bench_mpi_other_ompl_plugin other_ompl_plugin.cpp)
 
 # The plugin loader's tests load these and the worked example of jobs/plugin.
 if(TARGET planners_test)
@@ -24,7 +25,9 @@ if(TARGET planners_test)
         BENCH_MPI_FAULT_PLUGIN="$<TARGET_FILE:bench_mpi_fault_planners>"
         BENCH_MPI_NOT_A_PLUGIN="$<TARGET_FILE:bench_mpi_not_a_plugin>"
         BENCH_MPI_MISNAMED_PLUGIN="$<TARGET_FILE:bench_mpi_misnamed_plugin>"
-        BENCH_MPI_FUTURE_PLUGIN="$<TARGET_FILE:bench_mpi_future_plugin>")
+        BENCH_MPI_FUTURE_PLUGIN="$<TARGET_FILE:bench_mpi_future_plugin>"
+        BENCH_MPI_OTHER_OMPL_PLUGIN="$<TARGET_FILE:bench_mpi_other_ompl_plugin>")
     add_dependencies(planners_test straight_line_planner bench_mpi_fault_planners
-        bench_mpi_not_a_plugin bench_mpi_misnamed_plugin bench_mpi_future_plugin)
+        bench_mpi_not_a_plugin bench_mpi_misnamed_plugin bench_mpi_future_plugin
+        bench_mpi_other_ompl_plugin)
 endif()

@@ -28,10 +28,12 @@ subcommands() {
 # expect_only_entry_point_exported LIBRARY: the plugin's own symbols are hidden but the entry
 # point (libstdc++'s headers declare theirs visible, which no flag changes).
 expect_only_entry_point_exported() {
-    local exported
+    local exported entry
     exported=$(nm -D --defined-only "$1" | c++filt | awk '{ $1 = ""; $2 = ""; print }' |
-        grep -v -e '^ *bench_mpi_plugin_planners$' -e 'std::' || true)
-    [ -z "$exported" ] || fail "$1 exports more than its entry point: $exported"
-    nm -D --defined-only "$1" | grep ' T bench_mpi_plugin_planners$' >/dev/null ||
-        fail "$1 does not export bench_mpi_plugin_planners"
+        grep -v -e '^ *bench_mpi_plugin_planners$' -e '^ *bench_mpi_plugin_ompl_version$' \
+            -e 'std::' || true)
+    [ -z "$exported" ] || fail "$1 exports more than its entry points: $exported"
+    for entry in bench_mpi_plugin_planners bench_mpi_plugin_ompl_version; do
+        nm -D --defined-only "$1" | grep " T $entry\$" >/dev/null || fail "$1 does not export $entry"
+    done
 }

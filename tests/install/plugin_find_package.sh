@@ -17,10 +17,14 @@ cmake_minimum_required(VERSION 3.22)
 project(probe LANGUAGES CXX)
 find_package(bench_mpi 0.2 REQUIRED)
 message(STATUS "plugin API version ${bench_mpi_PLUGIN_API_VERSION}")
+message(STATUS "OMPL ${bench_mpi_OMPL_VERSION}, found OMPL ${OMPL_VERSION}")
 CMAKE
 expect_exit 0 cmake -S "$SCRATCH/probe" -B "$SCRATCH/probe/build" -DCMAKE_PREFIX_PATH="$PREFIX"
 api=$(sed -n 's/.*kPluginApiVersion = \([0-9]*\);.*/\1/p' "$PREFIX/include/bench_mpi/plugin.hpp")
 expect_output "plugin API version $api"
+# The OMPL bench_mpi was built against, found with no hint but bench_mpi's prefix.
+ompl=$("$PREFIX/bin/bench_mpi" --version | sed -n 's/.*(OMPL \(.*\))$/\1/p')
+expect_output "OMPL $ompl, found OMPL $ompl"
 plugin=$SCRATCH/plugin/libstraight_line_planner.so
 [ -f "$plugin" ] || fail "no $plugin"
 expect_only_entry_point_exported "$plugin"

@@ -4,10 +4,15 @@
 # installed bench_mpi refuses to load.
 source "$(dirname "$0")/lib.sh"
 install_prefix
-export PKG_CONFIG_PATH=$PREFIX/lib/pkgconfig
+export PKG_CONFIG_PATH=$PREFIX/lib/pkgconfig:$BENCH_MPI_OMPL_PKG_CONFIG_DIR
 
 version=$("$PREFIX/bin/bench_mpi" --version | awk '{ print $2 }')
 [ "$(pkg-config --modversion bench_mpi)" = "$version" ] || fail "bench_mpi.pc's version is not $version"
+# "bench_mpi 0.2.0 (OMPL 1.5.2)": the OMPL a plugin must be built against, which pkg-config gives.
+ompl=$("$PREFIX/bin/bench_mpi" --version | sed -n 's/.*(OMPL \(.*\))$/\1/p')
+[ "$(pkg-config --variable=ompl_version bench_mpi)" = "$ompl" ] ||
+    fail "bench_mpi.pc's ompl_version is not OMPL $ompl"
+[ "$(pkg-config --modversion ompl)" = "$ompl" ] || fail "pkg-config finds another OMPL than $ompl"
 api=$(sed -n 's/.*kPluginApiVersion = \([0-9]*\);.*/\1/p' "$PREFIX/include/bench_mpi/plugin.hpp")
 [ "$(pkg-config --variable=plugin_api_version bench_mpi)" = "$api" ] ||
     fail "bench_mpi.pc's plugin_api_version is not the header's $api"

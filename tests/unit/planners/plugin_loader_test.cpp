@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <set>
 
+#include <ompl/config.h>
+
 #include "bench_mpi/planners.hpp"
 #include "bench_mpi/problem.hpp"
 #include "bench_mpi/run.hpp"
@@ -191,8 +193,28 @@ TEST(PluginLoader, RefusesAnotherPluginApiVersion) {
     PlannerRegistry registry = PlannerRegistry::builtin();
     EXPECT_EQ(loadError(registry, BENCH_MPI_FUTURE_PLUGIN),
               std::string("cannot load plugin ") + BENCH_MPI_FUTURE_PLUGIN +
-                  ": it was built for plugin API version 2, this bench_mpi reads version 1; "
+                  ": it was built for plugin API version 3, this bench_mpi reads version 2; "
                   "rebuild it against this bench_mpi's bench_mpi/plugin.hpp");
+}
+
+TEST(PluginLoader, RefusesAPluginOfAnotherOmplNamingBoth) {
+    PlannerRegistry registry = PlannerRegistry::builtin();
+    const int major = OMPL_MAJOR_VERSION, minor = OMPL_MINOR_VERSION, patch = OMPL_PATCH_VERSION;
+    const std::string release = std::to_string(minor) + "." + std::to_string(patch);
+    EXPECT_EQ(loadError(registry, BENCH_MPI_OTHER_OMPL_PLUGIN),
+              std::string("cannot load plugin ") + BENCH_MPI_OTHER_OMPL_PLUGIN +
+                  ": it was built against OMPL " + std::to_string(major + 1) + "." + release +
+                  ", this bench_mpi against OMPL " + std::to_string(major) + "." + release +
+                  "; rebuild it against the same OMPL (its CMake package and bench_mpi.pc name "
+                  "it)");
+    EXPECT_TRUE(addedNames(registry).empty());
+}
+
+TEST(PluginLoader, ListsAPluginsPlannersAsItsOwn) {
+    PlannerRegistry registry = PlannerRegistry::builtin();
+    loadPlugin(registry, BENCH_MPI_EXAMPLE_PLUGIN);
+    EXPECT_EQ(registry.find("straightline", PlannerKind::Geometric)->origin,
+              "plugin " + std::filesystem::path(BENCH_MPI_EXAMPLE_PLUGIN).filename().string());
 }
 
 TEST(PlannerRegistryFor, AddsTheJobsPluginsThenTheExtraOnes) {
