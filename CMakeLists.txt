@@ -47,9 +47,12 @@ set(BENCH_MPI_OMPL_VERSION "${OMPL_VERSION}")
 string(REGEX MATCH "^([0-9]+)\\.([0-9]+)\\.([0-9]+)" BENCH_MPI_OMPL_VERSION_MATCH "${OMPL_VERSION}")
 math(EXPR BENCH_MPI_OMPL_VERSION_VALUE
      "${CMAKE_MATCH_1} * 1000000 + ${CMAKE_MATCH_2} * 1000 + ${CMAKE_MATCH_3}")
-# An installed bench_mpi finds the libompl of a prefix (and any library outside the system's
-# directories) it was linked with, as the build tree's does.
-set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
+# An installed bench_mpi finds the libompl of a prefix it was built against, as the build tree's
+# does; one of the system's directories (Debian's) needs no run path.
+list(GET OMPL_LIBRARY_DIRS 0 BENCH_MPI_OMPL_LIBRARY_DIR)
+if(NOT BENCH_MPI_OMPL_LIBRARY_DIR IN_LIST CMAKE_CXX_IMPLICIT_LINK_DIRECTORIES)
+    set(CMAKE_INSTALL_RPATH "${BENCH_MPI_OMPL_LIBRARY_DIR}")
+endif()
 
 # What a planner plugin builds with: the header and OMPL. An installed bench_mpi gives plugin
 # authors the same as an imported target (cmake/bench_mpiConfig.cmake.in).
