@@ -120,7 +120,7 @@ PlannerRegistry PlannerRegistry::builtin() {
     // OMPL's docs and OMPL.app's cubicles_opt.cfg say `aps`, which OMPL.app silently ignores.
     registry.add(geometric<og::AnytimePathShortening>("aps", "AnytimePathShortening"));
 
-    addControlPlanners(registry);
+    planners::addControlPlanners(registry);
     for (PlannerEntry& entry : registry.entries_)
         entry.origin = planners::omplRelease(planners::kOmplBaseline);
     // QRRT, which moved in OMPL 1.6.0, and the planners of later releases.
