@@ -86,6 +86,18 @@ void addLater(PlannerRegistry& registry, std::string_view shortName) {
              });
 }
 
+#if OMPL_VERSION_VALUE >= 2000000
+// OMPL 2.0's AORRTC frees its inner planner, which only setup() makes, when it is destroyed: one
+// destroyed before setup (a job's parameter value it rejects) would crash bench_mpi.
+class AORRTCSafeBeforeSetup : public ompl::geometric::AORRTC {
+  public:
+    using AORRTC::AORRTC;
+    ~AORRTCSafeBeforeSetup() override {
+        if (!aox_planner) aox_planner = std::make_shared<ompl::geometric::AOXRRTConnect>(si_);
+    }
+};
+#endif
+
 // Multi-level planners plan over a hierarchy of spaces; with the problem's space alone, over
 // one level.
 template <class P>
@@ -129,7 +141,7 @@ void addVersionedPlanners(PlannerRegistry& registry) {
     addLater<ompl::geometric::EIRMstar>(registry, "eirmstar");
 #endif
 #if OMPL_VERSION_VALUE >= 2000000
-    addLater<ompl::geometric::AORRTC>(registry, "aorrtc");
+    addLater<AORRTCSafeBeforeSetup>(registry, "aorrtc");
     addLater<ompl::geometric::ATRRT>(registry, "atrrt");
     addLater<ompl::geometric::BLITstar>(registry, "blitstar");
     addLater<ompl::geometric::TRRTstar>(registry, "trrtstar");

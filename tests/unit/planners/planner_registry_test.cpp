@@ -296,6 +296,19 @@ INSTANTIATE_TEST_SUITE_P(
                       LaterPlannerCase{"trrtstar", "ompl::geometric::TRRTstar", 2000000}),
     [](const auto& info) { return info.param.shortName; });
 
+// Every registered planner, destroyed before setup: what a job's rejected parameter value does.
+TEST(MakePlanner, ARejectedValueOfAnyPlannerIsAnError) {
+    const test::ScratchDir dir;
+    Problem problem(test::easySE2Experiment(dir, "rrt"));
+    const PlannerRegistry registry = PlannerRegistry::builtin();
+    for (const std::string& name : registry.names(PlannerKind::Geometric)) {
+        PlannerSpec spec;
+        spec.shortName = name;
+        spec.params.push_back({"no_such_parameter", "1", {"job.cfg", 3}});
+        EXPECT_THROW(makePlanner(registry, spec, problem.spaceInformation()), JobError) << name;
+    }
+}
+
 TEST(PlannerRegistry, QrrtIsTheClassOfTheOmplInUse) {
     const PlannerRegistry registry = PlannerRegistry::builtin();
     const PlannerEntry* qrrt = registry.find("qrrt", PlannerKind::Geometric);
