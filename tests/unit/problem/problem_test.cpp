@@ -6,6 +6,10 @@
 #include <gtest/gtest.h>
 #include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/spaces/DubinsStateSpace.h>
+#include <ompl/config.h>
+#if OMPL_VERSION_VALUE >= 2000000  // OMPL 2.0 moved it out of DubinsStateSpace.h
+#include <ompl/base/spaces/DubinsMotionValidator.h>
+#endif
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
