@@ -37,8 +37,9 @@ struct CommandLine {
     std::filesystem::path jobFile;
     std::optional<std::filesystem::path> outPrefix;  // --out PREFIX
     std::optional<std::filesystem::path> pathFile;   // check --path FILE
-    TaskOrder order = TaskOrder::RoundRobin;         // --order=roundrobin|ompl
-    bool verbose = false;                            // --verbose: OMPL's own messages too
+    // --order=roundrobin|ompl; unset: roundrobin, or ompl for a job with `batch = 1`.
+    std::optional<TaskOrder> order;
+    bool verbose = false;    // --verbose: OMPL's own messages too
     bool resume = false;     // --resume: go on with the job its database holds
     bool inProcess = false;  // --in-process: runs in the worker process, no hard limits
     // --allow-large-sweep: a job may expand past kDefaultMaxPlannerInstances planner instances.
@@ -52,6 +53,11 @@ struct CommandLine {
     std::vector<std::filesystem::path> inputs;
     // summary DB [--experiment NAME]: only the experiments of that name.
     std::optional<std::string> experiment;
+    // summary DB --suite: the views over each problem set instead of the tables per experiment.
+    bool suite = false;
+    // summary --suite and compare --cost COLUMN: the run attribute of a problem's cost (the
+    // median over its runs, unsolved infinite); the time without it.
+    std::optional<std::string> costColumn;
     // report DB... [-o FILE.html]: the databases are the inputs; the page, if given.
     std::optional<std::filesystem::path> reportFile;
     // Help: the help of the command asked about (bench_mpi --help, bench_mpi check --help, ...).
