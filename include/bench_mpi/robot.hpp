@@ -260,9 +260,10 @@ class RobotProblem {
     // The group's variables at the start, in the group's order.
     std::vector<double> startValues() const;
     // The goal: for each goal constraint, a box of the group's variables (low == high where the
-    // constraint has no tolerance; a variable it does not name spans its limits).
+    // constraint has no tolerance; a variable it does not name spans its limits) and the goal
+    // itself: the constraints' positions, the start's value where none names the variable.
     struct GoalBox {
-        std::vector<double> low, high;
+        std::vector<double> low, high, target;
         bool isPoint() const { return low == high; }
     };
     const std::vector<GoalBox>& goals() const { return goals_; }

@@ -166,14 +166,12 @@ ob::ScopedState<> Problem::startState() const {
     return state;
 }
 
-// A robot problem's first goal: its goal state, or the middle of its tolerance box.
+// A robot problem's first goal: the state its constraints name (not its tolerance box's
+// middle, which a joint limit may have cut).
 ob::ScopedState<> Problem::goalState() const {
     if (!isRobot()) return stateAt(spec_.problem.goal);
-    const RobotProblem::GoalBox& box = robot_->goals().front();
-    std::vector<double> middle(box.low.size());
-    for (std::size_t v = 0; v < middle.size(); ++v) middle[v] = (box.low[v] + box.high[v]) / 2;
     ob::ScopedState<> state(si_);
-    jointSpace_->setValues(middle.data(), state.get());
+    jointSpace_->setValues(robot_->goals().front().target.data(), state.get());
     return state;
 }
 

@@ -119,6 +119,7 @@ RobotProblem::RobotProblem(const RobotSceneSpec& spec, RobotModels& models)
                                                      robot.joints()[joint].limitsText());
             box.low.push_back(value);
             box.high.push_back(value);
+            box.target.push_back(value);
         }
         goals_.push_back(std::move(box));
         goalSource_ = "the job's goal (" + spec.goal->where.str() + ")";
@@ -186,6 +187,7 @@ RobotProblem::GoalBox RobotProblem::goalBox(const std::vector<JointConstraint>& 
         const RobotJoint& joint = robot.joints()[variable];
         box.low.push_back(joint.type == JointType::Continuous ? -M_PI : joint.lower);
         box.high.push_back(joint.type == JointType::Continuous ? M_PI : joint.upper);
+        box.target.push_back(start_.values[variable]);
     }
     for (const JointConstraint& constraint : constraints) {
         const RobotJoint& joint = robot.joints()[constraint.joint];
@@ -209,6 +211,7 @@ RobotProblem::GoalBox RobotProblem::goalBox(const std::vector<JointConstraint>& 
             continue;
         }
         const std::size_t i = static_cast<std::size_t>(variable - group_->variables.begin());
+        box.target[i] = position;
         box.low[i] = position - constraint.below;
         box.high[i] = position + constraint.above;
         if (joint.isBounded()) {

@@ -77,6 +77,11 @@ TEST(RobotProblem, AGoalWithTolerancesIsASampleableRegionWithoutThemGoalStates) 
     outside[1] = M_PI;
     EXPECT_FALSE(goal->isSatisfied(outside.get()));
     EXPECT_NEAR(goal->distanceGoal(outside.get()), 0.199, 1e-9);
+    // The goal that check tests and a path's distance is measured to: the constraints'
+    // positions, not the middle of the box the slider's limit cut to [0, 0.001].
+    const ob::ScopedState<> target = region.goalState();
+    EXPECT_EQ(target[0], 0.0);
+    EXPECT_NEAR(std::fabs(std::remainder(target[1] - M_PI, 2 * M_PI)), 0.0, 1e-12);
 
     Problem exact(probeExperiment(18));
     EXPECT_NE(std::dynamic_pointer_cast<ob::GoalStates>(exact.prepare({})->getGoal()), nullptr);
