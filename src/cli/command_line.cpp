@@ -209,7 +209,8 @@ void CommandParser::addCheck() {
     check_
         ->add_option_function<std::string>(
             "--path", [this](const std::string& path) { commandLine_.pathFile = path; },
-            "also check every state and motion of a .path file (OMPL.app's, or a robot's joint-space path)")
+            "also check every state and motion of a .path file (OMPL.app's, or a robot's "
+            "joint-space path)")
         ->type_name("FILE")
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
     check_->add_flag_function(
