@@ -47,6 +47,16 @@ find_package(yaml-cpp REQUIRED)
 add_library(bench_mpi_ompl INTERFACE)
 target_include_directories(bench_mpi_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(bench_mpi_ompl INTERFACE ${OMPL_LIBRARIES} Eigen3::Eigen Threads::Threads)
+# libompl first among a program's shared libraries, so that the dynamic linker binds OMPL's
+# calls to OMPL's own Eigen code: FCL and orocos-kdl export Eigen template code built against
+# another Eigen, and BIT*'s informed sampler crashed on orocos-kdl's (docs/robots.md, "Inside").
+# Link options come before the objects and libraries on the link line.
+list(GET OMPL_LIBRARIES 0 BENCH_MPI_OMPL_LIBRARY)
+if(TARGET ${BENCH_MPI_OMPL_LIBRARY})
+    set(BENCH_MPI_OMPL_LIBRARY "$<TARGET_LINKER_FILE:${BENCH_MPI_OMPL_LIBRARY}>")
+endif()
+target_link_options(bench_mpi_ompl INTERFACE
+    "LINKER:--push-state,--no-as-needed" "${BENCH_MPI_OMPL_LIBRARY}" "LINKER:--pop-state")
 
 # The version a run records (experiments.version) and a plugin must match, and its
 # OMPL_VERSION_VALUE, which the planners check against ompl/config.h.

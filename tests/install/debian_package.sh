@@ -40,7 +40,9 @@ owner_of() {
 }
 owners=""
 while read -r library; do
-    path=$(ldd "$program" | awk -v name="$library" '$1 == name { print $3 }')
+    # The dynamic loader is listed by its path alone (`/lib64/ld-linux-x86-64.so.2 (0x...)`).
+    path=$(ldd "$program" | awk -v name="$library" '
+        $1 == name { print $3 } $2 != "=>" && $1 ~ ("/" name "$") { print $1 }')
     [ -n "$path" ] || fail "ldd does not resolve $library"
     owner=$(owner_of "$path")
     expect_dependency "$owner" "holds $library"
