@@ -99,6 +99,9 @@ const palette = [
   "#17becf",
 ];
 const plannerColours = new Map();
+
+/** The first columns of a table of planners' success: the Success table's and the Suite's. */
+const SUCCESS_COLUMNS = ["planner", "runs", "solved", "success rate", "95% interval"];
 function colourOf(planner, alpha) {
   if (!plannerColours.has(planner)) {
     plannerColours.set(planner, palette[plannerColours.size % palette.length]);
@@ -339,11 +342,7 @@ function suiteNote(suite) {
 /** @param {Suite} suite */
 function drawSuiteTable(suite) {
   const header = [
-    "planner",
-    "runs",
-    "solved",
-    "success rate",
-    "95% interval",
+    ...SUCCESS_COLUMNS,
     "PAR10 (s)",
     "average rank",
     ...suite.taus.map((tau) => `\u03c1(${tau})`),
@@ -1036,11 +1035,7 @@ function drawSuccess(group) {
   $("success-table").dataset.version = group.version;
   const endings = [...new Set(group.success.flatMap((s) => s.endings.map(([label]) => label)))];
   const header = [
-    "planner",
-    "runs",
-    "solved",
-    "success rate",
-    "95% interval",
+    ...SUCCESS_COLUMNS,
     "median time (s)",
     "95% interval",
     ...endings,
