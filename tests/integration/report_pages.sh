@@ -6,7 +6,8 @@
 # over the passage width), a job under mpirun with both sweeps (over the goal's angle), a
 # problem set under mpirun (its Suite section checked against sqlite3, numpy and scipy, and a
 # click on a problem of its map), a problem set of 700 problems x 10 planners x 10 runs, and a
-# robot study (jobs/arm.cfg: a set's problems pooled under its name), each opened from file:// by
+# robot study (jobs/arm.cfg: a set's problems pooled under its name, its Suite section checked
+# as the problem set's), each opened from file:// by
 # headless Chromium. Fails on an error of
 # the page (in the browser's console or recorded by the page), on a plot that was not drawn, on
 # a planner whose runs, solved count or median time on the page differ from the database's, on
@@ -82,7 +83,7 @@ declare -A address=([optimizing]="" [kinodynamic]="#attribute=solution_differenc
     [planner_sweep]="#experiment=narrow&sweep=range"
     [problem_sweep]="#experiment=narrow&sweep=passage&sweep-log-x=1&parameters=separate"
     [job_sweep]="#experiment=maze2d&sweep=goal_theta" [suite]="" [problem_set]=""
-    [robot]="#experiment=table_bench_arm")
+    [robot]="#experiment=table_bench_arm&suite=table_bench_arm")
 declare -A attribute=([optimizing]=time [kinodynamic]=solution_difference [imported]=time
     [merged]=time [sweep]=solution_length [planner_sweep]=time [problem_sweep]=time
     [job_sweep]=time [suite]=time [problem_set]=time [robot]=time)
@@ -92,8 +93,9 @@ declare -A axis=([optimizing]="time (s)" [kinodynamic]="solution difference" [im
     [robot]="time (s)")
 declare -A sweep_line=([planner_sweep]="RRT" [problem_sweep]="RRT range=2"
     [job_sweep]="RRT range=4")
-# The Suite section's problems: every experiment of the database.
-declare -A suite_problems=([suite]=4 [problem_set]=700)
+# The Suite section's problems: every experiment of the database, or those of the set shown.
+declare -A suite_problems=([suite]=4 [problem_set]=700 [robot]=4)
+declare -A suite_set=([robot]=table_bench_arm)
 for name in optimizing kinodynamic imported merged sweep planner_sweep problem_sweep job_sweep \
     suite problem_set robot; do
     page="$SCRATCH/$name.html"
@@ -134,7 +136,7 @@ for name in optimizing kinodynamic imported merged sweep planner_sweep problem_s
     fi
     if [ -n "${suite_problems[$name]:-}" ]; then
         expect_exit 0 /usr/bin/python3 "$(dirname "$0")/report_suite_numbers.py" \
-            "$SCRATCH/$name.dom" "$SCRATCH/$name.db" "${suite_problems[$name]}"
+            "$SCRATCH/$name.dom" "$SCRATCH/$name.db" "${suite_problems[$name]}" ${suite_set[$name]:-}
         expect_output "match the database"
         cat "$SCRATCH/out"
     fi

@@ -1,9 +1,10 @@
 """Reads a report page's Suite section as headless Chromium dumped it and checks it against the
 database, computed here from Python's sqlite3 with numpy and scipy (Debian's /usr/bin/python3).
 
-    report_suite_numbers.py DOM.html DATABASE PROBLEMS
+    report_suite_numbers.py DOM.html DATABASE PROBLEMS [SET]
 
-The study's problem set is every experiment of DATABASE. Fails (exit 1, saying what) unless the
+The study's problem set is every experiment of DATABASE, or with SET the experiments of that
+problem set (named SET_problem=NUMBER), which the page must show. Fails (exit 1, saying what) unless the
 Suite section shows PROBLEMS problems and, for each planner of its table: its runs and solved
 runs; PAR10, the mean over its runs of the time of a solved run and 10 times the time limit of
 an unsolved one (runs without a solved value left out); its average rank, on each problem the
@@ -80,7 +81,7 @@ def close(a, b):
     return a == b or abs(a - b) <= 1e-9 * max(1.0, abs(b))
 
 
-def expected(database):
+def expected(database, problem_set):
     """Per planner (display name): runs, solved, PAR10, average rank, and rho at any tau."""
     db = sqlite3.connect(database)
     planners = {}
@@ -90,6 +91,8 @@ def expected(database):
     problems = [row[0] for row in db.execute(
         "SELECT DISTINCT name FROM experiments e "
         "WHERE EXISTS (SELECT 1 FROM runs WHERE experimentid = e.id)")]
+    if problem_set is not None:
+        problems = [p for p in problems if p.startswith(problem_set + "_problem=")]
     runs = {}  # (problem, planner) -> [(solved, time, time limit)]
     for problem, pid, solved, time, limit in db.execute(
             "SELECT e.name, r.plannerid, r.solved, r.time, e.timelimit "
@@ -126,10 +129,11 @@ def expected(database):
 
 def main():
     dom_file, database, problem_count = sys.argv[1], sys.argv[2], int(sys.argv[3])
+    problem_set = sys.argv[4] if len(sys.argv) > 4 else None
     page = SuiteReader()
     with open(dom_file, encoding="utf-8") as dom:
         page.feed(dom.read())
-    problems, want = expected(database)
+    problems, want = expected(database, problem_set)
     if len(problems) != problem_count:
         fail(f"the database has {len(problems)} problems, not {problem_count}")
     if set(page.rows) != set(want):
