@@ -172,8 +172,9 @@ struct PlannerSpec {
 // its type. Seconds (time_limit, grace, measurement_limit, progress_interval): at most a week,
 // so that their sum plus the sandbox's margins, in milliseconds, fits an int (poll's timeout,
 // 24.8 days) and, in nanoseconds, a std::chrono duration. mem_limit: at most 2^40 MB, so that
-// its bytes, times the sandbox's 1.25 backstop, fit 64 bits. run_count: at most matrix.hpp's
-// kMaxRunSeed, so that one planner instance's runs never share a seed (and it fits an int).
+// its bytes, plus the resident size a run's cap adds to them, fit 64 bits. run_count: at most
+// matrix.hpp's kMaxRunSeed, so that one planner instance's runs never share a seed (and it fits an
+// int).
 constexpr double kMaxSeconds = 7 * 24 * 3600.0;
 constexpr double kMaxMemLimitMb = 1099511627776.0;  // 2^40
 // A shorter progress interval would have the sampling thread spin instead of sample.
