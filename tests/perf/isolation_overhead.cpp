@@ -1,6 +1,6 @@
 // What running each task in its own process costs: the same runs in this process, through the
 // sandbox (a helper that holds the loaded problem and forks a child per run) and through the
-// sandbox in batch mode (one child runs them all, `batch = 1`), interleaved run by run so that
+// sandbox in batch mode (one child runs them all, `batch = 1`), taking turns of 10 runs so that
 // the machine's load weighs on the three alike, on OMPL.app's bugtrap problem (a 5212-triangle
 // world) with a 1 ms rrtconnect run, so that the planner's share is small and the same in each.
 //
@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <regex>
 #include <sstream>
 
@@ -132,25 +133,45 @@ int main(int argc, char** argv) {
     bench_mpi::TaskRunner runner(job, registry);
     runner.problem(0);  // every column starts with the problem loaded
     const std::string loadBefore = loadAverage();
-    std::vector<double> inProcess, perRun, batch;
-    const auto timed = [](std::vector<double>& into, const auto& step) {
-        const auto start = Clock::now();
-        step();
-        into.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+    // Each mode's runs: how long each took as its caller waited, the planner's own clock of it
+    // (its row's `time`, which the sandbox must not change), and the mode's wall time in all,
+    // which also holds what the helper does between runs (a process per run forks the next
+    // run's process once it has answered).
+    struct Mode {
+        const char* name;
+        std::function<bench_mpi::RunRecord(const bench_mpi::Task&)> run;
+        std::vector<double> seconds = {}, plannerSeconds = {};
+        double wallSeconds = 0;
     };
     const long faultsBefore = childPageFaults();
+    std::vector<Mode> modes;
     {
         bench_mpi::Sandbox sandbox(argv[1], source);
         bench_mpi::Sandbox batchSandbox(argv[1], batchSource);
         const double answerWithin = 60;  // seconds; the runs here take milliseconds
+        modes = {{"in this process", [&](const auto& task) { return runner.run(task); }},
+                 {"sandboxed, a process per run",
+                  [&](const auto& task) { return sandbox.run(task, answerWithin); }},
+                 {"sandboxed, batch mode",
+                  [&](const auto& task) { return batchSandbox.run(task, answerWithin); }}};
         // Each helper loads the problem once; the batch's process starts.
         sandbox.run(tasks.at(0), answerWithin);
         batchSandbox.run(tasks.at(0), answerWithin);
-        for (const bench_mpi::Task& task : tasks) {
-            timed(inProcess, [&] { runner.run(task); });
-            timed(perRun, [&] { sandbox.run(task, answerWithin); });
-            timed(batch, [&] { batchSandbox.run(task, answerWithin); });
-        }
+        // The modes take turns, kTurn runs each, so that the machine's load weighs on them alike
+        // and what a mode does between its runs falls in its own turn.
+        constexpr std::size_t kTurn = 10;
+        for (std::size_t first = 0; first < tasks.size(); first += kTurn)
+            for (Mode& mode : modes) {
+                const auto turnStart = Clock::now();
+                for (std::size_t i = first; i < std::min(first + kTurn, tasks.size()); ++i) {
+                    const auto start = Clock::now();
+                    const bench_mpi::RunRecord record = mode.run(tasks[i]);
+                    mode.seconds.push_back(
+                        std::chrono::duration<double>(Clock::now() - start).count());
+                    mode.plannerSeconds.push_back(std::stod(record.properties.at("time REAL")));
+                }
+                mode.wallSeconds += std::chrono::duration<double>(Clock::now() - turnStart).count();
+            }
     }
     const std::string loadAfter = loadAverage();
     // The helpers have been reaped, and with them the counts of the runs they reaped (the
@@ -159,21 +180,23 @@ int main(int argc, char** argv) {
     const double faultMicroseconds = copyOnWriteFaultMicroseconds();
     const double forkMilliseconds = bareForkMilliseconds(runs);
 
-    const Timing here = timingOf(inProcess), sandboxed = timingOf(perRun),
-                 batched = timingOf(batch);
-    std::printf("bugtrap (%s), %d runs of rrtconnect with a 1 ms limit, interleaved\n", cfg.c_str(),
-                runs);
+    std::printf("bugtrap (%s), %d runs of rrtconnect with a 1 ms limit, in turns of 10\n",
+                cfg.c_str(), runs);
     std::printf("isolation: %s; load average %s before, %s after\n\n",
                 bench_mpi::isolationName(bench_mpi::sandboxIsolation()).c_str(), loadBefore.c_str(),
                 loadAfter.c_str());
-    std::printf("%-32s %12s %12s %14s %14s\n", "", "median ms", "mean ms", "overhead (med)",
-                "overhead (mean)");
-    std::printf("%-32s %12.3f %12.3f\n", "in this process", here.median * 1e3, here.mean * 1e3);
-    for (const auto& [name, timing] : {std::pair{"sandboxed, a process per run", sandboxed},
-                                       std::pair{"sandboxed, batch mode", batched}})
-        std::printf("%-32s %12.3f %12.3f %14.3f %14.3f\n", name, timing.median * 1e3,
-                    timing.mean * 1e3, (timing.median - here.median) * 1e3,
-                    (timing.mean - here.mean) * 1e3);
+    std::printf("%-30s %10s %10s %12s %14s %16s %14s\n", "", "median ms", "mean ms", "wall/run ms",
+                "overhead (med)", "overhead (wall)", "time (med) ms");
+    const Timing here = timingOf(modes[0].seconds);
+    const double hereWall = modes[0].wallSeconds / runs;
+    for (const Mode& mode : modes) {
+        const Timing timing = timingOf(mode.seconds);
+        const double wall = mode.wallSeconds / runs;
+        std::printf("%-30s %10.3f %10.3f %12.3f %14.3f %16.3f %14.3f\n", mode.name,
+                    timing.median * 1e3, timing.mean * 1e3, wall * 1e3,
+                    (timing.median - here.median) * 1e3, (wall - hereWall) * 1e3,
+                    timingOf(mode.plannerSeconds).median * 1e3);
+    }
     std::printf(
         "\nA process-per-run run takes %.0f page faults (helpers' included); on this machine a\n"
         "copy-on-write fault costs %.1f us, so they account for %.2f ms of each run.\n",
