@@ -149,6 +149,7 @@ if(TARGET report_test)
         bench_mpi_warnings)
     target_include_directories(report_data_cases PRIVATE ${PROJECT_SOURCE_DIR}/src/report
         ${CMAKE_CURRENT_SOURCE_DIR}/unit/report)
+    add_dependencies(bench_mpi_unit_tests report_data_cases)
     add_test(NAME report.data_contract
         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/unit/report/data_contract/data_contract.sh
             $<TARGET_FILE:report_data_cases> ${PROJECT_SOURCE_DIR}
