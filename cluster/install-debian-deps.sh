@@ -2,7 +2,8 @@
 # Installs what bench_mpi needs from Debian 12's archive: what building and running it takes,
 # and with --tests also what its test suite takes. Idempotent: when every package is already
 # there it changes nothing (and needs no network). Run as root (or with sudo).
-#   bash cluster/install-debian-deps.sh [--tests]
+#   bash cluster/install-debian-deps.sh [--tests] [--ompl-source]
+# --ompl-source: also what building OMPL from its sources takes (cluster/build-ompl.sh).
 set -euo pipefail
 
 # Building bench_mpi and running a job (jobs/quickstart.sh).
@@ -41,15 +42,21 @@ test_packages=(
     eslint node-typescript
 )
 
+# OMPL from its sources (cluster/build-ompl.sh, ompl-sources.sh), on top of the build packages:
+# OMPL 2's one dependency that bench_mpi's do not bring, and what assembles a source tree.
+ompl_source_packages=(libboost-program-options-dev git python3)
+
 packages=("${build_packages[@]}")
-case "${1:-}" in
-    "") ;;
-    --tests) packages+=("${test_packages[@]}") ;;
-    *)
-        echo "usage: $0 [--tests]" >&2
-        exit 2
-        ;;
-esac
+for flag in "$@"; do
+    case $flag in
+        --tests) packages+=("${test_packages[@]}") ;;
+        --ompl-source) packages+=("${ompl_source_packages[@]}") ;;
+        *)
+            echo "usage: $0 [--tests] [--ompl-source]" >&2
+            exit 2
+            ;;
+    esac
+done
 
 missing=()
 for package in "${packages[@]}"; do

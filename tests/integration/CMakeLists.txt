@@ -31,6 +31,8 @@ bench_mpi_script_test(robot_job robot_job.sh)
 bench_mpi_script_test(robot_errors robot_errors.sh)
 bench_mpi_script_test(robot_panda robot_panda.sh)
 bench_mpi_script_test(robot_sets robot_sets.sh)
+# cluster/build-ompl.sh and the source helpers refuse bad input (no OMPL is built).
+bench_mpi_script_test(build_ompl_args build_ompl_args.sh)
 bench_mpi_script_test(check_omplapp_paths check_omplapp_paths.sh)
 bench_mpi_script_test(omplapp_rrtconnect omplapp_rrtconnect.sh)
 bench_mpi_script_test(mpi_farm mpi_farm.sh)
