@@ -28,6 +28,37 @@ elseif(OMPL_VERSION VERSION_GREATER_EQUAL 2.1)
                     "against (1.5.2 to 2.0.2)")
 endif()
 message(STATUS "OMPL ${OMPL_VERSION}: ${ompl_DIR}")
+# VAMP (docs/robots.md#vamp), the collision checker OMPL 2 builds with --with-vamp: its headers
+# beside OMPL's (PREFIX/include/ompl-2.0/vamp) or in a prefix of CMAKE_PREFIX_PATH. Its installed
+# CMake package (share/cmake/vamp) cannot be loaded (it calls find_dependency without including
+# it, and names targets it does not define), so the headers are found directly. AUTO: with VAMP
+# where found (never against OMPL 1.x); ON: an error where not; OFF: without.
+set(BENCH_MPI_VAMP AUTO CACHE STRING "Build robot problems' VAMP checker: AUTO, ON or OFF")
+set_property(CACHE BENCH_MPI_VAMP PROPERTY STRINGS AUTO ON OFF)
+set(BENCH_MPI_VAMP_FLAGS "-march=native" CACHE STRING
+    "The compiler flags of the one file that includes VAMP (it needs AVX2: -mavx2 -mfma -mbmi2 for a portable build)")
+set(BENCH_MPI_WITH_VAMP OFF)
+if(NOT BENCH_MPI_VAMP STREQUAL "OFF")
+    find_path(BENCH_MPI_VAMP_INCLUDE_DIR vamp/robots/panda.hh
+              HINTS ${OMPL_INCLUDE_DIRS} PATH_SUFFIXES ompl-2.0 include/ompl-2.0)
+    # VAMP's headers include pdqsort.h, which VAMP's install leaves out (build-ompl.sh adds it).
+    find_path(BENCH_MPI_PDQSORT_INCLUDE_DIR pdqsort.h HINTS ${BENCH_MPI_VAMP_INCLUDE_DIR}/vamp)
+    if(BENCH_MPI_VAMP_INCLUDE_DIR AND NOT BENCH_MPI_PDQSORT_INCLUDE_DIR)
+        message(WARNING "VAMP (${BENCH_MPI_VAMP_INCLUDE_DIR}/vamp) lacks pdqsort.h, which its "
+                        "headers include: install OMPL with cluster/build-ompl.sh --with-vamp, or "
+                        "give -DBENCH_MPI_PDQSORT_INCLUDE_DIR=the folder of pdqsort.h")
+    endif()
+    if(BENCH_MPI_VAMP_INCLUDE_DIR AND BENCH_MPI_PDQSORT_INCLUDE_DIR)
+        set(BENCH_MPI_WITH_VAMP ON)
+        message(STATUS "VAMP: ${BENCH_MPI_VAMP_INCLUDE_DIR}/vamp (collision_checker = vamp)")
+    elseif(BENCH_MPI_VAMP STREQUAL "ON")
+        message(FATAL_ERROR "BENCH_MPI_VAMP=ON, but no VAMP headers (vamp/robots/panda.hh) beside "
+                            "OMPL's (${OMPL_INCLUDE_DIRS}) nor in CMAKE_PREFIX_PATH: build OMPL 2 "
+                            "with cluster/build-ompl.sh --with-vamp (docs/install.md)")
+    else()
+        message(STATUS "VAMP: not found (collision_checker = vamp is an error)")
+    endif()
+endif()
 find_package(fcl REQUIRED)
 find_package(assimp REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)

@@ -83,5 +83,10 @@ cmake --build "$build" -j "$jobs" --target "${targets[@]}"
 cmake --install "$build"
 if [ $with_vamp -eq 1 ]; then
     install -D -m 755 "$build/demos/demo_VAMPMotionBenchmaker" "$prefix/bin/demo_VAMPMotionBenchmaker"
+    # VAMP's installed headers include its header-only dependencies, which its install leaves
+    # out: put them where its headers' include directory is.
+    vamp_include=$prefix/include/ompl-${version%.*}/vamp
+    install -m 644 "$deps/pdqsort/pdqsort.h" "$deps"/SIMDxorshift/include/*.h "$vamp_include/"
+    cp -r "$deps/nigh/src/nigh" "$vamp_include/"
 fi
 echo "build-ompl: OMPL $version in $prefix"

@@ -107,6 +107,11 @@ struct JointTarget {
     SourceLocation where;
 };
 
+// What checks a robot's states and motions while it plans (`collision_checker`,
+// docs/robots.md): FCL on the URDF's and the scene's shapes, or VAMP's sphere model of a robot
+// VAMP knows. Paths are checked with FCL either way.
+enum class RobotCollisionBackend { Fcl, Vamp };
+
 // A robot in a MoveIt planning scene, planned for as a motion plan request asks (docs/robots.md):
 // `urdf`, `srdf`, and `scene` with `request`, or one problem of a set (`problems =`, a folder of
 // MotionBenchMaker's sceneNNNN.yaml and requestNNNN.yaml).
@@ -125,6 +130,8 @@ struct RobotSceneSpec {
     // `problems.invalid = skip`: a problem whose start or goal is invalid is left out of the
     // job (counted and named) instead of being an error.
     bool skipInvalid = false;
+    RobotCollisionBackend collisionBackend = RobotCollisionBackend::Fcl;
+    SourceLocation collisionBackendAt;  // of `collision_checker`; the urdf's line without one
 };
 
 struct ProblemSpec {

@@ -53,8 +53,9 @@ class Problem {
     // A robot problem's robot at a state: the start with the group's variables set (the calling
     // thread's own configuration, reused by its next call).
     const RobotConfiguration& robotAt(const ompl::base::State* state) const;
-    // The experiment parameters that a robot problem's loaded files name: the robot and its
-    // planning group (`robot` and `planning_group`); none for a rigid body.
+    // The experiment parameters that a robot problem's loaded files name: the robot, its
+    // planning group and the checker it plans with (`robot`, `planning_group`,
+    // `collision_checker`: fcl or vamp); none for a rigid body.
     std::vector<ExperimentParameter> loadedParameters() const;
 
     // Configures the SpaceInformation for one planner instance and returns a fresh problem
@@ -65,6 +66,11 @@ class Problem {
     // instance ever inherits another's settings. Throws JobError for an unknown key or a bad
     // value.
     ompl::base::ProblemDefinitionPtr prepare(const std::vector<Setting>& context);
+
+    // After a run's solve(): its path is checked (correct solution, clearance, simplification)
+    // with FCL on the meshes also where the robot planned with VAMP's spheres
+    // (docs/robots.md#vamp), until the next prepare(). Nothing changes for other problems.
+    void checkPathsWithMeshes();
 
     // Start and goal as states of the space (full states, at rest, for control problems).
     ompl::base::ScopedState<> startState() const;

@@ -237,6 +237,35 @@ class RobotCollisionChecker {
     std::unique_ptr<Checks> checks_;
 };
 
+class RobotProblem;
+
+// VAMP's collision checks (`collision_checker = vamp`, docs/robots.md#vamp): the sphere model
+// VAMP has of its robots (panda, ur5, fetch, baxter) against the scene's boxes, spheres and
+// cylinders (as capsules), with SIMD. Values are the planning group's variables in the group's
+// order. Queries are const and safe from several threads at once.
+class VampCollisionChecker {
+  public:
+    // Whether this bench_mpi was built with VAMP (BENCH_MPI_VAMP).
+    static bool available();
+    // Throws JobError at `where` (the `collision_checker` line) when built without VAMP, or for a
+    // group whose variables are not the joints of one of VAMP's robots, or a robot whose root is
+    // not at the world's origin; at the scene's line for an object with a shape VAMP lacks (a
+    // mesh, a cone, a plane).
+    VampCollisionChecker(const RobotProblem& problem, const SourceLocation& where);
+    ~VampCollisionChecker();
+
+    bool isValid(const double* values) const;
+    // The straight motion, at VAMP's resolution for the robot.
+    bool motionValid(const double* from, const double* to) const;
+    // "VAMP's panda, 59 spheres; the scene as 6 cuboids, 2 capsules, 0 spheres"
+    std::string description() const;
+
+    struct Checks;  // src/robot/vamp_checker.cpp
+
+  private:
+    std::unique_ptr<Checks> checks_;
+};
+
 // A robot problem resolved from its job keys and files: the robot (shared through `models`), the
 // scene, the request, the planning group, the start (the scene's robot state, the request's start
 // state on it, the job's `start` on that) and the goal (the request's joint constraints, or the
@@ -254,6 +283,8 @@ class RobotProblem {
     const MotionRequest& request() const { return request_; }
     const PlanningGroup& group() const { return *group_; }
     const RobotCollisionChecker& checker() const { return *checker_; }
+    // VAMP's checker, where the job chose it (`collision_checker = vamp`); else null.
+    const VampCollisionChecker* vampChecker() const { return vampChecker_.get(); }
 
     // The start: every joint's value, the rest of the robot's among them.
     const RobotConfiguration& start() const { return start_; }
@@ -287,6 +318,7 @@ class RobotProblem {
     MotionRequest request_;
     const PlanningGroup* group_ = nullptr;
     std::unique_ptr<RobotCollisionChecker> checker_;
+    std::unique_ptr<VampCollisionChecker> vampChecker_;
     RobotConfiguration start_;
     std::vector<GoalBox> goals_;
     std::string goalSource_;

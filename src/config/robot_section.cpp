@@ -25,7 +25,8 @@ const std::vector<std::string_view> kRobotKeys = {"urdf",
                                                   "problems.invalid",
                                                   "group",
                                                   "start",
-                                                  "goal"};
+                                                  "goal",
+                                                  "collision_checker"};
 
 // The [problem] keys that describe a rigid body, which a robot problem has no use for.
 bool isRigidBodyKey(std::string_view key) {
@@ -240,6 +241,18 @@ RobotSceneSpec readRobotScene(const std::vector<Setting>& settings, const Source
             throw JobError(ignored->where,
                            "ignored_joints is empty; name the joints the "
                            "states name that the robot lacks");
+    }
+    robot.collisionBackendAt = urdf.where;
+    if (const Setting* checker = findSetting(settings, "collision_checker")) {
+        if (checker->value != "fcl" && checker->value != "vamp")
+            throw JobError(checker->where,
+                           quotedSetting(*checker) +
+                               " is neither fcl nor vamp (what checks states and motions while "
+                               "the robot plans: FCL on the meshes, the default, or VAMP's "
+                               "spheres)");
+        robot.collisionBackend =
+            checker->value == "vamp" ? RobotCollisionBackend::Vamp : RobotCollisionBackend::Fcl;
+        robot.collisionBackendAt = checker->where;
     }
     if (const Setting* start = findSetting(settings, "start")) robot.start = readTarget(*start);
     if (const Setting* goal = findSetting(settings, "goal")) robot.goal = readTarget(*goal);

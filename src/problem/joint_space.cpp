@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/goals/GoalStates.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
@@ -147,6 +148,14 @@ double outside(const RobotJoint& joint, double value, double low, double high) {
     return std::max({0.0, low - value, value - high});
 }
 
+// A state's group values in the calling thread's own buffer, reused by its next call.
+const double* groupValues(const JointSpace& space, const ob::State* state) {
+    thread_local std::vector<double> values;
+    values.resize(space.robot().group().variables.size());
+    space.valuesOf(state, values.data());
+    return values.data();
+}
+
 class JointSpaceChecker : public ob::StateValidityChecker {
   public:
     JointSpaceChecker(const ob::SpaceInformationPtr& si, const JointSpace& space)
@@ -155,8 +164,10 @@ class JointSpaceChecker : public ob::StateValidityChecker {
     }
 
     bool isValid(const ob::State* state) const override {
-        return si_->satisfiesBounds(state) &&
-               !space_.robot().checker().inCollision(space_.configurationAt(state));
+        if (!si_->satisfiesBounds(state)) return false;
+        if (const VampCollisionChecker* vamp = space_.planningVamp())
+            return vamp->isValid(groupValues(space_, state));
+        return !space_.robot().checker().inCollision(space_.configurationAt(state));
     }
 
     double clearance(const ob::State* state) const override {
@@ -165,6 +176,41 @@ class JointSpaceChecker : public ob::StateValidityChecker {
 
   private:
     const JointSpace& space_;
+};
+
+class VampMotionValidator : public ob::MotionValidator {
+  public:
+    VampMotionValidator(const ob::SpaceInformationPtr& si, const JointSpace& space)
+        : ob::MotionValidator(si), space_(space), discrete_(si) {}
+
+    bool checkMotion(const ob::State* from, const ob::State* to) const override {
+        const VampCollisionChecker* vamp = space_.planningVamp();
+        bool valid = false;
+        if (!vamp) {
+            valid = discrete_.checkMotion(from, to);
+        } else if (si_->satisfiesBounds(to)) {
+            const std::size_t n = space_.robot().group().variables.size();
+            thread_local std::vector<double> a, b;
+            a.resize(n);
+            b.resize(n);
+            space_.valuesOf(from, a.data());
+            space_.valuesOf(to, b.data());
+            valid = vamp->motionValid(a.data(), b.data());
+        }
+        ++(valid ? valid_ : invalid_);
+        return valid;
+    }
+
+    bool checkMotion(const ob::State* from, const ob::State* to,
+                     std::pair<ob::State*, double>& lastValid) const override {
+        const bool valid = discrete_.checkMotion(from, to, lastValid);
+        ++(valid ? valid_ : invalid_);
+        return valid;
+    }
+
+  private:
+    const JointSpace& space_;
+    ob::DiscreteMotionValidator discrete_;  // its states checked by the space's own checker
 };
 
 // The goal constraints' tolerance boxes (docs/robots.md): satisfied within `threshold` of a box,
@@ -257,6 +303,15 @@ ob::StateValidityCheckerPtr makeJointSpaceChecker(const ob::SpaceInformationPtr&
     return std::make_shared<JointSpaceChecker>(si, space);
 }
 
+const VampCollisionChecker* JointSpace::planningVamp() const {
+    return pathsWithFcl_ ? nullptr : robot_.vampChecker();
+}
+
+ob::MotionValidatorPtr makeJointSpaceMotionValidator(const ob::SpaceInformationPtr& si,
+                                                     const JointSpace& space) {
+    return std::make_shared<VampMotionValidator>(si, space);
+}
+
 ob::GoalPtr makeJointSpaceGoal(const ob::SpaceInformationPtr& si, const JointSpace& space,
                                double threshold) {
     const auto& boxes = space.robot().goals();
@@ -301,6 +356,10 @@ std::vector<std::string> robotFacts(const JointSpace& space) {
             facts.push_back(
                 "  " + joint.name + " mimics " + model.joints()[joint.mimic->leader].name + " (x " +
                 valueText(joint.mimic->multiplier) + " + " + valueText(joint.mimic->offset) + ")");
+    const VampCollisionChecker* vamp = robot.vampChecker();
+    facts.push_back(vamp ? "collision checker: vamp (" + vamp->description() +
+                               "; motions at VAMP's resolution); paths checked with fcl"
+                         : std::string("collision checker: fcl"));
     const PairCounts links_ = robot.checker().linkPairs();
     const PairCounts objects = robot.checker().objectPairs();
     facts.push_back("link pairs: " + std::to_string(links_.checked) + " checked, " +

@@ -4,11 +4,13 @@
 // that places the robot by forward kinematics and checks it for collisions, the goal. Internal to
 // the problem module.
 
+#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include <ompl/base/Goal.h>
+#include <ompl/base/MotionValidator.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateValidityChecker.h>
 
@@ -30,16 +32,29 @@ class JointSpace {
     // calling thread's own, reused by its next call.
     const RobotConfiguration& configurationAt(const ompl::base::State* state) const;
 
+    // VAMP's checker while the robot plans with it (`collision_checker = vamp`); null where the
+    // job chose FCL, and after checkPathsWithFcl(true): a run's path is checked with FCL on the
+    // meshes, whatever planned it (docs/robots.md#vamp).
+    const VampCollisionChecker* planningVamp() const;
+    void checkPathsWithFcl(bool fcl) { pathsWithFcl_ = fcl; }
+
   private:
     const RobotProblem& robot_;
     ompl::base::StateSpacePtr space_;
     std::vector<ompl::base::StateSpace::ValueLocation> locations_;  // by variable
     std::uint64_t identity_;  // tells one JointSpace's thread buffers from another's
+    std::atomic<bool> pathsWithFcl_{false};
 };
 
 // Valid: within the joint limits and no pair in contact that is checked.
 ompl::base::StateValidityCheckerPtr makeJointSpaceChecker(const ompl::base::SpaceInformationPtr& si,
                                                           const JointSpace& space);
+
+// Where the robot plans with VAMP: its motions at VAMP's resolution (and those that need the last
+// valid state, OMPL's discrete checks of VAMP's states); with FCL's discrete checks after
+// checkPathsWithFcl(true).
+ompl::base::MotionValidatorPtr makeJointSpaceMotionValidator(
+    const ompl::base::SpaceInformationPtr& si, const JointSpace& space);
 
 // The goal: OMPL's goal states with `threshold` when every goal constraint is exact, else a region
 // of the constraints' tolerance boxes that planners can sample.

@@ -232,6 +232,7 @@ ob::ProblemDefinitionPtr Problem::prepare(const std::vector<Setting>& context) {
 
     auto pdef = std::make_shared<ob::ProblemDefinition>(si_);
     if (isRobot()) {
+        jointSpace_->checkPathsWithFcl(false);  // the job's checker plans
         pdef->addStartState(startState());
         pdef->setGoal(problem::makeJointSpaceGoal(si_, *jointSpace_, spec_.problem.threshold));
     } else {

@@ -104,6 +104,8 @@ void Problem::buildRobot(RobotModels& robots) {
     jointSpace_ = std::make_unique<problem::JointSpace>(*robot_);
     si_ = std::make_shared<ob::SpaceInformation>(jointSpace_->space());
     si_->setStateValidityChecker(problem::makeJointSpaceChecker(si_, *jointSpace_));
+    if (robot_->vampChecker())
+        si_->setMotionValidator(problem::makeJointSpaceMotionValidator(si_, *jointSpace_));
 }
 
 void Problem::buildRigidBody() {
@@ -175,6 +177,10 @@ ob::ScopedState<> Problem::goalState() const {
     return state;
 }
 
+void Problem::checkPathsWithMeshes() {
+    if (isRobot()) jointSpace_->checkPathsWithFcl(true);
+}
+
 const RobotConfiguration& Problem::robotAt(const ob::State* state) const {
     return jointSpace_->configurationAt(state);
 }
@@ -182,7 +188,10 @@ const RobotConfiguration& Problem::robotAt(const ob::State* state) const {
 std::vector<ExperimentParameter> Problem::loadedParameters() const {
     if (!isRobot()) return {};
     const SourceLocation& where = spec_.problem.robotScene->urdf.where;
-    return {{"planning_group", "STRING", robot_->group().name, where},
+    const RobotSceneSpec& spec = *spec_.problem.robotScene;
+    const bool vamp = spec.collisionBackend == RobotCollisionBackend::Vamp;
+    return {{"collision_checker", "STRING", vamp ? "vamp" : "fcl", spec.collisionBackendAt},
+            {"planning_group", "STRING", robot_->group().name, where},
             {"robot", "STRING", robot_->robot().name(), where}};
 }
 

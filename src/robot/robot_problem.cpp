@@ -106,6 +106,8 @@ RobotProblem::RobotProblem(const RobotSceneSpec& spec, RobotModels& models)
     scene_->robotState().applyTo(robot, start_);
     request_.start.applyTo(robot, start_);
     if (spec.start) start_ = withTarget(*spec.start, start_);
+    if (spec.collisionBackend == RobotCollisionBackend::Vamp)
+        vampChecker_ = std::make_unique<VampCollisionChecker>(*this, spec.collisionBackendAt);
 
     if (spec.goal) {
         const RobotConfiguration goal = withTarget(*spec.goal, start_);

@@ -419,6 +419,7 @@ RunRecord runPlanner(Problem& problem, const PlannerRegistry& registry, const Pl
     si->getMotionValidator()->resetMotionCounter();
 
     const run::SolveOutcome solved = run::solve(*planner, request, record);
+    problem.checkPathsWithMeshes();
     properties["termination ENUM"] = enumText(solved.termination);
     properties["time REAL"] = formatReal(solved.seconds);
     properties["memory REAL"] = formatReal(residentBytes(getpid()) / (1024.0 * 1024.0));

@@ -62,6 +62,21 @@ expect_job_error "$(variant goal_limits 's/^\[benchmark\]/goal = 0.7 0\n&/')" \
     "goal_limits.cfg:6: the goal's slider_joint = 0.7 is outside its limits [0, 0.5]"
 expect_job_error "$(variant group_state 's/^\[benchmark\]/start = away\n&/')" \
     "group_state.cfg:6: group probe has no group state away in the SRDF; it has back, home"
+# collision_checker: fcl or vamp; vamp for a robot VAMP knows, in a bench_mpi built with VAMP
+# (else the error says how to get it).
+expect_job_error "$(variant bad_checker 's/^\[benchmark\]/collision_checker = spheres\n&/')" \
+    "bad_checker.cfg:6: collision_checker = 'spheres' is neither fcl nor vamp"
+vamp_job=$(variant vamp_checker 's/^\[benchmark\]/collision_checker = vamp\n&/')
+if [ "${BENCH_MPI_WITH_VAMP:?run through ctest}" = ON ]; then
+    expect_job_error "$vamp_job" \
+        "vamp_checker.cfg:6: collision_checker = vamp: group probe (slider_joint, "
+    expect_output "is none of VAMP's robots, whose groups are panda (panda_joint1, "
+else
+    expect_job_error "$vamp_job" \
+        "vamp_checker.cfg:6: collision_checker = vamp: this bench_mpi was built without VAMP"
+    expect_output "(cluster/build-ompl.sh SRC PREFIX --with-vamp)"
+    expect_output "docs/install.md"
+fi
 # A control planner on a robot problem says why (check looks at the problem only).
 control=$(variant control_planner 's/^rrtconnect =/syclopest =/')
 expect_job_error "$control" "control_planner.cfg:11: planner 'syclopest' is a control planner" \

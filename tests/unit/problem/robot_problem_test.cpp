@@ -103,14 +103,16 @@ TEST(RobotProblem, ProjectionPlannersHaveTheGroupsFirstTwoVariables) {
     EXPECT_NEAR(space->getDefaultProjection()->getCellSizes()[0], 0.5 / 20, 1e-12);
 }
 
-TEST(RobotProblem, TheRobotsNameAndGroupAreExperimentParameters) {
+TEST(RobotProblem, TheRobotsNameGroupAndCheckerAreExperimentParameters) {
     Problem problem(probeExperiment(2));
     const std::vector<ExperimentParameter> parameters = problem.loadedParameters();
-    ASSERT_EQ(parameters.size(), 2u);
-    EXPECT_EQ(parameters[0].name, "planning_group");
-    EXPECT_EQ(parameters[0].value, "probe");
-    EXPECT_EQ(parameters[1].name, "robot");
+    ASSERT_EQ(parameters.size(), 3u);
+    EXPECT_EQ(parameters[0].name, "collision_checker");
+    EXPECT_EQ(parameters[0].value, "fcl");
+    EXPECT_EQ(parameters[1].name, "planning_group");
     EXPECT_EQ(parameters[1].value, "probe");
+    EXPECT_EQ(parameters[2].name, "robot");
+    EXPECT_EQ(parameters[2].value, "probe");
 }
 
 }  // namespace

@@ -1,0 +1,78 @@
+// VAMP's checker (docs/robots.md#vamp). Built without VAMP, asking for it is an error that says
+// how to get it; built with VAMP, its checks and FCL's agree on the starts and goals of
+// MotionBenchMaker's Panda problems (skipped when the folder is absent), and a group that is
+// none of VAMP's robots is an error at the key's line.
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "bench_mpi/robot.hpp"
+#include "test_support.hpp"
+
+namespace bench_mpi {
+namespace {
+
+RobotSceneSpec vampSpec(const std::filesystem::path& urdf, const std::filesystem::path& srdf) {
+    RobotSceneSpec spec;
+    spec.urdf = {urdf, urdf.filename().string(), {"vamp.cfg", 1}};
+    spec.srdf = {srdf, srdf.filename().string(), {"vamp.cfg", 2}};
+    spec.collisionBackend = RobotCollisionBackend::Vamp;
+    spec.collisionBackendAt = {"vamp.cfg", 5};
+    return spec;
+}
+
+TEST(VampChecker, AJobAsksForItWhereTheRobotIsNoneOfVampsOrVampIsAbsent) {
+    const std::filesystem::path probe = sourceDir() / "tests/data/robots/probe";
+    RobotSceneSpec spec = vampSpec(probe / "probe.urdf", probe / "probe.srdf");
+    spec.scene = {probe / "cases/scene0002.yaml", "scene0002.yaml", {"vamp.cfg", 3}};
+    spec.request = {probe / "cases/request0002.yaml", "request0002.yaml", {"vamp.cfg", 4}};
+    RobotModels models;
+    try {
+        const RobotProblem problem(spec, models);
+        FAIL() << "the probe robot planned with VAMP";
+    } catch (const JobError& e) {
+        EXPECT_EQ(e.where().str(), "vamp.cfg:5");
+        const std::string expected = VampCollisionChecker::available()
+                                         ? "is none of VAMP's robots, whose groups are panda ("
+                                         : "cluster/build-ompl.sh SRC PREFIX --with-vamp";
+        EXPECT_NE(e.message().find(expected), std::string::npos) << e.message();
+    }
+}
+
+TEST(VampChecker, AgreesWithFclOnThePandaProblemsStartsAndGoals) {
+    if (!VampCollisionChecker::available()) GTEST_SKIP() << "built without VAMP";
+    BENCH_MPI_REQUIRE_MBM_PANDA(panda);
+    RobotModels models;
+    RobotSceneSpec spec = vampSpec(panda / "panda.urdf", panda / "panda.srdf");
+    std::size_t states = 0, disagreements = 0;
+    for (const char* scenario :
+         {"box_panda", "table_pick_panda", "table_under_pick_panda", "bookshelf_small_panda"}) {
+        for (int number = 1; number <= 100; ++number) {
+            char name[16];
+            std::snprintf(name, sizeof name, "%04d", number);
+            const std::filesystem::path folder = panda / "problems" / scenario;
+            spec.scene = {folder / ("scene" + std::string(name) + ".yaml"), "scene", {}};
+            spec.request = {folder / ("request" + std::string(name) + ".yaml"), "request", {}};
+            const RobotProblem problem(spec, models);
+            ASSERT_NE(problem.vampChecker(), nullptr);
+            const std::vector<double> start = problem.startValues();
+            const std::vector<double>& goal = problem.goals().front().target;
+            for (const auto& [what, values] : {std::pair{"start", &start}, {"goal", &goal}}) {
+                RobotConfiguration configuration = problem.start();
+                problem.setGroupValues(values->data(), configuration);
+                const bool fcl = !problem.checker().inCollision(configuration);
+                const bool vamp = problem.vampChecker()->isValid(values->data());
+                disagreements += fcl != vamp;
+                EXPECT_EQ(vamp, fcl) << scenario << " " << name << " " << what << ": fcl says "
+                                     << (fcl ? "valid" : "invalid");
+                ++states;
+            }
+        }
+    }
+    EXPECT_EQ(states, 800u);
+    EXPECT_EQ(disagreements, 0u);
+}
+
+}  // namespace
+}  // namespace bench_mpi
