@@ -15,18 +15,13 @@
 namespace bench_mpi::config {
 namespace {
 
-const std::vector<std::string_view> kRobotKeys = {"urdf",
-                                                  "srdf",
-                                                  "scene",
-                                                  "request",
-                                                  "problems",
-                                                  "problems.numbers",
-                                                  "problems.count",
-                                                  "problems.invalid",
-                                                  "group",
-                                                  "start",
-                                                  "goal",
-                                                  "collision_checker"};
+const std::vector<std::string_view> kRobotKeys = {"urdf",           "srdf",
+                                                  "scene",          "request",
+                                                  "problems",       "problems.numbers",
+                                                  "problems.count", "problems.invalid",
+                                                  "group",          "start",
+                                                  "goal",           "collision_checker",
+                                                  "ignored_joints"};
 
 // The [problem] keys that describe a rigid body, which a robot problem has no use for.
 bool isRigidBodyKey(std::string_view key) {

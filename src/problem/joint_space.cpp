@@ -5,8 +5,8 @@
 #include <limits>
 #include <sstream>
 
-#include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/DiscreteMotionValidator.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/goals/GoalStates.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>

@@ -56,8 +56,7 @@ vamp::collision::Environment<float> vampScene(const RobotScene& scene) {
                 centre.x(), centre.y(), centre.z(), static_cast<float>(ball->radius)));
         } else if (const auto* cylinder =
                        dynamic_cast<const fcl::Cylinderd*>(shape.geometry.get())) {
-            const Eigen::Vector3f axis =
-                rotation.col(2) * static_cast<float>(cylinder->lz / 2);
+            const Eigen::Vector3f axis = rotation.col(2) * static_cast<float>(cylinder->lz / 2);
             const Eigen::Vector3f a = centre + axis, b = centre - axis;
             environment.capsules.push_back(vamp::collision::factory::capsule::endpoints::flat(
                 a.x(), a.y(), a.z(), b.x(), b.y(), b.z(), static_cast<float>(cylinder->radius)));
@@ -149,8 +148,7 @@ VampCollisionChecker::VampCollisionChecker(const RobotProblem& problem,
         for (const std::size_t j : problem.group().variables)
             variables += (variables.empty() ? "" : ", ") + problem.robot().joints()[j].name;
         throw JobError(where, "collision_checker = vamp: group " + problem.group().name + " (" +
-                                  variables +
-                                  ") is none of VAMP's robots, whose groups are " +
+                                  variables + ") is none of VAMP's robots, whose groups are " +
                                   robot::robotText<Panda>() + "; " + robot::robotText<UR5>() +
                                   "; " + robot::robotText<Fetch>() + "; " +
                                   robot::robotText<Baxter>());
@@ -165,9 +163,7 @@ VampCollisionChecker::VampCollisionChecker(const RobotProblem& problem,
 
 VampCollisionChecker::~VampCollisionChecker() = default;
 
-bool VampCollisionChecker::isValid(const double* values) const {
-    return checks_->isValid(values);
-}
+bool VampCollisionChecker::isValid(const double* values) const { return checks_->isValid(values); }
 
 bool VampCollisionChecker::motionValid(const double* from, const double* to) const {
     return checks_->motionValid(from, to);

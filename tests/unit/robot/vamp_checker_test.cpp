@@ -23,7 +23,7 @@ RobotSceneSpec vampSpec(const std::filesystem::path& urdf, const std::filesystem
 }
 
 TEST(VampChecker, AJobAsksForItWhereTheRobotIsNoneOfVampsOrVampIsAbsent) {
-    const std::filesystem::path probe = sourceDir() / "tests/data/robots/probe";
+    const std::filesystem::path probe = test::sourceDir() / "tests/data/robots/probe";
     RobotSceneSpec spec = vampSpec(probe / "probe.urdf", probe / "probe.srdf");
     spec.scene = {probe / "cases/scene0002.yaml", "scene0002.yaml", {"vamp.cfg", 3}};
     spec.request = {probe / "cases/request0002.yaml", "request0002.yaml", {"vamp.cfg", 4}};
