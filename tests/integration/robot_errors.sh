@@ -62,6 +62,10 @@ expect_job_error "$(variant goal_limits 's/^\[benchmark\]/goal = 0.7 0\n&/')" \
     "goal_limits.cfg:6: the goal's slider_joint = 0.7 is outside its limits [0, 0.5]"
 expect_job_error "$(variant group_state 's/^\[benchmark\]/start = away\n&/')" \
     "group_state.cfg:6: group probe has no group state away in the SRDF; it has back, home"
+# ignored_joints is a robot key: joints the robot lacks are accepted, one it has is an error.
+expect_exit 0 "$BENCH_MPI" --dry-run "$(variant ignored 's/^\[benchmark\]/ignored_joints = l_wheel_joint\n&/')"
+expect_job_error "$(variant ignored_own 's/^\[benchmark\]/ignored_joints = turn_joint\n&/')" \
+    "ignored_own.cfg:6: ignored_joints names turn_joint, a joint of the robot probe"
 # collision_checker: fcl or vamp; vamp for a robot VAMP knows, in a bench_mpi built with VAMP
 # (else the error says how to get it).
 expect_job_error "$(variant bad_checker 's/^\[benchmark\]/collision_checker = spheres\n&/')" \
