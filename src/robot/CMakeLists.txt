@@ -17,7 +17,9 @@ if(BENCH_MPI_WITH_VAMP)
     target_include_directories(bench_mpi_robot SYSTEM PRIVATE ${BENCH_MPI_VAMP_INCLUDE_DIR}
         ${BENCH_MPI_PDQSORT_INCLUDE_DIR})
     separate_arguments(vamp_flags UNIX_COMMAND "${BENCH_MPI_VAMP_FLAGS}")
+    # Eigen aligns its types to the widest vectors the flags allow: the file shares the robot
+    # module's Eigen-holding structs, so it keeps their layout (the other files' 16 bytes).
     # GCC 12 warns of its own AVX-512 intrinsics once VAMP's code inlines them.
-    list(APPEND vamp_flags -Wno-maybe-uninitialized)
+    list(APPEND vamp_flags -DEIGEN_MAX_ALIGN_BYTES=16 -Wno-maybe-uninitialized)
     set_source_files_properties(vamp_checker.cpp PROPERTIES COMPILE_OPTIONS "${vamp_flags}")
 endif()

@@ -106,8 +106,6 @@ RobotProblem::RobotProblem(const RobotSceneSpec& spec, RobotModels& models)
     scene_->robotState().applyTo(robot, start_);
     request_.start.applyTo(robot, start_);
     if (spec.start) start_ = withTarget(*spec.start, start_);
-    if (spec.collisionBackend == RobotCollisionBackend::Vamp)
-        vampChecker_ = std::make_unique<VampCollisionChecker>(*this, spec.collisionBackendAt);
 
     if (spec.goal) {
         const RobotConfiguration goal = withTarget(*spec.goal, start_);
@@ -125,13 +123,17 @@ RobotProblem::RobotProblem(const RobotSceneSpec& spec, RobotModels& models)
         }
         goals_.push_back(std::move(box));
         goalSource_ = "the job's goal (" + spec.goal->where.str() + ")";
-        return;
+    } else {
+        if (request_.goals.empty())
+            throw JobError(requestFile,
+                           "the request has no goal_constraints; give the job a goal =");
+        for (const std::vector<JointConstraint>& constraints : request_.goals)
+            goals_.push_back(goalBox(constraints));
+        goalSource_ = "the request's joint constraints";
     }
-    if (request_.goals.empty())
-        throw JobError(requestFile, "the request has no goal_constraints; give the job a goal =");
-    for (const std::vector<JointConstraint>& constraints : request_.goals)
-        goals_.push_back(goalBox(constraints));
-    goalSource_ = "the request's joint constraints";
+    // Last: VAMP's checker chooses its cover of the scene's cylinders by the start and goals.
+    if (spec.collisionBackend == RobotCollisionBackend::Vamp)
+        vampChecker_ = std::make_unique<VampCollisionChecker>(*this, spec.collisionBackendAt);
 }
 
 RobotProblem::~RobotProblem() = default;

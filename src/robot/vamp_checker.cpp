@@ -37,14 +37,18 @@ namespace {
 constexpr std::size_t kRake = vamp::FloatVectorWidth;
 using Environment = vamp::collision::Environment<vamp::FloatVector<kRake>>;
 
-// The scene's world shapes as VAMP's: boxes as cuboids, spheres, and cylinders as the capsules
-// around them (VAMP checks no cylinders). Anything else is an error at its object's line.
-vamp::collision::Environment<float> vampScene(const RobotScene& scene) {
+// How VAMP, which checks no cylinders, covers one: by the capsule around it (exact on its side,
+// one radius beyond each end), or by the cuboid around it (exact at its ends, beyond the side).
+enum class CylinderCover { Capsule, Cuboid };
+
+// The scene's world shapes as VAMP's: boxes as cuboids, spheres, and cylinders covered as
+// `cover` says. Anything else is an error at its object's line.
+vamp::collision::Environment<float> vampScene(const RobotScene& scene, CylinderCover cover) {
     vamp::collision::Environment<float> environment;
     const RobotScene::Data& data = scene.data();
     for (const SceneShape& shape : data.shapes) {
         const Eigen::Vector3f centre = shape.pose.translation().cast<float>();
-        const Eigen::Matrix3f rotation = shape.pose.rotation().cast<float>();
+        const Eigen::Matrix3f rotation = shape.pose.linear().cast<float>();  // rigid poses
         if (const auto* box = dynamic_cast<const fcl::Boxd*>(shape.geometry.get())) {
             const Eigen::Vector3f half = (box->side / 2).cast<float>();
             environment.cuboids.emplace_back(
@@ -56,10 +60,19 @@ vamp::collision::Environment<float> vampScene(const RobotScene& scene) {
                 centre.x(), centre.y(), centre.z(), static_cast<float>(ball->radius)));
         } else if (const auto* cylinder =
                        dynamic_cast<const fcl::Cylinderd*>(shape.geometry.get())) {
-            const Eigen::Vector3f axis = rotation.col(2) * static_cast<float>(cylinder->lz / 2);
+            const auto radius = static_cast<float>(cylinder->radius);
+            const auto half = static_cast<float>(cylinder->lz / 2);
+            if (cover == CylinderCover::Cuboid) {
+                environment.cuboids.emplace_back(
+                    centre.x(), centre.y(), centre.z(), rotation(0, 0), rotation(1, 0),
+                    rotation(2, 0), rotation(0, 1), rotation(1, 1), rotation(2, 1), rotation(0, 2),
+                    rotation(1, 2), rotation(2, 2), radius, radius, half);
+                continue;
+            }
+            const Eigen::Vector3f axis = rotation.col(2) * half;
             const Eigen::Vector3f a = centre + axis, b = centre - axis;
             environment.capsules.push_back(vamp::collision::factory::capsule::endpoints::flat(
-                a.x(), a.y(), a.z(), b.x(), b.y(), b.z(), static_cast<float>(cylinder->radius)));
+                a.x(), a.y(), a.z(), b.x(), b.y(), b.z(), radius));
         } else {
             const SceneObject& object = data.objects[shape.object];
             throw JobError(SourceLocation{data.file.asWritten, object.line},
@@ -75,13 +88,15 @@ vamp::collision::Environment<float> vampScene(const RobotScene& scene) {
 template <class Robot>
 class RobotChecks : public VampCollisionChecker::Checks {
   public:
-    RobotChecks(std::array<std::size_t, Robot::dimension> order, const RobotScene& scene)
-        : order_(order), environment_(vampScene(scene)) {
+    RobotChecks(std::array<std::size_t, Robot::dimension> order, const RobotScene& scene,
+                CylinderCover cover)
+        : order_(order), environment_(vampScene(scene, cover)) {
         description = std::string("VAMP's ") + Robot::name + ", " +
                       std::to_string(Robot::n_spheres) + " spheres; the scene as " +
                       std::to_string(environment_.cuboids.size()) + " cuboids, " +
                       std::to_string(environment_.capsules.size()) + " capsules, " +
-                      std::to_string(environment_.spheres.size()) + " spheres";
+                      std::to_string(environment_.spheres.size()) + " spheres (cylinders as " +
+                      (cover == CylinderCover::Capsule ? "capsules" : "cuboids") + ")";
     }
 
     bool isValid(const double* values) const override {
@@ -115,7 +130,24 @@ std::string robotText() {
     return std::string(Robot::name) + " (" + joints + ")";
 }
 
-// The checks for the VAMP robot whose joints are the group's variables; null for none.
+// How many of the start and goals FCL finds valid and these checks do not.
+std::size_t refusedValid(const VampCollisionChecker::Checks& checks, const RobotProblem& problem) {
+    std::vector<const std::vector<double>*> states;
+    const std::vector<double> start = problem.startValues();
+    states.push_back(&start);
+    for (const RobotProblem::GoalBox& goal : problem.goals()) states.push_back(&goal.target);
+    std::size_t refused = 0;
+    RobotConfiguration configuration = problem.start();
+    for (const std::vector<double>* values : states) {
+        problem.setGroupValues(values->data(), configuration);
+        refused += !checks.isValid(values->data()) && !problem.whyInvalid(configuration);
+    }
+    return refused;
+}
+
+// The checks for the VAMP robot whose joints are the group's variables; null for none. Its
+// cylinders are capsules, unless that refuses more of the start and goals than cuboids do
+// (MotionBenchMaker's box scenes, whose goals reach for a can from above).
 template <class Robot>
 std::unique_ptr<VampCollisionChecker::Checks> checksFor(const RobotProblem& problem) {
     const std::vector<std::size_t>& variables = problem.group().variables;
@@ -128,7 +160,14 @@ std::unique_ptr<VampCollisionChecker::Checks> checksFor(const RobotProblem& prob
         if (found == variables.end()) return nullptr;
         order[i] = static_cast<std::size_t>(found - variables.begin());
     }
-    return std::make_unique<RobotChecks<Robot>>(order, problem.scene());
+    auto capsules =
+        std::make_unique<RobotChecks<Robot>>(order, problem.scene(), CylinderCover::Capsule);
+    const std::size_t refused = refusedValid(*capsules, problem);
+    if (refused == 0) return capsules;
+    auto cuboids =
+        std::make_unique<RobotChecks<Robot>>(order, problem.scene(), CylinderCover::Cuboid);
+    if (refusedValid(*cuboids, problem) < refused) return cuboids;
+    return capsules;
 }
 
 }  // namespace
