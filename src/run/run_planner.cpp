@@ -135,11 +135,16 @@ struct SolveOutcome {
 SolveOutcome solve(ompl::base::Planner& planner, const RunRequest& request, RunRecord& record) {
     SolveOutcome outcome;
     auto start = Clock::now();
+    bool timed = false;
     try {
         planner.setup();
-        start = Clock::now();
         ProgressCollector progress(planner.getPlannerProgressProperties(), request, record);
-        outcome.status = planner.solve(terminationAt(request.limits));
+        // Timed: solve() alone, not the start and stop of the memory watch's thread.
+        const ompl::base::PlannerTerminationCondition termination = terminationAt(request.limits);
+        start = Clock::now();
+        outcome.status = planner.solve(termination);
+        outcome.seconds = secondsSince(start);
+        timed = true;
         progress.stop();
     } catch (const std::bad_alloc&) {
         outcome.status = ompl::base::PlannerStatus::CRASH;
@@ -155,7 +160,7 @@ SolveOutcome solve(ompl::base::Planner& planner, const RunRequest& request, RunR
         OMPL_ERROR("planner %s threw something that is not a std::exception",
                    planner.getName().c_str());
     }
-    outcome.seconds = secondsSince(start);
+    if (!timed) outcome.seconds = secondsSince(start);  // a planner that threw
     return outcome;
 }
 

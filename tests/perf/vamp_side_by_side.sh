@@ -7,8 +7,11 @@
 # processes on halves of the sample at once); bench_mpi's paths' `correct solution` (FCL on
 # the meshes); bench_mpi's cost per run (wall time less planning time, per run). Then KPIECE1
 # (--timeout 1.0) on the first bookshelf_small problem: the demo, under a SPIN-second timeout;
-# bench_mpi, with problems 1 and 2, which must give problem 1 a row and go on to problem 2.
-#   bash tests/perf/vamp_side_by_side.sh BENCH_MPI DEMO PANDA [PER, default 10] [LIMIT, 1.0] [SPIN, 20]
+# bench_mpi, with problems 1 and 2, which must give problem 1 a row and go on to problem 2; and,
+# given FAULT (the fault_injection plugin, libbench_mpi_fault_planners.so), its `spin` planner,
+# which spins ignoring its termination condition, on the same two problems. bench_mpi's VAMP
+# rows are also run --in-process (no sandbox), which shows what the sandbox adds to a run.
+#   bash tests/perf/vamp_side_by_side.sh BENCH_MPI DEMO PANDA [PER, 10] [LIMIT, 1.0] [SPIN, 20] [FAULT]
 # BENCH_MPI built with VAMP (docs/robots.md#vamp), DEMO from the same OMPL (cluster/build-ompl.sh
 # --with-vamp), PANDA the folder of panda.urdf, panda.srdf and problems/<scenario>_panda/.
 set -euo pipefail
@@ -18,6 +21,7 @@ panda=$(realpath "${3:?PANDA}")
 per=${4:-10}
 limit=${5:-1.0}
 spin=${6:-20}
+fault=${7:+$(realpath "$7")}
 here=$(cd "$(dirname "$0")" && pwd)
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
@@ -67,11 +71,12 @@ job() {  # CHECKER PLANNER LIMIT SCENARIO:NUMBERS...
         printf 'problems.numbers = %s\ncollision_checker = %s\n' "${set#*:}" "$checker"
     done
 }
-run_job() {  # CFG RANKS OUT: the wall time
-    local start
+run_job() {  # CFG RANKS OUT [FLAGS...]: the wall time
+    local start cfg=$1 ranks=$2 out=$3
+    shift 3
     start=$(now)
-    "${mpi[@]}" -n "$2" "$bench_mpi" --out "$3" "$1" >"$3.out" 2>&1 || {
-        cat "$3.out" >&2
+    "${mpi[@]}" -n "$ranks" "$bench_mpi" "$@" --out "$out" "$cfg" >"$out.out" 2>&1 || {
+        cat "$out.out" >&2
         exit 1
     }
     echo "$(now) - $start" | bc
@@ -85,13 +90,17 @@ for checker in vamp fcl; do
         wall[$checker$workers]=$(run_job "$scratch/$checker.cfg" $((workers + 1)) "$scratch/$checker$workers")
     done
 done
+for workers in 1 2; do
+    wall[inproc$workers]=$(run_job "$scratch/vamp.cfg" $((workers + 1)) "$scratch/inproc$workers" --in-process)
+done
 
 # The table: the demo's numbers from its times, bench_mpi's from its database (1 worker).
 /usr/bin/python3 - "$scratch" "$per" "$limit" "$demo_wall1" "$demo_wall2" \
-    "${wall[vamp1]}" "${wall[vamp2]}" "${wall[fcl1]}" "${wall[fcl2]}" <<'PY'
+    "${wall[vamp1]}" "${wall[vamp2]}" "${wall[inproc1]}" "${wall[inproc2]}" \
+    "${wall[fcl1]}" "${wall[fcl2]}" <<'PY'
 import sqlite3, statistics, sys
 scratch, per, limit = sys.argv[1], int(sys.argv[2]), sys.argv[3]
-demo_w1, demo_w2, vamp_w1, vamp_w2, fcl_w1, fcl_w2 = map(float, sys.argv[4:10])
+demo_w1, demo_w2, vamp_w1, vamp_w2, inproc_w1, inproc_w2, fcl_w1, fcl_w2 = map(float, sys.argv[4:12])
 def ms(x): return f"{x * 1000:.3f}"
 rows = []
 demo = [l.split() for l in open(f"{scratch}/demo1.times")]
@@ -101,9 +110,10 @@ rows.append(("demo_VAMPMotionBenchmaker", len(demo), len(solved), "-",
              ms(statistics.median(solved)) if solved else "-",
              ms(statistics.mean(solved)) if solved else "-", demo_w1, demo_w2, "-"))
 for name, db, w1, w2 in (("bench_mpi, collision_checker = vamp", "vamp1", vamp_w1, vamp_w2),
+                         ("bench_mpi --in-process, vamp", "inproc1", inproc_w1, inproc_w2),
                          ("bench_mpi, collision_checker = fcl", "fcl1", fcl_w1, fcl_w2)):
     con = sqlite3.connect(f"{scratch}/{db}.db")
-    runs = con.execute('SELECT solved, time, "correct solution" FROM runs').fetchall()
+    runs = con.execute('SELECT solved, time, correct_solution FROM runs').fetchall()
     ok = [t for s, t, _ in runs if s]
     correct = sum(1 for s, _, c in runs if s and c)
     per_run = (w1 - sum(t for _, t, _ in runs)) / len(runs)
@@ -137,6 +147,14 @@ fi
 job vamp kpiece 1.0 "bookshelf_small:1..2" >"$scratch/kpiece.cfg"
 kpiece_job=$(run_job "$scratch/kpiece.cfg" 2 "$scratch/kpiece")
 echo "bench_mpi, kpiece, time_limit 1.0, grace 1 (the default), vamp, bookshelf_small 1 and 2, 1 worker: job $kpiece_job s"
-sqlite3 -batch "$scratch/kpiece.db" \
-    "SELECT e.name, r.termination, printf('%.3f', r.time), r.solved FROM runs r JOIN experiments e ON r.experimentid = e.id ORDER BY e.id" |
-    sed 's/^/  /'
+rows() {
+    sqlite3 -batch "$1" "SELECT e.name, 'termination ' || (SELECT description FROM enums WHERE name = 'termination' AND value = r.termination), 'time ' || printf('%.3f', r.time), 'solved ' || r.solved FROM runs r JOIN experiments e ON r.experimentid = e.id ORDER BY e.id" |
+        sed 's/^/  /'
+}
+rows "$scratch/kpiece.db"
+if [ -n "$fault" ]; then
+    job vamp spin 1.0 "bookshelf_small:1..2" >"$scratch/spin.cfg"
+    spin_job=$(run_job "$scratch/spin.cfg" 2 "$scratch/spin" --plugin "$fault")
+    echo "bench_mpi --plugin FAULT, spin (ignores its termination condition), time_limit 1.0, grace 1, vamp, bookshelf_small 1 and 2, 1 worker: job $spin_job s"
+    rows "$scratch/spin.db"
+fi
