@@ -3,9 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
-
 #include "bench_mpi/robot.hpp"
+#include "panda_problems.hpp"
 #include "test_support.hpp"
 
 namespace bench_mpi {
@@ -18,28 +17,19 @@ TEST(PandaSet, EveryStartAndGoalOfTheFourScenariosIsValid) {
     spec.urdf = {panda / "panda.urdf", "panda.urdf", {"panda.cfg", 1}};
     spec.srdf = {panda / "panda.srdf", "panda.srdf", {"panda.cfg", 2}};
     std::size_t problems = 0;
-    for (const char* scenario :
-         {"box_panda", "table_pick_panda", "table_under_pick_panda", "bookshelf_small_panda"}) {
-        for (int number = 1; number <= 100; ++number) {
-            char name[16];
-            std::snprintf(name, sizeof name, "%04d", number);
-            const std::filesystem::path folder = panda / "problems" / scenario;
-            spec.scene = {folder / ("scene" + std::string(name) + ".yaml"), "scene", {}};
-            spec.request = {folder / ("request" + std::string(name) + ".yaml"), "request", {}};
-            const RobotProblem problem(spec, models);
+    test::forEachPandaProblem(
+        panda, spec, models, [&](const std::string& name, const RobotProblem& problem) {
+            ++problems;
             EXPECT_FALSE(problem.whyInvalid(problem.start()))
-                << scenario << " " << name << ": " << *problem.whyInvalid(problem.start());
+                << name << ": " << *problem.whyInvalid(problem.start());
             ASSERT_EQ(problem.goals().size(), 1u);
             ASSERT_TRUE(problem.goals().front().isPoint()) << "the requests hold no tolerances";
             RobotConfiguration goal = problem.start();
             problem.setGroupValues(problem.goals().front().low.data(), goal);
-            EXPECT_FALSE(problem.whyInvalid(goal))
-                << scenario << " " << name << ": " << *problem.whyInvalid(goal);
+            EXPECT_FALSE(problem.whyInvalid(goal)) << name << ": " << *problem.whyInvalid(goal);
             EXPECT_EQ(problem.group().name, "panda_arm");
             EXPECT_EQ(problem.group().variables.size(), 7u);
-            ++problems;
-        }
-    }
+        });
     EXPECT_EQ(problems, 400u);
 }
 

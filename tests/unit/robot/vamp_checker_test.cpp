@@ -5,9 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
-
 #include "bench_mpi/robot.hpp"
+#include "panda_problems.hpp"
 #include "test_support.hpp"
 
 namespace bench_mpi {
@@ -46,15 +45,8 @@ TEST(VampChecker, AgreesWithFclOnThePandaProblemsStartsAndGoals) {
     RobotModels models;
     RobotSceneSpec spec = vampSpec(panda / "panda.urdf", panda / "panda.srdf");
     std::size_t states = 0, disagreements = 0;
-    for (const char* scenario :
-         {"box_panda", "table_pick_panda", "table_under_pick_panda", "bookshelf_small_panda"}) {
-        for (int number = 1; number <= 100; ++number) {
-            char name[16];
-            std::snprintf(name, sizeof name, "%04d", number);
-            const std::filesystem::path folder = panda / "problems" / scenario;
-            spec.scene = {folder / ("scene" + std::string(name) + ".yaml"), "scene", {}};
-            spec.request = {folder / ("request" + std::string(name) + ".yaml"), "request", {}};
-            const RobotProblem problem(spec, models);
+    test::forEachPandaProblem(
+        panda, spec, models, [&](const std::string& name, const RobotProblem& problem) {
             ASSERT_NE(problem.vampChecker(), nullptr);
             const std::vector<double> start = problem.startValues();
             const std::vector<double>& goal = problem.goals().front().target;
@@ -64,12 +56,11 @@ TEST(VampChecker, AgreesWithFclOnThePandaProblemsStartsAndGoals) {
                 const bool fcl = !problem.checker().inCollision(configuration);
                 const bool vamp = problem.vampChecker()->isValid(values->data());
                 disagreements += fcl != vamp;
-                EXPECT_EQ(vamp, fcl) << scenario << " " << name << " " << what << ": fcl says "
-                                     << (fcl ? "valid" : "invalid");
+                EXPECT_EQ(vamp, fcl)
+                    << name << " " << what << ": fcl says " << (fcl ? "valid" : "invalid");
                 ++states;
             }
-        }
-    }
+        });
     EXPECT_EQ(states, 800u);
     EXPECT_EQ(disagreements, 0u);
 }
