@@ -52,6 +52,23 @@ struct RobotSetCounts {
     }
 };
 
+// Checks every state and motion of a path file; false if one is invalid.
+bool printPathCheck(Problem& problem, const std::filesystem::path& file) {
+    const PathCheck path = checkPath(problem, file);
+    std::cout << "path " << file.string() << ": " << path.states.size() << " states, "
+              << path.motions.size() << " motions\n";
+    for (const StateCheck& state : path.states)
+        if (!state.valid()) printState(state);
+    for (const MotionCheck& motion : path.motions)
+        if (!motion.valid)
+            std::cout << "  motion from line " << motion.fromLine << " to line " << motion.toLine
+                      << ": INVALID" << (motion.why.empty() ? "" : " (" + motion.why + ")") << "\n";
+    std::cout << "  " << path.invalidStates() << " invalid states, " << path.invalidMotions()
+              << " invalid motions; minimum clearance " << path.minClearance
+              << "; the last state is " << path.goalDistance << " from the goal\n";
+    return path.invalidStates() == 0 && path.invalidMotions() == 0;
+}
+
 }  // namespace
 
 int checkJob(const CommandLine& commandLine) {
@@ -81,6 +98,11 @@ int checkJob(const CommandLine& commandLine) {
             }
             set.add(experiment.problem.name, check);
             allValid = allValid && (check.ok() || set.skipInvalid);
+            // --path needs a job of one experiment: a set of one problem.
+            if (commandLine.pathFile) {
+                set.finish();
+                allValid = printPathCheck(problem, *commandLine.pathFile) && allValid;
+            }
             continue;
         }
         std::cout << "experiment '" << experiment.problem.name << "'\n";
@@ -88,21 +110,8 @@ int checkJob(const CommandLine& commandLine) {
         printState(check.start);
         printState(check.goal);
         allValid = allValid && check.ok();
-        if (!commandLine.pathFile) continue;
-        const PathCheck path = checkPath(problem, *commandLine.pathFile);
-        std::cout << "path " << commandLine.pathFile->string() << ": " << path.states.size()
-                  << " states, " << path.motions.size() << " motions\n";
-        for (const StateCheck& state : path.states)
-            if (!state.valid()) printState(state);
-        for (const MotionCheck& motion : path.motions)
-            if (!motion.valid)
-                std::cout << "  motion from line " << motion.fromLine << " to line "
-                          << motion.toLine << ": INVALID"
-                          << (motion.why.empty() ? "" : " (" + motion.why + ")") << "\n";
-        std::cout << "  " << path.invalidStates() << " invalid states, " << path.invalidMotions()
-                  << " invalid motions; minimum clearance " << path.minClearance
-                  << "; the last state is " << path.goalDistance << " from the goal\n";
-        allValid = allValid && path.invalidStates() == 0 && path.invalidMotions() == 0;
+        if (commandLine.pathFile)
+            allValid = printPathCheck(problem, *commandLine.pathFile) && allValid;
     }
     set.finish();
     std::cout << (allValid ? "all valid\n" : "INVALID states or motions found\n");
