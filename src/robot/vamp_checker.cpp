@@ -82,6 +82,9 @@ vamp::collision::Environment<float> vampScene(const RobotScene& scene, CylinderC
                                "with collision_checker = fcl");
         }
     }
+    // VAMP's checks stop at the first shape beyond a sphere's reach: they need the shapes nearest
+    // the origin first.
+    environment.sort();
     return environment;
 }
 
