@@ -9,6 +9,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <string>
 
 #include "bench_mpi/config.hpp"
 #include "bench_mpi/matrix.hpp"
@@ -43,6 +44,10 @@ struct RunRequest {
 // stored as NULL. Each such change is described in `notes`, one line each.
 void addPlannerProperties(const PropertyMap& plannerProperties, PropertyMap& properties,
                           std::string& notes);
+
+// The text of a file of /proc: one open and a few reads, no stream (a stream's first use in a
+// run's fresh process costs a good part of a millisecond). Empty if it cannot be read.
+std::string procFileText(const std::string& path);
 
 // The resident set of a process in bytes (/proc/<pid>/statm), 0 if it is gone: the memory
 // measure of OMPL's Benchmark, which a run's "memory REAL" and its memory limit use.

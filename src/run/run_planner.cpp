@@ -1,11 +1,13 @@
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
-#include <fstream>
+#include <cstdio>
 #include <locale>
 #include <mutex>
 #include <set>
@@ -112,15 +114,38 @@ class ProgressCollector {
     std::thread thread_;
 };
 
-// Stops the planner at the time limit (checked on every call, so a planner that polls stops
-// within one iteration of it) or when the process has grown by the memory limit (checked
-// every 0.1 s from a thread, as reading /proc on every call would slow planners down).
-ompl::base::PlannerTerminationCondition terminationAt(const RunLimits& limits) {
-    const std::uint64_t memoryCap = residentBytes(getpid()) + limits.memoryBytes;
-    return ompl::base::plannerOrTerminationCondition(
-        ompl::base::timedPlannerTerminationCondition(limits.timeSeconds),
-        ompl::base::PlannerTerminationCondition(
-            [memoryCap] { return residentBytes(getpid()) >= memoryCap; }, 0.1));
+// Stops the planner at the time limit or once the process has grown by the memory limit, from
+// the planner's own calls: the clock on every call, the resident set at most every 0.1 s
+// (reading /proc on every call would slow planners down). No thread of its own: starting one in
+// each run's fresh process costs more than the planner's run, for short runs.
+constexpr auto kMemoryLookInterval = std::chrono::milliseconds(100);
+
+ompl::base::PlannerTerminationCondition terminationAt(Clock::time_point end,
+                                                      std::uint64_t memoryCap) {
+    struct Limits {
+        Clock::time_point end;
+        std::uint64_t memoryCap;
+        std::atomic<Clock::rep> nextMemoryLook;
+        std::atomic<bool> memoryExceeded{false};
+    };
+    auto watched = std::make_shared<Limits>();
+    watched->end = end;
+    watched->memoryCap = memoryCap;
+    watched->nextMemoryLook = (Clock::now() + kMemoryLookInterval).time_since_epoch().count();
+    return ompl::base::PlannerTerminationCondition([watched] {
+        const auto now = Clock::now();
+        if (now >= watched->end || watched->memoryExceeded.load(std::memory_order_relaxed))
+            return true;
+        Clock::rep next = watched->nextMemoryLook.load(std::memory_order_relaxed);
+        const Clock::rep time = now.time_since_epoch().count();
+        // One of the planner's threads looks, the others go on.
+        if (time < next || !watched->nextMemoryLook.compare_exchange_strong(
+                               next, (now + kMemoryLookInterval).time_since_epoch().count()))
+            return false;
+        if (residentBytes(getpid()) < watched->memoryCap) return false;
+        watched->memoryExceeded = true;
+        return true;
+    });
 }
 
 // How solve() ended, and how long it took (OMPL times solve() only, not setup()).
@@ -139,10 +164,12 @@ SolveOutcome solve(ompl::base::Planner& planner, const RunRequest& request, RunR
     try {
         planner.setup();
         ProgressCollector progress(planner.getPlannerProgressProperties(), request, record);
-        // Timed: solve() alone, not the start and stop of the memory watch's thread.
-        const ompl::base::PlannerTerminationCondition termination = terminationAt(request.limits);
+        const std::uint64_t memoryCap = residentBytes(getpid()) + request.limits.memoryBytes;
+        // Timed: solve() alone, from the instant its time limit counts from.
         start = Clock::now();
-        outcome.status = planner.solve(termination);
+        const auto end = start + std::chrono::duration_cast<Clock::duration>(
+                                     std::chrono::duration<double>(request.limits.timeSeconds));
+        outcome.status = planner.solve(terminationAt(end, memoryCap));
         outcome.seconds = secondsSince(start);
         timed = true;
         progress.stop();
@@ -383,10 +410,22 @@ void addPlannerProperties(const PropertyMap& plannerProperties, PropertyMap& pro
     }
 }
 
+std::string procFileText(const std::string& path) {
+    const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return {};
+    std::string text;
+    char buffer[4096];
+    ssize_t got;
+    while ((got = read(fd, buffer, sizeof buffer)) > 0)
+        text.append(buffer, static_cast<std::size_t>(got));
+    close(fd);
+    return text;
+}
+
 std::uint64_t residentBytes(pid_t pid) {
-    std::ifstream statm("/proc/" + std::to_string(pid) + "/statm");
-    std::uint64_t pages = 0, resident = 0;
-    if (!(statm >> pages >> resident)) return 0;
+    const std::string statm = procFileText("/proc/" + std::to_string(pid) + "/statm");
+    unsigned long long pages = 0, resident = 0;
+    if (std::sscanf(statm.c_str(), "%llu %llu", &pages, &resident) != 2) return 0;
     return resident * static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
 }
 

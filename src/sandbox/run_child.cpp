@@ -14,12 +14,8 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
-#include <iterator>
-#include <limits>
 #include <memory>
-#include <sstream>
 #include <thread>
 
 #include "bench_mpi/wire.hpp"
@@ -112,14 +108,13 @@ int isolateRunProcess(const RunPipes& pipes, const RunCgroup* cgroup) {
 // (VmHWM); getrusage's ru_maxrss keeps the peak of threads that have ended, which no reset
 // clears.
 std::uint64_t peakResidentBytes() {
-    std::ifstream status("/proc/self/status");
-    std::string key;
-    std::uint64_t kilobytes = 0;
-    while (status >> key) {
-        if (key == "VmHWM:" && status >> kilobytes) return kilobytes * 1024;
-        status.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
-    }
-    return 0;
+    const std::string status = procFileText("/proc/self/status");
+    const auto found = status.find("\nVmHWM:");
+    unsigned long long kilobytes = 0;
+    if (found == std::string::npos ||
+        std::sscanf(status.c_str() + found + 7, "%llu", &kilobytes) != 1)
+        return 0;
+    return kilobytes * 1024;
 }
 
 // The peak starts again at what the process holds now: each run of a batch has its own.
@@ -499,18 +494,15 @@ RunRecord recordOf(const Task& task, Observation& seen) {
 
 // The CPU time a process has used so far (/proc/<pid>/stat's utime and stime); 0 if it is gone.
 double processCpuSeconds(pid_t pid) {
-    std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
-    std::string text((std::istreambuf_iterator<char>(stat)), {});
+    const std::string text = procFileText("/proc/" + std::to_string(pid) + "/stat");
     const auto afterName = text.rfind(')');
     if (afterName == std::string::npos) return 0;
-    std::istringstream fields(text.substr(afterName + 1));
-    std::string field;
-    // state is the 3rd field of the line, utime and stime the 14th and 15th.
-    for (int skipped = 3; skipped < 14 && fields >> field; ++skipped) {
-    }
-    double user = 0, system = 0;
-    if (!(fields >> user >> system)) return 0;
-    return (user + system) / static_cast<double>(sysconf(_SC_CLK_TCK));
+    // After the name: state (the 3rd field of the line), then utime and stime (the 14th, 15th).
+    unsigned long long user = 0, system = 0;
+    if (std::sscanf(text.c_str() + afterName + 1,
+                    " %*c %*d %*d %*d %*d %*d %*u %*u %*u %*u %*u %llu %llu", &user, &system) != 2)
+        return 0;
+    return static_cast<double>(user + system) / static_cast<double>(sysconf(_SC_CLK_TCK));
 }
 
 }  // namespace
