@@ -72,27 +72,34 @@ long childPageFaults() {
     return usage.ru_minflt;
 }
 
-// The cost of one copy-on-write page fault here: a forked child writes to pages it shares.
-double copyOnWriteFaultMicroseconds() {
+// What a forked child pays, per page, the first time it touches a page it shares with its
+// parent: `write`, a copy-on-write fault; else a read of a page fork mapped for it already.
+double firstTouchMicroseconds(bool write) {
     constexpr std::size_t pages = 4096, pageSize = 4096;
     std::vector<char> shared(pages * pageSize, 1);
     int channel[2];
     if (pipe(channel) != 0) return 0;
     const pid_t child = fork();
     if (child == 0) {
+        volatile char sum = 0;
         const auto start = Clock::now();
-        for (std::size_t page = 0; page < pages; ++page) shared[page * pageSize] = 2;
-        const double perFault =
+        for (std::size_t page = 0; page < pages; ++page) {
+            if (write)
+                shared[page * pageSize] = 2;
+            else
+                sum = sum + shared[page * pageSize];
+        }
+        const double perPage =
             std::chrono::duration<double, std::micro>(Clock::now() - start).count() / pages;
-        if (write(channel[1], &perFault, sizeof perFault) != sizeof perFault) _exit(1);
+        if (::write(channel[1], &perPage, sizeof perPage) != sizeof perPage) _exit(1);
         _exit(0);
     }
-    double perFault = 0;
-    if (read(channel[0], &perFault, sizeof perFault) != sizeof perFault) perFault = 0;
+    double perPage = 0;
+    if (read(channel[0], &perPage, sizeof perPage) != sizeof perPage) perPage = 0;
     waitpid(child, nullptr, 0);
     close(channel[0]);
     close(channel[1]);
-    return perFault;
+    return perPage;
 }
 
 // The floor of any fork-per-run design here: fork this process (the problem loaded, as the
@@ -177,7 +184,8 @@ int main(int argc, char** argv) {
     // The helpers have been reaped, and with them the counts of the runs they reaped (the
     // batch's process is one of them).
     const double faultsPerRun = double(childPageFaults() - faultsBefore) / (runs + 2);
-    const double faultMicroseconds = copyOnWriteFaultMicroseconds();
+    const double faultMicroseconds = firstTouchMicroseconds(true);
+    const double readMicroseconds = firstTouchMicroseconds(false);
     const double forkMilliseconds = bareForkMilliseconds(runs);
 
     std::printf("bugtrap (%s), %d runs of rrtconnect with a 1 ms limit, in turns of 10\n",
@@ -201,6 +209,8 @@ int main(int argc, char** argv) {
         "\nA process-per-run run takes %.0f page faults (helpers' included); on this machine a\n"
         "copy-on-write fault costs %.1f us, so they account for %.2f ms of each run.\n",
         faultsPerRun, faultMicroseconds, faultsPerRun * faultMicroseconds / 1e3);
+    std::printf("A forked child's first read of a page it shares, mapped by fork: %.2f us.\n",
+                readMicroseconds);
     std::printf("fork + immediate exit + wait of this process (problem loaded): %.3f ms\n",
                 forkMilliseconds);
     return 0;
