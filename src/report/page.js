@@ -67,8 +67,10 @@ function numberCell(value, attributes) {
   return element("td", Object.assign({class: "number", text: formatNumber(value)}, attributes));
 }
 
+/** A header is a column's name, or its name with a hover title. */
 function table(target, header, rows) {
-  const head = element("tr", {}, header.map((text) => element("th", {text})));
+  const cell = (column) => element("th", typeof column === "string" ? {text: column} : column);
+  const head = element("tr", {}, header.map(cell));
   target.replaceChildren(head, ...rows);
 }
 
@@ -101,7 +103,34 @@ const palette = [
 const plannerColours = new Map();
 
 /** The first columns of a table of planners' success: the Success table's and the Suite's. */
-const SUCCESS_COLUMNS = ["planner", "runs", "solved", "success rate", "95% interval"];
+const SUCCESS_COLUMNS = [
+  "planner",
+  "runs",
+  "solved",
+  "success rate",
+  "95% interval",
+  {
+    text: "paths refused by the check",
+    title: "Runs whose path failed OMPL's check of every state and motion (correct solution " +
+        "false); for collision_checker = vamp, that check is FCL on the meshes. \u2013: the " +
+        "database does not record it.",
+  },
+];
+/**
+ * The cells of SUCCESS_COLUMNS.
+ * @param {string} name
+ * @param {Success | SuitePlanner} s
+ */
+function successCells(name, s) {
+  return [
+    element("td", {text: name}),
+    numberCell(s.runs, {"data-field": "runs"}),
+    numberCell(s.solved, {"data-field": "solved"}),
+    numberCell(s.runs ? s.solved / s.runs : null),
+    element("td", {text: interval(s.successLow, s.successHigh)}),
+    numberCell(s.refusedPaths, {"data-field": "refused-paths"}),
+  ];
+}
 function colourOf(planner, alpha) {
   if (!plannerColours.has(planner)) {
     plannerColours.set(planner, palette[plannerColours.size % palette.length]);
@@ -353,11 +382,7 @@ function drawSuiteTable(suite) {
       return numberCell(rho, {"data-field": `rho-${suite.taus[k]}`, "data-value": String(rho)});
     });
     return element("tr", {"data-planner": p.name}, [
-      element("td", {text: p.name}),
-      numberCell(p.runs, {"data-field": "runs"}),
-      numberCell(p.solved, {"data-field": "solved"}),
-      numberCell(p.runs ? p.solved / p.runs : null),
-      element("td", {text: interval(p.successLow, p.successHigh)}),
+      ...successCells(p.name, p),
       numberCell(p.par10, {"data-field": "par10", "data-value": String(p.par10)}),
       numberCell(p.averageRank, {"data-field": "rank", "data-value": String(p.averageRank)}),
       ...rhos,
@@ -1046,11 +1071,7 @@ function drawSuccess(group) {
     const s = group.success[i];
     const count = (label) => (s.endings.find(([l]) => l === label) || [label, 0])[1];
     return element("tr", {"data-planner": name}, [
-      element("td", {text: name}),
-      numberCell(s.runs, {"data-field": "runs"}),
-      numberCell(s.solved, {"data-field": "solved"}),
-      numberCell(s.runs ? s.solved / s.runs : null),
-      element("td", {text: interval(s.successLow, s.successHigh)}),
+      ...successCells(name, s),
       numberCell(s.medianTime, {"data-field": "median-time", "data-value": String(s.medianTime)}),
       element("td", {text: interval(s.medianTimeLow, s.medianTimeHigh)}),
       ...endings.map((label) => numberCell(count(label))),

@@ -11,6 +11,13 @@ std::optional<double> highOf(const std::optional<Interval>& interval) {
     return interval ? std::optional<double>(interval->high) : std::nullopt;
 }
 
+void writeCount(JsonWriter& json, const std::optional<std::uint64_t>& count) {
+    if (count)
+        json.value(*count);
+    else
+        json.null();
+}
+
 void writeCounts(JsonWriter& json,
                  const std::vector<std::pair<std::string, std::uint64_t>>& counts) {
     json.beginArray();
@@ -94,6 +101,8 @@ void writeSuccess(JsonWriter& json, const SuccessRow& row) {
     json.key("endings");
     writeCounts(json, row.endings);
     json.key("finalCost").value(row.finalCost);
+    json.key("refusedPaths");
+    writeCount(json, row.refusedPaths);
     json.endObject();
 }
 
@@ -240,6 +249,8 @@ void writeSuitePlanner(JsonWriter& json, const SuitePlannerModel& planner) {
     json.key("runs").value(planner.runs).key("solved").value(planner.solved);
     json.key("successLow").value(lowOf(planner.success));
     json.key("successHigh").value(highOf(planner.success));
+    json.key("refusedPaths");
+    writeCount(json, planner.refusedPaths);
     json.key("par10").value(planner.par10).key("averageRank").value(planner.averageRank);
     json.key("profileAtTaus").values(planner.profileAtTaus);
     json.key("profile");

@@ -54,6 +54,16 @@ PlannerSample sampleOf(const StudyRuns& runs, const Group& group, std::size_t pl
     return sample;
 }
 
+// refusedPaths of the study's planner of that name (plannerConfigs.name), as a suite names it.
+std::optional<std::uint64_t> refusedPathsOf(const StudyRuns& runs,
+                                            const std::vector<std::size_t>& rows,
+                                            const std::string& planner) {
+    const std::vector<Planner>& planners = runs.study().planners();
+    for (std::size_t p = 0; p < planners.size(); ++p)
+        if (planners[p].name == planner) return refusedPaths(runs, rows, p);
+    return std::nullopt;
+}
+
 }  // namespace
 
 // ---- StudyRuns ----
@@ -277,9 +287,18 @@ std::vector<SuccessRow> successRows(const StudyRuns& runs, const Group& group) {
             if (const auto median =
                     medianWithInterval(runs.distributionOf(group.rows, planner, *cost).values))
                 row.finalCost = median->median;
+        row.refusedPaths = refusedPaths(runs, group.rows, planner);
         rows.push_back(std::move(row));
     }
     return rows;
+}
+
+std::optional<std::uint64_t> refusedPaths(const StudyRuns& runs,
+                                          const std::vector<std::size_t>& rows,
+                                          std::size_t planner) {
+    const auto correct = runs.attributeIndex("correct_solution");
+    if (!correct) return std::nullopt;
+    return countOfValue(runs.distributionOf(rows, planner, *correct), 0);
 }
 
 std::vector<SolvedCurve> solvedCurves(const StudyRuns& runs, const Group& group,
@@ -502,6 +521,9 @@ ReportModel reportModel(const std::vector<Study>& studies, const std::string& cr
             const std::vector<Suite> suites = readSuites(study, members);
             for (std::size_t s = 0; s < suites.size(); ++s) {
                 SuiteModel suite = suiteModel(suites[s], detail);
+                for (std::size_t p = 0; p < suite.planners.size(); ++p)
+                    suite.planners[p].refusedPaths =
+                        refusedPathsOf(runs, members[s].experiments, suites[s].planners[p].name);
                 if (studies.size() > 1) suite.name += " (" + study.file().filename().string() + ")";
                 suite.version = label(study.experiments()[members[s].experiments.front()]);
                 model.suites.push_back(std::move(suite));

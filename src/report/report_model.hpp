@@ -198,8 +198,16 @@ struct SuccessRow {
     std::optional<MedianEstimate> medianTime;
     std::vector<std::pair<std::string, std::uint64_t>> endings;  // in Study::endings() order
     std::optional<double> finalCost;                             // median best_cost
+    std::optional<std::uint64_t> refusedPaths;  // refusedPaths(); none without correct_solution
 };
 std::vector<SuccessRow> successRows(const StudyRuns& runs, const Group& group);
+
+// The runs of a planner over rows whose path OMPL's check of every state and motion refused
+// (correct_solution = 0: for collision_checker = vamp, FCL on the meshes); none when the runs
+// have no correct_solution column, which is not the same as none refused.
+std::optional<std::uint64_t> refusedPaths(const StudyRuns& runs,
+                                          const std::vector<std::size_t>& rows,
+                                          std::size_t planner);
 
 // Time to solve.
 std::vector<SolvedCurve> solvedCurves(const StudyRuns& runs, const Group& group,
@@ -297,7 +305,9 @@ inline const std::vector<double> kProfileTaus{1, 2, 5, 10};
 struct SuitePlannerModel {
     std::string name;  // its label: "RRTConnect"
     std::uint64_t runs = 0, solved = 0;
-    std::optional<Interval> success;    // Wilson
+    std::optional<Interval> success;  // Wilson
+    // Over its problems, as SuccessRow's; reportModel counts it from the study's runs.
+    std::optional<std::uint64_t> refusedPaths;
     double par10 = 0;                   // NaN without runs
     double averageRank = 0;             // NaN: no ranked problems
     std::vector<double> profileAtTaus;  // rho_s at kProfileTaus

@@ -49,8 +49,8 @@ std::filesystem::path writeRichStudy(const std::filesystem::path& file) {
     std::string sql =
         omplTables("passage REAL, world TEXT",
                    "solved BOOLEAN, time REAL, status ENUM, termination ENUM, best_cost REAL, "
-                   "solution_length REAL, simplified_solution_length REAL, graph_states INTEGER, "
-                   "node_id INTEGER, note TEXT",
+                   "solution_length REAL, simplified_solution_length REAL, "
+                   "correct_solution BOOLEAN, graph_states INTEGER, node_id INTEGER, note TEXT",
                    "best_cost REAL, iterations INTEGER");
     sql += R"(
 CREATE TABLE bench_job (key TEXT PRIMARY KEY, value TEXT);
@@ -95,16 +95,18 @@ INSERT INTO plannerConfigs (name, settings) VALUES ('geometric_RRT range=2', 'ra
                 if (k == 7 && p == 1) time = 3;
                 const bool hardTimeout = p == 4 && k == 0 && e == 1;
                 const std::string cost = solved ? number(10.0 / (1 + k) + p) : "NULL";
+                // RRT range=4's first run of each experiment: a path the check refused.
+                const std::string correct = !solved ? "NULL" : p == 2 && k == 0 ? "0" : "1";
                 sql +=
                     "INSERT INTO runs (experimentid, plannerid, solved, time, status, "
                     "termination, best_cost, solution_length, simplified_solution_length, "
-                    "graph_states, node_id, note) VALUES (" +
+                    "correct_solution, graph_states, node_id, note) VALUES (" +
                     std::to_string(e) + ", " + std::to_string(p) + ", " + (solved ? "1" : "0") +
                     ", " + (k == 3 && p == 2 ? "NULL" : number(time)) + ", " +
                     (solved ? "6" : "4") + ", " + (hardTimeout ? "1" : "0") + ", " + cost + ", " +
                     (solved ? number(20 + k) : "NULL") + ", " + (solved ? number(18 + k) : "NULL") +
-                    ", " + std::to_string(100 * p + k) + ", " + std::to_string(1 + k % 2) +
-                    ", 'run " + std::to_string(runId) + "');\n";
+                    ", " + correct + ", " + std::to_string(100 * p + k) + ", " +
+                    std::to_string(1 + k % 2) + ", 'run " + std::to_string(runId) + "');\n";
                 if (hardTimeout)
                     sql += "INSERT INTO bench_console VALUES (" + std::to_string(runId) +
                            ", 'planning...\nkilled at the time limit');\n";

@@ -18,7 +18,8 @@ std::filesystem::path writeDatabase(const std::filesystem::path& file, const std
 
 // A study with something in every section: a problem sweep (maze_passage=1, =2, =4 under the
 // base name maze) with a numeric parameter, a planner sweep (RRT range=2, range=4), RRTstar
-// with progress samples, PRM, an experiment without runs; booleans, enums (status,
+// with progress samples, PRM, an experiment without runs; booleans (correct_solution: RRT range=4's
+// first run of each experiment refused), enums (status,
 // termination), numbers with outliers and NULLs, a simplified value, a text column; two nodes
 // of one hostname; runs that did not end normally, with their console; bench_job's state.
 std::filesystem::path writeRichStudy(const std::filesystem::path& file);

@@ -188,7 +188,7 @@ TEST_F(ReportModelOfRichStudy, AttributesPoolTheRowsAndShowThemSeparate) {
     EXPECT_EQ(columns,
               (std::vector<std::string>{"solved", "time", "status", "termination", "best_cost",
                                         "solution_length", "simplified_solution_length",
-                                        "graph_states", "node_id"}));
+                                        "correct_solution", "graph_states", "node_id"}));
     const auto& time = sections[1];
     EXPECT_EQ(time.simplified, "");
     EXPECT_EQ(sections[5].simplified, "simplified_solution_length");
@@ -227,6 +227,26 @@ TEST_F(ReportModelOfRichStudy, SuccessRowsCountSolvedRunsAndEndings) {
     // and 10/5 + 1.
     ASSERT_TRUE(rows[0].finalCost);
     EXPECT_DOUBLE_EQ(*rows[0].finalCost, (10.0 / 3 + 1 + 10.0 / 5 + 1) / 2);
+}
+
+// correct_solution 0 counted per planner, over the rows; unknown (no column) is not none.
+TEST_F(ReportModelOfRichStudy, SuccessRowsCountThePathsTheCheckRefused) {
+    const auto one = report::successRows(runs_, group("maze_passage=1"));
+    ASSERT_EQ(one.size(), 4u);
+    // RRT range=4's first run refused; the others' solved runs accepted, unsolved ones NULL.
+    EXPECT_EQ(one[0].refusedPaths, std::optional<std::uint64_t>(0));
+    EXPECT_EQ(one[1].refusedPaths, std::optional<std::uint64_t>(1));
+    EXPECT_EQ(one[1].solved, 6u);  // success is still `solved`, refused paths included
+    const auto pooled = report::successRows(runs_, group("maze"));
+    EXPECT_EQ(pooled[1].refusedPaths, std::optional<std::uint64_t>(3));
+    EXPECT_EQ(pooled[3].refusedPaths, std::optional<std::uint64_t>(0));
+
+    const Study plain = Study::open(test::writePlainStudy(scratch_.path() / "plain.db", "v"));
+    const StudyRuns plainRuns(plain);
+    const auto groups = report::groupsOf(plainRuns, [](const Experiment& e) { return e.version; });
+    ASSERT_EQ(groups.size(), 1u);
+    for (const report::SuccessRow& row : report::successRows(plainRuns, groups[0]))
+        EXPECT_FALSE(row.refusedPaths);
 }
 
 TEST_F(ReportModelOfRichStudy, PairTestsAreComparisonsWithHolmOverTheGroup) {

@@ -84,6 +84,29 @@ TEST(SuiteSection, TheRichStudysProblemSet) {
     EXPECT_EQ(model.pairs.size(), 6u);
 }
 
+// Each planner's runs over the set whose path the check refused, from the study's
+// correct_solution; unknown without that column.
+TEST(SuiteSection, PlannersCountThePathsTheCheckRefused) {
+    const test::ScratchDir scratch;
+    std::vector<Study> studies;
+    studies.push_back(Study::open(test::writeRichStudy(scratch.path() / "rich.db")));
+    const report::ReportModel rich = report::reportModel(studies, "today");
+    ASSERT_FALSE(rich.suites.empty());
+    ASSERT_EQ(rich.suites[0].name, "maze");
+    ASSERT_EQ(rich.suites[0].planners.size(), 4u);
+    for (const report::SuitePlannerModel& planner : rich.suites[0].planners)
+        EXPECT_EQ(planner.refusedPaths,
+                  std::optional<std::uint64_t>(planner.name == "RRT range=4" ? 3 : 0))
+            << planner.name;
+
+    studies.clear();
+    studies.push_back(Study::open(test::writeProblemSet(scratch.path() / "set.db", 3, 2, 4)));
+    const report::ReportModel set = report::reportModel(studies, "today");
+    ASSERT_EQ(set.suites.size(), 1u);
+    for (const report::SuitePlannerModel& planner : set.suites[0].planners)
+        EXPECT_FALSE(planner.refusedPaths) << planner.name;
+}
+
 TEST(SuiteSection, SuitesOfTwoDatabasesNameTheirFile) {
     const test::ScratchDir scratch;
     std::vector<Study> studies;

@@ -260,7 +260,11 @@ function main() {
   const visit = (node) => {
     let keys = [];
     if (ts.isPropertyAccessExpression(node)) {
-      keys = [contractKey(pageChecker.getSymbolAtLocation(node.name), contractFile)];
+      // A key of a union (Success | SuitePlanner) is read from each of its types.
+      const type = pageChecker.getTypeAtLocation(node.expression);
+      keys = type.isUnion() ?
+          keysOfType(pageChecker, type, node.name.text, contractFile) :
+          [contractKey(pageChecker.getSymbolAtLocation(node.name), contractFile)];
     } else if (ts.isElementAccessExpression(node) && ts.isStringLiteral(node.argumentExpression)) {
       keys = keysOfType(
           pageChecker, pageChecker.getTypeAtLocation(node.expression), node.argumentExpression.text,
