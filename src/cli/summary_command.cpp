@@ -1,7 +1,8 @@
 // bench_mpi summary DB [--experiment NAME], also printed at the end of every job: per
 // experiment and planner, the runs, how many solved (with the Wilson 95% interval), the median
-// time (with its distribution-free 95% interval), how the runs ended and, for optimizing
-// planners, the best cost at the end.
+// time (with its distribution-free 95% interval), for optimizing planners the best cost at the
+// end, where the database records `correct solution` the runs whose path the check refused, and
+// how the runs ended.
 
 #include <algorithm>
 #include <iostream>
@@ -29,7 +30,7 @@ std::uint64_t countOf(const Distribution& distribution, std::int64_t value) {
 }
 
 // Column indexes of the attributes runGroups reads for the summary.
-enum SummaryColumn { kSolved, kTime, kTotalTime, kCost };
+enum SummaryColumn { kSolved, kTime, kTotalTime, kCost, kCorrect };
 
 std::vector<std::string> plannerRow(const Study& study, const RunGroup& group,
                                     const std::vector<std::optional<std::size_t>>& columns,
@@ -62,6 +63,8 @@ std::vector<std::string> plannerRow(const Study& study, const RunGroup& group,
                            : "-");
         row.push_back(cost ? interval(cost->interval, number) : "-");
     }
+    if (columns[kCorrect])
+        row.push_back(std::to_string(countOf(group.attributes[*columns[kCorrect]], 0)));
     std::string ended;
     for (const ValueCount& ending : group.endings)
         ended += (ended.empty() ? "" : ", ") + std::to_string(ending.count) + " " + ending.label;
@@ -126,7 +129,8 @@ void printStudySummary(const Study& study, std::ostream& out,
     std::vector<std::optional<std::size_t>> columns;
     for (const Attribute* attribute :
          {study.runAttribute("solved"), study.runAttribute("time"),
-          study.runAttribute("total_time"), study.runAttribute("best_cost")}) {
+          study.runAttribute("total_time"), study.runAttribute("best_cost"),
+          study.runAttribute("correct_solution")}) {
         columns.push_back(attribute ? std::optional(attributes.size()) : std::nullopt);
         if (attribute) attributes.push_back(attribute->column);
     }
@@ -146,6 +150,7 @@ void printStudySummary(const Study& study, std::ostream& out,
         std::vector<std::vector<std::string>> rows{
             {"planner", "runs", "solved", "solved 95%", "median time", "time 95%"}};
         if (withCost) rows[0].insert(rows[0].end(), {"best cost", "cost 95%"});
+        if (columns[kCorrect]) rows[0].push_back("paths refused");
         rows[0].push_back("how runs ended");
         for (const RunGroup* group : planners)
             rows.push_back(plannerRow(study, *group, columns, withCost));

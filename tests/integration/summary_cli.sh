@@ -9,7 +9,8 @@ PYTHON=/usr/bin/python3
 data="$SOURCE_DIR/tests/data"
 
 # oracle DB EXPERIMENT_ID: the summary's rows without their last column ("how runs ended"),
-# spaces squeezed, computed by numpy and scipy from the runs as Python's sqlite3 reads them.
+# spaces squeezed, computed by numpy and scipy from the runs as Python's sqlite3 reads them
+# (paths refused: only where runs have correct_solution).
 oracle() {
     "$PYTHON" - "$1" "$2" <<'PY'
 import sqlite3, sys
@@ -21,14 +22,16 @@ columns = [row[1] for row in db.execute("PRAGMA table_info(runs)")]
 time = "time" if "time" in columns else "NULL"
 total = "total_time" if "total_time" in columns else "NULL"
 cost = "best_cost" if "best_cost" in columns else "NULL"
+# Paths the check refused: a column only where runs record correct_solution.
+correct = "correct_solution" if "correct_solution" in columns else "NULL"
 def interval(values):
     values = sorted(values)
     m = len(values)
     js = [j for j in range(1, m // 2 + 1) if binom.cdf(j - 1, m, 0.5) <= 0.025]
     return "[%.4g, %.4g]" % (values[js[-1] - 1], values[m - js[-1]]) if js else "-"
-rows = db.execute("SELECT plannerConfigs.name, solved, %s, %s, %s FROM runs JOIN plannerConfigs "
+rows = db.execute("SELECT plannerConfigs.name, solved, %s, %s, %s, %s FROM runs JOIN plannerConfigs "
                   "ON plannerConfigs.id = plannerid WHERE experimentid = ? ORDER BY plannerid"
-                  % (time, cost, total), (int(sys.argv[2]),)).fetchall()
+                  % (time, cost, total, correct), (int(sys.argv[2]),)).fetchall()
 planners = list(dict.fromkeys(row[0] for row in rows))
 with_cost = any(row[3] is not None for row in rows)
 for planner in planners:
@@ -46,6 +49,8 @@ for planner in planners:
         costs = [row[3] for row in runs if isinstance(row[3], (int, float))]
         cells += ["%.4g (%d of %d)" % (numpy.median(costs), len(costs), len(runs)),
                   interval(costs)] if costs else ["-", "-"]
+    if correct != "NULL":
+        cells.append(str(sum(1 for row in runs if row[5] == 0)))
     print(" ".join(cells))
 PY
 }
@@ -78,8 +83,9 @@ expect_exit 0 "$BENCH_MPI" summary "$SCRATCH/logs.db" --experiment kitchen
 grep -q maze_se2 "$SCRATCH/out" && fail "--experiment kitchen shows maze_se2"
 expect_output "experiment kitchen"
 
-# By hand: RRTConnect 20 runs of 0.1 ... 2.0 s, 15 solved; run 18 hit the memory limit, 19 and
-# 20 the hard timeout. RRT* 7 runs of 2 s, best cost 9, 8, ..., 4 and one without.
+# By hand: RRTConnect 20 runs of 0.1 ... 2.0 s, 15 solved, run 3's path refused by the check;
+# run 18 hit the memory limit, 19 and 20 the hard timeout. RRT* 7 runs of 2 s, best cost 9, 8,
+# ..., 4 and one without.
 hand="$SCRATCH/hand.db"
 sql "$hand" "
 CREATE TABLE experiments (id INTEGER PRIMARY KEY AUTOINCREMENT, name VARCHAR(512),
@@ -89,7 +95,8 @@ CREATE TABLE plannerConfigs (id INTEGER PRIMARY KEY AUTOINCREMENT, name VARCHAR(
     settings TEXT);
 CREATE TABLE enums (name VARCHAR(512), value INTEGER, description TEXT, PRIMARY KEY (name, value));
 CREATE TABLE runs (id INTEGER PRIMARY KEY AUTOINCREMENT, experimentid INTEGER, plannerid INTEGER,
-    time REAL, solved BOOLEAN, status ENUM, termination ENUM, best_cost REAL);
+    time REAL, solved BOOLEAN, status ENUM, termination ENUM, best_cost REAL,
+    correct_solution BOOLEAN);
 INSERT INTO experiments VALUES (1, 'sweep', 60, 2, 1000, 20, 'OMPL 1.5.2', 'h', '',
     '2026-01-01 00:00:00', '1', 'setup');
 INSERT INTO plannerConfigs VALUES (1, 'geometric_RRTConnect', ''), (2, 'geometric_RRTstar', '');
@@ -97,22 +104,25 @@ INSERT INTO enums VALUES ('termination', 0, 'completed'), ('termination', 1, 'ha
     ('termination', 2, 'memory limit'), ('status', 4, 'Timeout'), ('status', 6, 'Exact solution'),
     ('status', 7, 'Crash');
 WITH RECURSIVE i(n) AS (SELECT 1 UNION ALL SELECT n + 1 FROM i WHERE n < 20)
-INSERT INTO runs (experimentid, plannerid, time, solved, status, termination)
+INSERT INTO runs (experimentid, plannerid, time, solved, status, termination, correct_solution)
     SELECT 1, 1, n / 10.0, n <= 15, CASE WHEN n <= 15 THEN 6 ELSE 4 END,
-           CASE WHEN n = 18 THEN 2 WHEN n >= 19 THEN 1 ELSE 0 END FROM i;
+           CASE WHEN n = 18 THEN 2 WHEN n >= 19 THEN 1 ELSE 0 END,
+           CASE WHEN n <= 15 THEN n <> 3 END FROM i;
 WITH RECURSIVE i(n) AS (SELECT 1 UNION ALL SELECT n + 1 FROM i WHERE n < 7)
-INSERT INTO runs (experimentid, plannerid, time, solved, status, termination, best_cost)
-    SELECT 1, 2, 2, n <= 6, 6, 0, CASE WHEN n <= 6 THEN 10 - n END FROM i;"
+INSERT INTO runs (experimentid, plannerid, time, solved, status, termination, best_cost,
+    correct_solution)
+    SELECT 1, 2, 2, n <= 6, 6, 0, CASE WHEN n <= 6 THEN 10 - n END, CASE WHEN n <= 6 THEN 1 END
+    FROM i;"
 expect_exit 0 "$BENCH_MPI" summary "$hand"
 expect_rows "$hand" 1
 # Checked by hand too: median of 0.1..2.0 is 1.05, its interval [x(6), x(15)] (P(B <= 5) =
 # 0.0207 for B ~ Binomial(20, 1/2)); RRT*'s best cost 6.5 in [4, 9] (P(B <= 0) = 1/64).
 grep -qF "RRTConnect 20 15 (75.0%) " "$SCRATCH/squeezed" || fail "RRTConnect's solved count"
-grep -qF " 1.05 [0.6, 1.5] - - 17 completed, 2 hard timeout, 1 memory limit" \
-    "$SCRATCH/squeezed" || fail "RRTConnect's time or endings"
+grep -qF " 1.05 [0.6, 1.5] - - 1 17 completed, 2 hard timeout, 1 memory limit" \
+    "$SCRATCH/squeezed" || fail "RRTConnect's time, refused paths or endings"
 grep -qF "RRTstar 7 6 (85.7%) " "$SCRATCH/squeezed" || fail "RRT*'s solved count"
-grep -qF " 2 [2, 2] 6.5 (6 of 7) [4, 9] 7 completed" "$SCRATCH/squeezed" ||
-    fail "RRT*'s time, cost or endings"
+grep -qF " 2 [2, 2] 6.5 (6 of 7) [4, 9] 0 7 completed" "$SCRATCH/squeezed" ||
+    fail "RRT*'s time, cost, refused paths or endings"
 
 # The end of a job prints the same table of its database.
 sed -e "s#\.\./\.\./jobs#$SOURCE_DIR/jobs#" -e 's/run_count = 6/run_count = 2/' \
