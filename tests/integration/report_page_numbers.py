@@ -5,12 +5,13 @@
 Fails (exit 1, saying what) unless: the page recorded no error; it finished drawing; every plot
 area holds a drawn plotly plot, but in a section that says in one line why it has nothing to
 show; each planner row of the success table shows the runs, solved
-count and median time that sqlite3 gives for that experiment, version and planner; with
+count, median time and paths refused by the check (correct_solution = 0; a dash where runs have
+no such column) that sqlite3 gives for that experiment, version and planner; with
 SWEEP_LINE, the sweep plot is drawn and each of that line's rows of the sweep table shows the
 runs and median that sqlite3 gives for its swept value. The experiment may be a problem sweep's
 base name ("narrow" of "narrow_world=a.obj"). Prints the planners checked, how many plots there
-are, the attribute of the overall performance plot and its y axis title, and the sweep values
-checked.
+are, the paths refused, the attribute of the overall performance plot and its y axis title,
+and the sweep values checked.
 """
 import html.parser
 import re
@@ -211,7 +212,17 @@ def main():
                  JOIN experiments e ON e.id = r.experimentid
                  WHERE e.id IN ({experiment_ids})
                    AND (p.name = ?3 OR p.name = 'geometric_' || ?3 OR p.name = 'control_' || ?3)"""
+    # Unknown without the column: the page shows a dash, not 0.
+    has_correct = "correct_solution" in sql(
+        database, "SELECT name FROM pragma_table_info('runs')").split()
+    refused_total = 0
     for planner, shown in page.rows.items():
+        refused = sql(database, f"SELECT COUNT(*) {runs_of} AND r.correct_solution = 0",
+                      experiment, version, planner) if has_correct else "\u2013"
+        if shown.get("refused-paths") != refused:
+            fail(f"{planner}: page shows {shown.get('refused-paths')} paths refused by the check, "
+                 f"the database {refused}")
+        refused_total += int(refused) if has_correct else 0
         counts = sql(database, f"SELECT COUNT(*) || ' ' || SUM(r.solved) {runs_of}",
                      experiment, version, planner).split()
         if [shown.get("runs"), shown.get("solved")] != counts:
@@ -225,7 +236,8 @@ def main():
             fail(f"{planner}: page shows median time {shown['median-time']}, the database {median}")
     print(f"{experiment} ({version}): {len(page.rows)} planners match the database "
           f"({', '.join(page.rows)}); {len(page.plots)} plots drawn; nothing to show in "
-          f"{', '.join(page.empty_sections) or 'no section'}; attribute {page.attribute}; "
+          f"{', '.join(page.empty_sections) or 'no section'}; "
+          f"paths refused {refused_total if has_correct else 'unknown'}; attribute {page.attribute}; "
           f"axis {page.axis_titles.get('performance-plot')}")
     if len(sys.argv) > 3:
         print(check_sweep(database, page, sys.argv[3], experiment_ids))

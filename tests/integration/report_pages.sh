@@ -10,7 +10,8 @@
 # as the problem set's), each opened from file:// by
 # headless Chromium. Fails on an error of
 # the page (in the browser's console or recorded by the page), on a plot that was not drawn, on
-# a planner whose runs, solved count or median time on the page differ from the database's, on
+# a planner whose runs, solved count, median time or paths refused by the check on the page
+# differ from the database's, on
 # an overall performance axis without its unit, or on a sweep line whose runs and medians per
 # value differ from the database's. Saves a screenshot of each page in the folder given (under
 # the build folder), for a person to look at.
@@ -27,18 +28,20 @@ sed -e 's/^goal.theta = .*/goal.theta = sweep(0, 1.5708)/' -e 's/^run_count = .*
     -e 's|meshes/|'"$SOURCE_DIR"'/jobs/meshes/|' -e '/^prm =$/d' "$SOURCE_DIR/jobs/quick2d.cfg" \
     >"$SCRATCH/sweep_job.cfg"
 
-# A problem set: a problem sweep of the goal's angle (four problems), three planners, one of
-# them optimizing (best-cost progress).
+# A problem set: a problem sweep of the goal's angle (four problems), four planners, one of
+# them optimizing (best-cost progress), one the fault-injection plugin's HugePath, whose paths
+# (states at 1e308) the check refuses: its solved runs are paths refused by the check.
 sed -e 's/^goal.theta = .*/goal.theta = sweep(0, 0.7854, 1.5708, 2.3562)/' \
     -e 's/^run_count = .*/run_count = 5/' -e 's/^time_limit = .*/time_limit = 0.3/' \
-    -e 's/^prm =$/rrtstar =/' -e 's|meshes/|'"$SOURCE_DIR"'/jobs/meshes/|' \
+    -e 's/^prm =$/rrtstar =\nhugepath =/' -e 's|meshes/|'"$SOURCE_DIR"'/jobs/meshes/|' \
     "$SOURCE_DIR/jobs/quick2d.cfg" >"$SCRATCH/suite_job.cfg"
 
 mpi_cleanup_start
 expect_exit 0 run_mpi 2 "$BENCH_MPI" --out "$SCRATCH/optimizing" "$SOURCE_DIR/jobs/optimizing2d.cfg"
 expect_exit 0 run_mpi 2 "$BENCH_MPI" --out "$SCRATCH/kinodynamic" "$SOURCE_DIR/jobs/kinodynamic.cfg"
 expect_exit 0 run_mpi 2 "$BENCH_MPI" --out "$SCRATCH/job_sweep" "$SCRATCH/sweep_job.cfg"
-expect_exit 0 run_mpi 3 "$BENCH_MPI" --out "$SCRATCH/suite" "$SCRATCH/suite_job.cfg"
+expect_exit 0 run_mpi 3 "$BENCH_MPI" --plugin "${FAULT_PLUGIN:?}" --out "$SCRATCH/suite" \
+    "$SCRATCH/suite_job.cfg"
 # A robot study: the project's arm in its three problem sets, each set's problems pooled.
 sed -e 's|robots/|'"$SOURCE_DIR"'/jobs/robots/|' -e 's/^run_count = .*/run_count = 1/' \
     "$SOURCE_DIR/jobs/arm.cfg" >"$SCRATCH/robot_job.cfg"
@@ -112,6 +115,8 @@ for name in optimizing kinodynamic imported merged sweep planner_sweep problem_s
         ${sweep_line[$name]:+"${sweep_line[$name]}"}
     expect_output "attribute ${attribute[$name]}; axis ${axis[$name]}"
     [ -z "${sweep_line[$name]:-}" ] || expect_output "matches the database"
+    # HugePath's 20 runs: the check of refused paths is not of zeros only.
+    [ "$name" != suite ] || expect_output "paths refused 20;"
     cat "$SCRATCH/out"
     [ "$name" != merged ] || expect_output "maze2d_opt (OMPL 1.6.0)"  # the newest version first
     # Without sweeps or nodes, those sections say so in a line, with no empty plot.
@@ -138,6 +143,7 @@ for name in optimizing kinodynamic imported merged sweep planner_sweep problem_s
         expect_exit 0 /usr/bin/python3 "$(dirname "$0")/report_suite_numbers.py" \
             "$SCRATCH/$name.dom" "$SCRATCH/$name.db" "${suite_problems[$name]}" ${suite_set[$name]:-}
         expect_output "match the database"
+        [ "$name" != suite ] || expect_output " 20 paths refused by the check"
         cat "$SCRATCH/out"
     fi
     height=4200

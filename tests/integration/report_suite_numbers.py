@@ -6,7 +6,8 @@ database, computed here from Python's sqlite3 with numpy and scipy (Debian's /us
 The study's problem set is every experiment of DATABASE, or with SET the experiments of that
 problem set (named SET_problem=NUMBER), which the page must show. Fails (exit 1, saying what) unless the
 Suite section shows PROBLEMS problems and, for each planner of its table: its runs and solved
-runs; PAR10, the mean over its runs of the time of a solved run and 10 times the time limit of
+runs; its paths refused by the check (correct_solution = 0; a dash where runs have no such
+column); PAR10, the mean over its runs of the time of a solved run and 10 times the time limit of
 an unsolved one (runs without a solved value left out); its average rank, on each problem the
 planners ranked by success rate (higher first), then by the median time with an unsolved run
 counted as infinite (lower first), ties sharing their mean rank (scipy.stats.rankdata); and its
@@ -93,12 +94,22 @@ def expected(database, problem_set):
         "WHERE EXISTS (SELECT 1 FROM runs WHERE experimentid = e.id)")]
     if problem_set is not None:
         problems = [p for p in problems if p.startswith(problem_set + "_problem=")]
+    has_correct = any(row[1] == "correct_solution" for row in db.execute("PRAGMA table_info(runs)"))
+    refused = {n: 0 for n in names}
+    if has_correct:
+        for problem, pid, count in db.execute(
+                "SELECT e.name, r.plannerid, COUNT(*) FROM runs r "
+                "JOIN experiments e ON e.id = r.experimentid WHERE r.correct_solution = 0 "
+                "GROUP BY e.name, r.plannerid"):
+            if problem in problems:
+                refused[planners[pid]] += count
     runs = {}  # (problem, planner) -> [(solved, time, time limit)]
     for problem, pid, solved, time, limit in db.execute(
             "SELECT e.name, r.plannerid, r.solved, r.time, e.timelimit "
             "FROM runs r JOIN experiments e ON e.id = r.experimentid"):
         runs.setdefault((problem, planners[pid]), []).append((solved, time, limit))
-    result = {n: {"runs": 0, "solved": 0, "par10": [], "ranks": [], "ratios": []} for n in names}
+    result = {n: {"runs": 0, "solved": 0, "par10": [], "ranks": [], "ratios": [],
+                  "refused": str(refused[n]) if has_correct else "\u2013"} for n in names}
     for problem in problems:
         rates, costs = {}, {}
         for name in names:
@@ -146,6 +157,9 @@ def main():
         if [int(shown["runs"]), int(shown["solved"])] != [w["runs"], w["solved"]]:
             fail(f"{name}: runs {shown['runs']} solved {shown['solved']}, the database "
                  f"{w['runs']} {w['solved']}")
+        if shown.get("refused-paths") != w["refused"]:
+            fail(f"{name}: {shown.get('refused-paths')} paths refused by the check, the database "
+                 f"{w['refused']}")
         par10 = sum(w["par10"]) / len(w["par10"])
         if not close(float(shown["par10"]), par10):
             fail(f"{name}: PAR10 {shown['par10']}, the database {par10!r}")
@@ -161,7 +175,10 @@ def main():
     success = [s for s in page.map_success if s is not None]
     if success != sorted(success):
         fail("the map is not hardest first: " + ", ".join(map(str, success)))
-    print(f"suite of {len(problems)} problems: {len(page.rows)} planners' runs, PAR10, average "
+    known = [int(w["refused"]) for w in want.values() if w["refused"] != "\u2013"]
+    refused = f"{sum(known)} paths refused by the check" if known else "paths refused unknown"
+    print(f"suite of {len(problems)} problems: {len(page.rows)} planners' runs, {refused}, "
+          f"PAR10, average "
           f"ranks and rho at tau = {', '.join(f'{t:g}' for t in page.taus)} match the database; "
           f"the map lists every problem, hardest first")
 
