@@ -96,8 +96,17 @@ string(REGEX MATCH "^([0-9]+)\\.([0-9]+)\\.([0-9]+)" BENCH_MPI_OMPL_VERSION_MATC
 math(EXPR BENCH_MPI_OMPL_VERSION_VALUE
      "${CMAKE_MATCH_1} * 1000000 + ${CMAKE_MATCH_2} * 1000 + ${CMAKE_MATCH_3}")
 # An installed bench_mpi finds the libompl of a prefix it was built against, as the build tree's
-# does; one of the system's directories (Debian's) needs no run path.
-list(GET OMPL_LIBRARY_DIRS 0 BENCH_MPI_OMPL_LIBRARY_DIR)
+# does; one of the system's directories (Debian's) needs no run path. The directory is that of the
+# library file: OMPL 2.0.2's OMPL_LIBRARY_DIRS says /usr/lib whatever its prefix (its package
+# file's prefix is overwritten by Eigen's before it is used).
+list(GET OMPL_LIBRARIES 0 BENCH_MPI_OMPL_LIBRARY_FILE)
+if(TARGET ${BENCH_MPI_OMPL_LIBRARY_FILE})
+    get_target_property(BENCH_MPI_OMPL_CONFIGS ${BENCH_MPI_OMPL_LIBRARY_FILE} IMPORTED_CONFIGURATIONS)
+    list(GET BENCH_MPI_OMPL_CONFIGS 0 BENCH_MPI_OMPL_CONFIG)
+    get_target_property(BENCH_MPI_OMPL_LIBRARY_FILE ${BENCH_MPI_OMPL_LIBRARY_FILE}
+        IMPORTED_LOCATION_${BENCH_MPI_OMPL_CONFIG})
+endif()
+get_filename_component(BENCH_MPI_OMPL_LIBRARY_DIR "${BENCH_MPI_OMPL_LIBRARY_FILE}" DIRECTORY)
 if(NOT BENCH_MPI_OMPL_LIBRARY_DIR IN_LIST CMAKE_CXX_IMPLICIT_LINK_DIRECTORIES)
     set(CMAKE_INSTALL_RPATH "${BENCH_MPI_OMPL_LIBRARY_DIR}")
 endif()
