@@ -36,19 +36,33 @@ owner_of() {
     for candidate in "$1" "$real" "${real#/usr}"; do
         dpkg -S "$candidate" 2>/dev/null | head -n 1 | cut -d: -f1 && return
     done
-    fail "dpkg -S knows no package of $1"
+    return 1
 }
+# An OMPL built from its sources into a prefix (docs/install.md) is in no Debian package: the
+# .deb cannot depend on it, and needs that OMPL at the same path where it is installed.
+ompl_unpackaged=""
 owners=""
 while read -r library; do
     # The dynamic loader is listed by its path alone (`/lib64/ld-linux-x86-64.so.2 (0x...)`).
     path=$(ldd "$program" | awk -v name="$library" '
         $1 == name { print $3 } $2 != "=>" && $1 ~ ("/" name "$") { print $1 }')
     [ -n "$path" ] || fail "ldd does not resolve $library"
-    owner=$(owner_of "$path")
+    if ! owner=$(owner_of "$path"); then
+        [[ $library == libompl.so* ]] || fail "dpkg -S knows no package of $path"
+        ompl_unpackaged=$path
+        continue
+    fi
     expect_dependency "$owner" "holds $library"
     owners+="$owner "
 done < <(readelf -d "$program" | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p')
-for family in libompl libfcl libassimp libopenmpi libsqlite3 libboost-serialization; do
+families=(libfcl libassimp libopenmpi libsqlite3 libboost-serialization)
+if [ -z "$ompl_unpackaged" ]; then
+    families+=(libompl)
+else
+    ! grep -q '^libompl' <<<"$depends" || fail "Depends names a Debian OMPL, but $ompl_unpackaged runs"
+    echo "$ompl_unpackaged is in no Debian package: the .deb depends on no OMPL"
+fi
+for family in "${families[@]}"; do
     grep -q "\b$family" <<<"$owners" || fail "no package of $family among those of the linked libraries: $owners"
 done
 expect_dependency openmpi-bin "mpirun"
@@ -77,7 +91,10 @@ expect_exit 0 env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install
 expect_exit 0 /usr/bin/bench_mpi --version
 expect_output "bench_mpi $version"
 expect_exit 0 /usr/bin/bench_mpi --dry-run /usr/share/bench_mpi/jobs/quick2d.cfg
-# Plugin authors find the package where pkg-config looks by itself.
-[ "$(env -u PKG_CONFIG_PATH pkg-config --modversion bench_mpi)" = "$version" ] ||
+# Plugin authors find the package where pkg-config looks by itself (the file alone where OMPL's
+# ompl.pc is not where pkg-config looks).
+only_file=()
+[ -z "$ompl_unpackaged" ] || only_file=(--maximum-traverse-depth=1)
+[ "$(env -u PKG_CONFIG_PATH pkg-config "${only_file[@]}" --modversion bench_mpi)" = "$version" ] ||
     fail "pkg-config does not find bench_mpi.pc of the installed .deb"
 echo "installed with apt: /usr/bin/bench_mpi --version says bench_mpi $version"
