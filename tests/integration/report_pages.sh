@@ -49,9 +49,11 @@ expect_exit 0 run_mpi 2 "$BENCH_MPI" --out "$SCRATCH/robot" "$SCRATCH/robot_job.
 mpi_cleanup_end
 expect_exit 0 "$BENCH_MPI" import "$SCRATCH/imported.db" "$SOURCE_DIR/tests/data/maze_se2_example.log"
 # Two versions of one study: the optimizing job's database, and a copy of it labelled as the
-# next OMPL version, merged into one.
+# next OMPL release than the one that ran, merged into one.
+ran=$(sql "$SCRATCH/optimizing.db" "SELECT version FROM experiments LIMIT 1")
+next=$(awk -F'[ .]' '{ printf "OMPL %d.%d.0", $2, $3 + 1 }' <<<"$ran")
 cp "$SCRATCH/optimizing.db" "$SCRATCH/next.db"
-sql "$SCRATCH/next.db" "UPDATE experiments SET version = 'OMPL 1.6.0'"
+sql "$SCRATCH/next.db" "UPDATE experiments SET version = '$next'"
 expect_exit 0 "$BENCH_MPI" merge "$SCRATCH/merged.db" "$SCRATCH/optimizing.db" "$SCRATCH/next.db"
 
 # A parameter sweep: the imported experiment again with another parameter value (slower), so
@@ -118,7 +120,7 @@ for name in optimizing kinodynamic imported merged sweep planner_sweep problem_s
     # HugePath's 20 runs: the check of refused paths is not of zeros only.
     [ "$name" != suite ] || expect_output "paths refused 20;"
     cat "$SCRATCH/out"
-    [ "$name" != merged ] || expect_output "maze2d_opt (OMPL 1.6.0)"  # the newest version first
+    [ "$name" != merged ] || expect_output "maze2d_opt ($next)"  # the newest version first
     # Without sweeps or nodes, those sections say so in a line, with no empty plot.
     [ "$name" != imported ] || grep -qF 'No swept values in this experiment' "$SCRATCH/$name.dom" ||
         fail "imported: the Sweep section does not say that there are no swept values"
@@ -130,7 +132,7 @@ for name in optimizing kinodynamic imported merged sweep planner_sweep problem_s
     fi
     # The set's four problems pooled under its name: 4 problems x 1 run per planner.
     if [ "$name" = robot ]; then
-        expect_output "table_bench_arm (OMPL 1.5.2): 2 planners match the database"
+        expect_output "table_bench_arm ($ran): 2 planners match the database"
         [ "$(sql "$SCRATCH/robot.db" "SELECT COUNT(*) FROM runs r JOIN experiments e
              ON e.id = r.experimentid WHERE e.name LIKE 'table_bench_arm_problem=%'")" -eq 8 ] ||
             fail "robot: not 8 runs of table_bench_arm"
@@ -154,7 +156,7 @@ for name in optimizing kinodynamic imported merged sweep planner_sweep problem_s
 done
 
 # The merged database's versions are both offered, the newest chosen.
-grep -qF '<option value="OMPL 1.5.2">OMPL 1.5.2</option><option value="OMPL 1.6.0">' \
+grep -qF "<option value=\"$ran\">$ran</option><option value=\"$next\">" \
     "$SCRATCH/merged.dom" || fail "the merged page does not offer both versions"
 # A click on a problem of the map opens its own sections: the page in a frame of a page that
 # waits for it to be drawn, clicks the first problem and writes what the page then shows.
