@@ -155,6 +155,15 @@ struct SolveOutcome {
     double seconds = 0;
 };
 
+// The start states' validity, checked before the clock starts, as every planner checks it first:
+// in a run's fresh process the first checks also pay for touching the collision code and models
+// for the first time, which would otherwise count in the planner's `time`.
+void checkStartsUntimed(const ompl::base::Planner& planner) {
+    const auto& problem = planner.getProblemDefinition();
+    for (unsigned i = 0; i < problem->getStartStateCount(); ++i)
+        planner.getSpaceInformation()->isValid(problem->getStartState(i));
+}
+
 // Sets the planner up and solves under the request's limits, sampling progress meanwhile. A
 // planner that throws ends as a crash: "memory limit" for std::bad_alloc, else "exception".
 SolveOutcome solve(ompl::base::Planner& planner, const RunRequest& request, RunRecord& record) {
@@ -165,6 +174,7 @@ SolveOutcome solve(ompl::base::Planner& planner, const RunRequest& request, RunR
         planner.setup();
         ProgressCollector progress(planner.getPlannerProgressProperties(), request, record);
         const std::uint64_t memoryCap = residentBytes(getpid()) + request.limits.memoryBytes;
+        checkStartsUntimed(planner);
         // Timed: solve() alone, from the instant its time limit counts from.
         start = Clock::now();
         const auto end = start + std::chrono::duration_cast<Clock::duration>(
