@@ -350,6 +350,11 @@ function suiteHeadline(suite) {
     text += ` Over the problems it is ${better ? "" : "not "}significantly better than ` +
         `${suite.planners[second].name}, the next (Wilcoxon, Holm: ${pText(pair.pHolm)}).`;
   }
+  // A rank counts solved runs; a path the check refuses is solved all the same.
+  if (best.refusedPaths) {
+    text += ` But the check refused ${best.refusedPaths} of its paths (paths refused by the ` +
+        "check, in the table below).";
+  }
   return text;
 }
 
