@@ -93,4 +93,9 @@ awk 'NR == 2 { print "0.3 0 1.2 1.5 0 0"; next } { print }' "$witness" >"$SCRATC
 # (Lift up, the arm bent down and forward through the table top.)
 expect_exit 1 "$BENCH_MPI" check "$(problem_job table_bench_arm 0001)" --path "$SCRATCH/broken.path"
 expect_output "path line 2: INVALID ("
-echo "arm.cfg: 44 runs, 11 experiments, round trip identical, sets pooled; $checked saved paths and the witness paths pass check --path, a broken one does not"
+# The same problem as a set of one (problems =, problems.numbers =): the path is checked too.
+sed -e "s|^scene = .*|problems = $arm/problems/table_bench_arm|" \
+    -e 's|^request = .*|problems.numbers = 1|' "$SCRATCH/table_bench_arm_0001.cfg" >"$SCRATCH/set_of_one.cfg"
+expect_exit 1 "$BENCH_MPI" check "$SCRATCH/set_of_one.cfg" --path "$SCRATCH/broken.path"
+expect_output "path line 2: INVALID ("
+echo "arm.cfg: 44 runs, 11 experiments, round trip identical, sets pooled; $checked saved paths and the witness paths pass check --path, a broken one does not (as a problem and as a set of one)"
