@@ -79,6 +79,9 @@ mpi_cleanup_start() {
     ls -d /tmp/ompi.* /dev/shm/vader_segment.* 2>/dev/null | sort >"$SCRATCH/mpi_before" || true
 }
 mpi_cleanup_end() {
+    # While another mpirun runs (a test beside this one, another user's job) what appeared may be
+    # its own (Open MPI's per-user session folder is shared): it is left then, not broken.
+    ! pgrep -x mpirun >/dev/null || return 0
     ls -d /tmp/ompi.* /dev/shm/vader_segment.* 2>/dev/null | sort >"$SCRATCH/mpi_after" || true
     comm -13 "$SCRATCH/mpi_before" "$SCRATCH/mpi_after" | xargs -r rm -rf
 }
