@@ -8,7 +8,7 @@ export PKG_CONFIG_PATH=$PREFIX/lib/pkgconfig:$BENCH_MPI_OMPL_PKG_CONFIG_DIR
 # OMPL 2.0.2's ompl.pc requires CMake target names (Eigen3::Eigen, ...), which pkg-config
 # cannot find: against such an OMPL a plugin builds with CMake only (docs/install.md).
 if ! why=$(pkg-config --cflags ompl 2>&1 >/dev/null); then
-    skip "pkg-config cannot read OMPL $(pkg-config --modversion ompl 2>/dev/null)'s ompl.pc: $(head -n 1 <<<"$why")"
+    skip "pkg-config cannot read OMPL $(pkg-config --maximum-traverse-depth=1 --modversion ompl)'s ompl.pc: $(head -n 1 <<<"$why")"
 fi
 
 version=$("$PREFIX/bin/bench_mpi" --version | awk '{ print $2 }')
