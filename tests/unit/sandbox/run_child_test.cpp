@@ -284,11 +284,12 @@ TEST_F(RunInChild, InACgroupDaemonsHoldingMemoryAreCountedAndEndWithTheRun) {
     EXPECT_LE(std::stod(bomb.properties.at("memory REAL")), 100);
     expectNoChildLeft();
     EXPECT_EQ(runCgroupsLeft(), std::vector<std::filesystem::path>{});
-    // A run that completes, its daemons still running: they are in its cgroup until it is
-    // finished.
+    // A run that completes, its daemons still running: they are in its cgroup until the run is
+    // finished, at the next run's start, or at once where its process was reaped with its
+    // record (which comes first depends on how fast the process exits).
     const RunRecord daemons = run("daemons");
     EXPECT_EQ(termination(daemons), "completed");
-    EXPECT_EQ(runCgroupsLeft().size(), 1u);
+    EXPECT_LE(runCgroupsLeft().size(), 1u);
     runs_.finish();
     EXPECT_EQ(runCgroupsLeft(), std::vector<std::filesystem::path>{});
     expectNoChildLeft();
